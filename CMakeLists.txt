@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+
+# CUDA 13 dropped the architecture CMake 3.25 probes with by default, so the architectures
+# must be known before CUDA is enabled.
+option(SOLVO_WITH_CUDA "Build the CUDA backend" OFF)
+if(SOLVO_WITH_CUDA AND NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
+  set(CMAKE_CUDA_ARCHITECTURES 90 CACHE STRING "CUDA architectures")
+endif()
+
+project(solvo VERSION 0.1.0 LANGUAGES C CXX)
+
+option(SOLVO_DOUBLE "Double precision for particle state (default: single)" OFF)
+option(SOLVO_BUILD_TESTS "Build the tests" ON)
+option(SOLVO_BUILD_APPS "Build the solvo command (needs CLI11, spdlog)" ON)
+option(SOLVO_BUILD_BENCH "Build the benchmarks" ON)
+option(SOLVO_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(SolvoCompilerSettings)
+include(SolvoKernels)
+include(SolvoPlugin)
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+if(SOLVO_WITH_CUDA)
+  enable_language(CUDA)
+  set(CMAKE_CUDA_STANDARD 17)
+  set(CMAKE_CUDA_STANDARD_REQUIRED ON)
+  set(CMAKE_CUDA_RUNTIME_LIBRARY Static)
+  find_package(CUDAToolkit REQUIRED)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(backends)
+add_subdirectory(plugins)
+solvo_generate_builtin_plugins()
+
+if(SOLVO_BUILD_APPS)
+  add_subdirectory(apps/solvo)
+endif()
+if(SOLVO_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(SOLVO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,5 @@
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+add_executable(solvo main.cpp)
+target_link_libraries(solvo PRIVATE solvo_core solvo_plugins solvo_bench CLI11::CLI11 spdlog::spdlog)
+solvo_target_settings(solvo)

@@ -1,0 +1,10 @@
+find_package(nlohmann_json 3 REQUIRED)
+add_library(solvo_bench STATIC neighbour_bench.cpp)
+target_link_libraries(solvo_bench PUBLIC solvo_core nlohmann_json::nlohmann_json)
+target_include_directories(solvo_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+solvo_target_settings(solvo_bench)
+solvo_add_kernels(solvo_bench neighbour_bench.kernels.inl)
+
+add_executable(bench_neighbours bench_neighbours_main.cpp)
+target_link_libraries(bench_neighbours PRIVATE solvo_bench)
+solvo_target_settings(bench_neighbours)

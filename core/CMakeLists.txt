@@ -1,0 +1,24 @@
+# solvo_core: the particle set, registries, parameters, the simulation loop and the
+# neighbour grid, with the backends compiled in (backends/ adds their sources).
+add_library(solvo_core SHARED
+  src/backend.cpp
+  src/neighbour_grid.cpp
+  src/parameters.cpp
+  src/particle_set.cpp
+  src/registry.cpp
+  src/simulation.cpp
+)
+add_library(solvo::solvo ALIAS solvo_core)
+set_target_properties(solvo_core PROPERTIES OUTPUT_NAME solvo)
+target_include_directories(solvo_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(solvo_core PUBLIC OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
+if(SOLVO_DOUBLE)
+  target_compile_definitions(solvo_core PUBLIC SOLVO_USE_DOUBLE)
+endif()
+if(SOLVO_WITH_CUDA)
+  target_compile_definitions(solvo_core PUBLIC SOLVO_WITH_CUDA)
+endif()
+solvo_target_settings(solvo_core)
+solvo_add_kernels(solvo_core src/particle_set.kernels.inl src/neighbour_grid.kernels.inl)

@@ -1,0 +1,77 @@
+#pragma once
+// The backend contract. A Backend owns memory and runs kernels; the core and the plugins
+// only see this interface plus the kernel entry points of kernel.hpp. Memory returned by
+// allocate() lives where the backend computes: host memory for OpenMP, device memory
+// for CUDA.
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace solvo {
+
+enum class BackendKind { openmp, cuda };
+
+const char* to_string(BackendKind kind);
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  Backend() = default;
+  Backend(const Backend&) = delete;
+  Backend& operator=(const Backend&) = delete;
+
+  virtual BackendKind kind() const = 0;
+  /// A human-readable description, e.g. "openmp (2 threads)" or "cuda (NVIDIA H100, sm_90)".
+  virtual std::string description() const = 0;
+
+  virtual void* allocate(std::size_t bytes) = 0;
+  virtual void deallocate(void* ptr) noexcept = 0;
+  virtual void copy_to_host(void* host_dst, const void* src, std::size_t bytes) = 0;
+  virtual void copy_from_host(void* dst, const void* host_src, std::size_t bytes) = 0;
+  virtual void copy(void* dst, const void* src, std::size_t bytes) = 0;
+  virtual void fill_zero(void* dst, std::size_t bytes) = 0;
+  /// Waits until all queued work is done (a no-op on OpenMP).
+  virtual void synchronize() = 0;
+
+  /// Scratch memory for library primitives (CUB temporaries); grows, never shrinks.
+  /// Valid only within one primitive call.
+  void* scratch(std::size_t bytes);
+
+ protected:
+  /// Derived destructors call this: the scratch is freed through their deallocate().
+  void release_scratch() noexcept {
+    scratch_.reset();
+    scratch_bytes_ = 0;
+  }
+
+ private:
+  struct ScratchDeleter {
+    Backend* owner;
+    void operator()(void* p) const noexcept { owner->deallocate(p); }
+  };
+  std::unique_ptr<void, ScratchDeleter> scratch_{nullptr, ScratchDeleter{this}};
+  std::size_t scratch_bytes_ = 0;
+};
+
+struct BackendOptions {
+  /// OpenMP threads; 0 means all available (OMP_NUM_THREADS or the core count).
+  int threads = 0;
+  /// CUDA device ordinal.
+  int device = 0;
+};
+
+/// Creates a backend by name ("openmp" or "cuda"). Throws BackendUnavailable with the
+/// reason when the backend is not compiled in or has no usable device; never falls back.
+std::unique_ptr<Backend> make_backend(const std::string& name, const BackendOptions& options = {});
+
+struct BackendStatus {
+  std::string name;
+  bool usable = false;
+  std::string detail;  ///< description when usable, the reason when not
+};
+
+/// Every backend solvo knows, whether compiled in and usable here, with the reason when not.
+std::vector<BackendStatus> backend_status();
+
+}  // namespace solvo

@@ -1,0 +1,105 @@
+#pragma once
+// Uniform-grid neighbour search (Hoetzlein 2014, "Fast fixed-radius nearest neighbors").
+//
+// The cell size equals the support radius h. build() computes every particle's cell,
+// counting-sorts the particles by linear cell index (x fastest) and reorders every column
+// of the particle set to that order, so that neighbours lie close in memory and the
+// three cells of a row along x form one contiguous index range. Kernels iterate the 27
+// cells around a particle with for_each_neighbour(); there is no neighbour cap.
+//
+// Domain policy: the grid covers [domain_min, domain_max]. A particle outside it is
+// clamped into the nearest border cell. Clamping is monotone and 1-Lipschitz in the cell
+// index, so two particles closer than h still land in adjacent cells and the search stays
+// exact; only its speed suffers if many particles leave. Non-finite positions are an
+// error naming the particle.
+#include <cstdint>
+
+#include "solvo/buffer.hpp"
+#include "solvo/particle_set.hpp"
+#include "solvo/vec3.hpp"
+#include "solvo/view.hpp"
+
+namespace solvo {
+
+/// What kernels need to iterate neighbours: passed to them by value.
+struct GridView {
+  Vec3 origin;
+  Real inv_cell;  ///< 1 / cell size
+  Real radius2;   ///< squared support radius
+  int nx, ny, nz;
+  const Index* cell_start;  ///< nx*ny*nz + 1 offsets into the sorted particles
+
+  SOLVO_HD static int axis_cell(Real coord, Real origin_axis, Real inv, int n) {
+    // fmin/fmax map NaN to a bound and keep huge values from overflowing the int cast.
+    Real f = (coord - origin_axis) * inv;
+    f = fmin(fmax(f, Real(0)), Real(n - 1));
+    return int(f);
+  }
+  SOLVO_HD std::uint32_t cell_of(Vec3 p) const {
+    const int cx = axis_cell(p.x, origin.x, inv_cell, nx);
+    const int cy = axis_cell(p.y, origin.y, inv_cell, ny);
+    const int cz = axis_cell(p.z, origin.z, inv_cell, nz);
+    return (std::uint32_t(cz) * std::uint32_t(ny) + std::uint32_t(cy)) * std::uint32_t(nx) +
+           std::uint32_t(cx);
+  }
+};
+
+/// Calls f(j, xi - x[j], |xi - x[j]|^2) for every particle j with |xi - x[j]| < h,
+/// including the particle at xi itself. `x` holds the positions in grid order.
+template <class F>
+SOLVO_HD SOLVO_INLINE void for_each_neighbour(const GridView& g, const Vec3* x, Vec3 xi, F&& f) {
+  const int cx = GridView::axis_cell(xi.x, g.origin.x, g.inv_cell, g.nx);
+  const int cy = GridView::axis_cell(xi.y, g.origin.y, g.inv_cell, g.ny);
+  const int cz = GridView::axis_cell(xi.z, g.origin.z, g.inv_cell, g.nz);
+  const int x0 = cx > 0 ? cx - 1 : 0;
+  const int x1 = cx + 1 < g.nx ? cx + 1 : g.nx - 1;
+  const int z0 = cz > 0 ? cz - 1 : 0;
+  const int z1 = cz + 1 < g.nz ? cz + 1 : g.nz - 1;
+  const int y0 = cy > 0 ? cy - 1 : 0;
+  const int y1 = cy + 1 < g.ny ? cy + 1 : g.ny - 1;
+  for (int z = z0; z <= z1; ++z) {
+    for (int y = y0; y <= y1; ++y) {
+      const std::uint32_t row =
+          (std::uint32_t(z) * std::uint32_t(g.ny) + std::uint32_t(y)) * std::uint32_t(g.nx);
+      const Index end = g.cell_start[row + x1 + 1];
+      for (Index j = g.cell_start[row + x0]; j < end; ++j) {
+        const Vec3 r = xi - x[j];
+        const Real r2 = dot(r, r);
+        if (r2 < g.radius2) f(j, r, r2);
+      }
+    }
+  }
+}
+
+class NeighbourGrid {
+ public:
+  /// Largest number of cells a grid may have.
+  static constexpr std::int64_t max_cells = std::int64_t(1) << 30;
+
+  /// Throws when the radius is not positive and finite, the domain is empty or
+  /// inverted, or the domain would need more than max_cells cells of size h.
+  NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max, Real support_radius);
+
+  /// Sorts the particle set by cell (reordering every column) and builds the cell table.
+  void build(ParticleSet& particles);
+
+  /// Valid after build() until the particle set changes.
+  GridView view() const;
+
+  Real support_radius() const { return radius_; }
+  Vec3 domain_min() const { return lo_; }
+  Vec3 domain_max() const { return hi_; }
+  int cells(int axis) const { return dims_[axis]; }
+  std::int64_t cell_count() const { return std::int64_t(dims_[0]) * dims_[1] * dims_[2]; }
+
+ private:
+  Backend* backend_;
+  Vec3 lo_, hi_;
+  Real radius_;
+  int dims_[3];
+  Buffer<Index> cell_start_;
+  Buffer<std::uint32_t> cells_;
+  Buffer<Index> order_;
+};
+
+}  // namespace solvo

@@ -1,0 +1,172 @@
+#pragma once
+// Parameters are declared, not parsed ad hoc. A plugin declares each key it reads in a
+// Schema (type, default, unit, range, one-line doc); bind() checks a ParameterSource
+// against it and reports every problem at once: unknown keys (with the nearest valid key),
+// wrong types, values out of range, missing required keys. The source abstracts where
+// values come from (a YAML scene, --set on the command line, a test), so this knows no
+// file format.
+#include <array>
+#include <initializer_list>
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "solvo/error.hpp"
+#include "solvo/vec3.hpp"
+
+namespace solvo {
+
+enum class ParamType { boolean, integer, real, vec3, string, choice, path };
+const char* to_string(ParamType type);
+
+struct ParamSpec {
+  std::string key;
+  ParamType type = ParamType::real;
+  std::string unit;  ///< SI unit; empty for non-numeric keys, "1" for dimensionless
+  std::string doc;
+  std::optional<std::string> default_text;  ///< none: the key is required
+  std::optional<double> min, max;           ///< inclusive bounds for integer and real
+  bool min_exclusive = false;
+  std::vector<std::string> choices;  ///< for ParamType::choice
+
+  /// Inclusive range [lo, hi].
+  ParamSpec& range(double lo, double hi) {
+    min = lo;
+    max = hi;
+    return *this;
+  }
+  ParamSpec& at_least(double lo) {
+    min = lo;
+    return *this;
+  }
+  /// Strictly greater than zero.
+  ParamSpec& positive() {
+    min = 0;
+    min_exclusive = true;
+    return *this;
+  }
+  /// A textual description of the allowed range, e.g. "(0, inf)", "[0, 1]"; empty if none.
+  std::string range_text() const;
+};
+
+class Schema {
+ public:
+  ParamSpec& boolean(const std::string& key, std::optional<bool> def, const std::string& doc);
+  ParamSpec& integer(const std::string& key, std::optional<long long> def, const std::string& doc);
+  ParamSpec& real(const std::string& key, std::optional<double> def, const std::string& unit,
+                  const std::string& doc);
+  ParamSpec& vec3(const std::string& key, std::optional<std::array<double, 3>> def,
+                  const std::string& unit, const std::string& doc);
+  ParamSpec& string(const std::string& key, std::optional<std::string> def, const std::string& doc);
+  ParamSpec& choice(const std::string& key, std::vector<std::string> choices,
+                    std::optional<std::string> def, const std::string& doc);
+  ParamSpec& path(const std::string& key, std::optional<std::string> def, const std::string& doc);
+
+  const std::vector<ParamSpec>& specs() const { return specs_; }
+  const ParamSpec* find(const std::string& key) const;
+
+ private:
+  ParamSpec& add(ParamSpec spec);
+  std::vector<ParamSpec> specs_;
+};
+
+/// A raw value as the source holds it: one scalar text or a list of texts, with where it
+/// came from ("scene.yaml:12:5", "--set fluid.density").
+struct SourceValue {
+  std::vector<std::string> items;
+  bool is_list = false;
+  std::string location;
+};
+
+class ParameterSource {
+ public:
+  virtual ~ParameterSource() = default;
+  virtual std::vector<std::string> keys() const = 0;
+  virtual const SourceValue* find(const std::string& key) const = 0;
+  /// Where the block as a whole is, for errors about keys that are missing.
+  virtual std::string location() const = 0;
+};
+
+/// Values from a map of key -> text; "[a, b, c]" is read as a list. For tests, built-in
+/// scenes and command-line overrides.
+class MapSource final : public ParameterSource {
+ public:
+  explicit MapSource(std::map<std::string, std::string> values, std::string location = "");
+  MapSource(std::initializer_list<std::pair<const std::string, std::string>> values,
+            std::string location = "")
+      : MapSource(std::map<std::string, std::string>(values), std::move(location)) {}
+  std::vector<std::string> keys() const override;
+  const SourceValue* find(const std::string& key) const override;
+  std::string location() const override { return location_; }
+
+ private:
+  std::map<std::string, SourceValue> values_;
+  std::string location_;
+};
+
+struct Diagnostic {
+  std::string location;
+  std::string message;
+};
+
+/// Errors collected while reading input, reported together.
+class Diagnostics {
+ public:
+  void error(std::string location, std::string message);
+  bool empty() const { return items_.empty(); }
+  const std::vector<Diagnostic>& items() const { return items_; }
+  /// One line per error: "location: message".
+  std::string str() const;
+  /// Throws InputError holding every error, if there is any.
+  void throw_if_any() const;
+
+ private:
+  std::vector<Diagnostic> items_;
+};
+
+/// Invalid input: every problem found, one per line, each with its location.
+class InputError : public Error {
+ public:
+  explicit InputError(std::vector<Diagnostic> items, const std::string& text)
+      : Error(text), items_(std::move(items)) {}
+  const std::vector<Diagnostic>& items() const { return items_; }
+
+ private:
+  std::vector<Diagnostic> items_;
+};
+
+/// The checked values of one plugin's parameters.
+class Parameters {
+ public:
+  using Value = std::variant<bool, long long, double, std::array<double, 3>, std::string>;
+
+  /// Checks `source` against `schema`; adds every problem to `errors` prefixed by `owner`
+  /// (e.g. "plugin 'gravity_box'"). Keys in the source that the schema does not declare
+  /// are errors, with the nearest declared key suggested.
+  static Parameters bind(const std::string& owner, const Schema& schema,
+                         const ParameterSource& source, Diagnostics& errors);
+
+  bool boolean(const std::string& key) const { return get<bool>(key); }
+  long long integer(const std::string& key) const { return get<long long>(key); }
+  double real(const std::string& key) const { return get<double>(key); }
+  Vec3 vec3(const std::string& key) const;
+  const std::string& string(const std::string& key) const { return get<std::string>(key); }
+  /// Where the value came from ("default" when the schema's default was used).
+  const std::string& location(const std::string& key) const;
+  const std::string& owner() const { return owner_; }
+
+ private:
+  template <class T>
+  const T& get(const std::string& key) const;
+  std::string owner_;
+  std::map<std::string, Value> values_;
+  std::map<std::string, std::string> locations_;
+};
+
+/// The key in `candidates` closest to `key` by edit distance, if it is close enough to be
+/// a plausible typo; empty otherwise.
+std::string nearest(const std::string& key, const std::vector<std::string>& candidates);
+
+}  // namespace solvo

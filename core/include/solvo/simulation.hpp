@@ -1,0 +1,103 @@
+#pragma once
+// The simulation loop: a fixed pipeline of stages over one particle set. Plugins put
+// their work into stages in setup(); within a stage, work runs in the order it was
+// scheduled (scene order). Each step:
+//   dt = min(dt_max, every plugin's time-step limit, time to the next output, time to end)
+//   neighbours -> density -> forces -> integrate -> phenomena, then time += dt,
+//   then output when an output time is reached (and at t = 0 and at the end).
+// A time step below dt_min stops the run with a DivergenceError naming the plugin that
+// limited it.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "solvo/backend.hpp"
+#include "solvo/neighbour_grid.hpp"
+#include "solvo/particle_set.hpp"
+#include "solvo/plugin.hpp"
+
+namespace solvo {
+
+enum class Stage { neighbours, density, forces, integrate, phenomena, output };
+constexpr int stage_count = 6;
+const char* to_string(Stage stage);
+
+struct TimeSettings {
+  double end_time = 1.0;         ///< s
+  double dt_max = 1e-3;          ///< s, upper bound of the time step
+  double dt_min = 1e-9;          ///< s, below this the run is declared diverged
+  double output_interval = 0.0;  ///< s; 0 writes only the first and last state
+  std::int64_t max_steps = -1;   ///< stop after this many steps; -1: no limit
+};
+
+class Simulation {
+ public:
+  Simulation(Backend& backend, TimeSettings settings);
+  ~Simulation();
+
+  Backend& backend() const { return *backend_; }
+  ParticleSet& particles() { return particles_; }
+  const ParticleSet& particles() const { return particles_; }
+  const TimeSettings& settings() const { return settings_; }
+
+  double time() const { return time_; }
+  double dt() const { return dt_; }
+  std::int64_t step() const { return step_; }
+  bool finished() const;
+
+  void add_plugin(const std::string& name, std::unique_ptr<Plugin> plugin);
+
+  using Work = std::function<void(Simulation&)>;
+  /// Runs `work` every step in `stage` (output work: at every output time).
+  void schedule(Stage stage, const std::string& who, Work work);
+  /// Adds a bound on the time step (CFL, force condition, ...), evaluated every step.
+  void limit_time_step(const std::string& who, std::function<double(const Simulation&)> limit);
+
+  /// Requests the neighbour grid; the neighbours stage rebuilds it every step (sorting the
+  /// particle set). Requests must agree on the domain; the largest radius wins.
+  NeighbourGrid& use_neighbour_grid(Vec3 domain_min, Vec3 domain_max, Real support_radius);
+  /// The grid, or nullptr when no plugin asked for one.
+  NeighbourGrid* neighbour_grid() { return grid_.get(); }
+
+  /// Sets up every plugin in order and writes the initial output.
+  void initialise();
+  /// Advances one step; returns false once the run is finished.
+  bool advance();
+  /// Runs to the end (or until *stop becomes true), calling on_step after every step.
+  void run(const std::function<void(const Simulation&)>& on_step = {},
+           const std::atomic<bool>* stop = nullptr);
+  /// Writes the final output if the last step was not an output time; idempotent.
+  void finish();
+
+ private:
+  struct Scheduled {
+    std::string who;
+    Work work;
+  };
+  struct Limit {
+    std::string who;
+    std::function<double(const Simulation&)> limit;
+  };
+  void run_stage(Stage stage);
+  void write_output();
+
+  Backend* backend_;
+  TimeSettings settings_;
+  ParticleSet particles_;
+  std::vector<std::pair<std::string, std::unique_ptr<Plugin>>> plugins_;
+  std::vector<Scheduled> stages_[stage_count];
+  std::vector<Limit> limits_;
+  std::unique_ptr<NeighbourGrid> grid_;
+  double time_ = 0.0;
+  double dt_ = 0.0;
+  std::int64_t step_ = 0;
+  double next_output_ = 0.0;
+  double last_output_time_ = -1.0;
+  bool initialised_ = false;
+};
+
+}  // namespace solvo

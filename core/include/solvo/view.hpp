@@ -1,0 +1,17 @@
+#pragma once
+// A non-owning view of a column on the backend that owns it. Kernels take views by value;
+// on CUDA the pointer is a device pointer, so host code never dereferences it directly.
+#include "solvo/config.hpp"
+
+namespace solvo {
+
+template <class T>
+struct View {
+  T* data = nullptr;
+  Index size = 0;
+
+  SOLVO_HD T& operator[](Index i) const { return data[i]; }
+  SOLVO_HD operator View<const T>() const { return {data, size}; }
+};
+
+}  // namespace solvo

@@ -1,0 +1,74 @@
+#include "solvo/neighbour_grid.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "neighbour_grid_kernels.hpp"
+
+namespace solvo {
+
+namespace {
+std::string format(Vec3 v) {
+  std::ostringstream s;
+  s << '[' << v.x << ", " << v.y << ", " << v.z << ']';
+  return s.str();
+}
+}  // namespace
+
+NeighbourGrid::NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max,
+                             Real support_radius)
+    : backend_(&backend), lo_(domain_min), hi_(domain_max), radius_(support_radius) {
+  if (!(support_radius > 0) || !std::isfinite(support_radius)) {
+    std::ostringstream s;
+    s << "neighbour grid: support radius must be positive and finite, got " << support_radius;
+    throw Error(s.str());
+  }
+  if (!isfinite(domain_min) || !isfinite(domain_max))
+    throw Error("neighbour grid: domain bounds must be finite, got " + format(domain_min) + " to " +
+                format(domain_max));
+  std::int64_t cells = 1;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double extent = double(at(domain_max, axis)) - double(at(domain_min, axis));
+    if (!(extent >= 0))
+      throw Error("neighbour grid: domain minimum " + format(domain_min) + " exceeds its maximum " +
+                  format(domain_max));
+    const double n = std::max(1.0, std::ceil(extent / double(support_radius)));
+    if (n > double(max_cells) || double(cells) * n > double(max_cells)) {
+      std::ostringstream s;
+      s << "neighbour grid: domain " << format(domain_min) << " to " << format(domain_max)
+        << " with support radius " << support_radius << " needs more than " << max_cells
+        << " cells; enlarge the radius or shrink the domain";
+      throw Error(s.str());
+    }
+    dims_[axis] = int(n);
+    cells *= std::int64_t(n);
+  }
+  cell_start_.resize(backend, Index(cells + 1));
+  backend.fill_zero(cell_start_.data(), std::size_t(cells + 1) * sizeof(Index));
+}
+
+GridView NeighbourGrid::view() const {
+  return GridView{lo_,      Real(1) / radius_, radius_ * radius_, dims_[0],
+                  dims_[1], dims_[2],          cell_start_.data()};
+}
+
+void NeighbourGrid::build(ParticleSet& particles) {
+  if (&particles.backend() != backend_)
+    throw Error("neighbour grid: the particle set lives on another backend");
+  const Index n = particles.size();
+  cells_.resize(*backend_, n);
+  order_.resize(*backend_, n);
+  const View<const Vec3> x = particles.field<Vec3>("position");
+  const Index bad = SOLVO_RUN_KERNEL(*backend_, compute_cells, view(), x, cells_.data());
+  if (bad < n) {
+    const Vec3 p = particles.download<Vec3>("position")[bad];
+    const std::int32_t id = particles.download<std::int32_t>("id")[bad];
+    throw Error("neighbour grid: particle " + std::to_string(bad) + " (id " + std::to_string(id) +
+                ") has a non-finite position " + format(p));
+  }
+  SOLVO_RUN_KERNEL(*backend_, sort_by_cell, View<const std::uint32_t>{cells_.data(), n},
+                   std::uint32_t(cell_count()), cell_start_.data(), order_.data());
+  particles.reorder(order_.view());
+}
+
+}  // namespace solvo

@@ -1,0 +1,16 @@
+#pragma once
+// Entry points of neighbour_grid.kernels.inl, compiled once per backend.
+#include <cstdint>
+
+#include "solvo/kernel.hpp"
+#include "solvo/neighbour_grid.hpp"
+
+/// cells[i] = grid cell of x[i]; returns the first index with a non-finite position, or
+/// x.size when all are finite.
+SOLVO_DECLARE_KERNEL(Index, compute_cells,
+                     (Backend & b, GridView grid, View<const Vec3> x, std::uint32_t* cells))
+/// Stable counting sort of indices by cell: order lists particle indices cell by cell,
+/// cell_start (cells + 1 entries) where each cell's run begins.
+SOLVO_DECLARE_KERNEL(void, sort_by_cell,
+                     (Backend & b, View<const std::uint32_t> cells, std::uint32_t cell_count,
+                      Index* cell_start, Index* order))

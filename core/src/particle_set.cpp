@@ -1,0 +1,193 @@
+#include "solvo/particle_set.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "particle_set_kernels.hpp"
+#include "solvo/buffer.hpp"
+
+namespace solvo {
+
+struct ParticleSet::Column {
+  FieldInfo info;
+  RawBuffer storage;
+};
+
+struct ParticleSet::Spare {
+  RawBuffer storage;
+};
+
+const char* to_string(FieldType type) {
+  switch (type) {
+    case FieldType::scalar:
+      return "scalar";
+    case FieldType::vec3:
+      return "vec3";
+    case FieldType::integer:
+      return "integer";
+    case FieldType::real64:
+      return "real64";
+  }
+  return "?";
+}
+
+std::size_t element_size(FieldType type) {
+  switch (type) {
+    case FieldType::scalar:
+      return sizeof(Real);
+    case FieldType::vec3:
+      return sizeof(Vec3);
+    case FieldType::integer:
+      return sizeof(std::int32_t);
+    case FieldType::real64:
+      return sizeof(double);
+  }
+  return 0;
+}
+
+ParticleSet::ParticleSet(Backend& backend) : backend_(&backend) {
+  add_field<std::int32_t>("id", "1", true, "stable particle id, unique within a run");
+  add_field<std::int32_t>("phase", "1", true, "0 fluid, 1 boundary (wall), 2 solid, 3 bubble");
+  add_field<std::int32_t>("body", "1", true, "rigid body id of a solid particle, -1 if none");
+  add_field<Vec3>("position", "m", true, "particle position");
+  add_field<Vec3>("velocity", "m/s", true, "particle velocity");
+}
+
+ParticleSet::~ParticleSet() = default;
+
+void* ParticleSet::add_column(const FieldInfo& info) {
+  if (info.name.empty()) throw Error("particle set: a field needs a name");
+  if (auto it = by_name_.find(info.name); it != by_name_.end()) {
+    if (it->second->info.type != info.type)
+      throw Error("particle set: field '" + info.name + "' already exists as " +
+                  to_string(it->second->info.type) + ", cannot add it as " + to_string(info.type));
+    return it->second->storage.data();
+  }
+  auto column = std::make_unique<Column>();
+  column->info = info;
+  const std::size_t bytes = std::size_t(capacity_) * element_size(info.type);
+  column->storage = RawBuffer(*backend_, bytes);
+  backend_->fill_zero(column->storage.data(), std::size_t(size_) * element_size(info.type));
+  by_name_[info.name] = column.get();
+  columns_.push_back(std::move(column));
+  return columns_.back()->storage.data();
+}
+
+const ParticleSet::Column& ParticleSet::find(const std::string& name) const {
+  auto it = by_name_.find(name);
+  if (it == by_name_.end()) {
+    std::ostringstream msg;
+    msg << "particle set: no field '" << name << "'; fields are:";
+    for (const auto& c : columns_) msg << ' ' << c->info.name;
+    throw Error(msg.str());
+  }
+  return *it->second;
+}
+
+void* ParticleSet::column_data(const std::string& name, FieldType type) const {
+  const Column& c = find(name);
+  if (c.info.type != type)
+    throw Error("particle set: field '" + name + "' holds " + to_string(c.info.type) +
+                " values, asked for " + to_string(type));
+  return c.storage.data();
+}
+
+bool ParticleSet::has_field(const std::string& name) const {
+  return by_name_.count(name) > 0;
+}
+
+const FieldInfo& ParticleSet::info(const std::string& name) const {
+  return find(name).info;
+}
+
+std::vector<FieldInfo> ParticleSet::fields() const {
+  std::vector<FieldInfo> out;
+  for (const auto& c : columns_) out.push_back(c->info);
+  return out;
+}
+
+void ParticleSet::check_range(const std::string& name, Index first, std::size_t count) const {
+  if (first < 0 || std::int64_t(first) + std::int64_t(count) > size_)
+    throw Error("particle set: writing " + std::to_string(count) + " values of '" + name + "' at " +
+                std::to_string(first) + " exceeds the " + std::to_string(size_) + " particles");
+}
+
+void ParticleSet::reserve(Index capacity) {
+  if (capacity <= capacity_) return;
+  for (auto& c : columns_) {
+    const std::size_t elem = element_size(c->info.type);
+    RawBuffer grown(*backend_, std::size_t(capacity) * elem);
+    backend_->copy(grown.data(), c->storage.data(), std::size_t(size_) * elem);
+    c->storage = std::move(grown);
+  }
+  capacity_ = capacity;
+}
+
+Index ParticleSet::append(std::int64_t count) {
+  if (count < 0 || count > max_particles - size_)
+    throw Error("particle set: cannot append " + std::to_string(count) + " particles to " +
+                std::to_string(size_) + " (the total must lie in [0, " +
+                std::to_string(max_particles) + "])");
+  if (std::int64_t(next_id_) + count > max_particles)
+    throw Error("particle set: particle ids exhausted");
+  const Index first = size_;
+  const Index n = Index(count);
+  if (first + n > capacity_) {
+    const std::int64_t doubled = std::max<std::int64_t>(1024, 2 * std::int64_t(capacity_));
+    reserve(
+        Index(std::min<std::int64_t>(max_particles, std::max<std::int64_t>(doubled, first + n))));
+  }
+  size_ = first + n;
+  for (auto& c : columns_) {
+    const std::size_t elem = element_size(c->info.type);
+    backend_->fill_zero(static_cast<char*>(c->storage.data()) + std::size_t(first) * elem,
+                        std::size_t(n) * elem);
+  }
+  SOLVO_RUN_KERNEL(*backend_, fill_sequence,
+                   View<std::int32_t>{field<std::int32_t>("id").data + first, n}, next_id_);
+  SOLVO_RUN_KERNEL(*backend_, fill_value,
+                   View<std::int32_t>{field<std::int32_t>("body").data + first, n}, -1);
+  next_id_ += n;
+  return first;
+}
+
+void ParticleSet::gather_all(View<const Index> order, Index count) {
+  for (auto& c : columns_) {
+    const std::size_t elem = element_size(c->info.type);
+    auto& spare = spares_[elem];
+    if (!spare) spare = std::make_unique<Spare>();
+    spare->storage.ensure(*backend_, std::size_t(capacity_) * elem);
+    SOLVO_RUN_KERNEL(*backend_, gather_words, static_cast<const std::uint32_t*>(c->storage.data()),
+                     static_cast<std::uint32_t*>(spare->storage.data()),
+                     View<const Index>{order.data, count}, int(elem / 4));
+    c->storage.swap(spare->storage);
+  }
+}
+
+void ParticleSet::reorder(View<const Index> order) {
+  if (order.size != size_)
+    throw Error("particle set: reorder needs " + std::to_string(size_) + " indices, got " +
+                std::to_string(order.size));
+  if (size_ == 0) return;
+  gather_all(order, size_);
+}
+
+Index ParticleSet::remove(View<const std::int32_t> remove_flags) {
+  if (remove_flags.size != size_)
+    throw Error("particle set: remove needs " + std::to_string(size_) + " flags, got " +
+                std::to_string(remove_flags.size));
+  if (size_ == 0) return 0;
+  if (!index_scratch_) index_scratch_ = std::make_unique<Spare>();
+  index_scratch_->storage.ensure(*backend_, 2 * std::size_t(size_) * sizeof(Index));
+  Index* order = static_cast<Index*>(index_scratch_->storage.data());
+  Index* scan = order + size_;
+  const Index kept = SOLVO_RUN_KERNEL(*backend_, compaction_order, remove_flags, order, scan);
+  const Index removed = size_ - kept;
+  if (removed > 0) {
+    gather_all(View<const Index>{order, kept}, kept);
+    size_ = kept;
+  }
+  return removed;
+}
+
+}  // namespace solvo

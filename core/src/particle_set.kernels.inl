@@ -1,0 +1,65 @@
+// Compiled once per backend by solvo_add_kernels(); see particle_set_kernels.hpp.
+#include "particle_set_kernels.hpp"
+
+SOLVO_KERNELS_BEGIN
+
+namespace {
+template <int Words>
+struct GatherWords {
+  const std::uint32_t* src;
+  std::uint32_t* dst;
+  const Index* order;
+  SOLVO_HD void operator()(Index i) const {
+    const std::uint32_t* s = src + std::size_t(order[i]) * Words;
+    std::uint32_t* d = dst + std::size_t(i) * Words;
+    for (int k = 0; k < Words; ++k) d[k] = s[k];
+  }
+};
+}  // namespace
+
+void gather_words(Backend& b, const std::uint32_t* src, std::uint32_t* dst, View<const Index> order,
+                  int words) {
+  switch (words) {
+    case 1:
+      return parallel_for(b, order.size, GatherWords<1>{src, dst, order.data});
+    case 2:
+      return parallel_for(b, order.size, GatherWords<2>{src, dst, order.data});
+    case 3:
+      return parallel_for(b, order.size, GatherWords<3>{src, dst, order.data});
+    case 6:
+      return parallel_for(b, order.size, GatherWords<6>{src, dst, order.data});
+    default:
+      throw Error("gather_words: unsupported element size of " + std::to_string(words) + " words");
+  }
+}
+
+Index compaction_order(Backend& b, View<const std::int32_t> remove_flags, Index* order,
+                       Index* scan) {
+  const Index n = remove_flags.size;
+  if (n == 0) return 0;
+  const std::int32_t* flags = remove_flags.data;
+  parallel_for(
+      b, n, SOLVO_LAMBDA(Index i) { scan[i] = flags[i] == 0 ? 1 : 0; });
+  const Index kept = transform_reduce(
+      b, n, Index(0), SOLVO_LAMBDA(Index i) { return scan[i]; }, Plus{});
+  exclusive_scan(b, scan, scan, n);
+  parallel_for(
+      b, n, SOLVO_LAMBDA(Index i) {
+        if (flags[i] == 0) order[scan[i]] = i;
+      });
+  return kept;
+}
+
+void fill_sequence(Backend& b, View<std::int32_t> values, std::int32_t first) {
+  std::int32_t* v = values.data;
+  parallel_for(
+      b, values.size, SOLVO_LAMBDA(Index i) { v[i] = first + i; });
+}
+
+void fill_value(Backend& b, View<std::int32_t> values, std::int32_t value) {
+  std::int32_t* v = values.data;
+  parallel_for(
+      b, values.size, SOLVO_LAMBDA(Index i) { v[i] = value; });
+}
+
+SOLVO_KERNELS_END

@@ -1,0 +1,169 @@
+#include "solvo/simulation.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace solvo {
+
+const char* to_string(Stage stage) {
+  switch (stage) {
+    case Stage::neighbours:
+      return "neighbours";
+    case Stage::density:
+      return "density";
+    case Stage::forces:
+      return "forces";
+    case Stage::integrate:
+      return "integrate";
+    case Stage::phenomena:
+      return "phenomena";
+    case Stage::output:
+      return "output";
+  }
+  return "?";
+}
+
+namespace {
+void check_settings(const TimeSettings& s) {
+  auto bad = [](const std::string& key, double v, const std::string& rule) {
+    std::ostringstream m;
+    m << "time settings: '" << key << "' = " << v << " " << rule;
+    throw Error(m.str());
+  };
+  if (!(s.end_time >= 0) || !std::isfinite(s.end_time)) bad("end_time", s.end_time, "must be >= 0");
+  if (!(s.dt_max > 0) || !std::isfinite(s.dt_max)) bad("dt_max", s.dt_max, "must be > 0");
+  if (!(s.dt_min > 0) || !(s.dt_min <= s.dt_max))
+    bad("dt_min", s.dt_min, "must lie in (0, dt_max]");
+  if (!(s.output_interval >= 0) || !std::isfinite(s.output_interval))
+    bad("output_interval", s.output_interval, "must be >= 0");
+}
+}  // namespace
+
+Simulation::Simulation(Backend& backend, TimeSettings settings)
+    : backend_(&backend), settings_(settings), particles_(backend) {
+  check_settings(settings_);
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::add_plugin(const std::string& name, std::unique_ptr<Plugin> plugin) {
+  if (initialised_) throw Error("simulation: plugin '" + name + "' added after initialise()");
+  plugins_.emplace_back(name, std::move(plugin));
+}
+
+void Simulation::schedule(Stage stage, const std::string& who, Work work) {
+  stages_[int(stage)].push_back({who, std::move(work)});
+}
+
+void Simulation::limit_time_step(const std::string& who,
+                                 std::function<double(const Simulation&)> limit) {
+  limits_.push_back({who, std::move(limit)});
+}
+
+NeighbourGrid& Simulation::use_neighbour_grid(Vec3 domain_min, Vec3 domain_max,
+                                              Real support_radius) {
+  if (grid_) {
+    const Vec3 lo = grid_->domain_min(), hi = grid_->domain_max();
+    if (norm2(lo - domain_min) > 0 || norm2(hi - domain_max) > 0)
+      throw Error("simulation: plugins ask for neighbour grids over different domains");
+    if (support_radius <= grid_->support_radius()) return *grid_;
+  }
+  grid_ = std::make_unique<NeighbourGrid>(*backend_, domain_min, domain_max, support_radius);
+  if (stages_[int(Stage::neighbours)].empty())
+    schedule(Stage::neighbours, "neighbour grid",
+             [](Simulation& s) { s.grid_->build(s.particles_); });
+  return *grid_;
+}
+
+bool Simulation::finished() const {
+  const double eps = 1e-12 * std::max(1.0, settings_.end_time);
+  return time_ >= settings_.end_time - eps ||
+         (settings_.max_steps >= 0 && step_ >= settings_.max_steps);
+}
+
+void Simulation::initialise() {
+  if (initialised_) return;
+  for (auto& [name, plugin] : plugins_) plugin->setup(*this);
+  initialised_ = true;
+  if (grid_) grid_->build(particles_);
+  next_output_ = 0.0;
+  write_output();
+}
+
+void Simulation::run_stage(Stage stage) {
+  for (auto& s : stages_[int(stage)]) s.work(*this);
+}
+
+void Simulation::write_output() {
+  run_stage(Stage::output);
+  last_output_time_ = time_;
+  if (settings_.output_interval > 0) {
+    while (next_output_ <= time_ * (1 + 1e-12) + 1e-15) next_output_ += settings_.output_interval;
+  } else {
+    next_output_ = std::numeric_limits<double>::infinity();
+  }
+}
+
+bool Simulation::advance() {
+  if (!initialised_) initialise();
+  if (finished()) return false;
+  double dt = settings_.dt_max;
+  std::string limited_by = "dt_max";
+  for (const auto& l : limits_) {
+    const double d = l.limit(*this);
+    if (!(d >= 0)) {
+      std::ostringstream m;
+      m << "step " << step_ << ", t = " << time_ << " s: time-step limit of '" << l.who << "' is "
+        << d << " (not a number or negative)";
+      throw DivergenceError(m.str());
+    }
+    if (d < dt) {
+      dt = d;
+      limited_by = l.who;
+    }
+  }
+  if (dt < settings_.dt_min) {
+    std::ostringstream m;
+    m << "step " << step_ << ", t = " << time_ << " s: time step collapsed to " << dt
+      << " s, below dt_min = " << settings_.dt_min << " s (limited by '" << limited_by << "')";
+    throw DivergenceError(m.str());
+  }
+  // Land exactly on output times and the end time; a remainder shorter than dt_min is
+  // merged into this step rather than taken as a tiny step of its own.
+  bool hits_output = false;
+  for (double target : {next_output_, settings_.end_time}) {
+    const double remaining = target - time_;
+    if (remaining > 0 && remaining <= dt + settings_.dt_min) {
+      dt = remaining;
+      hits_output = true;
+    }
+  }
+  dt_ = dt;
+  for (Stage s :
+       {Stage::neighbours, Stage::density, Stage::forces, Stage::integrate, Stage::phenomena})
+    run_stage(s);
+  time_ += dt;
+  ++step_;
+  if (hits_output && std::abs(time_ - next_output_) <= settings_.dt_min) time_ = next_output_;
+  if (time_ >= next_output_ - settings_.dt_min) write_output();
+  if (finished()) finish();
+  return !finished();
+}
+
+void Simulation::run(const std::function<void(const Simulation&)>& on_step,
+                     const std::atomic<bool>* stop) {
+  initialise();
+  while (!finished()) {
+    advance();
+    if (on_step) on_step(*this);
+    if (stop && stop->load()) break;
+  }
+  finish();
+}
+
+void Simulation::finish() {
+  if (initialised_ && last_output_time_ != time_) write_output();
+}
+
+}  // namespace solvo

@@ -1,0 +1,56 @@
+#include "test_kernels.hpp"
+
+SOLVO_KERNELS_BEGIN
+
+void test_square(Backend& b, View<Real> values) {
+  Real* v = values.data;
+  parallel_for(
+      b, values.size, SOLVO_LAMBDA(Index i) { v[i] = v[i] * v[i]; });
+}
+
+double test_sum(Backend& b, View<const double> values) {
+  const double* v = values.data;
+  return transform_reduce(
+      b, values.size, 0.0, SOLVO_LAMBDA(Index i) { return v[i]; }, Plus{});
+}
+
+std::int32_t test_max(Backend& b, View<const std::int32_t> values) {
+  const std::int32_t* v = values.data;
+  return transform_reduce(
+      b, values.size, std::int32_t(-2147483647 - 1), SOLVO_LAMBDA(Index i) { return v[i]; }, Max{});
+}
+
+void test_exclusive_scan(Backend& b, View<std::int32_t> values) {
+  exclusive_scan(b, values.data, values.data, values.size);
+}
+
+void test_sort_by_key(Backend& b, View<std::uint32_t> keys, View<Index> values) {
+  sort_by_key(b, keys.data, values.data, keys.size);
+}
+
+void test_counting_sort(Backend& b, View<const std::uint32_t> keys, std::uint32_t bins,
+                        Index* bin_start, Index* order) {
+  counting_sort(b, keys.data, keys.size, bins, bin_start, order);
+}
+
+void test_neighbour_counts(Backend& b, GridView grid, View<const Vec3> x, Index* counts) {
+  const Vec3* pos = x.data;
+  parallel_for(
+      b, x.size, SOLVO_LAMBDA(Index i) {
+        Index c = 0;
+        for_each_neighbour(grid, pos, pos[i], [&](Index, Vec3, Real) { ++c; });
+        counts[i] = c;
+      });
+}
+
+void test_neighbour_lists(Backend& b, GridView grid, View<const Vec3> x, const Index* offsets,
+                          Index* list) {
+  const Vec3* pos = x.data;
+  parallel_for(
+      b, x.size, SOLVO_LAMBDA(Index i) {
+        Index k = offsets[i];
+        for_each_neighbour(grid, pos, pos[i], [&](Index j, Vec3, Real) { list[k++] = j; });
+      });
+}
+
+SOLVO_KERNELS_END

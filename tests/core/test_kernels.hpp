@@ -1,0 +1,23 @@
+#pragma once
+// Test-only kernels that expose the backend primitives and a neighbour pass.
+#include <cstdint>
+
+#include "solvo/kernel.hpp"
+#include "solvo/neighbour_grid.hpp"
+
+SOLVO_DECLARE_KERNEL(void, test_square, (Backend & b, View<Real> values))
+SOLVO_DECLARE_KERNEL(double, test_sum, (Backend & b, View<const double> values))
+SOLVO_DECLARE_KERNEL(std::int32_t, test_max, (Backend & b, View<const std::int32_t> values))
+SOLVO_DECLARE_KERNEL(void, test_exclusive_scan, (Backend & b, View<std::int32_t> values))
+SOLVO_DECLARE_KERNEL(void, test_sort_by_key,
+                     (Backend & b, View<std::uint32_t> keys, View<Index> values))
+SOLVO_DECLARE_KERNEL(void, test_counting_sort,
+                     (Backend & b, View<const std::uint32_t> keys, std::uint32_t bins,
+                      Index* bin_start, Index* order))
+/// counts[i] = number of particles within h of particle i (itself included).
+SOLVO_DECLARE_KERNEL(void, test_neighbour_counts,
+                     (Backend & b, GridView grid, View<const Vec3> x, Index* counts))
+/// Writes the neighbours of i into list[offsets[i] .. offsets[i+1]).
+SOLVO_DECLARE_KERNEL(void, test_neighbour_lists,
+                     (Backend & b, GridView grid, View<const Vec3> x, const Index* offsets,
+                      Index* list))

@@ -1,0 +1,161 @@
+// Grid neighbour search against brute force: uniform and clustered sets, particles outside
+// the domain, empty and single-particle sets, and the bad-input errors.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <set>
+
+#include "backend_fixture.hpp"
+#include "solvo/buffer.hpp"
+#include "solvo/neighbour_grid.hpp"
+#include "test_kernels.hpp"
+
+using namespace solvo;
+
+namespace {
+
+using Pairs = std::vector<std::set<std::int32_t>>;  // by particle id: ids of neighbours
+
+Pairs brute_force(const std::vector<Vec3>& x, const std::vector<std::int32_t>& id, Real h) {
+  Pairs out(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (std::size_t j = 0; j < x.size(); ++j)
+      if (norm2(x[i] - x[j]) < h * h) out[id[i]].insert(id[j]);
+  return out;
+}
+
+Pairs grid_search(ParticleSet& ps, NeighbourGrid& grid) {
+  Backend& b = ps.backend();
+  grid.build(ps);
+  const Index n = ps.size();
+  Buffer<Index> offsets(b, n + 1);
+  b.fill_zero(offsets.data(), sizeof(Index) * std::size_t(n + 1));
+  const View<const Vec3> x = ps.field<Vec3>("position");
+  SOLVO_RUN_KERNEL(b, test_neighbour_counts, grid.view(), x, offsets.data());
+  auto counts = offsets.to_host();
+  std::vector<Index> start(n + 1, 0);
+  for (Index i = 0; i < n; ++i) start[i + 1] = start[i] + counts[i];
+  Buffer<Index> off(b, start);
+  Buffer<Index> list(b, std::max<Index>(start[n], 1));
+  SOLVO_RUN_KERNEL(b, test_neighbour_lists, grid.view(), x, off.data(), list.data());
+  const auto l = list.to_host();
+  const auto id = ps.download<std::int32_t>("id");
+  Pairs out(n);
+  for (Index i = 0; i < n; ++i)
+    for (Index k = start[i]; k < start[i + 1]; ++k) out[id[i]].insert(id[l[k]]);
+  return out;
+}
+
+void fill(ParticleSet& ps, const std::vector<Vec3>& x) {
+  ps.append(Index(x.size()));
+  ps.upload("position", x);
+}
+
+std::vector<Vec3> uniform(std::mt19937& rng, int n, Vec3 lo, Vec3 hi) {
+  std::vector<Vec3> x(n);
+  for (auto& p : x)
+    for (int a = 0; a < 3; ++a)
+      at(p, a) = std::uniform_real_distribution<Real>(at(lo, a), at(hi, a))(rng);
+  return x;
+}
+
+}  // namespace
+
+TEST_CASE("grid search equals brute force on uniform random particles", "[neighbours]") {
+  std::mt19937 rng(1);
+  ParticleSet ps(test::backend());
+  fill(ps, uniform(rng, 3000, {0, 0, 0}, {1, 0.5, 0.7}));
+  const auto x0 = ps.download<Vec3>("position");
+  const auto id0 = ps.download<std::int32_t>("id");
+  NeighbourGrid grid(test::backend(), {0, 0, 0}, {1, 0.5, 0.7}, Real(0.08));
+  REQUIRE(grid_search(ps, grid) == brute_force(x0, id0, Real(0.08)));
+  // Sorted by cell: positions are non-decreasing in cell index after build().
+  const auto xs = ps.download<Vec3>("position");
+  const GridView host_view{grid.view().origin,
+                           grid.view().inv_cell,
+                           grid.view().radius2,
+                           grid.cells(0),
+                           grid.cells(1),
+                           grid.cells(2),
+                           nullptr};
+  for (std::size_t i = 1; i < xs.size(); ++i)
+    REQUIRE(host_view.cell_of(xs[i - 1]) <= host_view.cell_of(xs[i]));
+}
+
+TEST_CASE("grid search equals brute force on clustered particles", "[neighbours]") {
+  // Dense clumps (many particles per cell) next to nearly empty space.
+  std::mt19937 rng(2);
+  std::vector<Vec3> x;
+  for (int c = 0; c < 6; ++c) {
+    const auto centre = uniform(rng, 1, {0.1f, 0.1f, 0.1f}, {0.9f, 0.9f, 0.9f})[0];
+    std::normal_distribution<Real> g(0, Real(0.01));
+    for (int k = 0; k < 400; ++k) x.push_back(centre + Vec3{g(rng), g(rng), g(rng)});
+  }
+  ParticleSet ps(test::backend());
+  fill(ps, x);
+  NeighbourGrid grid(test::backend(), {0, 0, 0}, {1, 1, 1}, Real(0.05));
+  REQUIRE(grid_search(ps, grid) == brute_force(x, ps.download<std::int32_t>("id"), Real(0.05)));
+}
+
+TEST_CASE("particles outside the domain are clamped into border cells, exactly", "[neighbours]") {
+  std::mt19937 rng(3);
+  auto x = uniform(rng, 1500, {-0.3f, -0.2f, -0.1f}, {1.3f, 1.2f, 1.1f});
+  x.push_back({1e6f, -1e6f, 3e7f});  // far away, still no overflow
+  ParticleSet ps(test::backend());
+  fill(ps, x);
+  NeighbourGrid grid(test::backend(), {0, 0, 0}, {1, 1, 1}, Real(0.1));
+  REQUIRE(grid_search(ps, grid) == brute_force(x, ps.download<std::int32_t>("id"), Real(0.1)));
+}
+
+TEST_CASE("empty and single-particle sets", "[neighbours]") {
+  NeighbourGrid grid(test::backend(), {0, 0, 0}, {1, 1, 1}, Real(0.1));
+  ParticleSet empty(test::backend());
+  REQUIRE(grid_search(empty, grid).empty());
+  ParticleSet one(test::backend());
+  fill(one, {{0.5f, 0.5f, 0.5f}});
+  const auto pairs = grid_search(one, grid);
+  REQUIRE(pairs.size() == 1);
+  REQUIRE(pairs[0] == std::set<std::int32_t>{0});  // a particle is its own neighbour
+}
+
+TEST_CASE("the grid agrees with the reference backend on neighbour counts", "[neighbours]") {
+  std::mt19937 rng(4);
+  const auto x = uniform(rng, 20000, {0, 0, 0}, {1, 1, 1});
+  auto counts_by_id = [&](Backend& b) {
+    ParticleSet ps(b);
+    fill(ps, x);
+    NeighbourGrid grid(b, {0, 0, 0}, {1, 1, 1}, Real(0.04));
+    grid.build(ps);
+    Buffer<Index> counts(b, ps.size());
+    SOLVO_RUN_KERNEL(b, test_neighbour_counts, grid.view(), ps.field<Vec3>("position"),
+                     counts.data());
+    const auto c = counts.to_host();
+    const auto id = ps.download<std::int32_t>("id");
+    std::vector<Index> out(c.size());
+    for (std::size_t i = 0; i < c.size(); ++i) out[id[i]] = c[i];
+    return out;
+  };
+  REQUIRE(counts_by_id(test::backend()) == counts_by_id(test::reference()));
+}
+
+TEST_CASE("bad grid input is a clear error", "[neighbours]") {
+  Backend& b = test::backend();
+  REQUIRE_THROWS_WITH(NeighbourGrid(b, {0, 0, 0}, {1, 1, 1}, 0),
+                      Catch::Contains("support radius must be positive"));
+  REQUIRE_THROWS_WITH(NeighbourGrid(b, {0, 0, 0}, {1, 1, 1}, -0.1f),
+                      Catch::Contains("support radius must be positive"));
+  REQUIRE_THROWS_WITH(
+      NeighbourGrid(b, {0, 0, 0}, {1, 1, 1}, std::numeric_limits<Real>::quiet_NaN()),
+      Catch::Contains("support radius must be positive"));
+  REQUIRE_THROWS_WITH(NeighbourGrid(b, {1, 0, 0}, {0, 1, 1}, 0.1f),
+                      Catch::Contains("exceeds its maximum"));
+  REQUIRE_THROWS_WITH(NeighbourGrid(b, {0, 0, 0}, {1000, 1000, 1000}, 1e-3f),
+                      Catch::Contains("cells"));
+  ParticleSet ps(b);
+  fill(ps, {{0.1f, 0.1f, 0.1f}, {0.2f, std::numeric_limits<Real>::quiet_NaN(), 0.2f}});
+  NeighbourGrid grid(b, {0, 0, 0}, {1, 1, 1}, 0.1f);
+  REQUIRE_THROWS_WITH(grid.build(ps), Catch::Contains("particle 1 (id 1)") &&
+                                          Catch::Contains("non-finite position"));
+}

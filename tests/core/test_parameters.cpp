@@ -1,0 +1,78 @@
+// Declared parameters: defaults, types, ranges, unknown and missing keys, all reported.
+#include <catch2/catch.hpp>
+
+#include "solvo/parameters.hpp"
+
+using namespace solvo;
+
+namespace {
+Schema example() {
+  Schema s;
+  s.real("density", 1000.0, "kg/m^3", "rest density").positive();
+  s.real("restitution", 1.0, "1", "wall restitution").range(0, 1);
+  s.integer("layers", 3, "number of layers").at_least(1);
+  s.vec3("gravity", std::array<double, 3>{0, -9.81, 0}, "m/s^2", "gravity");
+  s.boolean("spin", false, "spin the body");
+  s.choice("kernel", {"poly6", "cubic_spline"}, "poly6", "smoothing kernel");
+  s.real("spacing", std::nullopt, "m", "particle spacing").positive();
+  return s;
+}
+}  // namespace
+
+TEST_CASE("defaults fill keys the source does not give", "[parameters]") {
+  Diagnostics errors;
+  const auto p =
+      Parameters::bind("plugin 'x'", example(), MapSource({{"spacing", "0.01"}}), errors);
+  REQUIRE(errors.empty());
+  REQUIRE(p.real("density") == 1000.0);
+  REQUIRE(p.integer("layers") == 3);
+  REQUIRE(p.vec3("gravity").y == Approx(-9.81));
+  REQUIRE_FALSE(p.boolean("spin"));
+  REQUIRE(p.string("kernel") == "poly6");
+  REQUIRE(p.real("spacing") == 0.01);
+  REQUIRE(p.location("density") == "default");
+}
+
+TEST_CASE("every problem is reported at once, with its location", "[parameters]") {
+  Diagnostics errors;
+  MapSource source({{"densty", "1000"},
+                    {"restitution", "1.5"},
+                    {"layers", "2.5"},
+                    {"gravity", "[0, -9.81]"},
+                    {"spin", "yes"},
+                    {"kernel", "poly7"}},
+                   "scene.yaml:4:3");
+  Parameters::bind("plugin 'x'", example(), source, errors);
+  const std::string text = errors.str();
+  INFO(text);
+  REQUIRE(errors.items().size() == 7);
+  REQUIRE_THAT(text, Catch::Contains("unknown key 'densty' (did you mean 'density'?)"));
+  REQUIRE_THAT(text, Catch::Contains("value 1.5 of 'restitution' is out of range [0, 1]"));
+  REQUIRE_THAT(text, Catch::Contains("'layers' expects an integer, got '2.5'"));
+  REQUIRE_THAT(text, Catch::Contains("'gravity' expects a list of 3 reals"));
+  REQUIRE_THAT(text, Catch::Contains("'spin' expects a bool (true or false), got 'yes'"));
+  REQUIRE_THAT(text, Catch::Contains("got 'poly7' (did you mean 'poly6'?)"));
+  REQUIRE_THAT(text, Catch::Contains("scene.yaml:4:3: plugin 'x': missing required key 'spacing'"));
+  REQUIRE_THAT(text, Catch::Contains("scene.yaml:4:3: restitution: plugin 'x'"));
+  REQUIRE_THROWS_AS(errors.throw_if_any(), InputError);
+}
+
+TEST_CASE("strict numbers: no trailing text, no NaN, no overflow", "[parameters]") {
+  for (const char* bad : {"1.0x", "nan", "inf", "1e999", "", "0"}) {
+    Diagnostics errors;
+    Parameters::bind("p", example(), MapSource({{"spacing", bad}}), errors);
+    INFO(bad);
+    REQUIRE(errors.items().size() == 1);  // "0" fails positive(), the others fail parsing
+  }
+}
+
+TEST_CASE("a schema rejects a key declared twice", "[parameters]") {
+  Schema s;
+  s.real("a", 1.0, "m", "a");
+  REQUIRE_THROWS_WITH(s.real("a", 2.0, "m", "again"), Catch::Contains("declared twice"));
+}
+
+TEST_CASE("nearest suggests close keys only", "[parameters]") {
+  REQUIRE(nearest("restitutoin", {"restitution", "gravity"}) == "restitution");
+  REQUIRE(nearest("zzzzzz", {"restitution", "gravity"}).empty());
+}

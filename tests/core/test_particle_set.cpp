@@ -1,0 +1,115 @@
+// The particle set: typed columns, errors, append / remove / reorder keep columns aligned.
+#include <catch2/catch.hpp>
+#include <numeric>
+
+#include "backend_fixture.hpp"
+#include "solvo/buffer.hpp"
+#include "solvo/particle_set.hpp"
+#include "solvo/phase.hpp"
+
+using namespace solvo;
+
+namespace {
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("core columns exist with units and export flags", "[particles]") {
+  ParticleSet ps(test::backend());
+  REQUIRE(ps.size() == 0);
+  for (const char* name : {"id", "phase", "body", "position", "velocity"})
+    REQUIRE(ps.has_field(name));
+  REQUIRE(ps.info("position").unit == "m");
+  REQUIRE(ps.info("velocity").type == FieldType::vec3);
+  REQUIRE(ps.info("id").exported);
+}
+
+TEST_CASE("field errors name the field and the types", "[particles]") {
+  ParticleSet ps(test::backend());
+  ps.add_field<Real>("density", "kg/m^3");
+  const std::string missing = message_of([&] { ps.field<Real>("densty"); });
+  REQUIRE_THAT(missing, Catch::Contains("no field 'densty'") && Catch::Contains("density"));
+  const std::string wrong = message_of([&] { ps.field<Vec3>("density"); });
+  REQUIRE_THAT(wrong, Catch::Contains("'density' holds scalar") && Catch::Contains("vec3"));
+  const std::string retype = message_of([&] { ps.add_field<std::int32_t>("density", "1"); });
+  REQUIRE_THAT(retype, Catch::Contains("already exists as scalar"));
+  REQUIRE_NOTHROW(ps.add_field<Real>("density", "kg/m^3"));  // same type: the same column
+}
+
+TEST_CASE("append gives fresh ids, zeroed columns and body -1", "[particles]") {
+  ParticleSet ps(test::backend());
+  ps.add_field<double>("excitation", "J");
+  REQUIRE(ps.append(3) == 0);
+  REQUIRE(ps.append(5000) == 3);  // grows past the first capacity
+  REQUIRE(ps.size() == 5003);
+  const auto id = ps.download<std::int32_t>("id");
+  for (Index i = 0; i < ps.size(); ++i) REQUIRE(id[i] == i);
+  for (auto b : ps.download<std::int32_t>("body")) REQUIRE(b == -1);
+  for (auto e : ps.download<double>("excitation")) REQUIRE(e == 0.0);
+  REQUIRE_THROWS_WITH(ps.append(-1), Catch::Contains("cannot append -1"));
+  REQUIRE_THROWS_WITH(ps.append(max_particles), Catch::Contains("cannot append"));
+  REQUIRE_THROWS_WITH(ps.upload("id", std::vector<std::int32_t>(10), 5000),
+                      Catch::Contains("exceeds the 5003 particles"));
+}
+
+TEST_CASE("remove compacts every column consistently, keeping order", "[particles]") {
+  ParticleSet ps(test::backend());
+  ps.add_field<Real>("temperature", "K");
+  const Index n = 10000;
+  ps.append(n);
+  std::vector<Vec3> x(n);
+  std::vector<Real> t(n);
+  std::vector<std::int32_t> flags(n);
+  for (Index i = 0; i < n; ++i) {
+    x[i] = {Real(i), Real(2 * i), Real(-i)};
+    t[i] = Real(i) * Real(0.5);
+    flags[i] = (i % 3 == 0) ? 1 : 0;  // remove every third particle (bubbles vanishing)
+  }
+  ps.upload("position", x);
+  ps.upload("temperature", t);
+  Buffer<std::int32_t> f(test::backend(), flags);
+  const Index removed = ps.remove(f.view());
+  REQUIRE(removed == (n + 2) / 3);
+  REQUIRE(ps.size() == n - removed);
+  const auto id = ps.download<std::int32_t>("id");
+  const auto xs = ps.download<Vec3>("position");
+  const auto ts = ps.download<Real>("temperature");
+  Index k = 0;
+  for (Index i = 0; i < n; ++i) {
+    if (flags[i]) continue;
+    REQUIRE(id[k] == i);
+    REQUIRE(xs[k].y == Real(2 * i));
+    REQUIRE(ts[k] == t[i]);
+    ++k;
+  }
+  // New particles after a removal are zero-filled, with ids never used before.
+  const Index first = ps.append(2);
+  REQUIRE(ps.download<Real>("temperature")[first] == 0);
+  REQUIRE(ps.download<std::int32_t>("id")[first] == n);
+  // Removing everything leaves an empty, usable set.
+  Buffer<std::int32_t> all(test::backend(), std::vector<std::int32_t>(ps.size(), 1));
+  ps.remove(all.view());
+  REQUIRE(ps.size() == 0);
+  REQUIRE(ps.append(1) == 0);
+}
+
+TEST_CASE("reorder permutes every column", "[particles]") {
+  ParticleSet ps(test::backend());
+  const Index n = 4097;
+  ps.append(n);
+  std::vector<Index> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::reverse(order.begin(), order.end());
+  Buffer<Index> o(test::backend(), order);
+  ps.reorder(o.view());
+  const auto id = ps.download<std::int32_t>("id");
+  for (Index i = 0; i < n; ++i) REQUIRE(id[i] == n - 1 - i);
+  Buffer<Index> short_order(test::backend(), std::vector<Index>(3));
+  REQUIRE_THROWS_WITH(ps.reorder(short_order.view()), Catch::Contains("needs 4097 indices"));
+}

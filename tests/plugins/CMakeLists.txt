@@ -1,0 +1,1 @@
+solvo_add_backend_test(test_gravity_box SOURCES test_gravity_box.cpp LIBS solvo_plugins)
