@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Packs what the GPU machine needs into .device/ (ignored): the cuda preset's test and
+# benchmark binaries with the shared libraries ldd names, plus the header-only libraries
+# and the sources for building there when the carried binaries do not run.
+# Use: bash scripts/device-pack.sh, then run `bash scripts/device-run.sh` on the device.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+build=build/cuda
+rm -rf .device && mkdir -p .device/bin .device/lib .device/include/catch2 .device/include/nlohmann
+bins=("$build/tests/core/test_core_backend" "$build/tests/plugins/test_gravity_box"
+      "$build/bench/bench_neighbours" "$build/apps/solvo/solvo")
+for b in "${bins[@]}"; do cp "$b" .device/bin/; done
+for b in "${bins[@]}"; do
+  ldd "$b" | awk '/=> \// {print $3}' | grep -v -E '/(libc|libm|libdl|libpthread|librt|ld-linux)[.-]' || true
+done | sort -u | while read -r lib; do cp -L "$lib" .device/lib/; done
+cp /usr/include/catch2/catch.hpp .device/include/catch2/
+cp -r /usr/include/nlohmann/. .device/include/nlohmann/
+du -sh .device

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Runs on the GPU machine: the carried CUDA tests and benchmarks; if the carried binaries
+# cannot run there, builds the header-only configuration (core, backends, tests, bench)
+# with the machine's own nvcc and runs that. Results go to $OUT (or ./device-out).
+set -uo pipefail
+out=${OUT:-device-out}
+mkdir -p "$out"
+nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv | tee "$out/gpu.txt"
+export LD_LIBRARY_PATH="$PWD/.device/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+bin=.device/bin
+if ! "$bin/test_core_backend" "reorder permutes every column" >"$out/carried.log" 2>&1; then
+  cat "$out/carried.log"
+  export LD_LIBRARY_PATH=
+  echo "carried binaries do not run here; building the header-only configuration"
+  cmake -S . -B build/device -G Ninja -DCMAKE_BUILD_TYPE=Release -DSOLVO_WITH_CUDA=ON \
+    -DCMAKE_CUDA_ARCHITECTURES=90 -DSOLVO_BUILD_APPS=OFF \
+    -DSOLVO_CATCH2_INCLUDE_DIR="$PWD/.device/include" \
+    -DSOLVO_JSON_INCLUDE_DIR="$PWD/.device/include" >"$out/configure.log" 2>&1 &&
+    cmake --build build/device -j 16 >"$out/build.log" 2>&1 || { tail -50 "$out/build.log"; exit 1; }
+  mkdir -p build/device/bin
+  cp build/device/tests/core/test_core_backend build/device/tests/plugins/test_gravity_box \
+    build/device/bench/bench_neighbours build/device/bin/
+  bin=build/device/bin
+fi
+status=0
+for t in test_core_backend test_gravity_box; do
+  for backend in cuda openmp; do
+    echo "== $t [$backend]"
+    SOLVO_TEST_BACKEND=$backend "$bin/$t" 2>&1 | tail -3 | tee -a "$out/tests.txt" || status=1
+  done
+done
+"$bin/bench_neighbours" --backend cuda --out "$out/bench_neighbours_cuda.json" | tee "$out/bench.txt"
+"$bin/bench_neighbours" --backend openmp --out "$out/bench_neighbours_openmp.json" | tee -a "$out/bench.txt"
+exit $status
