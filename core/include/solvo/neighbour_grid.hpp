@@ -30,9 +30,11 @@ struct GridView {
   const Index* cell_start;  ///< nx*ny*nz + 1 offsets into the sorted particles
 
   SOLVO_HD static int axis_cell(Real coord, Real origin_axis, Real inv, int n) {
-    // fmin/fmax map NaN to a bound and keep huge values from overflowing the int cast.
+    // Clamping before the cast keeps huge values from overflowing it; a NaN fails the
+    // first comparison and lands in cell 0 (build() reports it as an error anyway).
     Real f = (coord - origin_axis) * inv;
-    f = fmin(fmax(f, Real(0)), Real(n - 1));
+    f = f > Real(0) ? f : Real(0);
+    f = f < Real(n - 1) ? f : Real(n - 1);
     return int(f);
   }
   SOLVO_HD std::uint32_t cell_of(Vec3 p) const {
