@@ -11,7 +11,8 @@ project(solvo VERSION 0.1.0 LANGUAGES C CXX)
 
 option(SOLVO_DOUBLE "Double precision for particle state (default: single)" OFF)
 option(SOLVO_BUILD_TESTS "Build the tests" ON)
-option(SOLVO_BUILD_APPS "Build the solvo command (needs CLI11, spdlog)" ON)
+option(SOLVO_WITH_IO "Build the HDF5 and VTK writers (needs HDF5, VTK)" ON)
+option(SOLVO_BUILD_APPS "Build the solvo command (needs CLI11, spdlog, yaml-cpp, the writers)" ON)
 option(SOLVO_BUILD_BENCH "Build the benchmarks" ON)
 option(SOLVO_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 

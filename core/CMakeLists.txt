@@ -1,7 +1,9 @@
 # solvo_core: the particle set, registries, parameters, the simulation loop and the
 # neighbour grid, with the backends compiled in (backends/ adds their sources).
 add_library(solvo_core SHARED
+  src/atomic_file.cpp
   src/backend.cpp
+  src/host_snapshot.cpp
   src/neighbour_grid.cpp
   src/parameters.cpp
   src/particle_set.cpp
@@ -21,4 +23,13 @@ if(SOLVO_WITH_CUDA)
   target_compile_definitions(solvo_core PUBLIC SOLVO_WITH_CUDA)
 endif()
 solvo_target_settings(solvo_core)
+
+# Version and git revision, for the provenance attributes of output files.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  OUTPUT_VARIABLE SOLVO_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SOLVO_GIT_REVISION)
+  set(SOLVO_GIT_REVISION unknown)
+endif()
+set_source_files_properties(src/simulation.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SOLVO_VERSION=\"${PROJECT_VERSION}\";SOLVO_GIT_REVISION=\"${SOLVO_GIT_REVISION}\"")
 solvo_add_kernels(solvo_core src/particle_set.kernels.inl src/neighbour_grid.kernels.inl)

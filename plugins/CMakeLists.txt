@@ -1,2 +1,6 @@
 # One folder per plugin; each calls solvo_add_plugin().
 add_subdirectory(gravity_box)
+if(SOLVO_WITH_IO)
+  add_subdirectory(writer_hdf5)
+  add_subdirectory(writer_vtk)
+endif()

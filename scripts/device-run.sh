@@ -13,7 +13,7 @@ if ! "$bin/test_core_backend" "reorder permutes every column" >"$out/carried.log
   export LD_LIBRARY_PATH=
   echo "carried binaries do not run here; building the header-only configuration"
   cmake -S . -B build/device -G Ninja -DCMAKE_BUILD_TYPE=Release -DSOLVO_WITH_CUDA=ON \
-    -DCMAKE_CUDA_ARCHITECTURES=90 -DSOLVO_BUILD_APPS=OFF \
+    -DCMAKE_CUDA_ARCHITECTURES=90 -DSOLVO_BUILD_APPS=OFF -DSOLVO_WITH_IO=OFF \
     -DSOLVO_CATCH2_INCLUDE_DIR="$PWD/.device/include" \
     -DSOLVO_JSON_INCLUDE_DIR="$PWD/.device/include" >"$out/configure.log" 2>&1 &&
     cmake --build build/device -j 16 >"$out/build.log" 2>&1 || { tail -50 "$out/build.log"; exit 1; }

@@ -4,6 +4,8 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
+# ccache: hash paths relative to the checkout, so clones in other folders share the cache.
+export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=1
 bash scripts/install-deps.sh
 cmake --preset cpu >/dev/null
 cmake --build --preset cpu

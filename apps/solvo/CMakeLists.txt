@@ -1,5 +1,15 @@
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+# Everything of the command but main(), so that tests can load scenes as the command does.
+add_library(solvo_app STATIC scene.cpp yaml_source.cpp run.cpp progress.cpp reference.cpp)
+target_link_libraries(solvo_app PUBLIC solvo_core solvo_plugins yaml-cpp spdlog::spdlog)
+target_include_directories(solvo_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+solvo_target_settings(solvo_app)
+# GCC 12 reports false dangling-pointer warnings inside yaml-cpp's inline node code.
+target_compile_options(solvo_app PRIVATE -Wno-dangling-pointer)
+
 add_executable(solvo main.cpp)
-target_link_libraries(solvo PRIVATE solvo_core solvo_plugins solvo_bench CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(solvo PRIVATE solvo_app solvo_bench CLI11::CLI11)
 solvo_target_settings(solvo)

@@ -4,6 +4,8 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -360,6 +362,28 @@ const std::string& Parameters::location(const std::string& key) const {
   auto it = locations_.find(key);
   if (it == locations_.end()) throw Error(owner_ + ": parameter '" + key + "' was not declared");
   return it->second;
+}
+
+void Parameters::resolve_paths(const Schema& schema, const std::string& base_dir,
+                               Diagnostics& errors) {
+  for (const auto& spec : schema.specs()) {
+    if (spec.type != ParamType::path) continue;
+    auto it = values_.find(spec.key);
+    if (it == values_.end()) continue;
+    auto& text = std::get<std::string>(it->second);
+    std::filesystem::path p(text);
+    if (p.is_relative() && !base_dir.empty()) p = std::filesystem::path(base_dir) / p;
+    text = p.lexically_normal().string();
+    if (!spec.must_exist) continue;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(p, ec)) {
+      errors.error(locations_[spec.key],
+                   owner_ + ": '" + spec.key + "': no such file '" + text + "'");
+    } else if (!std::ifstream(p).good()) {
+      errors.error(locations_[spec.key],
+                   owner_ + ": '" + spec.key + "': cannot read '" + text + "'");
+    }
+  }
 }
 
 template const bool& Parameters::get<bool>(const std::string&) const;

@@ -97,6 +97,7 @@ void Simulation::run_stage(Stage stage) {
 
 void Simulation::write_output() {
   run_stage(Stage::output);
+  ++outputs_written_;
   last_output_time_ = time_;
   if (settings_.output_interval > 0) {
     while (next_output_ <= time_ * (1 + 1e-12) + 1e-15) next_output_ += settings_.output_interval;
@@ -131,21 +132,20 @@ bool Simulation::advance() {
   }
   // Land exactly on output times and the end time; a remainder shorter than dt_min is
   // merged into this step rather than taken as a tiny step of its own.
-  bool hits_output = false;
-  for (double target : {next_output_, settings_.end_time}) {
-    const double remaining = target - time_;
+  double target = -1;  // the output or end time this step lands on, if any
+  for (double t : {next_output_, settings_.end_time}) {
+    const double remaining = t - time_;
     if (remaining > 0 && remaining <= dt + settings_.dt_min) {
       dt = remaining;
-      hits_output = true;
+      target = t;
     }
   }
   dt_ = dt;
   for (Stage s :
        {Stage::neighbours, Stage::density, Stage::forces, Stage::integrate, Stage::phenomena})
     run_stage(s);
-  time_ += dt;
+  time_ = target >= 0 ? target : time_ + dt;  // exact, so outputs carry their nominal times
   ++step_;
-  if (hits_output && std::abs(time_ - next_output_) <= settings_.dt_min) time_ = next_output_;
   if (time_ >= next_output_ - settings_.dt_min) write_output();
   if (finished()) finish();
   return !finished();
@@ -162,8 +162,18 @@ void Simulation::run(const std::function<void(const Simulation&)>& on_step,
   finish();
 }
 
-void Simulation::finish() {
-  if (initialised_ && last_output_time_ != time_) write_output();
+void Simulation::finish(bool write_final) {
+  if (!initialised_ || finished_) return;
+  finished_ = true;
+  if (write_final && last_output_time_ != time_) write_output();
+  for (auto& [name, plugin] : plugins_) plugin->finish(*this);
+}
+
+const char* version() {
+  return SOLVO_VERSION;
+}
+const char* git_revision() {
+  return SOLVO_GIT_REVISION;
 }
 
 }  // namespace solvo

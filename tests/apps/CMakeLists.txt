@@ -1,10 +1,15 @@
 # The solvo command as a user runs it.
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
-add_test(NAME app.run_default_scene COMMAND ${expect} 0 "summary: 2000 steps to t = 2 s" $<TARGET_FILE:solvo> run --quiet)
+set(scenes ${CMAKE_SOURCE_DIR}/data/scenes)
+add_test(NAME app.run_default_scene COMMAND ${expect} 0 "summary: 2000 steps to t = 2 s"
+  $<TARGET_FILE:solvo> run ${scenes}/bouncing_block.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/default)
 add_test(NAME app.list COMMAND ${expect} 0 "gravity_box - particles under gravity" $<TARGET_FILE:solvo> list)
+add_test(NAME app.list_writers COMMAND ${expect} 0 "writer plugins:.*" $<TARGET_FILE:solvo> list)
 add_test(NAME app.info COMMAND ${expect} 0 "restitution \\(real, 1\\)  default 1, range \\[0, 1\\]" $<TARGET_FILE:solvo> info gravity_box)
 add_test(NAME app.info_unknown COMMAND ${expect} 2 "unknown plugin 'gravity_bx' \\(did you mean 'gravity_box'\\?\\)" $<TARGET_FILE:solvo> info gravity_bx)
-add_test(NAME app.bad_usage COMMAND ${expect} 2 "--threads: Value -3 not in range" $<TARGET_FILE:solvo> run --threads -3)
+add_test(NAME app.bad_usage COMMAND ${expect} 2 "--threads: Value -3 not in range" $<TARGET_FILE:solvo> run ${scenes}/bouncing_block.yaml --threads -3)
+add_test(NAME app.help_lists_exit_codes COMMAND ${expect} 0 "Exit codes: 0 success" $<TARGET_FILE:solvo> --help)
 if(NOT SOLVO_WITH_CUDA)
-  add_test(NAME app.run_cuda_not_compiled COMMAND ${expect} 1 "cuda backend: not compiled into this build" $<TARGET_FILE:solvo> run --backend cuda)
+  add_test(NAME app.run_cuda_not_compiled COMMAND ${expect} 1 "cuda backend: not compiled into this build"
+    $<TARGET_FILE:solvo> run ${scenes}/bouncing_block.yaml --backend cuda --out ${CMAKE_CURRENT_BINARY_DIR}/cuda)
 endif()

@@ -41,6 +41,12 @@ struct ParamSpec {
     min = lo;
     return *this;
   }
+  /// For ParamType::path: the file must exist and be readable when the scene is loaded.
+  ParamSpec& input_file() {
+    must_exist = true;
+    return *this;
+  }
+  bool must_exist = false;
   /// Strictly greater than zero.
   ParamSpec& positive() {
     min = 0;
@@ -156,6 +162,9 @@ class Parameters {
   /// Where the value came from ("default" when the schema's default was used).
   const std::string& location(const std::string& key) const;
   const std::string& owner() const { return owner_; }
+  /// Makes every relative path-typed value absolute against `base_dir` (the scene file's
+  /// folder) and reports input files that are missing or unreadable.
+  void resolve_paths(const Schema& schema, const std::string& base_dir, Diagnostics& errors);
 
  private:
   template <class T>

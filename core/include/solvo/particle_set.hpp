@@ -66,6 +66,12 @@ class ParticleSet {
                            out.size() * sizeof(T));
     return out;
   }
+  /// Copies column `name` to host memory of element_size(type) * size() bytes.
+  void download_raw(const std::string& name, void* host_dst) const {
+    const FieldInfo& i = info(name);
+    backend_->copy_to_host(host_dst, column_data(name, i.type),
+                           element_size(i.type) * std::size_t(size_));
+  }
   /// Copies host values into column `name` starting at particle `first`.
   template <class T>
   void upload(const std::string& name, const std::vector<T>& values, Index first = 0) {

@@ -29,6 +29,9 @@ class Plugin {
   virtual ~Plugin() = default;
   /// Called once, in scene order, before the first step.
   virtual void setup(Simulation& simulation) = 0;
+  /// Called once after the last output (also when a run is stopped or diverges): close
+  /// files, print summaries.
+  virtual void finish(Simulation&) {}
 };
 
 }  // namespace solvo

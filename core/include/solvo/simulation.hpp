@@ -34,6 +34,17 @@ struct TimeSettings {
   std::int64_t max_steps = -1;   ///< stop after this many steps; -1: no limit
 };
 
+/// What output plugins need to know about the run.
+struct RunInfo {
+  std::string output_folder = ".";  ///< exists before setup() is called
+  std::string scene_path;           ///< empty for built-in scenes
+  std::string scene_text;           ///< the scene as given, for provenance
+};
+
+/// solvo's version and the git revision it was built from ("unknown" outside git).
+const char* version();
+const char* git_revision();
+
 class Simulation {
  public:
   Simulation(Backend& backend, TimeSettings settings);
@@ -43,6 +54,8 @@ class Simulation {
   ParticleSet& particles() { return particles_; }
   const ParticleSet& particles() const { return particles_; }
   const TimeSettings& settings() const { return settings_; }
+  const RunInfo& run_info() const { return run_info_; }
+  void set_run_info(RunInfo info) { run_info_ = std::move(info); }
 
   double time() const { return time_; }
   double dt() const { return dt_; }
@@ -70,8 +83,12 @@ class Simulation {
   /// Runs to the end (or until *stop becomes true), calling on_step after every step.
   void run(const std::function<void(const Simulation&)>& on_step = {},
            const std::atomic<bool>* stop = nullptr);
-  /// Writes the final output if the last step was not an output time; idempotent.
-  void finish();
+  /// Writes the final output if the last step was not an output time (unless
+  /// `write_final` is false, as after a divergence), then calls every plugin's finish();
+  /// idempotent.
+  void finish(bool write_final = true);
+  /// Number of outputs written so far (the initial state included).
+  std::int64_t outputs_written() const { return outputs_written_; }
 
  private:
   struct Scheduled {
@@ -87,6 +104,7 @@ class Simulation {
 
   Backend* backend_;
   TimeSettings settings_;
+  RunInfo run_info_;
   ParticleSet particles_;
   std::vector<std::pair<std::string, std::unique_ptr<Plugin>>> plugins_;
   std::vector<Scheduled> stages_[stage_count];
@@ -97,7 +115,9 @@ class Simulation {
   std::int64_t step_ = 0;
   double next_output_ = 0.0;
   double last_output_time_ = -1.0;
+  std::int64_t outputs_written_ = 0;
   bool initialised_ = false;
+  bool finished_ = false;
 };
 
 }  // namespace solvo

@@ -1,0 +1,84 @@
+#include "run.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+
+#include "progress.hpp"
+#include "scene.hpp"
+
+namespace solvo::app {
+
+namespace {
+std::atomic<bool> g_stop{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
+extern "C" void on_signal(int) {
+  g_stop.store(true);
+}
+}  // namespace
+
+int run_scene(const RunOptions& o) {
+  Scene scene = load_scene(o.scene, o.overrides, o.plugins);  // throws InputError
+  const std::string backend_name = o.backend.empty() ? scene.backend : o.backend;
+  const int threads = o.threads >= 0 ? o.threads : scene.threads;
+  auto backend = make_backend(backend_name, BackendOptions{threads, 0});
+  const std::string folder = o.out.empty() ? scene.output_folder : o.out;
+  std::filesystem::create_directories(folder);
+
+  Simulation sim(*backend, scene.time);
+  sim.set_run_info({folder, std::filesystem::absolute(o.scene).string(), scene.text});
+  bool writes = false;
+  for (auto& p : scene.plugins) {
+    writes = writes || p.section == "writers";
+    sim.add_plugin(p.name, std::move(p.plugin));
+  }
+  spdlog::info("scene {} on {}", o.scene, backend->description());
+  if (!writes) spdlog::warn("the scene has no writers: nothing will be written");
+  sim.initialise();
+  spdlog::info("{} particles, t = 0 .. {} s, output to {}", sim.particles().size(),
+               scene.time.end_time, folder);
+
+  g_stop = false;
+  auto old_int = std::signal(SIGINT, on_signal);
+  auto old_term = std::signal(SIGTERM, on_signal);
+  struct Restore {
+    void (*i)(int);
+    void (*t)(int);
+    ~Restore() {
+      std::signal(SIGINT, i);
+      std::signal(SIGTERM, t);
+    }
+  } restore{old_int, old_term};
+
+  Progress progress(Progress::detect(o.quiet));
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    sim.run([&](const Simulation& s) { progress.update(s); }, &g_stop);
+  } catch (const DivergenceError& e) {
+    progress.done(sim);
+    sim.finish(false);
+    spdlog::error("the simulation diverged: {}", e.what());
+    spdlog::error("output up to t = {} s ({} outputs) in {} stays valid", sim.time(),
+                  sim.outputs_written(), folder);
+    return exit_diverged;
+  }
+  progress.done(sim);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (g_stop) {
+    spdlog::warn("stopped at step {} (t = {} s); {} outputs in {} are complete", sim.step(),
+                 sim.time(), sim.outputs_written(), folder);
+    return exit_interrupted;
+  }
+  spdlog::info(
+      "summary: {} steps to t = {} s in {:.3f} s wall ({:.0f} steps/s), {} particles, "
+      "{} outputs in {}",
+      sim.step(), sim.time(), wall, double(sim.step()) / std::max(wall, 1e-9),
+      sim.particles().size(), sim.outputs_written(), folder);
+  return exit_ok;
+}
+
+}  // namespace solvo::app

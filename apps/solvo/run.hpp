@@ -1,0 +1,30 @@
+#pragma once
+// `solvo run`: load the scene, create the output folder, run with progress, stop cleanly on
+// Ctrl-C, and report a divergence without writing the diverged state.
+#include <string>
+#include <vector>
+
+namespace solvo::app {
+
+/// Exit codes of the solvo command.
+enum ExitCode : int {
+  exit_ok = 0,
+  exit_runtime_error = 1,  ///< an unusable backend, an I/O failure
+  exit_bad_input = 2,      ///< scene errors, usage errors
+  exit_diverged = 3,       ///< the simulation diverged; output up to the last good step is valid
+  exit_interrupted = 130,  ///< stopped by Ctrl-C (SIGINT) or SIGTERM after a complete step
+};
+
+struct RunOptions {
+  std::string scene;
+  std::string backend;  ///< empty: the scene's
+  int threads = -1;     ///< -1: the scene's
+  std::string out;      ///< empty: the scene's
+  std::vector<std::string> overrides;
+  std::vector<std::string> plugins;
+  bool quiet = false;
+};
+
+int run_scene(const RunOptions& options);
+
+}  // namespace solvo::app

@@ -1,0 +1,48 @@
+#pragma once
+// Scenes: YAML files that name the backend, time range, output and the plugins of a run.
+// load_scene() checks the whole file before anything runs and reports every problem at
+// once as "scene.yaml:LINE:COL: message" (an InputError); nothing is written on failure.
+// See docs/scenes.md for the format.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "solvo/plugin.hpp"
+#include "solvo/simulation.hpp"
+
+namespace solvo::app {
+
+struct PluginInstance {
+  std::string name;      ///< registered plugin name
+  std::string section;   ///< scene section it came from ("phenomena", "writers", ...)
+  std::string location;  ///< "scene.yaml:LINE:COL" of its block
+  std::unique_ptr<Plugin> plugin;
+};
+
+struct Scene {
+  std::string path;  ///< the scene file as given
+  std::string text;  ///< its contents, kept as provenance in the output
+  std::string backend = "openmp";
+  int threads = 0;
+  TimeSettings time;
+  std::string output_folder;            ///< absolute or relative to the working directory
+  std::vector<PluginInstance> plugins;  ///< in run order: fluid, boundary, phenomena, writers
+};
+
+/// Loads and checks `path`. `overrides` are "dotted.key=value" strings from --set, applied
+/// before checking; `libraries` are extra plugin libraries (from --plugin) loaded first.
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {},
+                 const std::vector<std::string>& libraries = {});
+
+/// The top-level keys of a scene and their meaning, for the docs.
+struct SceneSection {
+  std::string key;
+  std::string doc;
+};
+const std::vector<SceneSection>& scene_sections();
+/// Schemas of the `time` and `output` sections and of the scene's own scalar keys.
+const Schema& time_schema();
+const Schema& output_schema();
+const Schema& scene_schema();
+
+}  // namespace solvo::app

@@ -1,0 +1,34 @@
+#pragma once
+// A YAML mapping as a ParameterSource: scalars and lists of scalars become SourceValues
+// located as "file:line:col". Command-line overrides (--set) are applied to the tree
+// before it is read and keep "--set key" as their location.
+#include <yaml-cpp/yaml.h>
+
+#include <map>
+#include <set>
+#include <string>
+
+#include "solvo/parameters.hpp"
+
+namespace solvo::app {
+
+/// "file:line:col" of a node (yaml-cpp counts from 0; editors from 1).
+std::string where(const std::string& file, const YAML::Node& node);
+
+class YamlSource final : public ParameterSource {
+ public:
+  /// `block` is a mapping; `path` its dotted path in the scene ("phenomena.0"), used to
+  /// find --set locations; keys in `skip` (such as "plugin") are not parameters.
+  YamlSource(const YAML::Node& block, const std::string& file, const std::string& path,
+             const std::map<std::string, std::string>& overridden, std::set<std::string> skip);
+  std::vector<std::string> keys() const override { return keys_; }
+  const SourceValue* find(const std::string& key) const override;
+  std::string location() const override { return location_; }
+
+ private:
+  std::vector<std::string> keys_;
+  std::map<std::string, SourceValue> values_;
+  std::string location_;
+};
+
+}  // namespace solvo::app

@@ -1,0 +1,49 @@
+#include "xdmf.hpp"
+
+#include <sstream>
+
+namespace solvo::writer_hdf5 {
+
+namespace {
+void data_item(std::ostringstream& x, const std::string& h5, const XdmfStep& s,
+               const FieldInfo& c) {
+  const bool vec = c.type == FieldType::vec3;
+  const bool integer = c.type == FieldType::integer;
+  const std::size_t precision =
+      c.type == FieldType::vec3 ? element_size(c.type) / 3 : element_size(c.type);
+  x << "<DataItem Dimensions=\"" << s.particles << (vec ? " 3" : "") << "\" NumberType=\""
+    << (integer ? "Int" : "Float") << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << h5
+    << ':' << s.group << '/' << c.name << "</DataItem>";
+}
+}  // namespace
+
+std::string xdmf_document(const std::string& h5_name, const std::vector<XdmfStep>& steps) {
+  std::ostringstream x;
+  x.precision(17);
+  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+    << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const auto& s : steps) {
+    x << "   <Grid Name=\"" << s.group.substr(1) << "\" GridType=\"Uniform\">\n"
+      << "    <Time Value=\"" << s.time << "\"/>\n"
+      << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << s.particles
+      << "\" NodesPerElement=\"1\"/>\n";
+    for (const auto& c : s.columns) {
+      if (c.name != "position") continue;
+      x << "    <Geometry GeometryType=\"XYZ\">";
+      data_item(x, h5_name, s, c);
+      x << "</Geometry>\n";
+    }
+    for (const auto& c : s.columns) {
+      if (c.name == "position") continue;
+      x << "    <Attribute Name=\"" << c.name << "\" AttributeType=\""
+        << (c.type == FieldType::vec3 ? "Vector" : "Scalar") << "\" Center=\"Node\">";
+      data_item(x, h5_name, s, c);
+      x << "</Attribute>\n";
+    }
+    x << "   </Grid>\n";
+  }
+  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  return x.str();
+}
+
+}  // namespace solvo::writer_hdf5

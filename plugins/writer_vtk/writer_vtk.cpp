@@ -1,0 +1,150 @@
+// vtk: one VTK XML PolyData file (.vtp: binary, zlib-compressed, appended) per output step
+// and a ParaView collection (.pvd) listing them with their times. Every file is written to
+// a temporary name and renamed into place, so ParaView never reads half a file.
+// Point data holds every exported column (position is the points); field data holds
+// TimeValue and the units ("name: unit" strings).
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkFloatArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+#include <vtkXMLPolyDataWriter.h>
+#include <vtkZLibDataCompressor.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <vector>
+
+#include "solvo/atomic_file.hpp"
+#include "solvo/host_snapshot.hpp"
+#include "solvo/registry.hpp"
+#include "solvo/simulation.hpp"
+
+namespace solvo::writer_vtk {
+
+namespace {
+
+template <class VtkArray, class T>
+vtkSmartPointer<vtkDataArray> make_array(const HostColumn& c, Index n) {
+  auto a = vtkSmartPointer<VtkArray>::New();
+  a->SetName(c.info.name.c_str());
+  a->SetNumberOfComponents(c.components());
+  a->SetNumberOfTuples(n);
+  const T* src = c.as<T>();
+  std::copy(src, src + std::size_t(n) * std::size_t(c.components()), a->GetPointer(0));
+  return a;
+}
+
+vtkSmartPointer<vtkDataArray> to_vtk(const HostColumn& c, Index n) {
+  switch (c.info.type) {
+    case FieldType::scalar:
+    case FieldType::vec3:
+      if constexpr (sizeof(Real) == 4)
+        return make_array<vtkFloatArray, float>(c, n);
+      else
+        return make_array<vtkDoubleArray, double>(c, n);
+    case FieldType::integer:
+      return make_array<vtkIntArray, std::int32_t>(c, n);
+    case FieldType::real64:
+      return make_array<vtkDoubleArray, double>(c, n);
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+class VtkWriter final : public Plugin {
+ public:
+  static constexpr const char* doc =
+      "VTK XML PolyData (.vtp) per output step plus a .pvd collection for ParaView";
+
+  static void declare(Schema& s) {
+    s.string("file", "particles", "base name: writes NAME.pvd and NAME_000000.vtp, ...");
+    s.boolean("compress", true, "zlib-compress the binary data");
+  }
+
+  explicit VtkWriter(const Parameters& p)
+      : name_(p.string("file")), compress_(p.boolean("compress")) {
+    if (name_.empty() || name_.find('/') != std::string::npos)
+      throw Error("vtk writer: 'file' must be a plain file name, got '" + name_ + "' (" +
+                  p.location("file") + ")");
+  }
+
+  void setup(Simulation& sim) override {
+    folder_ = sim.run_info().output_folder;
+    sim.schedule(Stage::output, "vtk", [this](Simulation& s) { write_step(s); });
+  }
+
+ private:
+  void write_step(Simulation& sim) {
+    const HostSnapshot snap = snapshot_exported(sim.particles());
+    vtkNew<vtkPolyData> poly;
+    vtkNew<vtkPoints> points;
+    points->SetDataType(sizeof(Real) == 4 ? VTK_FLOAT : VTK_DOUBLE);
+    points->SetNumberOfPoints(snap.size);
+    const HostColumn& x = snap.column("position");
+    std::copy(x.as<Real>(), x.as<Real>() + 3 * std::size_t(snap.size),
+              static_cast<Real*>(points->GetVoidPointer(0)));
+    poly->SetPoints(points);
+    vtkNew<vtkCellArray> verts;
+    for (vtkIdType i = 0; i < snap.size; ++i) verts->InsertNextCell(1, &i);
+    poly->SetVerts(verts);
+    vtkNew<vtkStringArray> units;
+    units->SetName("units");
+    for (const HostColumn& c : snap.columns) {
+      units->InsertNextValue(c.info.name + ": " + c.info.unit);
+      if (c.info.name == "position") continue;
+      poly->GetPointData()->AddArray(to_vtk(c, snap.size));
+    }
+    vtkNew<vtkDoubleArray> time;
+    time->SetName("TimeValue");
+    time->InsertNextValue(sim.time());
+    poly->GetFieldData()->AddArray(time);
+    poly->GetFieldData()->AddArray(units);
+
+    char file[256];
+    std::snprintf(file, sizeof file, "%s_%06zu.vtp", name_.c_str(), times_.size());
+    const std::string path = (std::filesystem::path(folder_) / file).string();
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetFileName((path + ".tmp").c_str());
+    writer->SetInputData(poly);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    vtkNew<vtkZLibDataCompressor> zlib;
+    if (compress_)
+      writer->SetCompressor(zlib);
+    else
+      writer->SetCompressorTypeToNone();
+    if (writer->Write() != 1) throw Error("vtk writer: cannot write '" + path + ".tmp'");
+    replace_file(path + ".tmp", path);
+    times_.emplace_back(sim.time(), file);
+    write_collection();
+  }
+
+  void write_collection() {
+    std::ostringstream pvd;
+    pvd.precision(17);
+    pvd << "<?xml version=\"1.0\"?>\n"
+        << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+        << "  <Collection>\n";
+    for (const auto& [t, f] : times_)
+      pvd << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << f << "\"/>\n";
+    pvd << "  </Collection>\n</VTKFile>\n";
+    write_file_atomically((std::filesystem::path(folder_) / (name_ + ".pvd")).string(), pvd.str());
+  }
+
+  std::string name_;
+  bool compress_;
+  std::string folder_;
+  std::vector<std::pair<double, std::string>> times_;
+};
+
+}  // namespace solvo::writer_vtk
+
+SOLVO_REGISTER_PLUGIN(writer, vtk, solvo::writer_vtk::VtkWriter)

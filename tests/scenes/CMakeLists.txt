@@ -1,0 +1,45 @@
+# Every scene error reported as FILE:LINE:COL: message, exit code 2, nothing written.
+set(check ${CMAKE_CURRENT_SOURCE_DIR}/check_scene_error.sh)
+set(bad ${CMAKE_CURRENT_SOURCE_DIR}/bad)
+function(scene_error name file regex)
+  add_test(NAME scene_error.${name} COMMAND ${check} $<TARGET_FILE:solvo> ${bad}/${file} "${regex}" ${ARGN})
+  set_tests_properties(scene_error.${name} PROPERTIES LABELS "scene")
+endfunction()
+scene_error(unknown_key unknown_key.yaml
+  "unknown_key.yaml:8:5: plugin 'gravity_box': unknown key 'restitutoin' \\(did you mean 'restitution'\\?\\)")
+scene_error(wrong_type wrong_type.yaml
+  "wrong_type.yaml:7:5: plugin 'gravity_box': 'spacing' expects a real, got 'fine'")
+scene_error(out_of_range out_of_range.yaml
+  "out_of_range.yaml:8:5: plugin 'gravity_box': value 1.5 of 'restitution' is out of range \\[0, 1\\]")
+scene_error(missing_required missing_required.yaml
+  "missing_required.yaml:4:5: plugin 'gravity_box': missing required key 'spacing'")
+scene_error(unknown_plugin unknown_plugin.yaml
+  "unknown_plugin.yaml:4:13: unknown phenomenon plugin 'gravity_bx' \\(did you mean 'gravity_box'\\?\\); registered phenomenon plugins: gravity_box")
+scene_error(duplicate_key duplicate_key.yaml
+  "duplicate_key.yaml:8:5: duplicate key 'spacing' \\(first at line 7\\)")
+scene_error(malformed malformed.yaml "malformed.yaml:[0-9]+:[0-9]+: malformed YAML")
+scene_error(unknown_section unknown_section.yaml
+  "unknown_section.yaml:3:1: unknown section 'phenomenon' \\(did you mean 'phenomena'\\?\\)")
+scene_error(all_errors_at_once many_errors.yaml "4 errors")
+scene_error(all_errors_at_once_lines many_errors.yaml
+  "many_errors.yaml:2:3: time: value -1 of 'end' is out of range")
+scene_error(writer_parameter bad_writer.yaml
+  "bad_writer.yaml:10:5: plugin 'hdf5': value 11 of 'compression' is out of range \\[0, 9\\]")
+scene_error(plugin_rejects plugin_rejects.yaml
+  "plugin_rejects.yaml:4:13: gravity_box: the block \\[block_min, block_max\\] must lie inside the box")
+scene_error(missing_file does_not_exist.yaml "does_not_exist.yaml: no such scene file")
+scene_error(set_unknown_key valid.yaml
+  "--set time.edn: time: unknown key 'edn' \\(did you mean 'end'\\?\\)" --set time.edn=1)
+scene_error(set_bad_value valid.yaml
+  "--set phenomena.0.restitution: plugin 'gravity_box': value 2 of 'restitution'" --set phenomena.0.restitution=2)
+scene_error(set_bad_index valid.yaml "'3' is not an index of the list at 'phenomena'" --set phenomena.3.spacing=1)
+scene_error(bad_backend valid.yaml "scene.*backend|'backend' must be one of: openmp, cuda" --set backend=gpu)
+
+add_test(NAME scene.validate_valid COMMAND ${CMAKE_SOURCE_DIR}/tests/apps/expect.sh 0
+  "valid.yaml: valid; 1 plugin\\(s\\): gravity_box" $<TARGET_FILE:solvo> validate ${bad}/valid.yaml)
+add_test(NAME scene.validate_invalid COMMAND ${CMAKE_SOURCE_DIR}/tests/apps/expect.sh 2
+  "unknown key 'restitutoin'" $<TARGET_FILE:solvo> validate ${bad}/unknown_key.yaml)
+add_test(NAME scene.relative_output_folder COMMAND ${CMAKE_SOURCE_DIR}/tests/apps/expect.sh 0
+  "output to ${bad}/results" $<TARGET_FILE:solvo> validate ${bad}/valid_with_folder.yaml)
+set_tests_properties(scene.validate_valid scene.validate_invalid scene.relative_output_folder
+  PROPERTIES LABELS "scene")
