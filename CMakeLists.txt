@@ -25,6 +25,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SolvoCompilerSettings)
 include(SolvoKernels)
@@ -54,3 +55,26 @@ if(SOLVO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The SDK: `cmake --install` puts libsolvo, its headers, the solvo command and a CMake
+# package in the prefix, so that find_package(solvo) + solvo_add_plugin() build a plugin
+# out of tree (see examples/plugin_template and docs/plugins.md).
+include(CMakePackageConfigHelpers)
+install(TARGETS solvo_core EXPORT solvoTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY core/include/ backends/openmp/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(SOLVO_WITH_CUDA)
+  install(DIRECTORY backends/cuda/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endif()
+install(EXPORT solvoTargets NAMESPACE solvo:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/solvo)
+configure_package_config_file(cmake/solvoConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/solvoConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/solvo)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/solvoConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/solvoConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/solvoConfigVersion.cmake
+  cmake/SolvoPlugin.cmake cmake/SolvoKernels.cmake cmake/SolvoCompilerSettings.cmake
+  cmake/kernel_tu.in
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/solvo)

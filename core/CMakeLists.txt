@@ -11,7 +11,7 @@ add_library(solvo_core SHARED
   src/simulation.cpp
 )
 add_library(solvo::solvo ALIAS solvo_core)
-set_target_properties(solvo_core PROPERTIES OUTPUT_NAME solvo)
+set_target_properties(solvo_core PROPERTIES OUTPUT_NAME solvo EXPORT_NAME solvo)
 target_include_directories(solvo_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

@@ -1,5 +1,6 @@
 #include "run.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <atomic>
@@ -78,6 +79,12 @@ int run_scene(const RunOptions& o) {
       "{} outputs in {}",
       sim.step(), sim.time(), wall, double(sim.step()) / std::max(wall, 1e-9),
       sim.particles().size(), sim.outputs_written(), folder);
+  std::string split;
+  for (int st = 0; st < stage_count; ++st)
+    split += fmt::format("{}{} {:.3f} s ({:.1f} %)", st ? ", " : "", to_string(Stage(st)),
+                         sim.stage_seconds()[st],
+                         100 * sim.stage_seconds()[st] / std::max(wall, 1e-12));
+  spdlog::info("time by stage: {}", split);
   return exit_ok;
 }
 

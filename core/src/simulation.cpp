@@ -1,5 +1,6 @@
 #include "solvo/simulation.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -92,7 +93,10 @@ void Simulation::initialise() {
 }
 
 void Simulation::run_stage(Stage stage) {
+  const auto start = std::chrono::steady_clock::now();
   for (auto& s : stages_[int(stage)]) s.work(*this);
+  stage_seconds_[int(stage)] +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void Simulation::write_output() {

@@ -1,4 +1,4 @@
-// vtk: one VTK XML PolyData file (.vtp: binary, zlib-compressed, appended) per output step
+// vtk: one VTK XML PolyData file (.vtp: binary, LZ4- or zlib-compressed, appended) per output step
 // and a ParaView collection (.pvd) listing them with their times. Every file is written to
 // a temporary name and renamed into place, so ParaView never reads half a file.
 // Point data holds every exported column (position is the points); field data holds
@@ -14,6 +14,7 @@
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 #include <vtkXMLPolyDataWriter.h>
+#include <vtkLZ4DataCompressor.h>
 #include <vtkZLibDataCompressor.h>
 
 #include <cstdio>
@@ -66,11 +67,12 @@ class VtkWriter final : public Plugin {
 
   static void declare(Schema& s) {
     s.string("file", "particles", "base name: writes NAME.pvd and NAME_000000.vtp, ...");
-    s.boolean("compress", true, "zlib-compress the binary data");
+    s.choice("compression", {"lz4", "zlib", "none"}, "lz4",
+             "compression of the binary data: lz4 (fast), zlib (smaller, about 20x slower), none");
   }
 
   explicit VtkWriter(const Parameters& p)
-      : name_(p.string("file")), compress_(p.boolean("compress")) {
+      : name_(p.string("file")), compression_(p.string("compression")) {
     if (name_.empty() || name_.find('/') != std::string::npos)
       throw Error("vtk writer: 'file' must be a plain file name, got '" + name_ + "' (" +
                   p.location("file") + ")");
@@ -116,11 +118,13 @@ class VtkWriter final : public Plugin {
     writer->SetInputData(poly);
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();
-    vtkNew<vtkZLibDataCompressor> zlib;
-    if (compress_)
-      writer->SetCompressor(zlib);
-    else
+    if (compression_ == "lz4") {
+      writer->SetCompressor(vtkNew<vtkLZ4DataCompressor>());
+    } else if (compression_ == "zlib") {
+      writer->SetCompressor(vtkNew<vtkZLibDataCompressor>());
+    } else {
       writer->SetCompressorTypeToNone();
+    }
     if (writer->Write() != 1) throw Error("vtk writer: cannot write '" + path + ".tmp'");
     replace_file(path + ".tmp", path);
     times_.emplace_back(sim.time(), file);
@@ -140,7 +144,7 @@ class VtkWriter final : public Plugin {
   }
 
   std::string name_;
-  bool compress_;
+  std::string compression_;
   std::string folder_;
   std::vector<std::pair<double, std::string>> times_;
 };

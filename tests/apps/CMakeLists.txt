@@ -13,3 +13,8 @@ if(NOT SOLVO_WITH_CUDA)
   add_test(NAME app.run_cuda_not_compiled COMMAND ${expect} 1 "cuda backend: not compiled into this build"
     $<TARGET_FILE:solvo> run ${scenes}/bouncing_block.yaml --backend cuda --out ${CMAKE_CURRENT_BINARY_DIR}/cuda)
 endif()
+
+# docs/scene-reference.md is generated from the declarations; it must match the code.
+add_test(NAME docs.scene_reference_up_to_date
+  COMMAND sh -c "\"$1\" info --markdown | diff -u \"$2\" - && echo up to date || { echo 'run scripts/gen-docs.sh'; exit 1; }"
+  sh $<TARGET_FILE:solvo> ${CMAKE_SOURCE_DIR}/docs/scene-reference.md)

@@ -87,6 +87,9 @@ class Simulation {
   /// `write_final` is false, as after a divergence), then calls every plugin's finish();
   /// idempotent.
   void finish(bool write_final = true);
+  /// Wall seconds spent in each stage so far (index: Stage). On CUDA, asynchronous work
+  /// is counted in the stage that waits for it.
+  const double* stage_seconds() const { return stage_seconds_; }
   /// Number of outputs written so far (the initial state included).
   std::int64_t outputs_written() const { return outputs_written_; }
 
@@ -116,6 +119,7 @@ class Simulation {
   double next_output_ = 0.0;
   double last_output_time_ = -1.0;
   std::int64_t outputs_written_ = 0;
+  double stage_seconds_[stage_count] = {};
   bool initialised_ = false;
   bool finished_ = false;
 };
