@@ -68,7 +68,7 @@ class VtkWriter final : public Plugin {
   static void declare(Schema& s) {
     s.string("file", "particles", "base name: writes NAME.pvd and NAME_000000.vtp, ...");
     s.choice("compression", {"lz4", "zlib", "none"}, "lz4",
-             "compression of the binary data: lz4 (fast), zlib (smaller, about 20x slower), none");
+             "compression of the binary data: lz4 (fast), zlib (smaller, over 10x slower), none");
   }
 
   explicit VtkWriter(const Parameters& p)
