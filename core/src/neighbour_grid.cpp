@@ -43,8 +43,9 @@ NeighbourGrid::NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max,
     dims_[axis] = int(n);
     cells *= std::int64_t(n);
   }
-  cell_start_.resize(backend, Index(cells + 1));
-  backend.fill_zero(cell_start_.data(), std::size_t(cells + 1) * sizeof(Index));
+  // cells + 1 bin starts plus the end: the last bin holds non-finite positions.
+  cell_start_.resize(backend, Index(cells + 2));
+  backend.fill_zero(cell_start_.data(), std::size_t(cells + 2) * sizeof(Index));
 }
 
 GridView NeighbourGrid::view() const {
@@ -59,16 +60,20 @@ void NeighbourGrid::build(ParticleSet& particles) {
   cells_.resize(*backend_, n);
   order_.resize(*backend_, n);
   const View<const Vec3> x = particles.field<Vec3>("position");
-  const Index bad = SOLVO_RUN_KERNEL(*backend_, compute_cells, view(), x, cells_.data());
-  if (bad < n) {
-    const Vec3 p = particles.download<Vec3>("position")[bad];
-    const std::int32_t id = particles.download<std::int32_t>("id")[bad];
-    throw Error("neighbour grid: particle " + std::to_string(bad) + " (id " + std::to_string(id) +
-                ") has a non-finite position " + format(p));
-  }
+  const auto cells = std::uint32_t(cell_count());
+  // Non-finite positions get the extra bin `cells` and sort to the end: one bin count
+  // read back after the whole build is queued tells whether there are any.
+  SOLVO_RUN_KERNEL(*backend_, compute_cells, view(), x, cells, cells_.data());
   SOLVO_RUN_KERNEL(*backend_, sort_by_cell, View<const std::uint32_t>{cells_.data(), n},
-                   std::uint32_t(cell_count()), cell_start_.data(), order_.data());
+                   cells + 1, cell_start_.data(), order_.data());
   particles.reorder(order_.view());
+  const Index finite = cell_start_.at(Index(cells));
+  if (finite < n) {
+    const Vec3 p = particles.download<Vec3>("position")[finite];
+    const std::int32_t id = particles.download<std::int32_t>("id")[finite];
+    throw Error("neighbour grid: particle " + std::to_string(order_.at(finite)) + " (id " +
+                std::to_string(id) + ") has a non-finite position " + format(p));
+  }
 }
 
 }  // namespace solvo

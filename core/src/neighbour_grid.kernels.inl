@@ -3,19 +3,13 @@
 
 SOLVO_KERNELS_BEGIN
 
-Index compute_cells(Backend& b, GridView grid, View<const Vec3> x, std::uint32_t* cells) {
+void compute_cells(Backend& b, GridView grid, View<const Vec3> x, std::uint32_t invalid,
+                   std::uint32_t* cells) {
   const Vec3* pos = x.data;
-  const Index n = x.size;
-  // One fused pass: the map writes the cell and reports non-finite positions. Both
-  // backends evaluate the map exactly once per index.
-  return transform_reduce(
-      b, n, n,
-      SOLVO_LAMBDA(Index i) {
-        const Vec3 p = pos[i];
-        cells[i] = grid.cell_of(p);
-        return isfinite(p) ? n : i;
-      },
-      Min{});
+  parallel_for(b, x.size, SOLVO_LAMBDA(Index i) {
+    const Vec3 p = pos[i];
+    cells[i] = isfinite(p) ? grid.cell_of(p) : invalid;
+  });
 }
 
 void sort_by_cell(Backend& b, View<const std::uint32_t> cells, std::uint32_t cell_count,

@@ -5,10 +5,12 @@
 #include "solvo/kernel.hpp"
 #include "solvo/neighbour_grid.hpp"
 
-/// cells[i] = grid cell of x[i]; returns the first index with a non-finite position, or
-/// x.size when all are finite.
-SOLVO_DECLARE_KERNEL(Index, compute_cells,
-                     (Backend & b, GridView grid, View<const Vec3> x, std::uint32_t* cells))
+/// cells[i] = grid cell of x[i], or `invalid` (one past the last cell) when x[i] is not
+/// finite, so that such particles sort to the end where build() finds them without a
+/// separate pass.
+SOLVO_DECLARE_KERNEL(void, compute_cells,
+                     (Backend & b, GridView grid, View<const Vec3> x, std::uint32_t invalid,
+                      std::uint32_t* cells))
 /// Stable counting sort of indices by cell: order lists particle indices cell by cell,
 /// cell_start (cells + 1 entries) where each cell's run begins.
 SOLVO_DECLARE_KERNEL(void, sort_by_cell,

@@ -27,7 +27,7 @@ struct GridView {
   Real inv_cell;  ///< 1 / cell size
   Real radius2;   ///< squared support radius
   int nx, ny, nz;
-  const Index* cell_start;  ///< nx*ny*nz + 1 offsets into the sorted particles
+  const Index* cell_start;  ///< offsets into the sorted particles; cell c is [start[c], start[c+1])
 
   SOLVO_HD static int axis_cell(Real coord, Real origin_axis, Real inv, int n) {
     // Clamping before the cast keeps huge values from overflowing it; a NaN fails the
@@ -76,7 +76,7 @@ SOLVO_HD SOLVO_INLINE void for_each_neighbour(const GridView& g, const Vec3* x, 
 class NeighbourGrid {
  public:
   /// Largest number of cells a grid may have.
-  static constexpr std::int64_t max_cells = std::int64_t(1) << 30;
+  static constexpr std::int64_t max_cells = (std::int64_t(1) << 30) - 2;
 
   /// Throws when the radius is not positive and finite, the domain is empty or
   /// inverted, or the domain would need more than max_cells cells of size h.
