@@ -15,7 +15,7 @@ YamlSource::YamlSource(const YAML::Node& block, const std::string& file, const s
   for (auto it = block.begin(); it != block.end(); ++it) {
     const std::string key = it->first.Scalar();
     if (skip.count(key)) continue;
-    const YAML::Node& value = it->second;
+    const YAML::Node value = it->second;  // a copy: the iterator yields a temporary pair
     SourceValue v;
     const std::string full = path.empty() ? key : path + "." + key;
     auto o = overridden.find(full);
