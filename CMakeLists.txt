@@ -28,6 +28,7 @@ endif()
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SolvoCompilerSettings)
+include(SolvoDependencies)
 include(SolvoKernels)
 include(SolvoPlugin)
 

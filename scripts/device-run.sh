@@ -31,4 +31,13 @@ for t in test_core_backend test_gravity_box; do
 done
 "$bin/bench_neighbours" --backend cuda --out "$out/bench_neighbours_cuda.json" | tee "$out/bench.txt"
 "$bin/bench_neighbours" --backend openmp --out "$out/bench_neighbours_openmp.json" | tee -a "$out/bench.txt"
+# The whole command on the GPU: the default scene with --backend cuda (carried build only).
+if [ -x .device/bin/solvo ] && [ "$bin" = .device/bin ]; then
+  for backend in cuda openmp; do
+    echo "== solvo run bouncing_block --backend $backend"
+    .device/bin/solvo run data/scenes/bouncing_block.yaml --backend "$backend" --quiet \
+      --out "$out/run-$backend" 2>&1 | tail -2 | tee -a "$out/run.txt"
+  done
+  rm -rf "$out"/run-*
+fi
 exit $status

@@ -1,15 +1,7 @@
 # Tests. Backend-generic tests are built once and registered once per backend:
 #   <name>[openmp1] (the reference, one thread), <name>[openmp] (all threads) and, when
 #   CUDA is compiled in, <name>[cuda], which reports itself skipped where there is no GPU.
-# Catch2 from Debian; where only a compiler is at hand (the GPU machine), the single
-# header can be given with -DSOLVO_CATCH2_INCLUDE_DIR=<dir holding catch2/catch.hpp>.
-set(SOLVO_CATCH2_INCLUDE_DIR "" CACHE PATH "Folder with catch2/catch.hpp, if Catch2 is not installed")
-if(SOLVO_CATCH2_INCLUDE_DIR)
-  add_library(Catch2::Catch2 INTERFACE IMPORTED)
-  target_include_directories(Catch2::Catch2 INTERFACE ${SOLVO_CATCH2_INCLUDE_DIR})
-else()
-  find_package(Catch2 2 REQUIRED)
-endif()
+solvo_header_only_dependency(Catch2::Catch2 SOLVO_CATCH2_INCLUDE_DIR catch2/catch.hpp Catch2 2)
 
 add_library(solvo_test_main OBJECT support/main.cpp)
 target_link_libraries(solvo_test_main PUBLIC solvo_core Catch2::Catch2)

@@ -17,7 +17,8 @@ std::string type_text(const ParamSpec& s) {
 
 std::string escape(const std::string& text) {
   std::string out;
-  for (char c : text) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '|' ? "\\|" : std::string(1, c);
+  for (char c : text)
+    out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '|' ? "\\|" : std::string(1, c);
   return out;
 }
 
@@ -29,7 +30,7 @@ void table(std::ostream& out, const Schema& schema) {
   out << "| key | type | default | unit | range | meaning |\n|---|---|---|---|---|---|\n";
   for (const auto& s : schema.specs()) {
     out << "| `" << s.key << "` | " << type_text(s) << " | "
-        << (!s.default_text        ? std::string("**required**")
+        << (!s.default_text           ? std::string("**required**")
             : s.default_text->empty() ? std::string("`\"\"`")
                                       : "`" + *s.default_text + "`")
         << " | " << s.unit << " | " << s.range_text() << " | " << escape(s.doc)

@@ -81,9 +81,9 @@ int run_scene(const RunOptions& o) {
       sim.particles().size(), sim.outputs_written(), folder);
   std::string split;
   for (int st = 0; st < stage_count; ++st)
-    split += fmt::format("{}{} {:.3f} s ({:.1f} %)", st ? ", " : "", to_string(Stage(st)),
-                         sim.stage_seconds()[st],
-                         100 * sim.stage_seconds()[st] / std::max(wall, 1e-12));
+    split +=
+        fmt::format("{}{} {:.3f} s ({:.1f} %)", st ? ", " : "", to_string(Stage(st)),
+                    sim.stage_seconds()[st], 100 * sim.stage_seconds()[st] / std::max(wall, 1e-12));
   spdlog::info("time by stage: {}", split);
   return exit_ok;
 }

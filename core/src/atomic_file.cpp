@@ -8,6 +8,14 @@
 
 namespace solvo {
 
+std::string plain_file_name(const Parameters& p, const std::string& key) {
+  const std::string& name = p.string(key);
+  if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..")
+    throw Error(p.owner() + ": '" + key + "' must be a plain file name, got '" + name + "' (" +
+                p.location(key) + ")");
+  return name;
+}
+
 void replace_file(const std::string& from, const std::string& to) {
   if (std::rename(from.c_str(), to.c_str()) != 0)
     throw Error("cannot rename '" + from + "' to '" + to + "': " + std::strerror(errno));

@@ -64,8 +64,8 @@ void NeighbourGrid::build(ParticleSet& particles) {
   // Non-finite positions get the extra bin `cells` and sort to the end: one bin count
   // read back after the whole build is queued tells whether there are any.
   SOLVO_RUN_KERNEL(*backend_, compute_cells, view(), x, cells, cells_.data());
-  SOLVO_RUN_KERNEL(*backend_, sort_by_cell, View<const std::uint32_t>{cells_.data(), n},
-                   cells + 1, cell_start_.data(), order_.data());
+  SOLVO_RUN_KERNEL(*backend_, sort_by_cell, View<const std::uint32_t>{cells_.data(), n}, cells + 1,
+                   cell_start_.data(), order_.data());
   particles.reorder(order_.view());
   const Index finite = cell_start_.at(Index(cells));
   if (finite < n) {

@@ -10,8 +10,8 @@ TEST_CASE("drag decays velocities exponentially and exports speed") {
   solvo::load_plugin_library(DRAG_LIBRARY);
   const auto& info = solvo::Registry::instance().get(solvo::PluginKind::phenomenon, "drag");
   solvo::Diagnostics errors;
-  const auto params =
-      solvo::Parameters::bind("drag", info.schema, solvo::MapSource({{"relaxation_time", "0.5"}}), errors);
+  const auto params = solvo::Parameters::bind(
+      "drag", info.schema, solvo::MapSource({{"relaxation_time", "0.5"}}), errors);
   REQUIRE(errors.empty());
 
   auto backend = solvo::make_backend("openmp");
@@ -38,6 +38,7 @@ TEST_CASE("a negative relaxation time is rejected by the declaration") {
   solvo::load_plugin_library(DRAG_LIBRARY);
   const auto& info = solvo::Registry::instance().get(solvo::PluginKind::phenomenon, "drag");
   solvo::Diagnostics errors;
-  solvo::Parameters::bind("drag", info.schema, solvo::MapSource({{"relaxation_time", "-1"}}), errors);
+  solvo::Parameters::bind("drag", info.schema, solvo::MapSource({{"relaxation_time", "-1"}}),
+                          errors);
   REQUIRE_THAT(errors.str(), Catch::Contains("out of range (0, inf)"));
 }

@@ -78,11 +78,7 @@ class Hdf5Writer final : public Plugin {
   }
 
   explicit Hdf5Writer(const Parameters& p)
-      : name_(p.string("file")), compression_(int(p.integer("compression"))) {
-    if (name_.empty() || name_.find('/') != std::string::npos)
-      throw Error("hdf5 writer: 'file' must be a plain file name, got '" + name_ + "' (" +
-                  p.location("file") + ")");
-  }
+      : name_(plain_file_name(p, "file")), compression_(int(p.integer("compression"))) {}
 
   ~Hdf5Writer() override { close(); }
 

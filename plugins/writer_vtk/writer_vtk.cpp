@@ -8,13 +8,13 @@
 #include <vtkFieldData.h>
 #include <vtkFloatArray.h>
 #include <vtkIntArray.h>
+#include <vtkLZ4DataCompressor.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 #include <vtkXMLPolyDataWriter.h>
-#include <vtkLZ4DataCompressor.h>
 #include <vtkZLibDataCompressor.h>
 
 #include <cstdio>
@@ -72,11 +72,7 @@ class VtkWriter final : public Plugin {
   }
 
   explicit VtkWriter(const Parameters& p)
-      : name_(p.string("file")), compression_(p.string("compression")) {
-    if (name_.empty() || name_.find('/') != std::string::npos)
-      throw Error("vtk writer: 'file' must be a plain file name, got '" + name_ + "' (" +
-                  p.location("file") + ")");
-  }
+      : name_(plain_file_name(p, "file")), compression_(p.string("compression")) {}
 
   void setup(Simulation& sim) override {
     folder_ = sim.run_info().output_folder;

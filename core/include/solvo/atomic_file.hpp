@@ -3,7 +3,13 @@
 // rename over <path> (atomic on POSIX file systems).
 #include <string>
 
+#include "solvo/parameters.hpp"
+
 namespace solvo {
+
+/// The value of string parameter `key` as a plain file name (no folder, not empty), for
+/// writers that put their files in the run's output folder; an error names the key.
+std::string plain_file_name(const Parameters& p, const std::string& key);
 
 /// Writes `contents` to `path` atomically; throws Error naming the file on failure.
 void write_file_atomically(const std::string& path, const std::string& contents);
