@@ -27,6 +27,7 @@ int run_scene(const RunOptions& o) {
   const int threads = o.threads >= 0 ? o.threads : scene.threads;
   auto backend = make_backend(backend_name, BackendOptions{threads, 0});
   const std::string folder = o.out.empty() ? scene.output_folder : o.out;
+  const bool folder_existed = std::filesystem::exists(folder);
   std::filesystem::create_directories(folder);
 
   Simulation sim(*backend, scene.time);
@@ -38,7 +39,14 @@ int run_scene(const RunOptions& o) {
   }
   spdlog::info("scene {} on {}", o.scene, backend->description());
   if (!writes) spdlog::warn("the scene has no writers: nothing will be written");
-  sim.initialise();
+  try {
+    sim.initialise();
+  } catch (const Error& e) {
+    // Set-up checks that need the whole scene (a fluid block outside its container, say):
+    // bad input, and no half-written output is left behind.
+    if (!folder_existed) std::filesystem::remove_all(folder);
+    throw InputError({{o.scene, e.what()}}, e.what());
+  }
   spdlog::info("{} particles, t = 0 .. {} s, output to {}", sim.particles().size(),
                scene.time.end_time, folder);
 

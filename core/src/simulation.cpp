@@ -1,5 +1,6 @@
 #include "solvo/simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -62,18 +63,24 @@ void Simulation::limit_time_step(const std::string& who,
   limits_.push_back({who, std::move(limit)});
 }
 
-NeighbourGrid& Simulation::use_neighbour_grid(Vec3 domain_min, Vec3 domain_max,
-                                              Real support_radius) {
-  if (grid_) {
-    const Vec3 lo = grid_->domain_min(), hi = grid_->domain_max();
-    if (norm2(lo - domain_min) > 0 || norm2(hi - domain_max) > 0)
-      throw Error("simulation: plugins ask for neighbour grids over different domains");
-    if (support_radius <= grid_->support_radius()) return *grid_;
-  }
-  grid_ = std::make_unique<NeighbourGrid>(*backend_, domain_min, domain_max, support_radius);
-  if (stages_[int(Stage::neighbours)].empty())
-    schedule(Stage::neighbours, "neighbour grid",
-             [](Simulation& s) { s.grid_->build(s.particles_); });
+void Simulation::request_neighbours(Real support_radius) {
+  if (!(support_radius > 0))
+    throw Error("simulation: a neighbour search needs a positive support radius");
+  requested_radius_ = std::max(requested_radius_, support_radius);
+}
+
+void Simulation::set_domain(Vec3 lo, Vec3 hi, const std::string& who) {
+  if (has_domain_ && (norm2(lo - domain_min_) > 0 || norm2(hi - domain_max_) > 0))
+    throw Error("simulation: '" + who + "' sets a domain that differs from the one '" +
+                domain_owner_ + "' set");
+  has_domain_ = true;
+  domain_min_ = lo;
+  domain_max_ = hi;
+  domain_owner_ = who;
+}
+
+NeighbourGrid& Simulation::grid() {
+  if (!grid_) throw Error("simulation: no plugin asked for a neighbour search");
   return *grid_;
 }
 
@@ -86,8 +93,18 @@ bool Simulation::finished() const {
 void Simulation::initialise() {
   if (initialised_) return;
   for (auto& [name, plugin] : plugins_) plugin->setup(*this);
+  if (requested_radius_ > 0) {
+    if (!has_domain_)
+      throw Error(
+          "simulation: plugins need a neighbour search, but none set the domain "
+          "(a boundary plugin sets it from its container)");
+    grid_ = std::make_unique<NeighbourGrid>(*backend_, domain_min_, domain_max_, requested_radius_);
+    stages_[int(Stage::neighbours)].insert(
+        stages_[int(Stage::neighbours)].begin(),
+        Scheduled{"neighbour grid", [](Simulation& s) { s.grid_->build(s.particles_); }});
+    run_stage(Stage::neighbours);  // so that the initial output sees sorted, ready particles
+  }
   initialised_ = true;
-  if (grid_) grid_->build(particles_);
   next_output_ = 0.0;
   write_output();
 }

@@ -10,9 +10,12 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <typeindex>
+#include <typeinfo>
 #include <vector>
 
 #include "solvo/backend.hpp"
@@ -70,11 +73,35 @@ class Simulation {
   /// Adds a bound on the time step (CFL, force condition, ...), evaluated every step.
   void limit_time_step(const std::string& who, std::function<double(const Simulation&)> limit);
 
-  /// Requests the neighbour grid; the neighbours stage rebuilds it every step (sorting the
-  /// particle set). Requests must agree on the domain; the largest radius wins.
-  NeighbourGrid& use_neighbour_grid(Vec3 domain_min, Vec3 domain_max, Real support_radius);
-  /// The grid, or nullptr when no plugin asked for one.
+  /// Asks for neighbour search within `support_radius` (the largest request wins). The grid
+  /// is created at the end of initialise(), over the domain a plugin set, and rebuilt in the
+  /// neighbours stage every step (which sorts the particle set).
+  void request_neighbours(Real support_radius);
+  /// Sets the simulation domain (the container). A second, different domain is an error.
+  void set_domain(Vec3 domain_min, Vec3 domain_max, const std::string& who);
+  bool has_domain() const { return has_domain_; }
+  Vec3 domain_min() const { return domain_min_; }
+  Vec3 domain_max() const { return domain_max_; }
+  /// The fluid's initial particle spacing, for plugins that sample at the same resolution
+  /// (boundaries); 0 until a fluid plugin sets it.
+  double particle_spacing() const { return particle_spacing_; }
+  void set_particle_spacing(double spacing) { particle_spacing_ = spacing; }
+  /// Facts one plugin publishes for others, by type (e.g. the fluid's SPH settings, which
+  /// boundary and dissolution plugins must use too). share() replaces; shared() is null
+  /// when nobody published a T.
+  template <class T>
+  void share(const T& value) {
+    shared_[std::type_index(typeid(T))] = std::make_shared<T>(value);
+  }
+  template <class T>
+  const T* shared() const {
+    auto it = shared_.find(std::type_index(typeid(T)));
+    return it == shared_.end() ? nullptr : static_cast<const T*>(it->second.get());
+  }
+  /// The grid after initialise(), or nullptr when no plugin asked for one.
   NeighbourGrid* neighbour_grid() { return grid_.get(); }
+  /// The grid; an error when no plugin asked for neighbours.
+  NeighbourGrid& grid();
 
   /// Sets up every plugin in order and writes the initial output.
   void initialise();
@@ -113,6 +140,12 @@ class Simulation {
   std::vector<Scheduled> stages_[stage_count];
   std::vector<Limit> limits_;
   std::unique_ptr<NeighbourGrid> grid_;
+  std::map<std::type_index, std::shared_ptr<void>> shared_;
+  Real requested_radius_ = 0;
+  double particle_spacing_ = 0;
+  bool has_domain_ = false;
+  Vec3 domain_min_{}, domain_max_{};
+  std::string domain_owner_;
   double time_ = 0.0;
   double dt_ = 0.0;
   std::int64_t step_ = 0;

@@ -1,0 +1,18 @@
+# Dam break: a 0.4 x 0.8 x 0.4 m water column collapses in a 1.6 x 1 x 0.4 m tank.
+# 20 x 40 x 20 = 16 000 fluid particles at 2 cm (wcsph + akinci2012 walls).
+time:
+  end: 1.5
+  dt_max: 1.0e-3
+  output_interval: 0.02
+fluid:
+  plugin: wcsph
+  spacing: 0.02
+  block_min: [0, 0, 0]
+  block_max: [0.4, 0.8, 0.4]
+boundary:
+  plugin: akinci2012
+  box_min: [0, 0, 0]
+  box_max: [1.6, 1.0, 0.4]
+writers:
+  - plugin: hdf5
+  - plugin: vtk

@@ -1,0 +1,65 @@
+#include "akinci_kernels.hpp"
+#include "solvo/phase.hpp"
+#include "solvo/sph/kernels.hpp"
+
+SOLVO_KERNELS_BEGIN
+
+namespace {
+template <class Kernel>
+struct Psi {
+  GridView grid;
+  akinci::BoundaryViews v;
+  Real rest_density;
+  Kernel W;
+  SOLVO_HD void operator()(Index b) const {
+    if (v.phase[b] != phase::boundary) return;
+    Real sum = 0;
+    const akinci::BoundaryViews bv = v;
+    const Kernel w = W;
+    for_each_neighbour(grid, bv.x, bv.x[b], [&](Index k, Vec3, Real r2) {
+      if (bv.phase[k] == phase::boundary) sum += w.W(r2);
+    });
+    v.psi_out[b] = rest_density / sum;  // sum > 0: the particle itself contributes
+  }
+};
+
+template <class Gradient>
+struct Reaction {
+  GridView grid;
+  akinci::BoundaryViews v;
+  Gradient G;
+  SOLVO_HD void operator()(Index b) const {
+    if (v.phase[b] != phase::boundary) return;
+    const akinci::BoundaryViews bv = v;
+    const Gradient g = G;
+    const Vec3 xb = bv.x[b];
+    Vec3 f{0, 0, 0};
+    for_each_neighbour(grid, bv.x, xb, [&](Index i, Vec3 xbi, Real r2) {
+      if (bv.phase[i] != phase::fluid) return;
+      const Real rho = bv.density[i];
+      // grad_i W(x_i - x_b) = -grad W(x_b - x_i).
+      const Vec3 grad_i = -g.grad(xbi, sqrt(r2));
+      f += (bv.mass[i] * bv.mass[b] * bv.pressure[i] / (rho * rho)) * grad_i;
+    });
+    bv.force[b] = f;
+  }
+};
+}  // namespace
+
+void akinci_psi(Backend& b, GridView grid, akinci::BoundaryViews v, Real rest_density, Real h,
+                akinci::KernelKind kernel) {
+  if (kernel == akinci::KernelKind::muller)
+    parallel_for(b, v.n, Psi<sph::Poly6>{grid, v, rest_density, sph::Poly6(h)});
+  else
+    parallel_for(b, v.n, Psi<sph::CubicSpline>{grid, v, rest_density, sph::CubicSpline(h)});
+}
+
+void akinci_reaction(Backend& b, GridView grid, akinci::BoundaryViews v, Real h,
+                     akinci::KernelKind kernel) {
+  if (kernel == akinci::KernelKind::muller)
+    parallel_for(b, v.n, Reaction<sph::SpikyGradient>{grid, v, sph::SpikyGradient(h)});
+  else
+    parallel_for(b, v.n, Reaction<sph::CubicSpline>{grid, v, sph::CubicSpline(h)});
+}
+
+SOLVO_KERNELS_END

@@ -1,0 +1,141 @@
+// akinci2012: a box container sampled with boundary particles (Akinci et al. 2012,
+// "Versatile rigid-fluid coupling for incompressible SPH"). Each boundary particle carries
+// Psi_b = rho0 V_b with V_b = 1 / sum_k W_bk over boundary neighbours (eq. 4-5), stored in
+// its `mass` column, so that fluid sums treat walls of any sampling density correctly; the
+// fluid solver adds the boundary pressure (eq. 10) and friction (eq. 11) terms. The force the
+// fluid exerts on each boundary particle is stored in `boundary_force`, for rigid coupling.
+//
+// Walls: `layers` layers of particles outside [box_min, box_max] at the fluid's spacing,
+// offset by half a spacing like the fluid's lattice; the top is open by default, with room
+// above it (one box height) before particles count as having left the domain.
+#include <sstream>
+#include <vector>
+
+#include "akinci_kernels.hpp"
+#include "solvo/phase.hpp"
+#include "solvo/registry.hpp"
+#include "solvo/simulation.hpp"
+
+namespace solvo::akinci {
+
+class Akinci2012 final : public Plugin {
+ public:
+  static constexpr const char* doc =
+      "box container of boundary particles with Akinci 2012 volumes and reaction forces";
+
+  static void declare(Schema& s) {
+    s.vec3("box_min", std::nullopt, "m", "inner lower corner of the container");
+    s.vec3("box_max", std::nullopt, "m", "inner upper corner of the container");
+    s.integer("layers", 2, "layers of boundary particles in each wall").range(1, 8);
+    s.real("spacing", 0.0, "m", "boundary particle spacing; 0: the fluid's").at_least(0);
+    s.real("friction", 0.0, "1", "Akinci 2012 friction coefficient sigma; 0: free slip")
+        .range(0, 10);
+    s.boolean("open_top", true, "leave the container open at the top (no lid)");
+  }
+
+  explicit Akinci2012(const Parameters& p)
+      : lo_(p.vec3("box_min")),
+        hi_(p.vec3("box_max")),
+        layers_(int(p.integer("layers"))),
+        spacing_(p.real("spacing")),
+        friction_(Real(p.real("friction"))),
+        open_top_(p.boolean("open_top")) {
+    for (int a = 0; a < 3; ++a)
+      if (!(at(lo_, a) < at(hi_, a)))
+        throw Error("akinci2012: box_min must lie below box_max on every axis (" +
+                    p.location("box_min") + ")");
+  }
+
+  void setup(Simulation& sim) override {
+    const double d = spacing_ > 0 ? spacing_ : sim.particle_spacing();
+    if (!(d > 0))
+      throw Error("akinci2012: no spacing given and no fluid plugin set one (give 'spacing')");
+    const sph::Settings* sph = sim.shared<sph::Settings>();
+    if (!sph)
+      throw Error("akinci2012: needs a fluid plugin (fluid: {plugin: wcsph, ...}) before it");
+    settings_ = *sph;
+    ParticleSet& ps = sim.particles();
+    ps.add_field<Vec3>("boundary_force", "N", true, "force of the fluid on a boundary particle");
+    check_fluid_inside(ps);
+    const std::vector<Vec3> walls = sample_walls(d);
+    const Index first = ps.append(Index(walls.size()));
+    ps.upload("position", walls, first);
+    ps.upload("phase", std::vector<std::int32_t>(walls.size(), phase::boundary), first);
+    ps.upload("boundary_viscosity", std::vector<Real>(walls.size(), friction_), first);
+    const Real t = Real(layers_ * d);
+    Vec3 dom_hi = hi_ + Vec3{t, t, t};
+    if (open_top_) dom_hi.y = hi_.y + (hi_.y - lo_.y);
+    sim.set_domain(lo_ - Vec3{t, t, t}, dom_hi, "akinci2012");
+    sim.request_neighbours(settings_.support_radius);
+
+    // Static walls: Psi once the first grid exists (before the initial output).
+    sim.schedule(Stage::neighbours, "akinci2012", [this](Simulation& s) {
+      if (psi_ready_) return;
+      SOLVO_RUN_KERNEL(s.backend(), akinci_psi, s.grid().view(), views(s), settings_.rest_density,
+                       settings_.support_radius, settings_.kernel);
+      psi_ready_ = true;
+    });
+    sim.schedule(Stage::forces, "akinci2012", [this](Simulation& s) {
+      SOLVO_RUN_KERNEL(s.backend(), akinci_reaction, s.grid().view(), views(s),
+                       settings_.support_radius, settings_.kernel);
+    });
+  }
+
+ private:
+  std::vector<Vec3> sample_walls(double d) const {
+    std::vector<Vec3> out;
+    int n[3];
+    for (int a = 0; a < 3; ++a)
+      n[a] = std::max(1, int(std::floor((double(at(hi_, a)) - double(at(lo_, a))) / d + 1e-4)));
+    const int L = layers_;
+    for (int k = -L; k < n[2] + L; ++k)
+      for (int j = -L; j < n[1] + (open_top_ ? 0 : L); ++j)
+        for (int i = -L; i < n[0] + L; ++i) {
+          const bool inside = i >= 0 && i < n[0] && j >= 0 && j < n[1] && k >= 0 && k < n[2];
+          if (inside) continue;
+          out.push_back(lo_ + Vec3{Real((i + 0.5) * d), Real((j + 0.5) * d), Real((k + 0.5) * d)});
+        }
+    return out;
+  }
+
+  void check_fluid_inside(const ParticleSet& ps) const {
+    const auto x = ps.download<Vec3>("position");
+    const auto phase = ps.download<std::int32_t>("phase");
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (phase[i] != phase::fluid) continue;
+      for (int a = 0; a < 3; ++a)
+        if (at(x[i], a) < at(lo_, a) || at(x[i], a) > at(hi_, a)) {
+          std::ostringstream m;
+          m << "akinci2012: fluid particle at [" << x[i].x << ", " << x[i].y << ", " << x[i].z
+            << "] lies outside the container box_min .. box_max: the fluid block must lie "
+               "inside it (it would overlap the walls)";
+          throw Error(m.str());
+        }
+    }
+  }
+
+  BoundaryViews views(Simulation& s) const {
+    ParticleSet& ps = s.particles();
+    Real* mass = ps.field<Real>("mass").data;
+    return BoundaryViews{ps.field<Vec3>("position").data,
+                         ps.field<std::int32_t>("phase").data,
+                         mass,
+                         mass,
+                         ps.field<Real>("density").data,
+                         ps.field<Real>("pressure").data,
+                         ps.field<Vec3>("boundary_force").data,
+                         ps.size()};
+  }
+
+  Vec3 lo_, hi_;
+  int layers_;
+  double spacing_;
+  Real friction_;
+  bool open_top_;
+  sph::Settings settings_{};
+  bool psi_ready_ = false;
+};
+
+}  // namespace solvo::akinci
+
+SOLVO_REGISTER_PLUGIN(boundary, akinci2012, solvo::akinci::Akinci2012)

@@ -1,0 +1,224 @@
+// wcsph: weakly compressible SPH (Becker & Teschner 2007) with the Müller 2003 kernels
+// (poly6 density, spiky pressure gradient, viscosity Laplacian) or the Monaghan 1992 cubic
+// spline, the Tait equation of state, artificial (Monaghan 1992) or laminar viscosity,
+// symplectic Euler steps bounded by CFL and force conditions, and a divergence guard.
+// Boundary particles (phase 1, from a boundary plugin) enter every sum through their
+// Akinci 2012 Psi_b, stored in their `mass` column.
+//
+// Particle mass: m = rho0 / sum_j W(x_i - x_j) over a perfect lattice of the initial
+// spacing, so that the initial block is at rest density (not rho0 d^3, which is off by the
+// kernel's lattice sum, several per cent for poly6 at h = 2d).
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+#include "solvo/phase.hpp"
+#include "solvo/registry.hpp"
+#include "solvo/simulation.hpp"
+#include "solvo/sph/kernels.hpp"
+#include "solvo/sph/settings.hpp"
+#include "wcsph_kernels.hpp"
+
+namespace solvo::wcsph {
+
+namespace {
+
+/// sum_j W(x_j) over the points of a cubic lattice of spacing d around the origin.
+template <class Kernel>
+double lattice_sum(const Kernel& W, double d, double h) {
+  const int reach = int(std::ceil(h / d));
+  double sum = 0;
+  for (int i = -reach; i <= reach; ++i)
+    for (int j = -reach; j <= reach; ++j)
+      for (int k = -reach; k <= reach; ++k) sum += W.W(Real(d * d * (i * i + j * j + k * k)));
+  return sum;
+}
+
+std::string text(Vec3 v) {
+  std::ostringstream s;
+  s << '[' << v.x << ", " << v.y << ", " << v.z << ']';
+  return s.str();
+}
+
+}  // namespace
+
+class Wcsph final : public Plugin {
+ public:
+  static constexpr const char* doc =
+      "weakly compressible SPH (Becker & Teschner 2007) with Müller 2003 kernels";
+
+  static void declare(Schema& s) {
+    s.real("rest_density", 1000.0, "kg/m^3", "rest density rho0 of the fluid").positive();
+    s.real("spacing", std::nullopt, "m", "initial particle spacing d").positive();
+    s.real("support_factor", 2.0, "1", "support radius h in units of the spacing").range(1.2, 4);
+    s.real("speed_of_sound", 0.0, "m/s",
+           "numerical speed of sound c; 0: 10 sqrt(2 |g| H) for the initial fluid height H "
+           "(density errors of about 1 %)")
+        .at_least(0);
+    s.real("gamma", 7.0, "1", "Tait exponent").range(1, 7);
+    s.choice("kernel", {"muller", "cubic_spline"}, "muller",
+             "muller: poly6 density, spiky gradient (the paper's); cubic_spline: Monaghan 1992");
+    s.choice("viscosity_model", {"artificial", "laminar"}, "artificial",
+             "artificial: Monaghan 1992 with alpha; laminar: Müller 2003 with viscosity");
+    s.real("alpha", 0.02, "1", "artificial viscosity coefficient").range(0, 1);
+    s.real("viscosity", 1e-6, "m^2/s", "kinematic viscosity of the laminar model").at_least(0);
+    s.vec3("gravity", std::array<double, 3>{0, -9.81, 0}, "m/s^2", "gravitational acceleration");
+    s.real("cfl", 0.4, "1", "Courant number: dt <= cfl h / (c + |v|max)").range(0.01, 1);
+    s.vec3("block_min", std::nullopt, "m", "lower corner of the initial block of fluid");
+    s.vec3("block_max", std::nullopt, "m", "upper corner of the initial block of fluid");
+  }
+
+  explicit Wcsph(const Parameters& p)
+      : spacing_(p.real("spacing")),
+        block_min_(p.vec3("block_min")),
+        block_max_(p.vec3("block_max")),
+        cfl_(p.real("cfl")) {
+    for (int a = 0; a < 3; ++a)
+      if (!(at(block_min_, a) < at(block_max_, a)))
+        throw Error("wcsph: block_min must lie below block_max on every axis (" +
+                    p.location("block_min") + ")");
+    const double h = spacing_ * p.real("support_factor");
+    params_.h = Real(h);
+    params_.rest_density = Real(p.real("rest_density"));
+    params_.gamma = Real(p.real("gamma"));
+    params_.alpha = Real(p.real("alpha"));
+    params_.nu = Real(p.real("viscosity"));
+    params_.gravity = p.vec3("gravity");
+    params_.kernel = p.string("kernel") == "muller" ? KernelKind::muller : KernelKind::cubic_spline;
+    params_.viscosity = p.string("viscosity_model") == "laminar" ? ViscosityKind::laminar
+                                                                 : ViscosityKind::artificial;
+    double c = p.real("speed_of_sound");
+    if (c == 0) {
+      const double g = norm(params_.gravity);
+      const double height = double(block_max_.y) - double(block_min_.y);
+      c = 10.0 * std::sqrt(2.0 * std::max(g, 1e-12) * height);
+      if (g == 0)
+        throw Error("wcsph: without gravity, give speed_of_sound explicitly (" +
+                    p.location("speed_of_sound") + ")");
+    }
+    params_.sound_speed = Real(c);
+    params_.stiffness = Real(params_.rest_density * c * c / params_.gamma);
+    const double sum = params_.kernel == KernelKind::muller
+                           ? lattice_sum(sph::Poly6(Real(h)), spacing_, h)
+                           : lattice_sum(sph::CubicSpline(Real(h)), spacing_, h);
+    mass_ = double(params_.rest_density) / sum;
+    double count = 1;
+    for (int a = 0; a < 3; ++a) count *= lattice_count(a);
+    if (count > double(max_particles))
+      throw Error("wcsph: the fluid block holds " + std::to_string(count) +
+                  " particles at this spacing (" + p.location("spacing") + ")");
+  }
+
+  void setup(Simulation& sim) override {
+    ParticleSet& ps = sim.particles();
+    ps.add_field<Real>("mass", "kg", true, "particle mass (boundary: Akinci 2012 Psi)");
+    ps.add_field<Real>("density", "kg/m^3", true, "SPH density");
+    ps.add_field<Real>("pressure", "Pa", true, "Tait pressure");
+    ps.add_field<Vec3>("acceleration", "m/s^2", false, "acceleration of the last step");
+    ps.add_field<Real>("boundary_viscosity", "1", false, "Akinci 2012 friction of walls");
+    if (sim.has_domain()) check_inside(sim);
+    const std::int64_t nx = lattice_count(0), ny = lattice_count(1), nz = lattice_count(2);
+    const Index first = ps.append(nx * ny * nz);
+    std::vector<Vec3> x;
+    x.reserve(std::size_t(nx * ny * nz));
+    const Real half = Real(0.5 * spacing_);
+    for (std::int64_t k = 0; k < nz; ++k)
+      for (std::int64_t j = 0; j < ny; ++j)
+        for (std::int64_t i = 0; i < nx; ++i)
+          x.push_back(block_min_ + Vec3{half + Real(i * spacing_), half + Real(j * spacing_),
+                                        half + Real(k * spacing_)});
+    ps.upload("position", x, first);
+    ps.upload("phase", std::vector<std::int32_t>(x.size(), phase::fluid), first);
+    ps.upload("mass", std::vector<Real>(x.size(), Real(mass_)), first);
+    ps.upload("density", std::vector<Real>(x.size(), params_.rest_density), first);
+    sim.set_particle_spacing(spacing_);
+    sim.share(sph::Settings{params_.h, params_.rest_density, params_.sound_speed, params_.kernel});
+    sim.request_neighbours(params_.h);
+
+    sim.schedule(Stage::density, "wcsph", [this](Simulation& s) {
+      SOLVO_RUN_KERNEL(s.backend(), wcsph_density, s.grid().view(), views(s), params_);
+    });
+    sim.schedule(Stage::forces, "wcsph", [this](Simulation& s) {
+      SOLVO_RUN_KERNEL(s.backend(), wcsph_forces, s.grid().view(), views(s), params_);
+    });
+    sim.schedule(Stage::integrate, "wcsph", [this](Simulation& s) {
+      SOLVO_RUN_KERNEL(s.backend(), wcsph_integrate, views(s), Real(s.dt()));
+      guard(s);
+    });
+    sim.limit_time_step("wcsph", [this](const Simulation& s) { return time_step(s); });
+  }
+
+ private:
+  std::int64_t lattice_count(int axis) const {
+    const double extent = double(at(block_max_, axis)) - double(at(block_min_, axis));
+    return std::max<std::int64_t>(1, std::int64_t(std::floor(extent / spacing_ + 1e-4)));
+  }
+
+  void check_inside(const Simulation& sim) const {
+    for (int a = 0; a < 3; ++a)
+      if (at(block_min_, a) < at(sim.domain_min(), a) ||
+          at(block_max_, a) > at(sim.domain_max(), a))
+        throw Error("wcsph: the fluid block " + text(block_min_) + " .. " + text(block_max_) +
+                    " lies outside the domain");
+  }
+
+  FluidViews views(Simulation& s) const {
+    ParticleSet& ps = s.particles();
+    return FluidViews{ps.field<Vec3>("position").data,
+                      ps.field<Vec3>("velocity").data,
+                      ps.field<Vec3>("acceleration").data,
+                      ps.field<std::int32_t>("phase").data,
+                      ps.field<Real>("mass").data,
+                      ps.field<Real>("density").data,
+                      ps.field<Real>("pressure").data,
+                      ps.field<Real>("boundary_viscosity").data,
+                      ps.size()};
+  }
+
+  /// CFL and force conditions (Monaghan 1992; Becker & Teschner 2007 sec. 4).
+  double time_step(const Simulation& s) const {
+    const SpeedAcceleration e =
+        SOLVO_RUN_KERNEL(s.backend(), wcsph_extremes, views(const_cast<Simulation&>(s)));
+    const double h = params_.h;
+    double dt = cfl_ * h / (double(params_.sound_speed) + std::sqrt(double(e.v2)));
+    if (e.a2 > 0) dt = std::min(dt, 0.25 * std::sqrt(h / std::sqrt(double(e.a2))));
+    if (params_.viscosity == ViscosityKind::laminar && params_.nu > 0)
+      dt = std::min(dt, 0.125 * h * h / double(params_.nu));
+    return dt;
+  }
+
+  /// Divergence guard: a non-finite state or a particle outside the domain stops the run,
+  /// naming the step, particle and field, before anything diverged is written.
+  void guard(Simulation& s) const {
+    const FluidViews f = views(s);
+    const Vec3 lo = s.has_domain() ? s.domain_min() : Vec3{-1e30f, -1e30f, -1e30f};
+    const Vec3 hi = s.has_domain() ? s.domain_max() : Vec3{1e30f, 1e30f, 1e30f};
+    const Index bad = SOLVO_RUN_KERNEL(s.backend(), wcsph_first_invalid, f, lo, hi);
+    if (bad >= f.n) return;
+    const ParticleSet& ps = s.particles();
+    const Vec3 x = ps.download<Vec3>("position")[bad];
+    const Vec3 v = ps.download<Vec3>("velocity")[bad];
+    const std::int32_t id = ps.download<std::int32_t>("id")[bad];
+    std::ostringstream m;
+    m << "wcsph: step " << s.step() << ", t = " << s.time() << " s: particle " << bad << " (id "
+      << id << ") ";
+    if (!isfinite(x) || !isfinite(v))
+      m << "has a non-finite " << (!isfinite(x) ? "position " + text(x) : "velocity " + text(v));
+    else
+      m << "left the domain " << text(lo) << " .. " << text(hi) << " at position " << text(x)
+        << " (velocity " << text(v) << ")";
+    m << "; a smaller cfl or dt_max, or a larger speed_of_sound, may help";
+    throw DivergenceError(m.str());
+  }
+
+  double spacing_;
+  Vec3 block_min_, block_max_;
+  double cfl_;
+  double mass_ = 0;
+  FluidParameters params_{};
+};
+
+}  // namespace solvo::wcsph
+
+SOLVO_REGISTER_PLUGIN(fluid, wcsph, solvo::wcsph::Wcsph)

@@ -1,0 +1,157 @@
+// The weakly compressible SPH passes, written once for every backend.
+#include "solvo/phase.hpp"
+#include "solvo/sph/kernels.hpp"
+#include "wcsph_kernels.hpp"
+
+SOLVO_KERNELS_BEGIN
+
+namespace {
+
+using wcsph::FluidParameters;
+using wcsph::FluidViews;
+
+/// Tait equation of state (Becker & Teschner 2007, eq. 7), negative pressures clamped to
+/// zero so that the free surface does not clump (tensile instability).
+SOLVO_HD SOLVO_INLINE Real tait(Real rho, const FluidParameters& p) {
+  const Real ratio = rho / p.rest_density;
+  Real r2 = ratio * ratio, r4 = r2 * r2;
+  const Real powered = p.gamma == Real(7) ? r4 * r2 * ratio : pow(ratio, p.gamma);
+  const Real pressure = p.stiffness * (powered - Real(1));
+  return pressure > Real(0) ? pressure : Real(0);
+}
+
+template <class Kernel>
+struct Density {
+  GridView grid;
+  FluidViews f;
+  FluidParameters p;
+  Kernel W;
+  SOLVO_HD void operator()(Index i) const {
+    if (f.phase[i] != phase::fluid) return;
+    Real rho = 0;
+    const Real* mass = f.mass;
+    const Kernel w = W;
+    for_each_neighbour(grid, f.x, f.x[i],
+                       [&](Index j, Vec3, Real r2) { rho += mass[j] * w.W(r2); });
+    f.density[i] = rho;
+    f.pressure[i] = tait(rho, p);
+  }
+};
+
+template <class Gradient>
+struct Forces {
+  GridView grid;
+  FluidViews f;
+  FluidParameters p;
+  Gradient G;
+  sph::ViscosityLaplacian L;
+  SOLVO_HD void operator()(Index i) const {
+    if (f.phase[i] != phase::fluid) return;
+    const Vec3 xi = f.x[i], vi = f.v[i];
+    const Real rhoi = f.density[i], pi_rho2 = f.pressure[i] / (rhoi * rhoi);
+    const Real h = p.h, eps = Real(0.01) * h * h;
+    Vec3 a = p.gravity;
+    const FluidViews fv = f;
+    const Gradient g = G;
+    const sph::ViscosityLaplacian lap = L;
+    const FluidParameters pp = p;
+    for_each_neighbour(grid, fv.x, xi, [&](Index j, Vec3 xij, Real r2) {
+      if (j == i) return;
+      const Real r = sqrt(r2);
+      const Vec3 grad = g.grad(xij, r);
+      const Vec3 vij = vi - fv.v[j];
+      const Real vx = dot(vij, xij);
+      if (fv.phase[j] == phase::fluid) {
+        const Real rhoj = fv.density[j];
+        const Real mj = fv.mass[j];
+        // Symmetric pressure term (momentum conserving).
+        a -= (mj * (pi_rho2 + fv.pressure[j] / (rhoj * rhoj))) * grad;
+        if (pp.viscosity == wcsph::ViscosityKind::artificial) {
+          // Monaghan 1992 artificial viscosity, as in Becker & Teschner 2007 eq. 11.
+          if (vx < 0) {
+            const Real nu = Real(2) * pp.alpha * h * pp.sound_speed / (rhoi + rhoj);
+            const Real Pi = -nu * vx / (r2 + eps);
+            a -= (mj * Pi) * grad;
+          }
+        } else {
+          // Laminar viscosity with the viscosity kernel's Laplacian (Müller 2003 eq. 14).
+          a -= (pp.nu * mj / rhoj * lap.laplacian(r)) * vij;
+        }
+      } else {
+        // Akinci 2012: boundary neighbours contribute with Psi_b (stored as their mass),
+        // pressure mirrored from the fluid particle (eq. 10) ...
+        const Real psi = fv.mass[j];
+        a -= (psi * pi_rho2) * grad;
+        // ... and friction (eq. 11) with the boundary particle's coefficient sigma.
+        const Real sigma = fv.boundary_viscosity[j];
+        if (sigma > Real(0) && vx < 0) {
+          const Real nu = sigma * h * pp.sound_speed / (Real(2) * rhoi);
+          const Real Pi = -nu * vx / (r2 + eps);
+          a -= (psi * Pi) * grad;
+        }
+      }
+    });
+    f.a[i] = a;
+  }
+};
+
+}  // namespace
+
+void wcsph_density(Backend& b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p) {
+  if (p.kernel == wcsph::KernelKind::muller)
+    parallel_for(b, f.n, Density<sph::Poly6>{grid, f, p, sph::Poly6(p.h)});
+  else
+    parallel_for(b, f.n, Density<sph::CubicSpline>{grid, f, p, sph::CubicSpline(p.h)});
+}
+
+void wcsph_forces(Backend& b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p) {
+  const sph::ViscosityLaplacian lap(p.h);
+  if (p.kernel == wcsph::KernelKind::muller)
+    parallel_for(b, f.n, Forces<sph::SpikyGradient>{grid, f, p, sph::SpikyGradient(p.h), lap});
+  else
+    parallel_for(b, f.n, Forces<sph::CubicSpline>{grid, f, p, sph::CubicSpline(p.h), lap});
+}
+
+void wcsph_integrate(Backend& b, wcsph::FluidViews f, Real dt) {
+  parallel_for(
+      b, f.n, SOLVO_LAMBDA(Index i) {
+        if (f.phase[i] != phase::fluid) return;
+        f.v[i] += dt * f.a[i];
+        f.x[i] += dt * f.v[i];
+      });
+}
+
+namespace {
+struct MaxPair {
+  SOLVO_HD wcsph::SpeedAcceleration operator()(wcsph::SpeedAcceleration l,
+                                               wcsph::SpeedAcceleration r) const {
+    return {l.v2 > r.v2 ? l.v2 : r.v2, l.a2 > r.a2 ? l.a2 : r.a2};
+  }
+};
+}  // namespace
+
+wcsph::SpeedAcceleration wcsph_extremes(Backend& b, wcsph::FluidViews f) {
+  return transform_reduce(
+      b, f.n, wcsph::SpeedAcceleration{0, 0},
+      SOLVO_LAMBDA(Index i) {
+        if (f.phase[i] != phase::fluid) return wcsph::SpeedAcceleration{0, 0};
+        return wcsph::SpeedAcceleration{norm2(f.v[i]), norm2(f.a[i])};
+      },
+      MaxPair{});
+}
+
+Index wcsph_first_invalid(Backend& b, wcsph::FluidViews f, Vec3 lo, Vec3 hi) {
+  const Index n = f.n;
+  return transform_reduce(
+      b, n, n,
+      SOLVO_LAMBDA(Index i) {
+        if (f.phase[i] != phase::fluid) return n;
+        const Vec3 x = f.x[i];
+        const bool inside = x.x >= lo.x && x.y >= lo.y && x.z >= lo.z && x.x <= hi.x &&
+                            x.y <= hi.y && x.z <= hi.z;  // false for NaN too
+        return isfinite(f.v[i]) && inside ? n : i;
+      },
+      Min{});
+}
+
+SOLVO_KERNELS_END

@@ -1,0 +1,62 @@
+#pragma once
+// Entry points of wcsph.kernels.inl: the weakly compressible SPH solver's passes.
+#include <cstdint>
+
+#include "solvo/kernel.hpp"
+#include "solvo/neighbour_grid.hpp"
+#include "solvo/sph/settings.hpp"
+
+namespace solvo::wcsph {
+
+/// What the fluid passes read of the particle set (views of its columns).
+struct FluidViews {
+  Vec3* x;
+  Vec3* v;
+  Vec3* a;
+  const std::int32_t* phase;
+  const Real* mass;  ///< fluid: particle mass; boundary: Akinci 2012 Psi_b = rho0 V_b
+  Real* density;
+  Real* pressure;
+  const Real* boundary_viscosity;  ///< Akinci 2012 friction coefficient of boundary particles
+  Index n;
+};
+
+using KernelKind = sph::Kernel;
+enum class ViscosityKind : int { artificial, laminar };
+
+struct FluidParameters {
+  Real h;             ///< support radius
+  Real rest_density;  ///< rho0
+  Real stiffness;     ///< Tait B = rho0 c^2 / gamma
+  Real gamma;         ///< Tait exponent
+  Real sound_speed;   ///< c
+  Real alpha;         ///< artificial viscosity (Monaghan 1992)
+  Real nu;            ///< kinematic viscosity, laminar model (m^2/s)
+  Vec3 gravity;
+  KernelKind kernel;
+  ViscosityKind viscosity;
+};
+
+struct SpeedAcceleration {
+  Real v2, a2;  ///< largest squared speed and acceleration of fluid particles
+};
+
+}  // namespace solvo::wcsph
+
+/// Density by summation over all neighbours (Müller 2003 eq. 3 with Akinci 2012 eq. 6 for
+/// boundary neighbours), then pressure from the Tait equation (Becker & Teschner 2007 eq. 7).
+SOLVO_DECLARE_KERNEL(void, wcsph_density,
+                     (Backend & b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p))
+/// Accelerations: gravity, symmetric pressure forces (Müller 2003 eq. 10, in the
+/// symmetric form of Monaghan 1992), viscosity, and Akinci 2012 boundary pressure (eq. 10)
+/// and friction (eq. 11).
+SOLVO_DECLARE_KERNEL(void, wcsph_forces,
+                     (Backend & b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p))
+/// Symplectic Euler: v += a dt, x += v dt, fluid particles only.
+SOLVO_DECLARE_KERNEL(void, wcsph_integrate, (Backend & b, wcsph::FluidViews f, Real dt))
+/// Largest squared speed and acceleration over fluid particles (for the time step).
+SOLVO_DECLARE_KERNEL(wcsph::SpeedAcceleration, wcsph_extremes, (Backend & b, wcsph::FluidViews f))
+/// The first fluid particle whose position or velocity is not finite or whose position
+/// lies outside [lo, hi], or n when there is none.
+SOLVO_DECLARE_KERNEL(Index, wcsph_first_invalid,
+                     (Backend & b, wcsph::FluidViews f, Vec3 lo, Vec3 hi))
