@@ -15,6 +15,7 @@
 #include "solvo/phase.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
+#include "solvo/sph/lattice.hpp"
 
 namespace solvo::akinci {
 
@@ -31,6 +32,10 @@ class Akinci2012 final : public Plugin {
     s.real("friction", 0.0, "1", "Akinci 2012 friction coefficient sigma; 0: free slip")
         .range(0, 10);
     s.boolean("open_top", true, "leave the container open at the top (no lid)");
+    s.choice("volume", {"lattice", "sampled"}, "lattice",
+             "boundary volume V_b: lattice, that of the wall lattice (walls at least h thick: "
+             "fluid at a wall sees a full neighbourhood); sampled, Akinci 2012 eq. 4 from the "
+             "boundary neighbours (for thin or irregular sampling)");
   }
 
   explicit Akinci2012(const Parameters& p)
@@ -39,7 +44,8 @@ class Akinci2012 final : public Plugin {
         layers_(int(p.integer("layers"))),
         spacing_(p.real("spacing")),
         friction_(Real(p.real("friction"))),
-        open_top_(p.boolean("open_top")) {
+        open_top_(p.boolean("open_top")),
+        lattice_volume_(p.string("volume") == "lattice") {
     for (int a = 0; a < 3; ++a)
       if (!(at(lo_, a) < at(hi_, a)))
         throw Error("akinci2012: box_min must lie below box_max on every axis (" +
@@ -54,6 +60,11 @@ class Akinci2012 final : public Plugin {
     if (!sph)
       throw Error("akinci2012: needs a fluid plugin (fluid: {plugin: wcsph, ...}) before it");
     settings_ = *sph;
+    if (lattice_volume_ && layers_ * d < double(settings_.support_radius) * (1 - 1e-6))
+      throw Error("akinci2012: volume 'lattice' needs walls at least h thick: " +
+                  std::to_string(layers_) + " layers of " + std::to_string(d) +
+                  " m < h = " + std::to_string(settings_.support_radius) +
+                  " m; use more layers or volume: sampled");
     ParticleSet& ps = sim.particles();
     ps.add_field<Vec3>("boundary_force", "N", true, "force of the fluid on a boundary particle");
     check_fluid_inside(ps);
@@ -62,6 +73,14 @@ class Akinci2012 final : public Plugin {
     ps.upload("position", walls, first);
     ps.upload("phase", std::vector<std::int32_t>(walls.size(), phase::boundary), first);
     ps.upload("boundary_viscosity", std::vector<Real>(walls.size(), friction_), first);
+    if (lattice_volume_) {
+      // Psi_b = rho0 V_b with V_b the lattice volume 1 / sum W: Akinci's eq. 4 for a wall
+      // that continues beyond its outer layer, which is what the fluid sees.
+      const double psi = double(settings_.rest_density) /
+                         sph::lattice_sum(settings_.kernel, d, double(settings_.support_radius));
+      ps.upload("mass", std::vector<Real>(walls.size(), Real(psi)), first);
+      psi_ready_ = true;
+    }
     const Real t = Real(layers_ * d);
     Vec3 dom_hi = hi_ + Vec3{t, t, t};
     if (open_top_) dom_hi.y = hi_.y + (hi_.y - lo_.y);
@@ -132,6 +151,7 @@ class Akinci2012 final : public Plugin {
   double spacing_;
   Real friction_;
   bool open_top_;
+  bool lattice_volume_;
   sph::Settings settings_{};
   bool psi_ready_ = false;
 };

@@ -17,23 +17,13 @@
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
 #include "solvo/sph/kernels.hpp"
+#include "solvo/sph/lattice.hpp"
 #include "solvo/sph/settings.hpp"
 #include "wcsph_kernels.hpp"
 
 namespace solvo::wcsph {
 
 namespace {
-
-/// sum_j W(x_j) over the points of a cubic lattice of spacing d around the origin.
-template <class Kernel>
-double lattice_sum(const Kernel& W, double d, double h) {
-  const int reach = int(std::ceil(h / d));
-  double sum = 0;
-  for (int i = -reach; i <= reach; ++i)
-    for (int j = -reach; j <= reach; ++j)
-      for (int k = -reach; k <= reach; ++k) sum += W.W(Real(d * d * (i * i + j * j + k * k)));
-  return sum;
-}
 
 std::string text(Vec3 v) {
   std::ostringstream s;
@@ -64,7 +54,8 @@ class Wcsph final : public Plugin {
     s.real("alpha", 0.02, "1", "artificial viscosity coefficient").range(0, 1);
     s.real("viscosity", 1e-6, "m^2/s", "kinematic viscosity of the laminar model").at_least(0);
     s.vec3("gravity", std::array<double, 3>{0, -9.81, 0}, "m/s^2", "gravitational acceleration");
-    s.real("cfl", 0.4, "1", "Courant number: dt <= cfl h / (c + |v|max)").range(0.01, 1);
+    s.real("cfl", 0.4, "1", "Courant number: dt <= cfl d / (c + |v|max), d the spacing")
+        .range(0.01, 1);
     s.vec3("block_min", std::nullopt, "m", "lower corner of the initial block of fluid");
     s.vec3("block_max", std::nullopt, "m", "upper corner of the initial block of fluid");
   }
@@ -99,10 +90,7 @@ class Wcsph final : public Plugin {
     }
     params_.sound_speed = Real(c);
     params_.stiffness = Real(params_.rest_density * c * c / params_.gamma);
-    const double sum = params_.kernel == KernelKind::muller
-                           ? lattice_sum(sph::Poly6(Real(h)), spacing_, h)
-                           : lattice_sum(sph::CubicSpline(Real(h)), spacing_, h);
-    mass_ = double(params_.rest_density) / sum;
+    mass_ = double(params_.rest_density) / sph::lattice_sum(params_.kernel, spacing_, h);
     double count = 1;
     for (int a = 0; a < 3; ++a) count *= lattice_count(a);
     if (count > double(max_particles))
@@ -176,15 +164,18 @@ class Wcsph final : public Plugin {
                       ps.size()};
   }
 
-  /// CFL and force conditions (Monaghan 1992; Becker & Teschner 2007 sec. 4).
+  /// CFL and force conditions (Monaghan 1992; Becker & Teschner 2007 sec. 4), on the
+  /// particle spacing d: with Müller kernels the support h is twice the smoothing length
+  /// that these conditions are stated for, and a Courant number of 0.4 on h (0.8 on d)
+  /// pumps energy into a tank at rest.
   double time_step(const Simulation& s) const {
     const SpeedAcceleration e =
         SOLVO_RUN_KERNEL(s.backend(), wcsph_extremes, views(const_cast<Simulation&>(s)));
-    const double h = params_.h;
-    double dt = cfl_ * h / (double(params_.sound_speed) + std::sqrt(double(e.v2)));
-    if (e.a2 > 0) dt = std::min(dt, 0.25 * std::sqrt(h / std::sqrt(double(e.a2))));
+    const double d = spacing_;
+    double dt = cfl_ * d / (double(params_.sound_speed) + std::sqrt(double(e.v2)));
+    if (e.a2 > 0) dt = std::min(dt, 0.25 * std::sqrt(d / std::sqrt(double(e.a2))));
     if (params_.viscosity == ViscosityKind::laminar && params_.nu > 0)
-      dt = std::min(dt, 0.125 * h * h / double(params_.nu));
+      dt = std::min(dt, 0.125 * d * d / double(params_.nu));
     return dt;
   }
 

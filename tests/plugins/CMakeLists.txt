@@ -1,1 +1,3 @@
 solvo_add_backend_test(test_gravity_box SOURCES test_gravity_box.cpp LIBS solvo_plugins)
+solvo_add_backend_test(test_wcsph SOURCES test_wcsph.cpp LIBS solvo_plugins)
+solvo_add_test(test_sph_kernels SOURCES test_sph_kernels.cpp LIBS solvo_sph)

@@ -1,0 +1,18 @@
+# Hydrostatic tank: water 0.2 m deep at rest in a 0.2 x 0.3 x 0.2 m tank settles to
+# p(y) = rho0 g (H - y). 20 x 20 x 20 = 8 000 fluid particles at 1 cm.
+time:
+  end: 1.0
+  dt_max: 1.0e-3
+  output_interval: 0.05
+fluid:
+  plugin: wcsph
+  spacing: 0.01
+  block_min: [0, 0, 0]
+  block_max: [0.2, 0.2, 0.2]
+  alpha: 0.05
+boundary:
+  plugin: akinci2012
+  box_min: [0, 0, 0]
+  box_max: [0.2, 0.3, 0.2]
+writers:
+  - plugin: hdf5

@@ -1,0 +1,146 @@
+// wcsph + akinci2012 on every backend: rest density at start, agreement with the one-thread
+// reference on a short dam break, the divergence guard, and load-time errors.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+
+#include "backend_fixture.hpp"
+#include "solvo/builtin_plugins.hpp"
+#include "solvo/phase.hpp"
+#include "solvo/registry.hpp"
+#include "solvo/simulation.hpp"
+
+using namespace solvo;
+
+namespace {
+
+using Keys = std::map<std::string, std::string>;
+
+std::unique_ptr<Plugin> create(PluginKind kind, const std::string& name, const Keys& keys) {
+  register_builtin_plugins();
+  const PluginInfo& info = Registry::instance().get(kind, name);
+  Diagnostics errors;
+  const Parameters p = Parameters::bind(name, info.schema, MapSource(keys), errors);
+  errors.throw_if_any();
+  return info.create(p);
+}
+
+/// A small dam break: 8 x 16 x 4 fluid particles at 1 cm in a 0.3 x 0.2 x 0.04 m tank.
+std::unique_ptr<Simulation> dam_break(Backend& b, double end, Keys fluid = {}) {
+  TimeSettings t;
+  t.end_time = end;
+  t.dt_max = 1e-3;
+  auto sim = std::make_unique<Simulation>(b, t);
+  fluid.insert(
+      {{"spacing", "0.01"}, {"block_min", "[0, 0, 0]"}, {"block_max", "[0.08, 0.16, 0.04]"}});
+  sim->add_plugin("wcsph", create(PluginKind::fluid, "wcsph", fluid));
+  sim->add_plugin("akinci2012",
+                  create(PluginKind::boundary, "akinci2012",
+                         {{"box_min", "[0, 0, 0]"}, {"box_max", "[0.3, 0.2, 0.04]"}}));
+  sim->initialise();
+  return sim;
+}
+
+template <class T>
+std::vector<T> by_id(const ParticleSet& ps, const std::string& field) {
+  const auto id = ps.download<std::int32_t>("id");
+  const auto v = ps.download<T>(field);
+  std::vector<T> out(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) out[std::size_t(id[i])] = v[i];
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the initial block is at rest density inside", "[wcsph]") {
+  auto sim = dam_break(test::backend(), 1e-4);
+  sim->advance();  // one density pass
+  const auto x = sim->particles().download<Vec3>("position");
+  const auto rho = sim->particles().download<Real>("density");
+  const auto phase = sim->particles().download<std::int32_t>("phase");
+  int checked = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    // at least h = 2 cm from the free surfaces (top, right); walls are below and behind
+    if (phase[i] != phase::fluid || x[i].y > 0.14f || x[i].x > 0.06f) continue;
+    ++checked;
+    INFO("particle at " << x[i].x << ", " << x[i].y << ", " << x[i].z);
+    // The mass is calibrated on the lattice sum and walls have the lattice volume, so fluid
+    // on the lattice is at rest density up to float rounding, next to walls too.
+    REQUIRE(double(rho[i]) == Approx(1000.0).epsilon(1e-4));
+  }
+  REQUIRE(checked > 0);
+}
+
+TEST_CASE("a short dam break agrees with the one-thread reference", "[wcsph]") {
+  auto sim = dam_break(test::backend(), 0.05);
+  auto ref = dam_break(test::reference(), 0.05);
+  sim->run();
+  ref->run();
+  REQUIRE(sim->step() == ref->step());
+  const auto x = by_id<Vec3>(sim->particles(), "position");
+  const auto xr = by_id<Vec3>(ref->particles(), "position");
+  double worst = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, double(norm(x[i] - xr[i])));
+  INFO("largest position difference " << worst << " m after " << sim->step() << " steps");
+  if (test::backend().kind() == BackendKind::openmp) {
+    // The grid order and every sum are the same for any thread count: bit for bit.
+    REQUIRE(worst == 0);
+  } else {
+    // CUDA orders particles within a cell by atomics, so sums round differently and SPH
+    // amplifies that; 1 % of the spacing is far below any physical difference.
+    REQUIRE(worst < 1e-4);
+  }
+  // The water moved: the front advanced from 8 cm.
+  double front = 0;
+  const auto phase = by_id<std::int32_t>(sim->particles(), "phase");
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (phase[i] == phase::fluid) front = std::max(front, double(x[i].x));
+  REQUIRE(front > 0.09);
+}
+
+TEST_CASE("the divergence guard names the step, particle and field", "[wcsph]") {
+  auto sim = dam_break(test::backend(), 0.01);
+  ParticleSet& ps = sim->particles();
+  auto v = ps.download<Vec3>("velocity");
+  const auto phase = ps.download<std::int32_t>("phase");
+  const auto id = ps.download<std::int32_t>("id");
+  std::size_t k = 0;
+  while (phase[k] != phase::fluid) ++k;
+  v[k].y = std::numeric_limits<Real>::quiet_NaN();
+  ps.upload("velocity", v);
+  bool diverged = false;
+  try {
+    sim->advance();
+  } catch (const DivergenceError& e) {
+    diverged = true;
+    REQUIRE_THAT(e.what(), Catch::Contains("step 0") &&
+                               Catch::Contains("(id " + std::to_string(id[k]) + ")") &&
+                               Catch::Contains("non-finite"));
+  }
+  REQUIRE(diverged);
+}
+
+TEST_CASE("a fluid block outside its container is an error", "[wcsph]") {
+  TimeSettings t;
+  t.end_time = 0.1;
+  Simulation sim(test::backend(), t);
+  sim.add_plugin(
+      "wcsph",
+      create(PluginKind::fluid, "wcsph",
+             {{"spacing", "0.01"}, {"block_min", "[0, 0, 0]"}, {"block_max", "[0.5, 0.1, 0.1]"}}));
+  sim.add_plugin("akinci2012", create(PluginKind::boundary, "akinci2012",
+                                      {{"box_min", "[0, 0, 0]"}, {"box_max", "[0.3, 0.3, 0.3]"}}));
+  REQUIRE_THROWS_WITH(sim.initialise(), Catch::Contains("lies outside the container"));
+  REQUIRE_THROWS_WITH(create(PluginKind::fluid, "wcsph",
+                             {{"spacing", "0.01"},
+                              {"rest_density", "-1"},
+                              {"block_min", "[0, 0, 0]"},
+                              {"block_max", "[1, 1, 1]"}}),
+                      Catch::Contains("'rest_density' is out of range"));
+  REQUIRE_THROWS_WITH(create(PluginKind::fluid, "wcsph",
+                             {{"spacing", "0.01"},
+                              {"cfl", "1.5"},
+                              {"block_min", "[0, 0, 0]"},
+                              {"block_max", "[1, 1, 1]"}}),
+                      Catch::Contains("'cfl' is out of range"));
+}
