@@ -15,6 +15,7 @@ for d in $sizes; do
   "$solvo" run "$here/../data/scenes/dam_break.yaml" --backend "$backend" --quiet --out "$work/out" \
     --set "fluid.spacing=$d" --set "time.max_steps=$steps" --set 'writers=[]' >"$work/$d.log" 2>&1 ||
     { cat "$work/$d.log"; exit 1; }
+  grep -E "summary|time by stage" "$work/$d.log"
 done
 python3 - "$work" "$json" "$backend" $sizes <<'PY'
 import json, re, sys

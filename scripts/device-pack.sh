@@ -9,6 +9,7 @@ cd "$root"
 build=build/cuda
 rm -rf .device && mkdir -p .device/bin .device/lib .device/include/catch2 .device/include/nlohmann
 bins=("$build/tests/core/test_core_backend" "$build/tests/plugins/test_gravity_box"
+      "$build/tests/plugins/test_wcsph"
       "$build/bench/bench_neighbours" "$build/apps/solvo/solvo")
 for b in "${bins[@]}"; do cp "$b" .device/bin/; done
 for b in "${bins[@]}"; do
@@ -16,4 +17,5 @@ for b in "${bins[@]}"; do
 done | sort -u | while read -r lib; do cp -L "$lib" .device/lib/; done
 cp /usr/include/catch2/catch.hpp .device/include/catch2/
 cp -r /usr/include/nlohmann/. .device/include/nlohmann/
+strip --strip-unneeded .device/bin/* .device/lib/* 2>/dev/null || true
 du -sh .device

@@ -19,11 +19,12 @@ if ! "$bin/test_core_backend" "reorder permutes every column" >"$out/carried.log
     cmake --build build/device -j 16 >"$out/build.log" 2>&1 || { tail -50 "$out/build.log"; exit 1; }
   mkdir -p build/device/bin
   cp build/device/tests/core/test_core_backend build/device/tests/plugins/test_gravity_box \
+    build/device/tests/plugins/test_wcsph \
     build/device/bench/bench_neighbours build/device/bin/
   bin=build/device/bin
 fi
 status=0
-for t in test_core_backend test_gravity_box; do
+for t in test_core_backend test_gravity_box test_wcsph; do
   for backend in cuda openmp; do
     echo "== $t [$backend]"
     SOLVO_TEST_BACKEND=$backend "$bin/$t" 2>&1 | tail -3 | tee -a "$out/tests.txt" || status=1
@@ -39,5 +40,7 @@ if [ -x .device/bin/solvo ] && [ "$bin" = .device/bin ]; then
       --out "$out/run-$backend" 2>&1 | tail -2 | tee -a "$out/run.txt"
   done
   rm -rf "$out"/run-*
+  # The dam break at about 100k and 1M fluid particles on the GPU (bench/dam_break.sh).
+  bash bench/dam_break.sh .device/bin/solvo cuda 500 "$out/dam_break_cuda.json" | tee -a "$out/bench.txt"
 fi
 exit $status
