@@ -13,7 +13,7 @@ packages=(
   libeigen3-dev libcgal-dev libassimp-dev libhdf5-dev libyaml-cpp-dev nlohmann-json3-dev
   libvtk9-dev catch2 libcli11-dev libspdlog-dev libfmt-dev libbenchmark-dev
   # test shapes (Stanford bunny in its data) and Python users' tools
-  libcgal-demo python3 python3-numpy python3-h5py
+  libcgal-demo python3 python3-numpy python3-h5py python3-matplotlib
   # ParaView (pvpython); python3-paraview is unpacked privately, see below
   paraview
 )
