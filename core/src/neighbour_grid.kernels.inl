@@ -6,10 +6,11 @@ SOLVO_KERNELS_BEGIN
 void compute_cells(Backend& b, GridView grid, View<const Vec3> x, std::uint32_t invalid,
                    std::uint32_t* cells) {
   const Vec3* pos = x.data;
-  parallel_for(b, x.size, SOLVO_LAMBDA(Index i) {
-    const Vec3 p = pos[i];
-    cells[i] = isfinite(p) ? grid.cell_of(p) : invalid;
-  });
+  parallel_for(
+      b, x.size, SOLVO_LAMBDA(Index i) {
+        const Vec3 p = pos[i];
+        cells[i] = isfinite(p) ? grid.cell_of(p) : invalid;
+      });
 }
 
 void sort_by_cell(Backend& b, View<const std::uint32_t> cells, std::uint32_t cell_count,

@@ -76,9 +76,15 @@ class Akinci2012 final : public Plugin {
     if (lattice_volume_) {
       // Psi_b = rho0 V_b with V_b the lattice volume 1 / sum W: Akinci's eq. 4 for a wall
       // that continues beyond its outer layer, which is what the fluid sees.
-      const double psi = double(settings_.rest_density) /
-                         sph::lattice_sum(settings_.kernel, d, double(settings_.support_radius));
-      ps.upload("mass", std::vector<Real>(walls.size(), Real(psi)), first);
+      // Walls below the fluid's initial surface start at its hydrostatic density, so that
+      // fluid at rest next to them sees the neighbourhood it would see inside the fluid.
+      const double volume =
+          1.0 / sph::lattice_sum(settings_.kernel, d, double(settings_.support_radius));
+      const sph::HydrostaticState* hydro = sim.shared<sph::HydrostaticState>();
+      std::vector<Real> psi(walls.size());
+      for (std::size_t i = 0; i < walls.size(); ++i)
+        psi[i] = Real(volume * (hydro ? hydro->density(walls[i]) : double(settings_.rest_density)));
+      ps.upload("mass", psi, first);
       psi_ready_ = true;
     }
     const Real t = Real(layers_ * d);

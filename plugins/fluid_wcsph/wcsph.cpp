@@ -56,6 +56,9 @@ class Wcsph final : public Plugin {
     s.vec3("gravity", std::array<double, 3>{0, -9.81, 0}, "m/s^2", "gravitational acceleration");
     s.real("cfl", 0.4, "1", "Courant number: dt <= cfl d / (c + |v|max), d the spacing")
         .range(0.01, 1);
+    s.boolean("hydrostatic_start", true,
+              "start at hydrostatic density (masses from the Tait law at each depth) instead of "
+              "rest density, so that a column at rest does not drop and ring");
     s.vec3("block_min", std::nullopt, "m", "lower corner of the initial block of fluid");
     s.vec3("block_max", std::nullopt, "m", "upper corner of the initial block of fluid");
   }
@@ -64,7 +67,8 @@ class Wcsph final : public Plugin {
       : spacing_(p.real("spacing")),
         block_min_(p.vec3("block_min")),
         block_max_(p.vec3("block_max")),
-        cfl_(p.real("cfl")) {
+        cfl_(p.real("cfl")),
+        hydrostatic_start_(p.boolean("hydrostatic_start")) {
     for (int a = 0; a < 3; ++a)
       if (!(at(block_min_, a) < at(block_max_, a)))
         throw Error("wcsph: block_min must lie below block_max on every axis (" +
@@ -118,8 +122,31 @@ class Wcsph final : public Plugin {
                                         half + Real(k * spacing_)});
     ps.upload("position", x, first);
     ps.upload("phase", std::vector<std::int32_t>(x.size(), phase::fluid), first);
-    ps.upload("mass", std::vector<Real>(x.size(), Real(mass_)), first);
-    ps.upload("density", std::vector<Real>(x.size(), params_.rest_density), first);
+    // Masses: rho / lattice sum, so that summation gives rho on the lattice; rho is rho0,
+    // or the hydrostatic density at each particle's depth below the block's top.
+    const double g = norm(params_.gravity);
+    sph::HydrostaticState hydro{g > 0 ? (Real(-1) / Real(g)) * params_.gravity : Vec3{0, 1, 0},
+                                0.0,
+                                double(params_.rest_density),
+                                g,
+                                double(params_.stiffness),
+                                double(params_.gamma)};
+    hydro.surface = -1e300;
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3 c{corner & 1 ? block_max_.x : block_min_.x,
+                   corner & 2 ? block_max_.y : block_min_.y,
+                   corner & 4 ? block_max_.z : block_min_.z};
+      hydro.surface = std::max(hydro.surface, double(dot(c, hydro.up)));
+    }
+    if (!hydrostatic_start_ || g == 0) hydro.gravity = 0;
+    std::vector<Real> mass(x.size()), rho(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      rho[i] = Real(hydro.density(x[i]));
+      mass[i] = Real(mass_ * double(rho[i]) / double(params_.rest_density));
+    }
+    ps.upload("mass", mass, first);
+    ps.upload("density", rho, first);
+    sim.share(hydro);
     sim.set_particle_spacing(spacing_);
     sim.share(sph::Settings{params_.h, params_.rest_density, params_.sound_speed, params_.kernel});
     sim.request_neighbours(params_.h);
@@ -206,6 +233,7 @@ class Wcsph final : public Plugin {
   double spacing_;
   Vec3 block_min_, block_max_;
   double cfl_;
+  bool hydrostatic_start_;
   double mass_ = 0;
   FluidParameters params_{};
 };

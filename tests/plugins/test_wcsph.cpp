@@ -53,7 +53,7 @@ std::vector<T> by_id(const ParticleSet& ps, const std::string& field) {
 }  // namespace
 
 TEST_CASE("the initial block is at rest density inside", "[wcsph]") {
-  auto sim = dam_break(test::backend(), 1e-4);
+  auto sim = dam_break(test::backend(), 1e-4, {{"hydrostatic_start", "false"}});
   sim->advance();  // one density pass
   const auto x = sim->particles().download<Vec3>("position");
   const auto rho = sim->particles().download<Real>("density");
@@ -67,6 +67,26 @@ TEST_CASE("the initial block is at rest density inside", "[wcsph]") {
     // The mass is calibrated on the lattice sum and walls have the lattice volume, so fluid
     // on the lattice is at rest density up to float rounding, next to walls too.
     REQUIRE(double(rho[i]) == Approx(1000.0).epsilon(1e-4));
+  }
+  REQUIRE(checked > 0);
+}
+
+TEST_CASE("a hydrostatic start follows the Tait law with depth", "[wcsph]") {
+  auto sim = dam_break(test::backend(), 1e-4);
+  sim->advance();
+  const auto x = sim->particles().download<Vec3>("position");
+  const auto rho = sim->particles().download<Real>("density");
+  const auto phase = sim->particles().download<std::int32_t>("phase");
+  // c = 10 sqrt(2 g H), B = rho0 c^2 / 7, rho = rho0 (1 + rho0 g depth / B)^(1/7)
+  const double H = 0.16, c = 10 * std::sqrt(2 * 9.81 * H), B = 1000 * c * c / 7;
+  int checked = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (phase[i] != phase::fluid || x[i].y > 0.14f || x[i].x > 0.06f) continue;
+    ++checked;
+    const double expected = 1000 * std::pow(1 + 1000 * 9.81 * (H - x[i].y) / B, 1.0 / 7);
+    // masses vary linearly with depth, so the summation is exact to second order in the
+    // spacing; 2e-5 is about ten float ulps of 1000
+    REQUIRE(double(rho[i]) == Approx(expected).epsilon(2e-5));
   }
   REQUIRE(checked > 0);
 }
