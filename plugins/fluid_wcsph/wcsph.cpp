@@ -56,6 +56,9 @@ class Wcsph final : public Plugin {
     s.vec3("gravity", std::array<double, 3>{0, -9.81, 0}, "m/s^2", "gravitational acceleration");
     s.real("cfl", 0.4, "1", "Courant number: dt <= cfl d / (c + |v|max), d the spacing")
         .range(0.01, 1);
+    s.boolean("mirror_pressure", false,
+              "walls push with the fluid particle's pressure mirrored onto them (p_b = p_i), "
+              "twice Akinci 2012 eq. 10 as printed; stable with cubic_spline only");
     s.boolean("hydrostatic_start", true,
               "start at hydrostatic density (masses from the Tait law at each depth) instead of "
               "rest density, so that a column at rest does not drop and ring");
@@ -80,6 +83,7 @@ class Wcsph final : public Plugin {
     params_.alpha = Real(p.real("alpha"));
     params_.nu = Real(p.real("viscosity"));
     params_.gravity = p.vec3("gravity");
+    params_.mirror_pressure = p.boolean("mirror_pressure");
     params_.kernel = p.string("kernel") == "muller" ? KernelKind::muller : KernelKind::cubic_spline;
     params_.viscosity = p.string("viscosity_model") == "laminar" ? ViscosityKind::laminar
                                                                  : ViscosityKind::artificial;

@@ -35,6 +35,7 @@ struct FluidParameters {
   Vec3 gravity;
   KernelKind kernel;
   ViscosityKind viscosity;
+  bool mirror_pressure;  ///< wall pressure p_b = p_i (true) or Akinci's single term (false)
 };
 
 struct SpeedAcceleration {
