@@ -59,7 +59,7 @@ class Wcsph final : public Plugin {
     s.boolean("mirror_pressure", false,
               "walls push with the fluid particle's pressure mirrored onto them (p_b = p_i), "
               "twice Akinci 2012 eq. 10 as printed; stable with cubic_spline only");
-    s.boolean("hydrostatic_start", true,
+    s.boolean("hydrostatic_start", false,
               "start at hydrostatic density (masses from the Tait law at each depth) instead of "
               "rest density, so that a column at rest does not drop and ring");
     s.vec3("block_min", std::nullopt, "m", "lower corner of the initial block of fluid");

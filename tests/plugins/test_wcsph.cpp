@@ -53,7 +53,7 @@ std::vector<T> by_id(const ParticleSet& ps, const std::string& field) {
 }  // namespace
 
 TEST_CASE("the initial block is at rest density inside", "[wcsph]") {
-  auto sim = dam_break(test::backend(), 1e-4, {{"hydrostatic_start", "false"}});
+  auto sim = dam_break(test::backend(), 1e-4);
   sim->advance();  // one density pass
   const auto x = sim->particles().download<Vec3>("position");
   const auto rho = sim->particles().download<Real>("density");
@@ -72,7 +72,7 @@ TEST_CASE("the initial block is at rest density inside", "[wcsph]") {
 }
 
 TEST_CASE("a hydrostatic start follows the Tait law with depth", "[wcsph]") {
-  auto sim = dam_break(test::backend(), 1e-4);
+  auto sim = dam_break(test::backend(), 1e-4, {{"hydrostatic_start", "true"}});
   sim->advance();
   const auto x = sim->particles().download<Vec3>("position");
   const auto rho = sim->particles().download<Real>("density");
