@@ -3,7 +3,7 @@
 // Psi_b = rho0 V_b with V_b = 1 / sum_k W_bk over boundary neighbours (eq. 4-5), stored in
 // its `mass` column, so that fluid sums treat walls of any sampling density correctly; the
 // fluid solver adds the boundary pressure (eq. 10) and friction (eq. 11) terms. The force the
-// fluid exerts on each boundary particle is stored in `boundary_force`, for rigid coupling.
+// fluid exerts on each boundary particle is stored in `boundary_force` at output times.
 //
 // Walls: `layers` layers of particles outside [box_min, box_max] at the fluid's spacing,
 // offset by half a spacing like the fluid's lattice; the top is open by default, with room
@@ -100,7 +100,10 @@ class Akinci2012 final : public Plugin {
                        settings_.support_radius, settings_.kernel);
       psi_ready_ = true;
     });
-    sim.schedule(Stage::forces, "akinci2012", [this](Simulation& s) {
+    // The container is static: nothing moves it, so its reaction forces are only computed
+    // for the output (wall loads in ParaView), saving a neighbour pass per step; rigid
+    // bodies compute theirs every step.
+    sim.schedule(Stage::output, "akinci2012", [this](Simulation& s) {
       SOLVO_RUN_KERNEL(s.backend(), akinci_reaction, s.grid().view(), views(s),
                        settings_.support_radius, settings_.kernel);
     });
