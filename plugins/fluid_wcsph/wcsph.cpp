@@ -163,8 +163,11 @@ class Wcsph final : public Plugin {
     });
     sim.schedule(Stage::integrate, "wcsph", [this](Simulation& s) {
       SOLVO_RUN_KERNEL(s.backend(), wcsph_integrate, views(s), Real(s.dt()));
-      guard(s);
     });
+    // The divergence guard runs with the time step at the start of every step (one
+    // reduction, one wait for the GPU) and before every output, so nothing diverged is
+    // ever written.
+    sim.schedule(Stage::output, "wcsph", [this](Simulation& s) { check(s); });
     sim.limit_time_step("wcsph", [this](const Simulation& s) { return time_step(s); });
   }
 
@@ -198,10 +201,9 @@ class Wcsph final : public Plugin {
   /// CFL and force conditions (Monaghan 1992; Becker & Teschner 2007 sec. 4), on the
   /// particle spacing d: with Müller kernels the support h is twice the smoothing length
   /// that these conditions are stated for, and a Courant number of 0.4 on h (0.8 on d)
-  /// pumps energy into a tank at rest.
+  /// pumps energy into a tank at rest. Checks for divergence on the way.
   double time_step(const Simulation& s) const {
-    const SpeedAcceleration e =
-        SOLVO_RUN_KERNEL(s.backend(), wcsph_extremes, views(const_cast<Simulation&>(s)));
+    const StepCheck e = check(s);
     const double d = spacing_;
     double dt = cfl_ * d / (double(params_.sound_speed) + std::sqrt(double(e.v2)));
     if (e.a2 > 0) dt = std::min(dt, 0.25 * std::sqrt(d / std::sqrt(double(e.a2))));
@@ -211,13 +213,14 @@ class Wcsph final : public Plugin {
   }
 
   /// Divergence guard: a non-finite state or a particle outside the domain stops the run,
-  /// naming the step, particle and field, before anything diverged is written.
-  void guard(Simulation& s) const {
-    const FluidViews f = views(s);
+  /// naming the step, particle and field.
+  StepCheck check(const Simulation& s) const {
+    const FluidViews f = views(const_cast<Simulation&>(s));
     const Vec3 lo = s.has_domain() ? s.domain_min() : Vec3{-1e30f, -1e30f, -1e30f};
     const Vec3 hi = s.has_domain() ? s.domain_max() : Vec3{1e30f, 1e30f, 1e30f};
-    const Index bad = SOLVO_RUN_KERNEL(s.backend(), wcsph_first_invalid, f, lo, hi);
-    if (bad >= f.n) return;
+    const StepCheck e = SOLVO_RUN_KERNEL(s.backend(), wcsph_check, f, lo, hi);
+    const Index bad = e.first_invalid;
+    if (bad >= f.n) return e;
     const ParticleSet& ps = s.particles();
     const Vec3 x = ps.download<Vec3>("position")[bad];
     const Vec3 v = ps.download<Vec3>("velocity")[bad];

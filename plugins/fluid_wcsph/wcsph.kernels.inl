@@ -128,36 +128,26 @@ void wcsph_integrate(Backend& b, wcsph::FluidViews f, Real dt) {
 }
 
 namespace {
-struct MaxPair {
-  SOLVO_HD wcsph::SpeedAcceleration operator()(wcsph::SpeedAcceleration l,
-                                               wcsph::SpeedAcceleration r) const {
-    return {l.v2 > r.v2 ? l.v2 : r.v2, l.a2 > r.a2 ? l.a2 : r.a2};
+struct CombineChecks {
+  SOLVO_HD wcsph::StepCheck operator()(wcsph::StepCheck l, wcsph::StepCheck r) const {
+    return {l.v2 > r.v2 ? l.v2 : r.v2, l.a2 > r.a2 ? l.a2 : r.a2,
+            l.first_invalid < r.first_invalid ? l.first_invalid : r.first_invalid};
   }
 };
 }  // namespace
 
-wcsph::SpeedAcceleration wcsph_extremes(Backend& b, wcsph::FluidViews f) {
-  return transform_reduce(
-      b, f.n, wcsph::SpeedAcceleration{0, 0},
-      SOLVO_LAMBDA(Index i) {
-        if (f.phase[i] != phase::fluid) return wcsph::SpeedAcceleration{0, 0};
-        return wcsph::SpeedAcceleration{norm2(f.v[i]), norm2(f.a[i])};
-      },
-      MaxPair{});
-}
-
-Index wcsph_first_invalid(Backend& b, wcsph::FluidViews f, Vec3 lo, Vec3 hi) {
+wcsph::StepCheck wcsph_check(Backend& b, wcsph::FluidViews f, Vec3 lo, Vec3 hi) {
   const Index n = f.n;
   return transform_reduce(
-      b, n, n,
+      b, n, wcsph::StepCheck{0, 0, n},
       SOLVO_LAMBDA(Index i) {
-        if (f.phase[i] != phase::fluid) return n;
-        const Vec3 x = f.x[i];
+        if (f.phase[i] != phase::fluid) return wcsph::StepCheck{0, 0, n};
+        const Vec3 x = f.x[i], v = f.v[i];
         const bool inside = x.x >= lo.x && x.y >= lo.y && x.z >= lo.z && x.x <= hi.x &&
                             x.y <= hi.y && x.z <= hi.z;  // false for NaN too
-        return isfinite(f.v[i]) && inside ? n : i;
+        return wcsph::StepCheck{norm2(v), norm2(f.a[i]), isfinite(v) && inside ? n : i};
       },
-      Min{});
+      CombineChecks{});
 }
 
 SOLVO_KERNELS_END

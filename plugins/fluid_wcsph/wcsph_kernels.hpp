@@ -38,8 +38,9 @@ struct FluidParameters {
   bool mirror_pressure;  ///< wall pressure p_b = p_i (true) or Akinci's single term (false)
 };
 
-struct SpeedAcceleration {
-  Real v2, a2;  ///< largest squared speed and acceleration of fluid particles
+struct StepCheck {
+  Real v2, a2;          ///< largest squared speed and acceleration of fluid particles
+  Index first_invalid;  ///< first fluid particle with a non-finite or out-of-domain state, or n
 };
 
 }  // namespace solvo::wcsph
@@ -55,9 +56,8 @@ SOLVO_DECLARE_KERNEL(void, wcsph_forces,
                      (Backend & b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p))
 /// Symplectic Euler: v += a dt, x += v dt, fluid particles only.
 SOLVO_DECLARE_KERNEL(void, wcsph_integrate, (Backend & b, wcsph::FluidViews f, Real dt))
-/// Largest squared speed and acceleration over fluid particles (for the time step).
-SOLVO_DECLARE_KERNEL(wcsph::SpeedAcceleration, wcsph_extremes, (Backend & b, wcsph::FluidViews f))
-/// The first fluid particle whose position or velocity is not finite or whose position
-/// lies outside [lo, hi], or n when there is none.
-SOLVO_DECLARE_KERNEL(Index, wcsph_first_invalid,
+/// One pass for the time step and the divergence guard: the largest squared speed and
+/// acceleration over fluid particles, and the first one whose position or velocity is not
+/// finite or whose position lies outside [lo, hi] (n when there is none).
+SOLVO_DECLARE_KERNEL(wcsph::StepCheck, wcsph_check,
                      (Backend & b, wcsph::FluidViews f, Vec3 lo, Vec3 hi))
