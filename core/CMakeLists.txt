@@ -9,6 +9,7 @@ add_library(solvo_core SHARED
   src/particle_set.cpp
   src/registry.cpp
   src/simulation.cpp
+  src/vec3.cpp
 )
 add_library(solvo::solvo ALIAS solvo_core)
 set_target_properties(solvo_core PROPERTIES OUTPUT_NAME solvo EXPORT_NAME solvo)

@@ -7,13 +7,6 @@
 
 namespace solvo {
 
-namespace {
-std::string format(Vec3 v) {
-  std::ostringstream s;
-  s << '[' << v.x << ", " << v.y << ", " << v.z << ']';
-  return s.str();
-}
-}  // namespace
 
 NeighbourGrid::NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max,
                              Real support_radius)
@@ -24,18 +17,18 @@ NeighbourGrid::NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max,
     throw Error(s.str());
   }
   if (!isfinite(domain_min) || !isfinite(domain_max))
-    throw Error("neighbour grid: domain bounds must be finite, got " + format(domain_min) + " to " +
-                format(domain_max));
+    throw Error("neighbour grid: domain bounds must be finite, got " + to_string(domain_min) + " to " +
+                to_string(domain_max));
   std::int64_t cells = 1;
   for (int axis = 0; axis < 3; ++axis) {
     const double extent = double(at(domain_max, axis)) - double(at(domain_min, axis));
     if (!(extent >= 0))
-      throw Error("neighbour grid: domain minimum " + format(domain_min) + " exceeds its maximum " +
-                  format(domain_max));
+      throw Error("neighbour grid: domain minimum " + to_string(domain_min) + " exceeds its maximum " +
+                  to_string(domain_max));
     const double n = std::max(1.0, std::ceil(extent / double(support_radius)));
     if (n > double(max_cells) || double(cells) * n > double(max_cells)) {
       std::ostringstream s;
-      s << "neighbour grid: domain " << format(domain_min) << " to " << format(domain_max)
+      s << "neighbour grid: domain " << to_string(domain_min) << " to " << to_string(domain_max)
         << " with support radius " << support_radius << " needs more than " << max_cells
         << " cells; enlarge the radius or shrink the domain";
       throw Error(s.str());
@@ -72,7 +65,7 @@ void NeighbourGrid::build(ParticleSet& particles) {
     const Vec3 p = particles.download<Vec3>("position")[finite];
     const std::int32_t id = particles.download<std::int32_t>("id")[finite];
     throw Error("neighbour grid: particle " + std::to_string(order_.at(finite)) + " (id " +
-                std::to_string(id) + ") has a non-finite position " + format(p));
+                std::to_string(id) + ") has a non-finite position " + to_string(p));
   }
 }
 

@@ -3,6 +3,7 @@
 // linear algebra (rigid bodies); inside kernels a trivially copyable POD keeps the
 // CUDA and OpenMP code identical and the layout of a vec3 column fixed.
 #include <cmath>
+#include <string>
 
 #include "solvo/config.hpp"
 
@@ -61,5 +62,8 @@ SOLVO_HD SOLVO_INLINE Real& at(Vec3& a, int axis) {
 SOLVO_HD SOLVO_INLINE Real at(const Vec3& a, int axis) {
   return axis == 0 ? a.x : axis == 1 ? a.y : a.z;
 }
+
+/// "[x, y, z]", for messages (host only).
+std::string to_string(Vec3 v);
 
 }  // namespace solvo
