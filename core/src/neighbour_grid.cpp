@@ -7,7 +7,6 @@
 
 namespace solvo {
 
-
 NeighbourGrid::NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max,
                              Real support_radius)
     : backend_(&backend), lo_(domain_min), hi_(domain_max), radius_(support_radius) {
@@ -17,14 +16,14 @@ NeighbourGrid::NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max,
     throw Error(s.str());
   }
   if (!isfinite(domain_min) || !isfinite(domain_max))
-    throw Error("neighbour grid: domain bounds must be finite, got " + to_string(domain_min) + " to " +
-                to_string(domain_max));
+    throw Error("neighbour grid: domain bounds must be finite, got " + to_string(domain_min) +
+                " to " + to_string(domain_max));
   std::int64_t cells = 1;
   for (int axis = 0; axis < 3; ++axis) {
     const double extent = double(at(domain_max, axis)) - double(at(domain_min, axis));
     if (!(extent >= 0))
-      throw Error("neighbour grid: domain minimum " + to_string(domain_min) + " exceeds its maximum " +
-                  to_string(domain_max));
+      throw Error("neighbour grid: domain minimum " + to_string(domain_min) +
+                  " exceeds its maximum " + to_string(domain_max));
     const double n = std::max(1.0, std::ceil(extent / double(support_radius)));
     if (n > double(max_cells) || double(cells) * n > double(max_cells)) {
       std::ostringstream s;

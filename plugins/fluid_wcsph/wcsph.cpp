@@ -23,7 +23,6 @@
 
 namespace solvo::wcsph {
 
-
 class Wcsph final : public Plugin {
  public:
   static constexpr const char* doc =
@@ -172,8 +171,8 @@ class Wcsph final : public Plugin {
     for (int a = 0; a < 3; ++a)
       if (at(block_min_, a) < at(sim.domain_min(), a) ||
           at(block_max_, a) > at(sim.domain_max(), a))
-        throw Error("wcsph: the fluid block " + to_string(block_min_) + " .. " + to_string(block_max_) +
-                    " lies outside the domain");
+        throw Error("wcsph: the fluid block " + to_string(block_min_) + " .. " +
+                    to_string(block_max_) + " lies outside the domain");
   }
 
   FluidViews views(Simulation& s) const {
@@ -220,10 +219,11 @@ class Wcsph final : public Plugin {
     m << "wcsph: step " << s.step() << ", t = " << s.time() << " s: particle " << bad << " (id "
       << id << ") ";
     if (!isfinite(x) || !isfinite(v))
-      m << "has a non-finite " << (!isfinite(x) ? "position " + to_string(x) : "velocity " + to_string(v));
+      m << "has a non-finite "
+        << (!isfinite(x) ? "position " + to_string(x) : "velocity " + to_string(v));
     else
-      m << "left the domain " << to_string(lo) << " .. " << to_string(hi) << " at position " << to_string(x)
-        << " (velocity " << to_string(v) << ")";
+      m << "left the domain " << to_string(lo) << " .. " << to_string(hi) << " at position "
+        << to_string(x) << " (velocity " << to_string(v) << ")";
     m << "; a smaller cfl or dt_max, or a larger speed_of_sound, may help";
     throw DivergenceError(m.str());
   }

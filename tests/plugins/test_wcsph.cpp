@@ -164,3 +164,58 @@ TEST_CASE("a fluid block outside its container is an error", "[wcsph]") {
                               {"block_max", "[1, 1, 1]"}}),
                       Catch::Contains("'cfl' is out of range"));
 }
+
+namespace {
+/// max / rms distance from the centroid of the fluid: 1.567 for the 10^3 lattice cube of
+/// this test, 1.29 for a uniform ball (sqrt(5/3)).
+double roundness(const ParticleSet& ps) {
+  const auto x = ps.download<Vec3>("position");
+  const auto phase = ps.download<std::int32_t>("phase");
+  Vec3 c{0, 0, 0};
+  int n = 0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (phase[i] == phase::fluid) c += x[i], ++n;
+  c = (Real(1) / Real(n)) * c;
+  double max = 0, sum = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (phase[i] != phase::fluid) continue;
+    const double r2 = norm2(x[i] - c);
+    max = std::max(max, r2);
+    sum += r2;
+  }
+  return std::sqrt(max / (sum / n));
+}
+
+double cube_in_zero_gravity(double gamma) {
+  TimeSettings t;
+  t.end_time = 0.1;
+  t.dt_max = 1e-3;
+  Simulation sim(test::backend(), t);
+  sim.add_plugin("wcsph", create(PluginKind::fluid, "wcsph",
+                                 {{"spacing", "0.01"},
+                                  {"gravity", "[0, 0, 0]"},
+                                  {"speed_of_sound", "10"},
+                                  {"alpha", "0.1"},
+                                  {"block_min", "[0.1, 0.1, 0.1]"},
+                                  {"block_max", "[0.2, 0.2, 0.2]"}}));
+  sim.add_plugin(
+      "akinci2012",
+      create(PluginKind::boundary, "akinci2012",
+             {{"box_min", "[0, 0, 0]"}, {"box_max", "[0.3, 0.3, 0.3]"}, {"open_top", "false"}}));
+  sim.add_plugin("akinci2013", create(PluginKind::phenomenon, "akinci2013",
+                                      {{"surface_tension", std::to_string(gamma)}}));
+  sim.run();
+  return roundness(sim.particles());
+}
+}  // namespace
+
+TEST_CASE("surface tension pulls a cube of fluid towards a ball", "[akinci2013]") {
+  const double cube = 1.567, ball = 1.291;
+  const double with = cube_in_zero_gravity(1.0), without = cube_in_zero_gravity(0.0);
+  INFO("max/rms radius after 0.1 s: " << with << " with surface tension, " << without
+                                      << " without");
+  // Without surface tension nothing acts on the cube: it keeps its shape within 1 %.
+  REQUIRE(without == Approx(cube).epsilon(0.01));
+  // With it, at least three quarters of the way to a ball (measured: 1.23).
+  REQUIRE(with < cube - 0.75 * (cube - ball));
+}
