@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <tuple>
 
 namespace solvo {
 
@@ -196,8 +197,33 @@ std::string Diagnostics::str() const {
   return out;
 }
 
+namespace {
+/// (file, line, column) of "file:line:col"; other locations sort by their text, line 0.
+std::tuple<std::string, long, long> position(const std::string& location) {
+  const auto c2 = location.rfind(':');
+  const auto c1 =
+      c2 == std::string::npos || c2 == 0 ? std::string::npos : location.rfind(':', c2 - 1);
+  if (c1 != std::string::npos) {
+    char* e1 = nullptr;
+    char* e2 = nullptr;
+    const std::string l = location.substr(c1 + 1, c2 - c1 - 1), c = location.substr(c2 + 1);
+    const long line = std::strtol(l.c_str(), &e1, 10), col = std::strtol(c.c_str(), &e2, 10);
+    if (!l.empty() && !c.empty() && *e1 == '\0' && *e2 == '\0')
+      return {location.substr(0, c1), line, col};
+  }
+  return {location, 0, 0};
+}
+}  // namespace
+
 void Diagnostics::throw_if_any() const {
-  if (!items_.empty()) throw InputError(items_, str());
+  if (items_.empty()) return;
+  // Report in file order, whatever order the checks found them in.
+  Diagnostics sorted = *this;
+  std::stable_sort(sorted.items_.begin(), sorted.items_.end(),
+                   [](const Diagnostic& a, const Diagnostic& b) {
+                     return position(a.location) < position(b.location);
+                   });
+  throw InputError(sorted.items_, sorted.str());
 }
 
 std::string nearest(const std::string& key, const std::vector<std::string>& candidates) {

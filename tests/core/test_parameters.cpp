@@ -76,3 +76,19 @@ TEST_CASE("nearest suggests close keys only", "[parameters]") {
   REQUIRE(nearest("restitutoin", {"restitution", "gravity"}) == "restitution");
   REQUIRE(nearest("zzzzzz", {"restitution", "gravity"}).empty());
 }
+
+TEST_CASE("errors are reported in file order", "[parameters]") {
+  Diagnostics d;
+  d.error("scene.yaml:12:5", "third");
+  d.error("scene.yaml:3:1", "first");
+  d.error("scene.yaml:3:7", "second");
+  try {
+    d.throw_if_any();
+    FAIL("no exception");
+  } catch (const InputError& e) {
+    REQUIRE(e.items().size() == 3);
+    REQUIRE(e.items()[0].message == "first");
+    REQUIRE(e.items()[1].message == "second");
+    REQUIRE(e.items()[2].message == "third");
+  }
+}

@@ -23,6 +23,11 @@ scene_error(unknown_section unknown_section.yaml
 scene_error(all_errors_at_once many_errors.yaml "4 errors")
 scene_error(all_errors_at_once_lines many_errors.yaml
   "many_errors.yaml:2:3: time: value -1 of 'end' is out of range")
+# ... and in file order: the first error printed is the one on line 2.
+add_test(NAME scene_error.in_file_order COMMAND sh -c
+  "\"$1\" validate \"$2\" 2>&1 | grep -m1 'many_errors.yaml:[0-9]' | grep -q 'many_errors.yaml:2:3:'"
+  sh $<TARGET_FILE:solvo> ${bad}/many_errors.yaml)
+set_tests_properties(scene_error.in_file_order PROPERTIES LABELS "scene")
 scene_error(writer_parameter bad_writer.yaml
   "bad_writer.yaml:10:5: plugin 'hdf5': value 11 of 'compression' is out of range \\[0, 9\\]")
 scene_error(plugin_rejects plugin_rejects.yaml
