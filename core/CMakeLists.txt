@@ -25,12 +25,16 @@ if(SOLVO_WITH_CUDA)
 endif()
 solvo_target_settings(solvo_core)
 
-# Version and git revision, for the provenance attributes of output files.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  OUTPUT_VARIABLE SOLVO_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SOLVO_GIT_REVISION)
-  set(SOLVO_GIT_REVISION unknown)
-endif()
+# Version and git revision, for the provenance attributes of output files. The revision is
+# read at every build (cmake/GitRevision.cmake), not only at configure time.
+set(revision_header ${CMAKE_CURRENT_BINARY_DIR}/generated/solvo_git_revision.hpp)
+add_custom_target(solvo_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${revision_header}
+          -P ${PROJECT_SOURCE_DIR}/cmake/GitRevision.cmake
+  BYPRODUCTS ${revision_header}
+  COMMENT "git revision")
+add_dependencies(solvo_core solvo_git_revision)
+target_include_directories(solvo_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set_source_files_properties(src/simulation.cpp PROPERTIES COMPILE_DEFINITIONS
-  "SOLVO_VERSION=\"${PROJECT_VERSION}\";SOLVO_GIT_REVISION=\"${SOLVO_GIT_REVISION}\"")
+  "SOLVO_VERSION=\"${PROJECT_VERSION}\"")
 solvo_add_kernels(solvo_core src/particle_set.kernels.inl src/neighbour_grid.kernels.inl)

@@ -1,5 +1,7 @@
 #include "solvo/simulation.hpp"
 
+#include "solvo_git_revision.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
