@@ -8,8 +8,15 @@
 namespace solvo {
 
 NeighbourGrid::NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max,
-                             Real support_radius)
-    : backend_(&backend), lo_(domain_min), hi_(domain_max), radius_(support_radius) {
+                             Real support_radius, int cells_per_radius)
+    : backend_(&backend),
+      lo_(domain_min),
+      hi_(domain_max),
+      radius_(support_radius),
+      reach_(cells_per_radius) {
+  if (cells_per_radius != 1 && cells_per_radius != 2)
+    throw Error("neighbour grid: cells per support radius must be 1 or 2, got " +
+                std::to_string(cells_per_radius));
   if (!(support_radius > 0) || !std::isfinite(support_radius)) {
     std::ostringstream s;
     s << "neighbour grid: support radius must be positive and finite, got " << support_radius;
@@ -24,7 +31,7 @@ NeighbourGrid::NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max,
     if (!(extent >= 0))
       throw Error("neighbour grid: domain minimum " + to_string(domain_min) +
                   " exceeds its maximum " + to_string(domain_max));
-    const double n = std::max(1.0, std::ceil(extent / double(support_radius)));
+    const double n = std::max(1.0, std::ceil(extent * reach_ / double(support_radius)));
     if (n > double(max_cells) || double(cells) * n > double(max_cells)) {
       std::ostringstream s;
       s << "neighbour grid: domain " << to_string(domain_min) << " to " << to_string(domain_max)
@@ -41,8 +48,8 @@ NeighbourGrid::NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max,
 }
 
 GridView NeighbourGrid::view() const {
-  return GridView{lo_,      Real(1) / radius_, radius_ * radius_, dims_[0],
-                  dims_[1], dims_[2],          cell_start_.data()};
+  return GridView{lo_,    Real(reach_) / radius_, radius_ * radius_, dims_[0], dims_[1], dims_[2],
+                  reach_, cell_start_.data()};
 }
 
 void NeighbourGrid::build(ParticleSet& particles) {

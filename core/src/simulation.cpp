@@ -65,10 +65,11 @@ void Simulation::limit_time_step(const std::string& who,
   limits_.push_back({who, std::move(limit)});
 }
 
-void Simulation::request_neighbours(Real support_radius) {
+void Simulation::request_neighbours(Real support_radius, int cells_per_radius) {
   if (!(support_radius > 0))
     throw Error("simulation: a neighbour search needs a positive support radius");
   requested_radius_ = std::max(requested_radius_, support_radius);
+  requested_cells_per_radius_ = std::max(requested_cells_per_radius_, cells_per_radius);
 }
 
 void Simulation::set_domain(Vec3 lo, Vec3 hi, const std::string& who) {

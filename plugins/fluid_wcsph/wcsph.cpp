@@ -52,6 +52,10 @@ class Wcsph final : public Plugin {
     s.boolean("hydrostatic_start", false,
               "start at hydrostatic density (masses from the Tait law at each depth) instead of "
               "rest density, so that a column at rest does not drop and ring");
+    s.integer("grid_cells_per_radius", 2,
+              "neighbour grid cells per support radius: 2 (cells of h/2, about 25 % faster "
+              "SPH sums on the CPU) or 1 (cells of h, a cheaper grid build)")
+        .range(1, 2);
     s.vec3("block_min", std::nullopt, "m", "lower corner of the initial block of fluid");
     s.vec3("block_max", std::nullopt, "m", "upper corner of the initial block of fluid");
   }
@@ -61,6 +65,7 @@ class Wcsph final : public Plugin {
         block_min_(p.vec3("block_min")),
         block_max_(p.vec3("block_max")),
         cfl_(p.real("cfl")),
+        cells_per_radius_(int(p.integer("grid_cells_per_radius"))),
         hydrostatic_start_(p.boolean("hydrostatic_start")) {
     for (int a = 0; a < 3; ++a)
       if (!(at(block_min_, a) < at(block_max_, a)))
@@ -143,7 +148,7 @@ class Wcsph final : public Plugin {
     sim.share(hydro);
     sim.set_particle_spacing(spacing_);
     sim.share(sph::Settings{params_.h, params_.rest_density, params_.sound_speed, params_.kernel});
-    sim.request_neighbours(params_.h);
+    sim.request_neighbours(params_.h, cells_per_radius_);
 
     sim.schedule(Stage::density, "wcsph", [this](Simulation& s) {
       SOLVO_RUN_KERNEL(s.backend(), wcsph_density, s.grid().view(), views(s), params_);
@@ -231,6 +236,7 @@ class Wcsph final : public Plugin {
   double spacing_;
   Vec3 block_min_, block_max_;
   double cfl_;
+  int cells_per_radius_;
   bool hydrostatic_start_;
   double mass_ = 0;
   FluidParameters params_{};

@@ -64,28 +64,25 @@ std::vector<Vec3> uniform(std::mt19937& rng, int n, Vec3 lo, Vec3 hi) {
 }  // namespace
 
 TEST_CASE("grid search equals brute force on uniform random particles", "[neighbours]") {
+  const int cells_per_radius = GENERATE(1, 2);
   std::mt19937 rng(1);
   ParticleSet ps(test::backend());
   fill(ps, uniform(rng, 3000, {0, 0, 0}, {1, 0.5, 0.7}));
   const auto x0 = ps.download<Vec3>("position");
   const auto id0 = ps.download<std::int32_t>("id");
-  NeighbourGrid grid(test::backend(), {0, 0, 0}, {1, 0.5, 0.7}, Real(0.08));
+  NeighbourGrid grid(test::backend(), {0, 0, 0}, {1, 0.5, 0.7}, Real(0.08), cells_per_radius);
   REQUIRE(grid_search(ps, grid) == brute_force(x0, id0, Real(0.08)));
   // Sorted by cell: positions are non-decreasing in cell index after build().
   const auto xs = ps.download<Vec3>("position");
-  const GridView host_view{grid.view().origin,
-                           grid.view().inv_cell,
-                           grid.view().radius2,
-                           grid.cells(0),
-                           grid.cells(1),
-                           grid.cells(2),
-                           nullptr};
+  GridView host_view = grid.view();
+  host_view.cell_start = nullptr;  // cell_of() only: no backend data on the host
   for (std::size_t i = 1; i < xs.size(); ++i)
     REQUIRE(host_view.cell_of(xs[i - 1]) <= host_view.cell_of(xs[i]));
 }
 
 TEST_CASE("grid search equals brute force on clustered particles", "[neighbours]") {
   // Dense clumps (many particles per cell) next to nearly empty space.
+  const int cells_per_radius = GENERATE(1, 2);
   std::mt19937 rng(2);
   std::vector<Vec3> x;
   for (int c = 0; c < 6; ++c) {
@@ -95,17 +92,18 @@ TEST_CASE("grid search equals brute force on clustered particles", "[neighbours]
   }
   ParticleSet ps(test::backend());
   fill(ps, x);
-  NeighbourGrid grid(test::backend(), {0, 0, 0}, {1, 1, 1}, Real(0.05));
+  NeighbourGrid grid(test::backend(), {0, 0, 0}, {1, 1, 1}, Real(0.05), cells_per_radius);
   REQUIRE(grid_search(ps, grid) == brute_force(x, ps.download<std::int32_t>("id"), Real(0.05)));
 }
 
 TEST_CASE("particles outside the domain are clamped into border cells, exactly", "[neighbours]") {
+  const int cells_per_radius = GENERATE(1, 2);
   std::mt19937 rng(3);
   auto x = uniform(rng, 1500, {-0.3f, -0.2f, -0.1f}, {1.3f, 1.2f, 1.1f});
   x.push_back({1e6f, -1e6f, 3e7f});  // far away, still no overflow
   ParticleSet ps(test::backend());
   fill(ps, x);
-  NeighbourGrid grid(test::backend(), {0, 0, 0}, {1, 1, 1}, Real(0.1));
+  NeighbourGrid grid(test::backend(), {0, 0, 0}, {1, 1, 1}, Real(0.1), cells_per_radius);
   REQUIRE(grid_search(ps, grid) == brute_force(x, ps.download<std::int32_t>("id"), Real(0.1)));
 }
 
@@ -149,6 +147,8 @@ TEST_CASE("bad grid input is a clear error", "[neighbours]") {
   REQUIRE_THROWS_WITH(
       NeighbourGrid(b, {0, 0, 0}, {1, 1, 1}, std::numeric_limits<Real>::quiet_NaN()),
       Catch::Contains("support radius must be positive"));
+  REQUIRE_THROWS_WITH(NeighbourGrid(b, {0, 0, 0}, {1, 1, 1}, 0.1f, 3),
+                      Catch::Contains("cells per support radius must be 1 or 2"));
   REQUIRE_THROWS_WITH(NeighbourGrid(b, {1, 0, 0}, {0, 1, 1}, 0.1f),
                       Catch::Contains("exceeds its maximum"));
   REQUIRE_THROWS_WITH(NeighbourGrid(b, {0, 0, 0}, {1000, 1000, 1000}, 1e-3f),

@@ -27,6 +27,7 @@ struct GridView {
   Real inv_cell;  ///< 1 / cell size
   Real radius2;   ///< squared support radius
   int nx, ny, nz;
+  int reach;                ///< cells per support radius: neighbours lie within `reach` cells
   const Index* cell_start;  ///< offsets into the sorted particles; cell c is [start[c], start[c+1])
 
   SOLVO_HD static int axis_cell(Real coord, Real origin_axis, Real inv, int n) {
@@ -47,18 +48,21 @@ struct GridView {
 };
 
 /// Calls f(j, xi - x[j], |xi - x[j]|^2) for every particle j with |xi - x[j]| < h,
-/// including the particle at xi itself. `x` holds the positions in grid order.
+/// including the particle at xi itself. `x` holds the positions in grid order. With cells of
+/// size h it scans the 27 cells around xi; with cells of h / 2 (reach 2) the 125 cells of a
+/// (2.5 h)^3 block, 42 % less volume for more, shorter ranges.
 template <class F>
 SOLVO_HD SOLVO_INLINE void for_each_neighbour(const GridView& g, const Vec3* x, Vec3 xi, F&& f) {
   const int cx = GridView::axis_cell(xi.x, g.origin.x, g.inv_cell, g.nx);
   const int cy = GridView::axis_cell(xi.y, g.origin.y, g.inv_cell, g.ny);
   const int cz = GridView::axis_cell(xi.z, g.origin.z, g.inv_cell, g.nz);
-  const int x0 = cx > 0 ? cx - 1 : 0;
-  const int x1 = cx + 1 < g.nx ? cx + 1 : g.nx - 1;
-  const int z0 = cz > 0 ? cz - 1 : 0;
-  const int z1 = cz + 1 < g.nz ? cz + 1 : g.nz - 1;
-  const int y0 = cy > 0 ? cy - 1 : 0;
-  const int y1 = cy + 1 < g.ny ? cy + 1 : g.ny - 1;
+  const int R = g.reach;
+  const int x0 = cx > R ? cx - R : 0;
+  const int x1 = cx + R < g.nx ? cx + R : g.nx - 1;
+  const int z0 = cz > R ? cz - R : 0;
+  const int z1 = cz + R < g.nz ? cz + R : g.nz - 1;
+  const int y0 = cy > R ? cy - R : 0;
+  const int y1 = cy + R < g.ny ? cy + R : g.ny - 1;
   for (int z = z0; z <= z1; ++z) {
     for (int y = y0; y <= y1; ++y) {
       const std::uint32_t row =
@@ -78,9 +82,11 @@ class NeighbourGrid {
   /// Largest number of cells a grid may have.
   static constexpr std::int64_t max_cells = (std::int64_t(1) << 30) - 2;
 
-  /// Throws when the radius is not positive and finite, the domain is empty or
-  /// inverted, or the domain would need more than max_cells cells of size h.
-  NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max, Real support_radius);
+  /// Cells of size h / cells_per_radius (1 or 2). Throws when the radius is not positive
+  /// and finite, the domain is empty or inverted, or the domain would need more than
+  /// max_cells cells.
+  NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max, Real support_radius,
+                int cells_per_radius = 1);
 
   /// Sorts the particle set by cell (reordering every column) and builds the cell table.
   void build(ParticleSet& particles);
@@ -89,6 +95,7 @@ class NeighbourGrid {
   GridView view() const;
 
   Real support_radius() const { return radius_; }
+  int cells_per_radius() const { return reach_; }
   Vec3 domain_min() const { return lo_; }
   Vec3 domain_max() const { return hi_; }
   int cells(int axis) const { return dims_[axis]; }
@@ -98,6 +105,7 @@ class NeighbourGrid {
   Backend* backend_;
   Vec3 lo_, hi_;
   Real radius_;
+  int reach_;
   int dims_[3];
   Buffer<Index> cell_start_;
   Buffer<std::uint32_t> cells_;

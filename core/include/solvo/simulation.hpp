@@ -76,7 +76,9 @@ class Simulation {
   /// Asks for neighbour search within `support_radius` (the largest request wins). The grid
   /// is created at the end of initialise(), over the domain a plugin set, and rebuilt in the
   /// neighbours stage every step (which sorts the particle set).
-  void request_neighbours(Real support_radius);
+  /// `cells_per_radius` 2 halves the cells (faster neighbour loops for SPH sums, a costlier
+  /// build); the largest request wins.
+  void request_neighbours(Real support_radius, int cells_per_radius = 1);
   /// Sets the simulation domain (the container). A second, different domain is an error.
   void set_domain(Vec3 domain_min, Vec3 domain_max, const std::string& who);
   bool has_domain() const { return has_domain_; }
@@ -142,6 +144,7 @@ class Simulation {
   std::unique_ptr<NeighbourGrid> grid_;
   std::map<std::type_index, std::shared_ptr<void>> shared_;
   Real requested_radius_ = 0;
+  int requested_cells_per_radius_ = 1;
   double particle_spacing_ = 0;
   bool has_domain_ = false;
   Vec3 domain_min_{}, domain_max_{};
