@@ -2,7 +2,8 @@
 # dam_break.sh [SOLVO] [BACKEND] [STEPS] [OUT.json]: steps per second of the dam break
 # (wcsph + akinci2012, no output) at about 100k and 1M fluid particles, with the time
 # split by stage, as JSON. The water column of data/scenes/dam_break.yaml is refined:
-# spacing 0.0108 m gives 101 306 fluid particles, 0.00504 m about 1.0M.
+# spacing 0.0108 m gives 101 611 fluid particles, 0.00504 m about 1.0M.
+# SIZES="0.0108" runs one size; EXTRA="--set fluid.grid_cells_per_radius=1" adds options.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 solvo=${1:-$here/../build/cpu/apps/solvo/solvo}
@@ -13,7 +14,8 @@ sizes=${SIZES:-"0.0108 0.00504"}
 work=$(mktemp -d)
 for d in $sizes; do
   "$solvo" run "$here/../data/scenes/dam_break.yaml" --backend "$backend" --quiet --out "$work/out" \
-    --set "fluid.spacing=$d" --set "time.max_steps=$steps" --set 'writers=[]' >"$work/$d.log" 2>&1 ||
+    --set "fluid.spacing=$d" --set "time.max_steps=$steps" --set 'writers=[]' ${EXTRA:-} \
+    >"$work/$d.log" 2>&1 ||
     { cat "$work/$d.log"; exit 1; }
   grep -E "summary|time by stage" "$work/$d.log"
 done
