@@ -101,7 +101,8 @@ void Simulation::initialise() {
       throw Error(
           "simulation: plugins need a neighbour search, but none set the domain "
           "(a boundary plugin sets it from its container)");
-    grid_ = std::make_unique<NeighbourGrid>(*backend_, domain_min_, domain_max_, requested_radius_);
+    grid_ = std::make_unique<NeighbourGrid>(*backend_, domain_min_, domain_max_, requested_radius_,
+                                            requested_cells_per_radius_);
     stages_[int(Stage::neighbours)].insert(
         stages_[int(Stage::neighbours)].begin(),
         Scheduled{"neighbour grid", [](Simulation& s) { s.grid_->build(s.particles_); }});
