@@ -53,7 +53,7 @@ class Wcsph final : public Plugin {
               "start at hydrostatic density (masses from the Tait law at each depth) instead of "
               "rest density, so that a column at rest does not drop and ring");
     s.integer("grid_cells_per_radius", 2,
-              "neighbour grid cells per support radius: 2 (cells of h/2, about 25 % faster "
+              "neighbour grid cells per support radius: 2 (cells of h/2, about 30 % faster "
               "SPH sums on the CPU) or 1 (cells of h, a cheaper grid build)")
         .range(1, 2);
     s.vec3("block_min", std::nullopt, "m", "lower corner of the initial block of fluid");
