@@ -9,7 +9,6 @@
 // spacing, so that the initial block is at rest density (not rho0 d^3, which is off by the
 // kernel's lattice sum, several per cent for poly6 at h = 2d).
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -108,7 +107,6 @@ class Wcsph final : public Plugin {
     ps.add_field<Real>("pressure", "Pa", true, "Tait pressure");
     ps.add_field<Vec3>("acceleration", "m/s^2", false, "acceleration of the last step");
     ps.add_field<Real>("boundary_viscosity", "1", false, "Akinci 2012 friction of walls");
-    if (sim.has_domain()) check_inside(sim);
     const std::int64_t nx = lattice_count(0), ny = lattice_count(1), nz = lattice_count(2);
     const Index first = ps.append(nx * ny * nz);
     std::vector<Vec3> x;
@@ -170,14 +168,6 @@ class Wcsph final : public Plugin {
   std::int64_t lattice_count(int axis) const {
     const double extent = double(at(block_max_, axis)) - double(at(block_min_, axis));
     return std::max<std::int64_t>(1, std::int64_t(std::floor(extent / spacing_ + 1e-4)));
-  }
-
-  void check_inside(const Simulation& sim) const {
-    for (int a = 0; a < 3; ++a)
-      if (at(block_min_, a) < at(sim.domain_min(), a) ||
-          at(block_max_, a) > at(sim.domain_max(), a))
-        throw Error("wcsph: the fluid block " + to_string(block_min_) + " .. " +
-                    to_string(block_max_) + " lies outside the domain");
   }
 
   FluidViews views(Simulation& s) const {
