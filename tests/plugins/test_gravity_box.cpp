@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "backend_fixture.hpp"
+#include "plugin_fixture.hpp"
 #include "solvo/builtin_plugins.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
@@ -14,16 +15,12 @@ namespace {
 
 std::unique_ptr<Simulation> make(std::map<std::string, std::string> params, double end_time,
                                  double dt) {
-  register_builtin_plugins();
-  const PluginInfo& info = Registry::instance().get(PluginKind::phenomenon, "gravity_box");
-  Diagnostics errors;
-  const Parameters p = Parameters::bind("gravity_box", info.schema, MapSource(params), errors);
-  errors.throw_if_any();
   TimeSettings t;
   t.end_time = end_time;
   t.dt_max = dt;
   auto sim = std::make_unique<Simulation>(test::backend(), t);
-  sim->add_plugin("gravity_box", info.create(p));
+  sim->add_plugin("gravity_box",
+                  test::create_plugin(PluginKind::phenomenon, "gravity_box", params));
   sim->initialise();
   return sim;
 }

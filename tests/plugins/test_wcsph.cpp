@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "backend_fixture.hpp"
+#include "plugin_fixture.hpp"
 #include "solvo/builtin_plugins.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/registry.hpp"
@@ -16,15 +17,6 @@ namespace {
 
 using Keys = std::map<std::string, std::string>;
 
-std::unique_ptr<Plugin> create(PluginKind kind, const std::string& name, const Keys& keys) {
-  register_builtin_plugins();
-  const PluginInfo& info = Registry::instance().get(kind, name);
-  Diagnostics errors;
-  const Parameters p = Parameters::bind(name, info.schema, MapSource(keys), errors);
-  errors.throw_if_any();
-  return info.create(p);
-}
-
 /// A small dam break: 8 x 16 x 4 fluid particles at 1 cm in a 0.3 x 0.2 x 0.04 m tank.
 std::unique_ptr<Simulation> dam_break(Backend& b, double end, Keys fluid = {}) {
   TimeSettings t;
@@ -33,10 +25,10 @@ std::unique_ptr<Simulation> dam_break(Backend& b, double end, Keys fluid = {}) {
   auto sim = std::make_unique<Simulation>(b, t);
   fluid.insert(
       {{"spacing", "0.01"}, {"block_min", "[0, 0, 0]"}, {"block_max", "[0.08, 0.16, 0.04]"}});
-  sim->add_plugin("wcsph", create(PluginKind::fluid, "wcsph", fluid));
+  sim->add_plugin("wcsph", test::create_plugin(PluginKind::fluid, "wcsph", fluid));
   sim->add_plugin("akinci2012",
-                  create(PluginKind::boundary, "akinci2012",
-                         {{"box_min", "[0, 0, 0]"}, {"box_max", "[0.3, 0.2, 0.04]"}}));
+                  test::create_plugin(PluginKind::boundary, "akinci2012",
+                                      {{"box_min", "[0, 0, 0]"}, {"box_max", "[0.3, 0.2, 0.04]"}}));
   sim->initialise();
   return sim;
 }
@@ -144,24 +136,25 @@ TEST_CASE("a fluid block outside its container is an error", "[wcsph]") {
   TimeSettings t;
   t.end_time = 0.1;
   Simulation sim(test::backend(), t);
-  sim.add_plugin(
-      "wcsph",
-      create(PluginKind::fluid, "wcsph",
-             {{"spacing", "0.01"}, {"block_min", "[0, 0, 0]"}, {"block_max", "[0.5, 0.1, 0.1]"}}));
-  sim.add_plugin("akinci2012", create(PluginKind::boundary, "akinci2012",
-                                      {{"box_min", "[0, 0, 0]"}, {"box_max", "[0.3, 0.3, 0.3]"}}));
+  sim.add_plugin("wcsph", test::create_plugin(PluginKind::fluid, "wcsph",
+                                              {{"spacing", "0.01"},
+                                               {"block_min", "[0, 0, 0]"},
+                                               {"block_max", "[0.5, 0.1, 0.1]"}}));
+  sim.add_plugin("akinci2012",
+                 test::create_plugin(PluginKind::boundary, "akinci2012",
+                                     {{"box_min", "[0, 0, 0]"}, {"box_max", "[0.3, 0.3, 0.3]"}}));
   REQUIRE_THROWS_WITH(sim.initialise(), Catch::Contains("lies outside the container"));
-  REQUIRE_THROWS_WITH(create(PluginKind::fluid, "wcsph",
-                             {{"spacing", "0.01"},
-                              {"rest_density", "-1"},
-                              {"block_min", "[0, 0, 0]"},
-                              {"block_max", "[1, 1, 1]"}}),
+  REQUIRE_THROWS_WITH(test::create_plugin(PluginKind::fluid, "wcsph",
+                                          {{"spacing", "0.01"},
+                                           {"rest_density", "-1"},
+                                           {"block_min", "[0, 0, 0]"},
+                                           {"block_max", "[1, 1, 1]"}}),
                       Catch::Contains("'rest_density' is out of range"));
-  REQUIRE_THROWS_WITH(create(PluginKind::fluid, "wcsph",
-                             {{"spacing", "0.01"},
-                              {"cfl", "1.5"},
-                              {"block_min", "[0, 0, 0]"},
-                              {"block_max", "[1, 1, 1]"}}),
+  REQUIRE_THROWS_WITH(test::create_plugin(PluginKind::fluid, "wcsph",
+                                          {{"spacing", "0.01"},
+                                           {"cfl", "1.5"},
+                                           {"block_min", "[0, 0, 0]"},
+                                           {"block_max", "[1, 1, 1]"}}),
                       Catch::Contains("'cfl' is out of range"));
 }
 
@@ -191,19 +184,19 @@ double cube_in_zero_gravity(double gamma) {
   t.end_time = 0.1;
   t.dt_max = 1e-3;
   Simulation sim(test::backend(), t);
-  sim.add_plugin("wcsph", create(PluginKind::fluid, "wcsph",
-                                 {{"spacing", "0.01"},
-                                  {"gravity", "[0, 0, 0]"},
-                                  {"speed_of_sound", "10"},
-                                  {"alpha", "0.1"},
-                                  {"block_min", "[0.1, 0.1, 0.1]"},
-                                  {"block_max", "[0.2, 0.2, 0.2]"}}));
-  sim.add_plugin(
-      "akinci2012",
-      create(PluginKind::boundary, "akinci2012",
-             {{"box_min", "[0, 0, 0]"}, {"box_max", "[0.3, 0.3, 0.3]"}, {"open_top", "false"}}));
-  sim.add_plugin("akinci2013", create(PluginKind::phenomenon, "akinci2013",
-                                      {{"surface_tension", std::to_string(gamma)}}));
+  sim.add_plugin("wcsph", test::create_plugin(PluginKind::fluid, "wcsph",
+                                              {{"spacing", "0.01"},
+                                               {"gravity", "[0, 0, 0]"},
+                                               {"speed_of_sound", "10"},
+                                               {"alpha", "0.1"},
+                                               {"block_min", "[0.1, 0.1, 0.1]"},
+                                               {"block_max", "[0.2, 0.2, 0.2]"}}));
+  sim.add_plugin("akinci2012", test::create_plugin(PluginKind::boundary, "akinci2012",
+                                                   {{"box_min", "[0, 0, 0]"},
+                                                    {"box_max", "[0.3, 0.3, 0.3]"},
+                                                    {"open_top", "false"}}));
+  sim.add_plugin("akinci2013", test::create_plugin(PluginKind::phenomenon, "akinci2013",
+                                                   {{"surface_tension", std::to_string(gamma)}}));
   sim.run();
   return roundness(sim.particles());
 }
