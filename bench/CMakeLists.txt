@@ -1,5 +1,3 @@
-solvo_header_only_dependency(nlohmann_json::nlohmann_json SOLVO_JSON_INCLUDE_DIR nlohmann/json.hpp
-  nlohmann_json 3)
 add_library(solvo_bench STATIC neighbour_bench.cpp)
 target_link_libraries(solvo_bench PUBLIC solvo_core nlohmann_json::nlohmann_json)
 target_include_directories(solvo_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -38,3 +38,5 @@ target_include_directories(solvo_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/genera
 set_source_files_properties(src/simulation.cpp PROPERTIES COMPILE_DEFINITIONS
   "SOLVO_VERSION=\"${PROJECT_VERSION}\"")
 solvo_add_kernels(solvo_core src/particle_set.kernels.inl src/neighbour_grid.kernels.inl)
+
+add_subdirectory(geometry)

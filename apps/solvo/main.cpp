@@ -10,6 +10,7 @@
 #include "neighbour_bench.hpp"
 #include "reference.hpp"
 #include "run.hpp"
+#include "sample.hpp"
 #include "scene.hpp"
 #include "solvo/builtin_plugins.hpp"
 #include "solvo/registry.hpp"
@@ -144,6 +145,35 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000));
   bench_cmd->add_option("--out", bench_out, "JSON output file");
 
+  SampleOptions so;
+  auto* sample_cmd = app.add_subcommand(
+      "sample", "sample a shape or mesh with particles; write them and their quality metrics");
+  sample_cmd
+      ->add_option("shape", so.shape,
+                   "a mesh file (OBJ, STL, PLY, OFF, glTF), a shape YAML file, inline YAML "
+                   "('{type: sphere, radius: 0.05}') or a shape type with its defaults")
+      ->required();
+  sample_cmd->add_option("--sampler", so.sampler, "grid, random, poisson or sph (default)");
+  sample_cmd->add_option("--param", so.params, "a sampler parameter: --param seed=3")
+      ->type_name("KEY=VALUE");
+  sample_cmd->add_option("--spacing", so.spacing, "particle spacing h in m (N = V / h^3)")
+      ->check(CLI::PositiveNumber);
+  sample_cmd->add_option("--count", so.count, "number of particles instead of a spacing")
+      ->check(CLI::PositiveNumber);
+  sample_cmd->add_option("--density", so.density, "solid density in kg/m^3 for the volume mass")
+      ->check(CLI::PositiveNumber);
+  sample_cmd
+      ->add_option("--support-factor", so.support_factor,
+                   "SPH support in spacings, for the volume mass and the metrics")
+      ->check(CLI::Range(1.0, 4.0));
+  sample_cmd->add_option("--out", so.out, "output path without extension")->required();
+  sample_cmd->add_option("--backend", so.backend, "openmp or cuda")
+      ->check(CLI::IsMember({"openmp", "cuda"}));
+  sample_cmd->add_option("--threads", so.threads, "OpenMP threads (0: all)")
+      ->check(CLI::Range(0, 4096));
+  bool no_cache = false;
+  sample_cmd->add_flag("--no-cache", no_cache, "neither read nor write cached samples");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -164,6 +194,10 @@ int main(int argc, char** argv) {
     if (*info_cmd) {
       load_libraries(info_plugins);
       return info(plugin_name, markdown);
+    }
+    if (*sample_cmd) {
+      so.use_cache = !no_cache;
+      return sample_shape(so);
     }
     if (*bench_cmd)
       return run_bench(bench_what, bench_backend, bench_threads, bench_sizes, bench_reps,

@@ -1,0 +1,83 @@
+#include "solvo/geometry/solid_sampling.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+namespace solvo::geometry {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+SampledSolid sample_solid(const SolidRequest& r, Backend& backend, const Cache& cache) {
+  if (!r.shape || !r.sampler) throw Error(r.name + ": no shape or no sampler");
+  if (r.spacing <= 0 && r.count <= 0) throw Error(r.name + ": give a spacing or a count");
+  SampledSolid out;
+  // The SDF grid needs a spacing before the volume is known: from the count, the bounds
+  // give an upper bound of the volume, refined below.
+  double spacing = r.spacing;
+  std::optional<double> exact = r.shape->volume();
+  if (spacing <= 0) {
+    const Vec3d b = r.shape->bounds().size();
+    spacing = std::cbrt((exact ? *exact : b.x * b.y * b.z) / double(r.count));
+  }
+  const double cell = 0.5 * spacing, margin = 3 * spacing;
+  auto t0 = std::chrono::steady_clock::now();
+  out.sdf = SdfGrid::cached(*r.shape, cell, margin, cache, &out.sdf_from_cache);
+  out.sdf_seconds = seconds_since(t0);
+  out.volume = exact ? *exact : out.sdf.volume();
+
+  SamplingTask task;
+  task.backend = &backend;
+  task.sdf = &out.sdf;
+  task.volume = out.volume;
+  if (r.count > 0) {
+    task.count = r.count;
+    task.spacing = std::cbrt(out.volume / double(r.count));
+  } else {
+    task.spacing = r.spacing;
+    const double n = std::round(out.volume / (spacing * spacing * spacing));
+    task.count = n < 1 ? 0 : n > 2e9 ? std::int64_t(2e9) : std::int64_t(n);
+  }
+  check_sampling_task(task, r.name);
+
+  std::ostringstream key;
+  key.precision(17);
+  key << r.shape->key() << "|" << r.sampler_name << ":" << r.sampler->key()
+      << "|count=" << task.count << "|spacing=" << task.spacing << "|cell=" << cell
+      << "|real=" << sizeof(Real) << "|backend=" << to_string(backend.kind());
+  t0 = std::chrono::steady_clock::now();
+  if (r.use_cache) {
+    if (auto bytes = cache.read("samples", key.str());
+        bytes && !bytes->empty() && bytes->size() % sizeof(Vec3) == 0) {
+      out.positions.resize(bytes->size() / sizeof(Vec3));
+      std::memcpy(out.positions.data(), bytes->data(), bytes->size());
+      out.samples_from_cache = true;
+    }
+  }
+  if (!out.samples_from_cache) {
+    out.positions = r.sampler->sample(task);
+    if (out.positions.empty()) throw Error(r.name + ": the sampler produced no particles");
+    if (r.use_cache)
+      cache.write("samples", key.str(),
+                  std::string(reinterpret_cast<const char*>(out.positions.data()),
+                              out.positions.size() * sizeof(Vec3)));
+  }
+  out.sampling_seconds = seconds_since(t0);
+  out.count = std::int64_t(out.positions.size());
+  out.spacing = std::cbrt(out.volume / double(out.count));
+
+  t0 = std::chrono::steady_clock::now();
+  const double support = r.support > 0 ? r.support : 2 * out.spacing;
+  out.mass = compute_volume_mass(out.positions, out.sdf, out.volume, r.density, support);
+  out.volume_mass_seconds = seconds_since(t0);
+  return out;
+}
+
+}  // namespace solvo::geometry

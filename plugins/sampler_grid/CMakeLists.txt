@@ -1,0 +1,2 @@
+solvo_add_plugin(sampler_grid SOURCES grid_sampler.cpp REGISTERS grid)
+target_link_libraries(sampler_grid PUBLIC solvo_geometry)

@@ -1,0 +1,2 @@
+solvo_add_plugin(sampler_poisson SOURCES poisson_sampler.cpp REGISTERS poisson)
+target_link_libraries(sampler_poisson PUBLIC solvo_geometry)

@@ -1,0 +1,2 @@
+solvo_add_plugin(sampler_random SOURCES random_sampler.cpp REGISTERS random)
+target_link_libraries(sampler_random PUBLIC solvo_geometry)
