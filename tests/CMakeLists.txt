@@ -48,6 +48,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(plugins)
+add_subdirectory(geometry)
 if(SOLVO_BUILD_APPS)
   add_subdirectory(apps)
   add_subdirectory(scenes)

@@ -1,0 +1,169 @@
+// Meshes: reading (OFF, OBJ, STL through assimp), the checks that a mesh bounds a volume,
+// the pseudonormal sign against ray casting, and the spiky cube.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "solvo/geometry/mesh.hpp"
+
+using namespace solvo;
+using namespace solvo::geometry;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The unit cube [-0.5, 0.5]^3 shifted by `offset`, outward-facing triangles.
+TriangleMesh cube(Vec3d offset = {0, 0, 0}) {
+  TriangleMesh m;
+  for (int c = 0; c < 8; ++c)
+    m.vertices.push_back(offset + Vec3d{(c & 1) - 0.5, ((c >> 1) & 1) - 0.5, ((c >> 2) & 1) - 0.5});
+  m.faces = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+             {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return m;
+}
+
+std::string temp(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / "solvo-test-meshes";
+  fs::create_directories(dir);
+  return (dir / name).string();
+}
+
+std::string write_off(const TriangleMesh& m, const std::string& name) {
+  const std::string path = temp(name);
+  std::ofstream out(path);
+  out << "OFF\n" << m.vertices.size() << " " << m.faces.size() << " 0\n";
+  for (const auto& v : m.vertices) out << v.x << " " << v.y << " " << v.z << "\n";
+  for (const auto& f : m.faces) out << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+  return path;
+}
+
+std::string write_obj(const TriangleMesh& m, const std::string& name) {
+  const std::string path = temp(name);
+  std::ofstream out(path);
+  for (const auto& v : m.vertices) out << "v " << v.x << " " << v.y << " " << v.z << "\n";
+  for (const auto& f : m.faces)
+    out << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
+  return path;
+}
+
+std::string write_stl(const TriangleMesh& m, const std::string& name) {
+  const std::string path = temp(name);
+  std::ofstream out(path);
+  out << "solid cube\n";
+  for (const auto& f : m.faces) {
+    out << " facet normal 0 0 0\n  outer loop\n";
+    for (int k : f)
+      out << "   vertex " << m.vertices[k].x << " " << m.vertices[k].y << " " << m.vertices[k].z
+          << "\n";
+    out << "  endloop\n endfacet\n";
+  }
+  out << "endsolid cube\n";
+  return path;
+}
+
+void expect_cube_distances(const Shape& s) {
+  CHECK(s.distance({0, 0, 0}) == Approx(-0.5));
+  CHECK(s.distance({1, 0, 0}) == Approx(0.5));
+  CHECK(s.distance({1, 1, 1}) == Approx(0.5 * std::sqrt(3.0)));  // nearest a vertex
+  CHECK(s.distance({1, 1, 0}) == Approx(0.5 * std::sqrt(2.0)));  // nearest an edge
+  CHECK(s.distance({0.4, 0.45, 0.1}) == Approx(-0.05));
+  CHECK(*s.volume() == Approx(1));
+}
+
+}  // namespace
+
+TEST_CASE("a cube reads the same from OFF, OBJ and STL and gives exact distances") {
+  for (const std::string& path : {write_off(cube(), "cube.off"), write_obj(cube(), "cube.obj"),
+                                  write_stl(cube(), "cube.stl")}) {
+    INFO(path);
+    std::vector<std::string> notes;
+    auto shape = load_mesh_shape(path, notes);
+    CHECK(notes.empty());
+    expect_cube_distances(*shape);
+  }
+}
+
+TEST_CASE("a mesh facing inwards is flipped and reported") {
+  TriangleMesh m = cube();
+  for (auto& f : m.faces) std::swap(f[1], f[2]);
+  std::vector<std::string> notes;
+  auto shape = load_mesh_shape(write_off(m, "inward.off"), notes);
+  REQUIRE(notes.size() == 1);
+  CHECK_THAT(notes[0], Catch::Contains("inward.off") && Catch::Contains("flipped"));
+  expect_cube_distances(*shape);
+}
+
+TEST_CASE("meshes that bound no volume are rejected, naming the file and the reason") {
+  std::vector<std::string> notes;
+  TriangleMesh open = cube();
+  open.faces.pop_back();
+  CHECK_THROWS_WITH(load_mesh_shape(write_off(open, "open.off"), notes),
+                    Catch::Contains("open.off") && Catch::Contains("not closed") &&
+                        Catch::Contains("3 edges belong to one face only"));
+  TriangleMesh flipped = cube();
+  std::swap(flipped.faces[3][1], flipped.faces[3][2]);
+  CHECK_THROWS_WITH(load_mesh_shape(write_off(flipped, "flipped.off"), notes),
+                    Catch::Contains("flipped.off") && Catch::Contains("not consistently oriented"));
+  TriangleMesh two = cube();
+  const TriangleMesh other = cube({0.3, 0.2, 0.1});
+  for (auto f : other.faces) two.faces.push_back({f[0] + 8, f[1] + 8, f[2] + 8});
+  two.vertices.insert(two.vertices.end(), other.vertices.begin(), other.vertices.end());
+  CHECK_THROWS_WITH(load_mesh_shape(write_off(two, "overlap.off"), notes),
+                    Catch::Contains("overlap.off") && Catch::Contains("intersects itself"));
+  TriangleMesh flat;  // a tetrahedron squashed into a plane
+  flat.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, 0}};
+  flat.faces = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}};
+  CHECK_THROWS_WITH(load_mesh_shape(write_off(flat, "flat.off"), notes),
+                    Catch::Contains("flat.off") &&
+                        (Catch::Contains("no volume") || Catch::Contains("intersects itself")));
+  CHECK_THROWS_WITH(load_mesh_shape(temp("missing.off"), notes),
+                    Catch::Contains("missing.off: no such mesh file"));
+  const std::string junk = temp("junk.off");
+  std::ofstream(junk) << "this is not a mesh\n";
+  CHECK_THROWS_WITH(load_mesh_shape(junk, notes),
+                    Catch::Contains("junk.off") && Catch::Contains("assimp"));
+}
+
+TEST_CASE("the spiky cube has the paper's area at unit volume and bounds a volume") {
+  TriangleMesh m = make_spiky_cube(1.0);
+  CHECK(m.signed_volume() == Approx(1).epsilon(1e-12));
+  CHECK(m.area() == Approx(8.2).epsilon(1e-9));
+  std::vector<std::string> notes;
+  check_mesh(m, "spiky_cube", notes);
+  CHECK(notes.empty());
+  TriangleMesh big = make_spiky_cube(8.0);
+  CHECK(big.signed_volume() == Approx(8));
+  CHECK(big.area() == Approx(8.2 * 4));
+}
+
+#ifdef SOLVO_BUNNY_PATH
+TEST_CASE("pseudonormal signs agree with ray casting on the Stanford bunny") {
+  std::vector<std::string> notes;
+  TriangleMesh mesh = read_mesh(SOLVO_BUNNY_PATH);
+  check_mesh(mesh, "bunny", notes);
+  auto shape = make_mesh_shape(mesh, "bunny");
+  const Aabb b = mesh.bounds();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Vec3d> points;
+  std::vector<double> d;
+  for (int i = 0; i < 3000; ++i) {
+    const Vec3d p{b.lo.x + u(rng) * b.size().x, b.lo.y + u(rng) * b.size().y,
+                  b.lo.z + u(rng) * b.size().z};
+    const double dist = shape->distance(p);
+    if (std::fabs(dist) < 1e-6) continue;  // on the surface both answers are right
+    points.push_back(p);
+    d.push_back(dist);
+  }
+  const std::vector<bool> inside = inside_by_ray_casting(mesh, points);
+  std::size_t disagree = 0, in = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    disagree += (d[i] < 0) != inside[i];
+    in += inside[i];
+  }
+  CHECK(disagree == 0);
+  CHECK(in > points.size() / 5);  // the test is not vacuous: many points are inside
+}
+#endif
