@@ -1,6 +1,8 @@
 #include "reference.hpp"
 
 #include "scene.hpp"
+#include "solvo/geometry/shape_catalog.hpp"
+#include "solvo/geometry/solids.hpp"
 
 namespace solvo::app {
 
@@ -69,6 +71,19 @@ void print_reference_markdown(std::ostream& out) {
   table(out, time_schema());
   out << "## `output`\n\n";
   table(out, output_schema());
+  out << "## `solids`\n\n"
+         "A list of solids. Each entry takes the keys below plus `shape` (a shape type name, or a "
+         "block `{type: NAME, ...}` with the keys of that type, see *Shapes*) and `sampler` (a "
+         "sampler name, or a block `{plugin: NAME, ...}` with its keys, see *sampler plugins*; "
+         "default `sph`). Fluid particles within half a fluid spacing of a solid are removed.\n\n";
+  table(out, geometry::solid_schema());
+  out << "## Shapes\n\n"
+         "Every shape also takes `translate`, `rotate` and `scale`. `union` and `difference` list "
+         "their parts under `of`.\n\n";
+  for (const auto& t : geometry::shape_types()) {
+    out << "### `" << t.name << "`\n\n" << escape(t.doc) << ".\n\n";
+    table(out, t.schema);
+  }
   for (PluginKind kind : plugin_kinds()) {
     const auto plugins = Registry::instance().list(kind);
     if (plugins.empty()) continue;

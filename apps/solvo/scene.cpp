@@ -9,6 +9,10 @@
 #include <set>
 #include <sstream>
 
+#include <spdlog/spdlog.h>
+
+#include "shape_yaml.hpp"
+#include "solvo/geometry/solids.hpp"
 #include "solvo/registry.hpp"
 #include "yaml_source.hpp"
 
@@ -25,6 +29,7 @@ const std::vector<SceneSection>& scene_sections() {
       {"plugins", "list of shared libraries with out-of-tree plugins, relative to the scene"},
       {"fluid", "the fluid solver: a block {plugin: NAME, ...}"},
       {"boundary", "the boundary handler: a block {plugin: NAME, ...}"},
+      {"solids", "list of solids, each {name, shape, sampler, spacing, ...} (see below)"},
       {"phenomena", "list of phenomenon blocks, run in this order"},
       {"writers", "list of writer blocks (hdf5, vtk); none: no output files"},
   };
@@ -145,6 +150,98 @@ std::string apply_override(YAML::Node& root, const std::string& text, Diagnostic
   return path;
 }
 
+/// The `solids` section: one Solids plugin, run after the fluid and the boundary.
+void read_solids(const YAML::Node& root, const std::string& path, const fs::path& dir,
+                 const std::map<std::string, std::string>& overridden, Scene& scene,
+                 Diagnostics& errors) {
+  const YAML::Node node = root["solids"];
+  if (!node) return;
+  if (!node.IsSequence()) {
+    errors.error(where(path, node), "'solids' must be a list of solids, each {name, shape, ...}");
+    return;
+  }
+  std::vector<geometry::SolidSpec> specs;
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const YAML::Node block = node[i];
+    const std::string dotted = "solids." + std::to_string(i);
+    if (!block.IsMap()) {
+      errors.error(where(path, block), "a solid is a mapping {name, shape, sampler, ...}");
+      continue;
+    }
+    const std::size_t before = errors.items().size();
+    geometry::SolidSpec spec;
+    spec.location = where(path, block);
+    const Parameters p =
+        Parameters::bind("solid", geometry::solid_schema(),
+                         YamlSource(block, path, dotted, overridden, {"shape", "sampler"}), errors);
+    if (errors.items().size() == before) {
+      geometry::read_solid_keys(p, spec);
+      if (!names.insert(spec.name).second)
+        errors.error(p.location("name"), "a second solid named '" + spec.name + "'");
+    }
+    if (!block["shape"]) {
+      errors.error(spec.location, "a solid needs a 'shape'");
+    } else {
+      std::vector<std::string> notes;
+      spec.shape = read_shape(block["shape"], dotted + ".shape",
+                              ShapeContext{path, dir.string(), &overridden}, errors, notes);
+      for (const auto& n : notes) spdlog::warn("{}", n);
+    }
+    // The sampler: a block {plugin: NAME, ...}; sph with its defaults when absent.
+    YAML::Node sampler = block["sampler"];
+    std::string sampler_name = "sph";
+    std::string sampler_loc = spec.location;
+    YAML::Node sampler_keys(YAML::NodeType::Map);
+    if (sampler) {
+      sampler_loc = where(path, sampler);
+      if (sampler.IsScalar()) {
+        sampler_name = sampler.Scalar();
+      } else if (sampler.IsMap() && sampler["plugin"] && sampler["plugin"].IsScalar()) {
+        sampler_name = sampler["plugin"].Scalar();
+        sampler_keys = sampler;
+      } else {
+        errors.error(sampler_loc, "a sampler is a name or a block {plugin: NAME, ...}");
+        continue;
+      }
+    }
+    const PluginInfo* info = nullptr;
+    try {
+      info = &Registry::instance().get(PluginKind::sampler, sampler_name);
+    } catch (const Error& e) {
+      errors.error(sampler_loc, e.what());
+      continue;
+    }
+    const std::size_t before_sampler = errors.items().size();
+    const Parameters sp = Parameters::bind(
+        "sampler '" + sampler_name + "'", info->schema,
+        YamlSource(sampler_keys, path, dotted + ".sampler", overridden, {"plugin"}), errors);
+    if (errors.items().size() != before_sampler) continue;
+    try {
+      std::unique_ptr<Plugin> made = info->create(sp);
+      auto* s = dynamic_cast<geometry::Sampler*>(made.get());
+      if (!s) throw Error("plugin '" + sampler_name + "' is not a sampler");
+      made.release();
+      spec.sampler.reset(s);
+      spec.sampler_name = sampler_name;
+    } catch (const Error& e) {
+      errors.error(sampler_loc, e.what());
+      continue;
+    }
+    if (errors.items().size() == before && spec.shape) specs.push_back(std::move(spec));
+  }
+  if (specs.empty()) return;
+  // After the fluid and boundary blocks, before the phenomena.
+  auto at = std::find_if(scene.plugins.begin(), scene.plugins.end(), [](const PluginInstance& p) {
+    return p.section != "fluid" && p.section != "boundary";
+  });
+  scene.plugins.insert(at, PluginInstance{"solids", "solids", where(path, node),
+                                          std::make_unique<geometry::Solids>(
+                                              std::move(specs), [](const std::string& line) {
+                                                spdlog::info("{}", line);
+                                              })});
+}
+
 fs::path scene_dir(const std::string& path) {
   return fs::absolute(fs::path(path)).parent_path();
 }
@@ -195,8 +292,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   // Top-level keys.
   std::vector<std::string> known;
   for (const auto& s : scene_sections()) known.push_back(s.key);
-  std::set<std::string> not_scalar{"time",     "output",    "plugins", "fluid",
-                                   "boundary", "phenomena", "writers"};
+  std::set<std::string> not_scalar{"time",     "output", "plugins",   "fluid",
+                                   "boundary", "solids", "phenomena", "writers"};
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string key = it->first.Scalar();
     if (std::find(known.begin(), known.end(), key) != known.end()) continue;
@@ -333,6 +430,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
       }
     }
   }
+  read_solids(root, path, dir, overridden, scene, errors);
   errors.throw_if_any();
   return scene;
 }

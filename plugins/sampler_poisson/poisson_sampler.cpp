@@ -117,7 +117,7 @@ class PoissonSampler final : public geometry::Sampler {
     // Seeds: random points over the whole box, so that every part of a disconnected shape
     // is reached; each accepted seed grows until its region is full.
     const double box_volume = double(n[0]) * n[1] * n[2] * cell * cell * cell;
-    const std::int64_t seeds = std::int64_t(std::min(4e7, 8 * box_volume / (r * r * r))) + 64;
+    const std::int64_t seeds = std::int64_t(std::min(4e7, 2 * box_volume / (r * r * r))) + 64;
     for (std::int64_t s = 0; s < seeds; ++s) {
       const Vec3 p{Real(lo.x + rng.uniform() * n[0] * cell),
                    Real(lo.y + rng.uniform() * n[1] * cell),

@@ -22,3 +22,8 @@ add_test(NAME docs.scene_reference_up_to_date
 # --log FILE keeps the log beside the console.
 add_test(NAME app.log_file COMMAND sh -c "\"$1\" run \"$2\" --quiet --out \"$3/out\" --log \"$3/run.log\" && grep -q 'summary: ' \"$3/run.log\""
   sh $<TARGET_FILE:solvo> ${CMAKE_SOURCE_DIR}/tests/output/small_scene.yaml ${CMAKE_CURRENT_BINARY_DIR}/log)
+
+# The solids showcase: four shapes, four samplers, written for ParaView.
+add_test(NAME app.run_sampled_solids COMMAND ${expect} 0 "solid 'hollow_ball': [0-9]+ particles by 'random'"
+  $<TARGET_FILE:solvo> run ${scenes}/sampled_solids.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/solids)
+set_tests_properties(app.run_sampled_solids PROPERTIES ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)

@@ -48,3 +48,13 @@ add_test(NAME scene.relative_output_folder COMMAND ${CMAKE_SOURCE_DIR}/tests/app
   "output to ${bad}/results" $<TARGET_FILE:solvo> validate ${bad}/valid_with_folder.yaml)
 set_tests_properties(scene.validate_valid scene.validate_invalid scene.relative_output_folder
   PROPERTIES LABELS "scene")
+
+# Solids: shapes, samplers and their checks at load and set-up time.
+scene_error(solid_unknown_shape solid_unknown_shape.yaml
+  "solid_unknown_shape.yaml:4:19: unknown shape type 'spehre' \\(did you mean 'sphere'\\?\\)")
+scene_error(solid_bad_sampler solid_bad_sampler.yaml
+  "solid_bad_sampler.yaml:5:28: sampler 'sph': value -4 of 'iterations' is out of range")
+scene_error(solid_overlap solid_overlap.yaml "solid 'second' \\(.*solid_overlap.yaml:7:5\\): overlaps solid 'first'")
+scene_error(solid_no_spacing solid_no_spacing.yaml "solid 'ball' .*: give 'spacing' or 'count'")
+scene_error(solid_mesh_missing solid_mesh_missing.yaml
+  "solid_mesh_missing.yaml:4:25: shape 'mesh': 'file': no such file .*no_such_bunny.off")

@@ -1,0 +1,4 @@
+time: {end: 0}
+solids:
+  - name: ball
+    shape: sphere
