@@ -71,10 +71,11 @@ endif()
 # package in the prefix, so that find_package(solvo) + solvo_add_plugin() build a plugin
 # out of tree (see examples/plugin_template and docs/plugins.md).
 include(CMakePackageConfigHelpers)
-install(TARGETS solvo_core EXPORT solvoTargets
+install(TARGETS solvo_core solvo_geometry EXPORT solvoTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY core/include/ backends/openmp/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY core/include/ core/geometry/include/ backends/openmp/include/
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(SOLVO_WITH_CUDA)
   install(DIRECTORY backends/cuda/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endif()
