@@ -58,7 +58,8 @@ int main(int argc, char** argv) {
   const auto ray = inside_by_ray_casting(mesh, points);
   const double rays = since(t);
   std::size_t agree = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) agree += (shape->distance(points[i]) < 0) == ray[i];
+  for (std::size_t i = 0; i < points.size(); ++i)
+    agree += (shape->distance(points[i]) < 0) == ray[i];
   j["points"] = points.size();
   j["pseudonormal_us_per_point"] = 1e6 * pseudo / double(points.size());
   j["ray_casting_us_per_point"] = 1e6 * rays / double(points.size());

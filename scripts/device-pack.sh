@@ -9,13 +9,19 @@ cd "$root"
 build=build/cuda
 rm -rf .device && mkdir -p .device/bin .device/lib .device/include/catch2 .device/include/nlohmann
 bins=("$build/tests/core/test_core_backend" "$build/tests/plugins/test_gravity_box"
-      "$build/tests/plugins/test_wcsph"
+      "$build/tests/plugins/test_wcsph" "$build/tests/geometry/test_sph_sampler"
+      "$build/tests/geometry/test_samplers"
       "$build/bench/bench_neighbours" "$build/apps/solvo/solvo")
 for b in "${bins[@]}"; do cp "$b" .device/bin/; done
 for b in "${bins[@]}"; do
   ldd "$b" | awk '/=> \// {print $3}' | grep -v -E '/(libc|libm|libdl|libpthread|librt|ld-linux)[.-]' || true
 done | sort -u | while read -r lib; do cp -L "$lib" .device/lib/; done
+mkdir -p .device/meshes
+cp "$build/data/meshes/bunny00.off" .device/meshes/
 cp /usr/include/catch2/catch.hpp .device/include/catch2/
 cp -r /usr/include/nlohmann/. .device/include/nlohmann/
 strip --strip-unneeded .device/bin/* .device/lib/* 2>/dev/null || true
+# The carry limit is 64 MiB: travel as one xz archive, which device-run.sh unpacks.
+tar -C .device -cJf .device.tar.xz bin lib include meshes
+rm -rf .device/* && mv .device.tar.xz .device/pack.tar.xz
 du -sh .device

@@ -6,6 +6,7 @@ set -uo pipefail
 out=${OUT:-device-out}
 mkdir -p "$out"
 nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv | tee "$out/gpu.txt"
+[ -f .device/pack.tar.xz ] && tar -C .device -xJf .device/pack.tar.xz
 export LD_LIBRARY_PATH="$PWD/.device/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 bin=.device/bin
 if ! "$bin/test_core_backend" "reorder permutes every column" >"$out/carried.log" 2>&1; then
@@ -14,17 +15,21 @@ if ! "$bin/test_core_backend" "reorder permutes every column" >"$out/carried.log
   echo "carried binaries do not run here; building the header-only configuration"
   cmake -S . -B build/device -G Ninja -DCMAKE_BUILD_TYPE=Release -DSOLVO_WITH_CUDA=ON \
     -DCMAKE_CUDA_ARCHITECTURES=90 -DSOLVO_BUILD_APPS=OFF -DSOLVO_WITH_IO=OFF \
+    -DSOLVO_WITH_MESHES=OFF \
     -DSOLVO_CATCH2_INCLUDE_DIR="$PWD/.device/include" \
     -DSOLVO_JSON_INCLUDE_DIR="$PWD/.device/include" >"$out/configure.log" 2>&1 &&
     cmake --build build/device -j 16 >"$out/build.log" 2>&1 || { tail -50 "$out/build.log"; exit 1; }
   mkdir -p build/device/bin
   cp build/device/tests/core/test_core_backend build/device/tests/plugins/test_gravity_box \
-    build/device/tests/plugins/test_wcsph \
+    build/device/tests/plugins/test_wcsph build/device/tests/geometry/test_sph_sampler \
     build/device/bench/bench_neighbours build/device/bin/
   bin=build/device/bin
 fi
 status=0
-for t in test_core_backend test_gravity_box test_wcsph; do
+export SOLVO_BUNNY="$PWD/.device/meshes/bunny00.off" SOLVO_CACHE_DIR="$PWD/device-cache"
+tests=(test_core_backend test_gravity_box test_wcsph test_sph_sampler)
+[ -x "$bin/test_samplers" ] && tests+=(test_samplers)
+for t in "${tests[@]}"; do
   for backend in cuda openmp; do
     echo "== $t [$backend]"
     SOLVO_TEST_BACKEND=$backend "$bin/$t" 2>&1 | tail -3 | tee -a "$out/tests.txt" || status=1
@@ -40,6 +45,15 @@ if [ -x .device/bin/solvo ] && [ "$bin" = .device/bin ]; then
       --out "$out/run-$backend" 2>&1 | tail -2 | tee -a "$out/run.txt"
   done
   rm -rf "$out"/run-*
+  # The sph sampler on the bunny, per backend, at 22 000 and 220 000 samples.
+  for backend in cuda openmp; do
+    for n in 22000 220000; do
+      echo "== solvo sample bunny --count $n --backend $backend"
+      .device/bin/solvo sample "$SOLVO_BUNNY" --count "$n" --backend "$backend" --no-cache \
+        --out "$out/sample-$backend-$n" 2>&1 | grep -E "samples by|rho_min|std|q6" | tee -a "$out/sample.txt"
+      rm -f "$out/sample-$backend-$n".{h5,xdmf,pvd} "$out/sample-$backend-$n"_*.vtp
+    done
+  done
   # The dam break at about 100k and 1M fluid particles on the GPU (bench/dam_break.sh).
   bash bench/dam_break.sh .device/bin/solvo cuda 500 "$out/dam_break_cuda.json" | tee -a "$out/bench.txt"
 fi

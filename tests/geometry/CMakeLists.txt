@@ -1,5 +1,7 @@
 # Shapes, SDF grids, meshes (host) and samplers (every backend).
 solvo_add_test(test_shapes SOURCES test_shapes.cpp LIBS solvo_geometry)
+solvo_add_backend_test(test_sph_sampler SOURCES test_sph_sampler.cpp
+  LIBS solvo_geometry solvo_plugins)
 if(SOLVO_WITH_MESHES)
   solvo_add_test(test_meshes SOURCES test_meshes.cpp LIBS solvo_geometry)
   solvo_add_backend_test(test_samplers SOURCES test_samplers.cpp test_metrics.cpp

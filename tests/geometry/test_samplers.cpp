@@ -2,6 +2,7 @@
 // properties, the sph sampler's quality goals inside the bunny, and volume mass (Eq. 4).
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdlib>
 
 #include "backend_fixture.hpp"
 #include "plugin_fixture.hpp"
@@ -83,20 +84,6 @@ TEST_CASE("poisson keeps its disk radius and fills the shape") {
   CHECK(double(c.count) == Approx(*torus->volume() / (0.004 * 0.004 * 0.004)).epsilon(0.05));
 }
 
-TEST_CASE("sph samples are exact in number, deterministic and below the surface layer") {
-  auto sphere = make_sphere(0.05);
-  auto s = sampler("sph");
-  const SampledSolid a = sample(sphere, *s, 0, 4000), b = sample(sphere, *s, 0, 4000);
-  CHECK(a.count == 4000);
-  REQUIRE(b.count == 4000);
-  std::size_t same = 0;
-  for (std::size_t i = 0; i < 4000; ++i)
-    same += a.positions[i].x == b.positions[i].x && a.positions[i].y == b.positions[i].y;
-  CHECK(same == 4000);
-  // Half a spacing deep, less what the last half-step projection leaves (a quarter).
-  expect_inside(a, *sphere, 0.25 * a.spacing);
-}
-
 TEST_CASE("samplers refuse impossible requests, naming the solid") {
   auto s = sampler("grid");
   CHECK_THROWS_WITH(sample(make_sphere(0.01), *s, 0.05),
@@ -134,7 +121,9 @@ TEST_CASE("volume mass (Eq. 4) is independent of the sampling resolution") {
 #ifdef SOLVO_BUNNY_PATH
 TEST_CASE("sph sampling of the bunny meets the blue-noise goals") {
   std::vector<std::string> notes;
-  auto bunny = load_mesh_shape(SOLVO_BUNNY_PATH, notes);
+  // $SOLVO_BUNNY overrides the build tree's copy (on the GPU machine, say).
+  const char* path = std::getenv("SOLVO_BUNNY") ? std::getenv("SOLVO_BUNNY") : SOLVO_BUNNY_PATH;
+  auto bunny = load_mesh_shape(path, notes);
   auto s = sampler("sph");
   SolidRequest q;
   q.name = "bunny";
