@@ -13,3 +13,7 @@ if(SOLVO_WITH_MESHES)
   target_link_libraries(bench_sdf PRIVATE solvo_geometry nlohmann_json::nlohmann_json)
   solvo_target_settings(bench_sdf)
 endif()
+
+add_executable(bench_components bench_components.cpp)
+target_link_libraries(bench_components PRIVATE solvo_core nlohmann_json::nlohmann_json)
+solvo_target_settings(bench_components)

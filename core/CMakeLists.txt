@@ -3,6 +3,7 @@
 add_library(solvo_core SHARED
   src/atomic_file.cpp
   src/backend.cpp
+  src/connected_components.cpp
   src/host_snapshot.cpp
   src/neighbour_grid.cpp
   src/parameters.cpp
@@ -37,6 +38,7 @@ add_dependencies(solvo_core solvo_git_revision)
 target_include_directories(solvo_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set_source_files_properties(src/simulation.cpp PROPERTIES COMPILE_DEFINITIONS
   "SOLVO_VERSION=\"${PROJECT_VERSION}\"")
-solvo_add_kernels(solvo_core src/particle_set.kernels.inl src/neighbour_grid.kernels.inl)
+solvo_add_kernels(solvo_core src/particle_set.kernels.inl src/neighbour_grid.kernels.inl
+  src/connected_components.kernels.inl)
 
 add_subdirectory(geometry)

@@ -22,7 +22,7 @@ if ! "$bin/test_core_backend" "reorder permutes every column" >"$out/carried.log
   mkdir -p build/device/bin
   cp build/device/tests/core/test_core_backend build/device/tests/plugins/test_gravity_box \
     build/device/tests/plugins/test_wcsph build/device/tests/geometry/test_sph_sampler \
-    build/device/bench/bench_neighbours build/device/bin/
+    build/device/bench/bench_neighbours build/device/bench/bench_components build/device/bin/
   bin=build/device/bin
 fi
 status=0
@@ -37,6 +37,9 @@ for t in "${tests[@]}"; do
 done
 "$bin/bench_neighbours" --backend cuda --out "$out/bench_neighbours_cuda.json" | tee "$out/bench.txt"
 "$bin/bench_neighbours" --backend openmp --out "$out/bench_neighbours_openmp.json" | tee -a "$out/bench.txt"
+for backend in cuda openmp; do
+  "$bin/bench_components" --backend $backend --out "$out/bench_components_$backend.json" | tee -a "$out/bench.txt"
+done
 # The whole command on the GPU: the default scene with --backend cuda (carried build only).
 if [ -x .device/bin/solvo ] && [ "$bin" = .device/bin ]; then
   for backend in cuda openmp; do

@@ -1,0 +1,124 @@
+// Connected components (region growing) against a brute-force breadth-first search: both
+// algorithms, on every backend, give the oracle's labels.
+#include <catch2/catch.hpp>
+#include <queue>
+#include <random>
+
+#include "backend_fixture.hpp"
+#include "solvo/connected_components.hpp"
+#include "solvo/particle_set.hpp"
+
+using namespace solvo;
+
+namespace {
+
+/// The labels the algorithms must produce: smallest index of each component, -1 for
+/// non-members, by BFS over all pairs.
+std::vector<Index> brute_force(const std::vector<Vec3>& x, const std::vector<std::int32_t>& g,
+                               Real r) {
+  const std::size_t n = x.size();
+  std::vector<Index> label(n, -1);
+  for (std::size_t s = 0; s < n; ++s) {
+    if (g[s] < 0 || label[s] >= 0) continue;
+    std::queue<std::size_t> q;
+    q.push(s);
+    label[s] = Index(s);
+    while (!q.empty()) {
+      const std::size_t i = q.front();
+      q.pop();
+      for (std::size_t j = 0; j < n; ++j)
+        if (label[j] < 0 && g[j] == g[i] && norm2(x[i] - x[j]) < r * r) {
+          label[j] = Index(s);
+          q.push(j);
+        }
+    }
+  }
+  return label;
+}
+
+struct Case {
+  std::vector<Vec3> x;
+  std::vector<std::int32_t> group;
+};
+
+/// Blobs of points on a jittered lattice (connected within 1.5 spacings), some touching a
+/// blob of another group, plus scattered loners and non-member particles.
+Case make_case(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0, 1);
+  Case c;
+  const float d = 0.01f;
+  for (int blob = 0; blob < 6; ++blob) {
+    const Vec3 centre{0.1f + 0.12f * float(blob % 3), 0.1f + 0.15f * float(blob / 3), 0.1f};
+    const int half = 3 + blob % 3;
+    for (int i = -half; i <= half; ++i)
+      for (int j = -half; j <= half; ++j)
+        for (int k = -half; k <= half; ++k) {
+          if (i * i + j * j + k * k > half * half) continue;
+          c.x.push_back(centre + Vec3{d * (float(i) + 0.2f * u(rng)),
+                                      d * (float(j) + 0.2f * u(rng)),
+                                      d * (float(k) + 0.2f * u(rng))});
+          // Blob 1 and 2 touch but belong to different bodies; 4 and 5 share a body.
+          c.group.push_back(blob == 5 ? 4 : blob);
+        }
+  }
+  for (int i = 0; i < 300; ++i) {
+    c.x.push_back({0.4f * u(rng), 0.4f * u(rng), 0.2f * u(rng)});
+    c.group.push_back(u(rng) < 0.3f ? -1 : 7);
+  }
+  // Shuffle so that labels do not follow blob order.
+  std::vector<std::size_t> order(c.x.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::shuffle(order.begin(), order.end(), rng);
+  Case s;
+  for (std::size_t i : order) {
+    s.x.push_back(c.x[i]);
+    s.group.push_back(c.group[i]);
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("both component algorithms equal breadth-first search", "[components]") {
+  Backend& b = test::backend();
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const Case c = make_case(seed);
+    ParticleSet ps(b);
+    ps.append(Index(c.x.size()));
+    ps.upload("position", c.x);
+    ps.upload("body", c.group);
+    const Real link = Real(0.015);
+    NeighbourGrid grid(b, {-0.1f, -0.1f, -0.1f}, {0.6f, 0.6f, 0.4f}, link, 2);
+    grid.build(ps);  // reorders: read back the sorted state for the oracle
+    const auto x = ps.download<Vec3>("position");
+    const auto g = ps.download<std::int32_t>("body");
+    const std::vector<Index> expected = brute_force(x, g, link);
+    Index roots = 0;
+    for (std::size_t i = 0; i < expected.size(); ++i) roots += expected[i] == Index(i);
+    for (auto algorithm : {ComponentAlgorithm::label_propagation, ComponentAlgorithm::union_find}) {
+      INFO("seed " << seed << ", " << to_string(algorithm));
+      Buffer<Index> labels(b, ps.size());
+      const ComponentsResult r =
+          connected_components(b, grid.view(), ps.field<Vec3>("position"),
+                               ps.field<std::int32_t>("body"), link, labels.view(), algorithm);
+      CHECK(labels.to_host() == expected);
+      CHECK(r.components == roots);
+      if (algorithm == ComponentAlgorithm::label_propagation) CHECK(r.sweeps > 1);
+    }
+    CHECK(roots > 6);  // the blobs and the loners: not a vacuous case
+  }
+}
+
+TEST_CASE("a link radius beyond the grid's reach is refused", "[components]") {
+  Backend& b = test::backend();
+  ParticleSet ps(b);
+  ps.append(2);
+  NeighbourGrid grid(b, {0, 0, 0}, {1, 1, 1}, Real(0.1));
+  grid.build(ps);
+  Buffer<Index> labels(b, 2);
+  CHECK_THROWS_WITH(connected_components(b, grid.view(), ps.field<Vec3>("position"),
+                                         ps.field<std::int32_t>("body"), Real(0.2), labels.view(),
+                                         ComponentAlgorithm::union_find),
+                    Catch::Contains("at most the grid's support radius"));
+}
