@@ -11,13 +11,15 @@ struct Psi {
   akinci::BoundaryViews v;
   Real rest_density;
   Kernel W;
+  std::int32_t target;
   SOLVO_HD void operator()(Index b) const {
-    if (v.phase[b] != phase::boundary) return;
+    if (v.phase[b] != target) return;
     Real sum = 0;
     const akinci::BoundaryViews bv = v;
     const Kernel w = W;
+    const std::int32_t body = bv.body[b], ph = target;
     for_each_neighbour(grid, bv.x, bv.x[b], [&](Index k, Vec3, Real r2) {
-      if (bv.phase[k] == phase::boundary) sum += w.W(r2);
+      if (bv.phase[k] == ph && bv.body[k] == body) sum += w.W(r2);
     });
     v.psi_out[b] = rest_density / sum;  // sum > 0: the particle itself contributes
   }
@@ -29,7 +31,7 @@ struct Reaction {
   akinci::BoundaryViews v;
   Gradient G;
   SOLVO_HD void operator()(Index b) const {
-    if (v.phase[b] != phase::boundary) return;
+    if (v.phase[b] != phase::boundary && v.phase[b] != phase::solid) return;
     const akinci::BoundaryViews bv = v;
     const Gradient g = G;
     const Vec3 xb = bv.x[b];
@@ -47,11 +49,11 @@ struct Reaction {
 }  // namespace
 
 void akinci_psi(Backend& b, GridView grid, akinci::BoundaryViews v, Real rest_density, Real h,
-                akinci::KernelKind kernel) {
+                akinci::KernelKind kernel, std::int32_t target) {
   if (kernel == akinci::KernelKind::muller)
-    parallel_for(b, v.n, Psi<sph::Poly6>{grid, v, rest_density, sph::Poly6(h)});
+    parallel_for(b, v.n, Psi<sph::Poly6>{grid, v, rest_density, sph::Poly6(h), target});
   else
-    parallel_for(b, v.n, Psi<sph::CubicSpline>{grid, v, rest_density, sph::CubicSpline(h)});
+    parallel_for(b, v.n, Psi<sph::CubicSpline>{grid, v, rest_density, sph::CubicSpline(h), target});
 }
 
 void akinci_reaction(Backend& b, GridView grid, akinci::BoundaryViews v, Real h,
@@ -60,6 +62,37 @@ void akinci_reaction(Backend& b, GridView grid, akinci::BoundaryViews v, Real h,
     parallel_for(b, v.n, Reaction<sph::SpikyGradient>{grid, v, sph::SpikyGradient(h)});
   else
     parallel_for(b, v.n, Reaction<sph::CubicSpline>{grid, v, sph::CubicSpline(h)});
+}
+
+Index akinci_contain(Backend& b, View<Vec3> x, View<Vec3> v, View<const std::int32_t> phase,
+                     Vec3 lo, Vec3 hi, bool open_top) {
+  Vec3* pos = x.data;
+  Vec3* vel = v.data;
+  const std::int32_t* ph = phase.data;
+  return transform_reduce(
+      b, x.size, Index(0),
+      SOLVO_LAMBDA(Index i)->Index {
+        if (ph[i] != phase::fluid) return 0;
+        Vec3 p = pos[i], u = vel[i];
+        Index hit = 0;
+        for (int a = 0; a < 3; ++a) {
+          if (at(p, a) < at(lo, a)) {
+            at(p, a) = at(lo, a);
+            if (at(u, a) < Real(0)) at(u, a) = 0;
+            hit = 1;
+          } else if (at(p, a) > at(hi, a) && !(open_top && a == 1)) {
+            at(p, a) = at(hi, a);
+            if (at(u, a) > Real(0)) at(u, a) = 0;
+            hit = 1;
+          }
+        }
+        if (hit) {
+          pos[i] = p;
+          vel[i] = u;
+        }
+        return hit;
+      },
+      Plus{});
 }
 
 SOLVO_KERNELS_END

@@ -4,6 +4,8 @@
 // its `mass` column, so that fluid sums treat walls of any sampling density correctly; the
 // fluid solver adds the boundary pressure (eq. 10) and friction (eq. 11) terms. The force the
 // fluid exerts on each boundary particle is stored in `boundary_force` at output times.
+// Solid particles (a scene's `solids:`) are boundaries too: their Psi is computed per body
+// from the body's own particles, every step, as dissolution thins them.
 //
 // Walls: `layers` layers of particles outside [box_min, box_max] at the fluid's spacing,
 // offset by half a spacing like the fluid's lattice; the top is open by default, with room
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include "akinci_kernels.hpp"
+#include "solvo/geometry/solids.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
@@ -32,6 +35,9 @@ class Akinci2012 final : public Plugin {
     s.real("friction", 0.0, "1", "Akinci 2012 friction coefficient sigma; 0: free slip")
         .range(0, 10);
     s.boolean("open_top", true, "leave the container open at the top (no lid)");
+    s.boolean("contain", true,
+              "put fluid that crosses a wall face back on it (Mueller 2003, sec. 5.1): a safety "
+              "net for splashes whose density is too low for the wall pressure to hold them");
     s.choice("volume", {"lattice", "sampled"}, "lattice",
              "boundary volume V_b: lattice, that of the wall lattice (walls at least h thick: "
              "fluid at a wall sees a full neighbourhood); sampled, Akinci 2012 eq. 4 from the "
@@ -45,6 +51,7 @@ class Akinci2012 final : public Plugin {
         spacing_(p.real("spacing")),
         friction_(Real(p.real("friction"))),
         open_top_(p.boolean("open_top")),
+        contain_(p.boolean("contain")),
         lattice_volume_(p.string("volume") == "lattice") {
     for (int a = 0; a < 3; ++a)
       if (!(at(lo_, a) < at(hi_, a)))
@@ -97,9 +104,26 @@ class Akinci2012 final : public Plugin {
     sim.schedule(Stage::neighbours, "akinci2012", [this](Simulation& s) {
       if (psi_ready_) return;
       SOLVO_RUN_KERNEL(s.backend(), akinci_psi, s.grid().view(), views(s), settings_.rest_density,
-                       settings_.support_radius, settings_.kernel);
+                       settings_.support_radius, settings_.kernel, phase::boundary);
       psi_ready_ = true;
     });
+    // Solids are boundaries too, each body with its own Psi (eq. 4 over its own particles),
+    // recomputed every step: dissolution removes particles and thins the neighbourhoods.
+    sim.schedule(Stage::neighbours, "akinci2012 solids", [this](Simulation& s) {
+      if (!s.shared<geometry::SolidSet>()) return;
+      SOLVO_RUN_KERNEL(s.backend(), akinci_psi, s.grid().view(), views(s), settings_.rest_density,
+                       settings_.support_radius, settings_.kernel, phase::solid);
+    });
+    // Akinci's wall pressure is the fluid particle's own, clamped at zero: a thin splash
+    // (under-dense, no pressure) meets no resistance and would pass the walls. The
+    // container's faces hold it, after the fluid has moved (scene order: fluid first).
+    if (contain_)
+      sim.schedule(Stage::integrate, "akinci2012 contain", [this](Simulation& s) {
+        ParticleSet& set = s.particles();
+        SOLVO_RUN_KERNEL(
+            s.backend(), akinci_contain, set.field<Vec3>("position"), set.field<Vec3>("velocity"),
+            View<const std::int32_t>(set.field<std::int32_t>("phase")), lo_, hi_, open_top_);
+      });
     // The container is static: nothing moves it, so its reaction forces are only computed
     // for the output (wall loads in ParaView), saving a neighbour pass per step; rigid
     // bodies compute theirs every step.
@@ -147,6 +171,7 @@ class Akinci2012 final : public Plugin {
     Real* mass = ps.field<Real>("mass").data;
     return BoundaryViews{ps.field<Vec3>("position").data,
                          ps.field<std::int32_t>("phase").data,
+                         ps.field<std::int32_t>("body").data,
                          mass,
                          mass,
                          ps.field<Real>("density").data,
@@ -160,6 +185,7 @@ class Akinci2012 final : public Plugin {
   double spacing_;
   Real friction_;
   bool open_top_;
+  bool contain_;
   bool lattice_volume_;
   sph::Settings settings_{};
   bool psi_ready_ = false;

@@ -11,8 +11,9 @@ namespace solvo::akinci {
 struct BoundaryViews {
   const Vec3* x;
   const std::int32_t* phase;
-  const Real* mass;  ///< boundary: Psi_b (written here); fluid: particle mass
-  Real* psi_out;     ///< the same column as mass, writable
+  const std::int32_t* body;  ///< walls -1, solids their body id
+  const Real* mass;          ///< boundary: Psi_b (written here); fluid: particle mass
+  Real* psi_out;             ///< the same column as mass, writable
   const Real* density;
   const Real* pressure;
   Vec3* force;  ///< boundary_force: reaction of the fluid's pressure on each boundary particle
@@ -21,13 +22,20 @@ struct BoundaryViews {
 using KernelKind = sph::Kernel;
 }  // namespace solvo::akinci
 
-/// Psi_b = rho0 V_b, V_b = 1 / sum_k W(x_b - x_k) over boundary neighbours k
-/// (Akinci 2012, eq. 4 and 5), for every boundary particle.
+/// Psi_b = rho0 V_b, V_b = 1 / sum_k W(x_b - x_k) over neighbours k of the same phase and
+/// body (Akinci 2012, eq. 4 and 5), for every particle of phase `target` (walls or solids).
 SOLVO_DECLARE_KERNEL(void, akinci_psi,
                      (Backend & b, GridView grid, akinci::BoundaryViews v, Real rest_density,
-                      Real h, akinci::KernelKind kernel))
+                      Real h, akinci::KernelKind kernel, std::int32_t target))
 /// The force each boundary particle receives from the fluid's pressure: the opposite of
 /// eq. 10's contribution to each fluid neighbour, F_b = sum_f m_f Psi_b p_f / rho_f^2 grad W_fb.
 SOLVO_DECLARE_KERNEL(void, akinci_reaction,
                      (Backend & b, GridView grid, akinci::BoundaryViews v, Real h,
                       akinci::KernelKind kernel))
+
+/// Keeps fluid particles inside [lo, hi] (the top face too unless open_top): a particle past a
+/// face is put back on it and its outward velocity removed (Müller et al. 2003, sec. 5.1).
+/// Returns how many were put back.
+SOLVO_DECLARE_KERNEL(Index, akinci_contain,
+                     (Backend & b, View<Vec3> x, View<Vec3> v, View<const std::int32_t> phase,
+                      Vec3 lo, Vec3 hi, bool open_top))

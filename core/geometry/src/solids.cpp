@@ -17,6 +17,9 @@ const Schema& solid_schema() {
     x.real("spacing", 0.0, "m", "particle spacing; 0: the fluid's spacing").at_least(0);
     x.integer("count", 0, "number of particles instead of a spacing; 0: V / spacing^3").at_least(0);
     x.real("density", 1000.0, "kg/m^3", "density of the solid (particle mass, Eq. 4)").positive();
+    x.real("activation_energy", 0.0, "J",
+           "activation energy E0 of its particles (dissolution); 0: the dissolution plugin's")
+        .at_least(0);
     x.vec3("velocity", std::array<double, 3>{0, 0, 0}, "m/s", "velocity at start");
     x.boolean("cache", true, "reuse samples cached by an earlier run of the same solid");
     return x;
@@ -29,6 +32,7 @@ void read_solid_keys(const Parameters& p, SolidSpec& spec) {
   spec.spacing = p.real("spacing");
   spec.count = p.integer("count");
   spec.density = p.real("density");
+  spec.activation_energy = p.real("activation_energy");
   spec.velocity = p.vec3("velocity");
   spec.cache = p.boolean("cache");
 }
@@ -78,8 +82,8 @@ void Solids::setup(Simulation& sim) {
                     s.sdf_from_cache ? "cached, " : "", s.sdf_seconds);
       log_(line);
     }
-    set.solids.push_back(
-        {spec.name, int(b), s.count, s.volume, spec.density, s.spacing, spec.shape});
+    set.solids.push_back({spec.name, int(b), s.count, s.volume, spec.density, s.spacing,
+                          spec.activation_energy, spec.shape});
   }
 
   // Fluid where a solid is goes: particles closer than half a fluid spacing to a solid.
@@ -106,6 +110,9 @@ void Solids::setup(Simulation& sim) {
   }
 
   ps.add_field<Real>("volume_mass", "kg", true, "volume mass m_vs of solid particles (Eq. 4)");
+  ps.add_field<Real>("solid_mass", "kg", false,
+                     "mass m_s = rho_s V / N of a solid particle (it keeps it when it dissolves)");
+  ps.add_field<Real>("mass", "kg", true, "particle mass (boundary: Akinci 2012 Psi)");
   ps.add_field<std::int32_t>("surface", "1", true,
                              "1 where a solid particle took its volume mass from the nearest "
                              "interior particle");
@@ -118,6 +125,7 @@ void Solids::setup(Simulation& sim) {
     ps.upload("phase", std::vector<std::int32_t>(n, phase::solid), first);
     ps.upload("body", std::vector<std::int32_t>(n, std::int32_t(b)), first);
     ps.upload("volume_mass", s.mass.volume_mass, first);
+    ps.upload("solid_mass", std::vector<Real>(n, Real(s.mass.particle_mass)), first);
     ps.upload("surface", std::vector<std::int32_t>(s.mass.surface.begin(), s.mass.surface.end()),
               first);
   }

@@ -25,6 +25,7 @@ struct SolidSpec {
   double spacing = 0;  ///< 0: the fluid's particle spacing
   std::int64_t count = 0;
   double density = 1000;
+  double activation_energy = 0;  ///< E0 for dissolution; 0: the dissolution plugin's
   Vec3 velocity{0, 0, 0};
   bool cache = true;
 };
@@ -37,15 +38,21 @@ void read_solid_keys(const Parameters& p, SolidSpec& spec);
 /// What other plugins learn about the solids (Simulation::shared<SolidSet>()).
 struct SolidInfo {
   std::string name;
-  int body = 0;            ///< the `body` column value of its particles
-  std::int64_t count = 0;  ///< particles at start
-  double volume = 0;       ///< m^3
-  double density = 0;      ///< kg/m^3
-  double spacing = 0;      ///< (V / N)^(1/3)
+  int body = 0;                  ///< the `body` column value of its particles
+  std::int64_t count = 0;        ///< particles at start
+  double volume = 0;             ///< m^3
+  double density = 0;            ///< kg/m^3
+  double spacing = 0;            ///< (V / N)^(1/3)
+  double activation_energy = 0;  ///< J; 0: the dissolution plugin's
   ShapePtr shape;
 };
 struct SolidSet {
   std::vector<SolidInfo> solids;
+};
+/// Rigid motion of the bodies, published by a rigid-body plugin for those that need a
+/// body's spin (the v_w term of Eq. 2): omega and centre of mass, by body id.
+struct BodyMotionSet {
+  std::vector<Vec3> omega, centre;
 };
 
 class Solids final : public Plugin {

@@ -1,0 +1,137 @@
+// dissolution: the paper's energy-based dissolution (Jiang, Southern & Zhang 2018, section 3).
+// Every step each solid particle s gathers excitation from the fluid around it,
+//   E_s += 1/2 m_vs sum_f (m_f / rho_f) (|v_l| + |v_w| + eps)^2 W_poly6(x_s - x_f, h)  (Eq. 2)
+// with |v_l| = max((v_f - v_s) . (x_s - x_f), 0) (Eq. 3), v_w = omega x r the body's spin at
+// the particle and m_vs its volume mass (Eq. 4, from the sampling); once E_s exceeds the
+// activation energy E0 the particle detaches: it becomes fluid, keeping its velocity and its
+// mass m_s = rho_s V / N, so the density ratio rho_s / rho0 sets the volume change (6.2).
+//
+// Eq. 3 as printed multiplies the velocity by the distance |x_s - x_f| (units m^2/s), which
+// makes the energy depend on the particle spacing; by default the direction is normalised
+// (`direction: unit`), so |v_l| is the approach speed. `direction: as_printed` keeps the
+// paper's form.
+//
+// | key               | type   | default | unit | doc                                    |
+// |-------------------|--------|---------|------|----------------------------------------|
+// | activation_energy | real   | required| J    | E0 of every solid without its own      |
+// | epsilon           | real   | 1e-5    | m/s  | thermal motion term of Eq. 2           |
+// | direction         | choice | unit    |      | Eq. 3 with the unit direction or as printed |
+// | spin              | bool   | true    |      | include v_w = omega x r (Eq. 2)        |
+// | exposure          | real   | 0.9     | 1    | detach only where phi_s <= this (surface) |
+//
+// Only exposed particles detach: phi_s = sum over the particle's own body of V_b W_sb
+// (V_b = Psi_b / rho0 from the Akinci volumes) is about 1 inside a solid; the outermost
+// layer of an sph-sampled sphere (half a spacing deep, h = 2.6 solid spacings) measured
+// 0.87 to 0.95. Particles deeper than the surface still gather energy from fluid within h, but
+// turn fluid only once the layer above them has gone; converted inside the solid, a fluid
+// particle would be crushed by the boundary pressure and shot out.
+#include <cmath>
+#include <limits>
+
+#include "dissolution_kernels.hpp"
+#include "solvo/buffer.hpp"
+#include "solvo/geometry/solids.hpp"
+#include "solvo/phase.hpp"
+#include "solvo/registry.hpp"
+#include "solvo/simulation.hpp"
+#include "solvo/sph/settings.hpp"
+
+namespace solvo::dissolution {
+
+class Dissolution final : public Plugin {
+ public:
+  static constexpr const char* doc =
+      "energy-based dissolution (paper Eq. 2-4): solid particles excited past E0 become fluid";
+  static void declare(Schema& s) {
+    s.real("activation_energy", std::nullopt, "J",
+           "activation energy E0 of the solids that do not set their own")
+        .positive();
+    s.real("epsilon", 1e-5, "m/s", "thermal motion term of Eq. 2").at_least(0);
+    s.choice("direction", {"unit", "as_printed"}, "unit",
+             "Eq. 3: project the relative velocity on the unit vector from fluid to solid "
+             "particle (a speed), or on the unnormalised vector as printed (speed x distance)");
+    s.boolean("spin", true, "include the body's spin v_w = omega x r (Eq. 2)");
+    s.real("exposure", 0.9, "1",
+           "a particle detaches only where its own body fills at most this fraction of its "
+           "kernel (phi_s, about 1 inside, 0.85 in the outermost layer of an sph-sampled solid): "
+           "dissolution proceeds from "
+           "the surface in, not inside the solid where the new fluid would be crushed")
+        .range(0.05, 1.5);
+  }
+  explicit Dissolution(const Parameters& p)
+      : activation_(p.real("activation_energy")),
+        settings_{0, Real(p.real("epsilon")), p.string("direction") == "unit", 0,
+                  Real(p.real("exposure"))},
+        spin_(p.boolean("spin")) {}
+
+  void setup(Simulation& sim) override {
+    const auto* fluid = sim.shared<sph::Settings>();
+    if (!fluid) throw Error("dissolution: needs a fluid (fluid: {plugin: wcsph, ...})");
+    const auto* solids = sim.shared<geometry::SolidSet>();
+    if (!solids || solids->solids.empty())
+      throw Error("dissolution: the scene has no solids to dissolve (add a 'solids:' section)");
+    settings_.h = fluid->support_radius;
+    settings_.rest_density = fluid->rest_density;
+    ParticleSet& ps = sim.particles();
+    ps.add_field<Real>("excitation", "J", true, "excitation energy E_s (Eq. 2)");
+    ps.add_field<Real>("activation_energy", "J", false, "activation energy E0");
+    ps.add_field<Real>("dissolved_at", "s", true, "time a particle dissolved; -1: never");
+    ps.add_field<Real>("solid_fraction", "1", true,
+                       "phi_s: how much of its kernel a solid particle's own body fills");
+    const auto body = ps.download<std::int32_t>("body");
+    const auto phase = ps.download<std::int32_t>("phase");
+    std::vector<Real> e0(body.size(), std::numeric_limits<Real>::infinity());
+    std::vector<Real> when(body.size(), Real(-1));
+    for (std::size_t i = 0; i < body.size(); ++i) {
+      if (phase[i] != phase::solid || body[i] < 0) continue;
+      const auto& s = solids->solids[std::size_t(body[i])];
+      e0[i] = Real(s.activation_energy > 0 ? s.activation_energy : activation_);
+    }
+    ps.upload("activation_energy", e0);
+    ps.upload("dissolved_at", when);
+    bodies_ = int(solids->solids.size());
+    sim.schedule(Stage::phenomena, "dissolution", [this](Simulation& s) { step(s); });
+  }
+
+  void finish(Simulation&) override {}
+
+ private:
+  void step(Simulation& sim) {
+    ParticleSet& ps = sim.particles();
+    Views v{ps.field<Vec3>("position").data,
+            ps.field<Vec3>("velocity").data,
+            ps.field<std::int32_t>("phase").data,
+            ps.field<std::int32_t>("body").data,
+            ps.field<Real>("mass").data,
+            ps.field<Real>("density").data,
+            ps.field<Real>("volume_mass").data,
+            ps.field<Real>("solid_mass").data,
+            ps.field<Real>("activation_energy").data,
+            ps.field<Real>("excitation").data,
+            ps.field<Real>("dissolved_at").data,
+            ps.field<Real>("solid_fraction").data,
+            ps.size()};
+    // Spinning bodies publish omega and centre; fixed ones have none.
+    BodyMotion motion{nullptr, nullptr, 0};
+    if (spin_) {
+      if (const auto* m = sim.shared<geometry::BodyMotionSet>(); m && !m->omega.empty()) {
+        omega_ = Buffer<Vec3>(sim.backend(), m->omega);
+        centre_ = Buffer<Vec3>(sim.backend(), m->centre);
+        motion = {omega_.data(), centre_.data(), int(m->omega.size())};
+      }
+    }
+    const Index ready = SOLVO_RUN_KERNEL(sim.backend(), dissolution_excite, sim.grid().view(), v,
+                                         settings_, motion);
+    if (ready > 0) SOLVO_RUN_KERNEL(sim.backend(), dissolution_detach, v, settings_, sim.time());
+  }
+
+  double activation_;
+  Settings settings_;
+  bool spin_;
+  int bodies_ = 0;
+  Buffer<Vec3> omega_, centre_;
+};
+
+}  // namespace solvo::dissolution
+
+SOLVO_REGISTER_PLUGIN(phenomenon, dissolution, solvo::dissolution::Dissolution)

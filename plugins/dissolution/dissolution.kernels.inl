@@ -1,0 +1,60 @@
+// Compiled once per backend by solvo_add_kernels(); see dissolution_kernels.hpp.
+#include "dissolution_kernels.hpp"
+#include "solvo/phase.hpp"
+#include "solvo/sph/kernels.hpp"
+
+SOLVO_KERNELS_BEGIN
+
+Index dissolution_excite(Backend& b, GridView grid, dissolution::Views v, dissolution::Settings s,
+                         dissolution::BodyMotion motion) {
+  return transform_reduce(
+      b, v.n, Index(0),
+      SOLVO_LAMBDA(Index i)->Index {
+        if (v.phase[i] != phase::solid) return 0;
+        const sph::Poly6 W(s.h);
+        const Vec3 xs = v.x[i], vs = v.v[i];
+        // v_w = omega x r, r from the body's centre to the particle (Eq. 2).
+        Real vw = 0;
+        const std::int32_t body = v.body[i];
+        if (body >= 0 && body < motion.bodies) {
+          const Vec3 w = cross(motion.omega[body], xs - motion.centre[body]);
+          vw = sqrt(dot(w, w));
+        }
+        Real sum = 0, phi = 0;
+        const dissolution::Views vv = v;
+        const Real inv_rho0 = Real(1) / s.rest_density;
+        for_each_neighbour(grid, vv.x, xs, [&](Index f, Vec3 r, Real r2) {
+          if (vv.phase[f] == phase::solid && vv.body[f] == body) {
+            phi += vv.mass[f] * inv_rho0 * W.W(r2);  // Psi_b / rho0 = V_b (Akinci 2012)
+            return;
+          }
+          if (vv.phase[f] != phase::fluid) return;
+          // Eq. 3: the relative velocity along x_s - x_f, only when approaching.
+          Real vl = dot(vv.v[f] - vs, r);
+          if (s.unit_direction) vl = r2 > Real(0) ? vl / sqrt(r2) : Real(0);
+          vl = vl > Real(0) ? vl : Real(0);
+          const Real speed = vl + vw + s.epsilon;
+          sum += vv.mass[f] / vv.density[f] * speed * speed * W.W(r2);
+        });
+        const Real e = v.excitation[i] + Real(0.5) * v.volume_mass[i] * sum;
+        v.excitation[i] = e;
+        v.solid_fraction[i] = phi;
+        return e > v.activation[i] && phi <= s.exposure ? 1 : 0;
+      },
+      Plus{});
+}
+
+void dissolution_detach(Backend& b, dissolution::Views v, dissolution::Settings s, double time) {
+  parallel_for(
+      b, v.n, SOLVO_LAMBDA(Index i) {
+        if (v.phase[i] != phase::solid || !(v.excitation[i] > v.activation[i]) ||
+            v.solid_fraction[i] > s.exposure)
+          return;
+        v.phase[i] = phase::fluid;
+        v.body[i] = -1;
+        v.mass[i] = v.solid_mass[i];  // mass is conserved; rho_s / rho0 sets the volume change
+        v.dissolved_at[i] = Real(time);
+      });
+}
+
+SOLVO_KERNELS_END

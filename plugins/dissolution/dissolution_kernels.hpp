@@ -1,0 +1,50 @@
+#pragma once
+// Entry points of dissolution.kernels.inl (paper, section 3: Eq. 2 and 3).
+#include "solvo/kernel.hpp"
+#include "solvo/neighbour_grid.hpp"
+
+namespace solvo::dissolution {
+
+struct Views {
+  const Vec3* x;
+  const Vec3* v;
+  std::int32_t* phase;
+  std::int32_t* body;
+  Real* mass;               ///< fluid: particle mass; solid: Akinci Psi (the fluid's view of it)
+  const Real* density;      ///< fluid density rho_f
+  const Real* volume_mass;  ///< m_vs (Eq. 4)
+  const Real* solid_mass;   ///< m_s = rho_s V / N, the mass a dissolved particle carries
+  const Real* activation;   ///< E0 per particle
+  Real* excitation;         ///< E_s
+  Real* dissolved_at;       ///< time of the phase change, -1 before
+  Real* solid_fraction;     ///< phi_s = sum over the own body of (Psi_b / rho0) W_sb
+  Index n;
+};
+
+struct Settings {
+  Real h;               ///< support of the poly6 kernel (the fluid's)
+  Real epsilon;         ///< thermal term of Eq. 2 (m/s)
+  bool unit_direction;  ///< Eq. 3 with the unit vector (x_s - x_f) / |x_s - x_f|
+  Real rest_density;
+  Real exposure;  ///< a particle may detach only where phi_s <= exposure (at the surface)
+};
+
+/// Per-body rigid motion for v_w = omega x r (Eq. 2): body b spins with omega[b] about
+/// centre[b]; `bodies` entries (0: no rotation term).
+struct BodyMotion {
+  const Vec3* omega;
+  const Vec3* centre;
+  int bodies;
+};
+
+}  // namespace solvo::dissolution
+
+/// Eq. 2: E_s += 1/2 m_vs sum_f (m_f / rho_f) (|v_l| + |v_w| + eps)^2 W_poly6(x_s - x_f, h)
+/// for every solid particle, and its solid fraction phi_s; returns how many may detach: past
+/// their activation energy and exposed (phi_s <= exposure).
+SOLVO_DECLARE_KERNEL(Index, dissolution_excite,
+                     (Backend & b, GridView grid, dissolution::Views v, dissolution::Settings s,
+                      dissolution::BodyMotion motion))
+/// Exposed solid particles past E0 become fluid: phase, body -1, mass m_s, dissolved_at.
+SOLVO_DECLARE_KERNEL(void, dissolution_detach,
+                     (Backend & b, dissolution::Views v, dissolution::Settings s, double time))

@@ -1,0 +1,135 @@
+// Dissolution, paper Eq. 2-3, on hand-computed cases on every backend: the excitation of a
+// solid particle from approaching, receding and distant fluid particles, the spin term,
+// Eq. 3 as printed, and the phase change past E0 conserving mass.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "backend_fixture.hpp"
+#include "dissolution_kernels.hpp"
+#include "solvo/buffer.hpp"
+#include "solvo/particle_set.hpp"
+#include "solvo/phase.hpp"
+
+using namespace solvo;
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+double poly6(double r2, double h) {
+  return 315 / (64 * pi * std::pow(h, 9)) * std::pow(h * h - r2, 3);
+}
+
+struct Scene {
+  ParticleSet ps;
+  explicit Scene(Backend& b) : ps(b) {
+    // s at the origin (solid, m_vs = 2, m_s = 0.7); f1 approaching along -x at speed 2;
+    // f2 receding along +y; f3 beyond the support h = 1.
+    ps.append(4);
+    ps.upload("position", std::vector<Vec3>{{0, 0, 0}, {0.5f, 0, 0}, {0, 0.5f, 0}, {0, 0, 1.5f}});
+    ps.upload("velocity", std::vector<Vec3>{{0, 0, 0}, {-2, 0, 0}, {0, 1, 0}, {0, 0, -5}});
+    ps.upload("phase",
+              std::vector<std::int32_t>{phase::solid, phase::fluid, phase::fluid, phase::fluid});
+    ps.upload("body", std::vector<std::int32_t>{0, -1, -1, -1});
+    for (const char* f : {"mass", "density", "volume_mass", "solid_mass", "activation_energy",
+                          "excitation", "dissolved_at", "solid_fraction"})
+      ps.add_field<Real>(f, "", false);
+    ps.upload("mass", std::vector<Real>{0.1f, 1, 1, 1});  // the solid's: its Akinci Psi
+    ps.upload("density", std::vector<Real>{0, 1000, 1000, 1000});
+    ps.upload("volume_mass", std::vector<Real>{2, 0, 0, 0});
+    ps.upload("solid_mass", std::vector<Real>{0.7f, 0, 0, 0});
+    ps.upload("activation_energy", std::vector<Real>{1e30f, 0, 0, 0});
+    ps.upload("dissolved_at", std::vector<Real>{-1, -1, -1, -1});
+  }
+  dissolution::Views views() {
+    return {ps.field<Vec3>("position").data,
+            ps.field<Vec3>("velocity").data,
+            ps.field<std::int32_t>("phase").data,
+            ps.field<std::int32_t>("body").data,
+            ps.field<Real>("mass").data,
+            ps.field<Real>("density").data,
+            ps.field<Real>("volume_mass").data,
+            ps.field<Real>("solid_mass").data,
+            ps.field<Real>("activation_energy").data,
+            ps.field<Real>("excitation").data,
+            ps.field<Real>("dissolved_at").data,
+            ps.field<Real>("solid_fraction").data,
+            ps.size()};
+  }
+};
+
+double excite(Backend& b, Scene& s, bool unit,
+              dissolution::BodyMotion motion = {nullptr, nullptr, 0}) {
+  NeighbourGrid grid(b, {-2, -2, -2}, {2, 2, 2}, 1);
+  grid.build(s.ps);
+  SOLVO_RUN_KERNEL(b, dissolution_excite, grid.view(), s.views(),
+                   dissolution::Settings{1, Real(1e-5), unit, 1000, Real(0.75)}, motion);
+  const auto phase = s.ps.download<std::int32_t>("phase");
+  const auto e = s.ps.download<Real>("excitation");
+  for (std::size_t i = 0; i < e.size(); ++i)
+    if (phase[i] == phase::solid) return double(e[i]);
+  return -1;
+}
+
+}  // namespace
+
+TEST_CASE("Eq. 2-3: excitation from approaching fluid only, weighted by poly6") {
+  Backend& b = test::backend();
+  const double eps = 1e-5, w = poly6(0.25, 1), m_rho = 1.0 / 1000;
+  {
+    Scene s(b);
+    // f1: |v_l| = (v_f - v_s) . unit(x_s - x_f) = 2; f2 recedes: |v_l| = 0, only eps.
+    const double expected = 0.5 * 2 * (m_rho * (2 + eps) * (2 + eps) * w + m_rho * eps * eps * w);
+    CHECK(excite(b, s, true) == Approx(expected).epsilon(1e-5));
+    // Accumulates: a second step adds as much again.
+    CHECK(excite(b, s, true) == Approx(2 * expected).epsilon(1e-5));
+  }
+  {
+    Scene s(b);
+    // As printed: (v_f - v_s) . (x_s - x_f) = (-2)(-0.5) = 1.
+    const double expected = 0.5 * 2 * (m_rho * (1 + eps) * (1 + eps) * w + m_rho * eps * eps * w);
+    CHECK(excite(b, s, false) == Approx(expected).epsilon(1e-5));
+  }
+  {
+    Scene s(b);
+    // Spin omega = z about (-1, 0, 0): v_w = |omega x r| = 1 at the solid particle.
+    Buffer<Vec3> omega(b, std::vector<Vec3>{{0, 0, 1}}), centre(b, std::vector<Vec3>{{-1, 0, 0}});
+    const double expected =
+        0.5 * 2 * (m_rho * (3 + eps) * (3 + eps) * w + m_rho * (1 + eps) * (1 + eps) * w);
+    CHECK(excite(b, s, true, {omega.data(), centre.data(), 1}) == Approx(expected).epsilon(1e-5));
+  }
+}
+
+TEST_CASE("past E0 a solid particle becomes fluid with its own mass") {
+  Backend& b = test::backend();
+  Scene s(b);
+  s.ps.upload("activation_energy", std::vector<Real>{2e-3f, 0, 0, 0});
+  NeighbourGrid grid(b, {-2, -2, -2}, {2, 2, 2}, 1);
+  grid.build(s.ps);
+  const dissolution::Settings settings{1, Real(1e-5), true, 1000, Real(0.75)};
+  const Index ready = SOLVO_RUN_KERNEL(b, dissolution_excite, grid.view(), s.views(), settings,
+                                       dissolution::BodyMotion{nullptr, nullptr, 0});
+  CHECK(ready == 1);  // 2.64e-3 J > 2e-3 J, and alone in its body: phi_s = Psi W(0) / rho0
+  {
+    const auto phi = s.ps.download<Real>("solid_fraction");
+    const auto ids = s.ps.download<std::int32_t>("id");
+    for (std::size_t i = 0; i < ids.size(); ++i)
+      if (ids[i] == 0) CHECK(phi[i] == Approx(0.1 / 1000 * poly6(0, 1)).epsilon(1e-5));
+  }
+  SOLVO_RUN_KERNEL(b, dissolution_detach, s.views(), settings, 0.25);
+  const auto phase = s.ps.download<std::int32_t>("phase");
+  const auto body = s.ps.download<std::int32_t>("body");
+  const auto mass = s.ps.download<Real>("mass");
+  const auto when = s.ps.download<Real>("dissolved_at");
+  const auto id = s.ps.download<std::int32_t>("id");
+  for (std::size_t i = 0; i < phase.size(); ++i) {
+    CHECK(phase[i] == phase::fluid);
+    if (id[i] == 0) {
+      CHECK(body[i] == -1);
+      CHECK(mass[i] == Approx(0.7));  // m_s: the solid's mass carried into the fluid
+      CHECK(when[i] == Approx(0.25));
+    } else {
+      CHECK(mass[i] == 1);
+      CHECK(when[i] == -1);
+    }
+  }
+}
