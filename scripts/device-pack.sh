@@ -10,7 +10,7 @@ build=build/cuda
 rm -rf .device && mkdir -p .device/bin .device/lib .device/include/catch2 .device/include/nlohmann
 bins=("$build/tests/core/test_core_backend" "$build/tests/plugins/test_gravity_box"
       "$build/tests/plugins/test_wcsph" "$build/tests/geometry/test_sph_sampler"
-      "$build/tests/geometry/test_samplers"
+      "$build/tests/geometry/test_samplers" "$build/tests/plugins/test_dissolution"
       "$build/bench/bench_neighbours" "$build/bench/bench_components" "$build/apps/solvo/solvo")
 for b in "${bins[@]}"; do cp "$b" .device/bin/; done
 for b in "${bins[@]}"; do

@@ -28,6 +28,7 @@ fi
 status=0
 export SOLVO_BUNNY="$PWD/.device/meshes/bunny00.off" SOLVO_CACHE_DIR="$PWD/device-cache"
 tests=(test_core_backend test_gravity_box test_wcsph test_sph_sampler)
+[ -x "$bin/test_dissolution" ] && tests+=(test_dissolution)
 [ -x "$bin/test_samplers" ] && tests+=(test_samplers)
 for t in "${tests[@]}"; do
   for backend in cuda openmp; do

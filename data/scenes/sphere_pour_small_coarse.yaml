@@ -24,7 +24,7 @@ solids:
     density: 1200
 phenomena:
   - plugin: dissolution
-    activation_energy: 2.0e-3
+    specific_activation_energy: 30   # J/kg of volume mass: the same at any resolution
 writers:
   - plugin: hdf5
   - plugin: vtk

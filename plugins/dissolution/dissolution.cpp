@@ -13,7 +13,8 @@
 //
 // | key               | type   | default | unit | doc                                    |
 // |-------------------|--------|---------|------|----------------------------------------|
-// | activation_energy | real   | required| J    | E0 of every solid without its own      |
+// | activation_energy | real   | 0       | J    | E0 per particle (the paper's form)     |
+// | specific_activation_energy | real | 0 | J/kg | E0_s = e0 m_vs: per amount of solute |
 // | epsilon           | real   | 1e-5    | m/s  | thermal motion term of Eq. 2           |
 // | direction         | choice | unit    |      | Eq. 3 with the unit direction or as printed |
 // | spin              | bool   | true    |      | include v_w = omega x r (Eq. 2)        |
@@ -29,6 +30,7 @@
 #include <limits>
 
 #include "dissolution_kernels.hpp"
+#include "dissolution_views.hpp"
 #include "solvo/buffer.hpp"
 #include "solvo/geometry/solids.hpp"
 #include "solvo/phase.hpp"
@@ -43,9 +45,14 @@ class Dissolution final : public Plugin {
   static constexpr const char* doc =
       "energy-based dissolution (paper Eq. 2-4): solid particles excited past E0 become fluid";
   static void declare(Schema& s) {
-    s.real("activation_energy", std::nullopt, "J",
-           "activation energy E0 of the solids that do not set their own")
-        .positive();
+    s.real("activation_energy", 0.0, "J",
+           "activation energy E0 of a particle, for the solids that do not set their own "
+           "(the paper's form); give this or specific_activation_energy")
+        .at_least(0);
+    s.real("specific_activation_energy", 0.0, "J/kg",
+           "activation energy per kilogram of volume mass, E0_s = e0 m_vs: the same energy "
+           "per amount of solute at any sampling resolution (see docs/dissolution.md)")
+        .at_least(0);
     s.real("epsilon", 1e-5, "m/s", "thermal motion term of Eq. 2").at_least(0);
     s.choice("direction", {"unit", "as_printed"}, "unit",
              "Eq. 3: project the relative velocity on the unit vector from fluid to solid "
@@ -60,9 +67,16 @@ class Dissolution final : public Plugin {
   }
   explicit Dissolution(const Parameters& p)
       : activation_(p.real("activation_energy")),
+        specific_(p.real("specific_activation_energy")),
         settings_{0, Real(p.real("epsilon")), p.string("direction") == "unit", 0,
                   Real(p.real("exposure"))},
-        spin_(p.boolean("spin")) {}
+        spin_(p.boolean("spin")) {
+    if ((activation_ > 0) == (specific_ > 0))
+      throw Error(
+          "dissolution: give exactly one of activation_energy (J per particle) and "
+          "specific_activation_energy (J/kg) (" +
+          p.location("activation_energy") + ")");
+  }
 
   void setup(Simulation& sim) override {
     const auto* fluid = sim.shared<sph::Settings>();
@@ -79,13 +93,16 @@ class Dissolution final : public Plugin {
     ps.add_field<Real>("solid_fraction", "1", true,
                        "phi_s: how much of its kernel a solid particle's own body fills");
     const auto body = ps.download<std::int32_t>("body");
+    const auto volume_mass = ps.download<Real>("volume_mass");
     const auto phase = ps.download<std::int32_t>("phase");
     std::vector<Real> e0(body.size(), std::numeric_limits<Real>::infinity());
     std::vector<Real> when(body.size(), Real(-1));
     for (std::size_t i = 0; i < body.size(); ++i) {
       if (phase[i] != phase::solid || body[i] < 0) continue;
       const auto& s = solids->solids[std::size_t(body[i])];
-      e0[i] = Real(s.activation_energy > 0 ? s.activation_energy : activation_);
+      e0[i] = Real(s.activation_energy > 0 ? s.activation_energy
+                   : specific_ > 0         ? specific_ * double(volume_mass[i])
+                                           : activation_);
     }
     ps.upload("activation_energy", e0);
     ps.upload("dissolved_at", when);
@@ -98,19 +115,7 @@ class Dissolution final : public Plugin {
  private:
   void step(Simulation& sim) {
     ParticleSet& ps = sim.particles();
-    Views v{ps.field<Vec3>("position").data,
-            ps.field<Vec3>("velocity").data,
-            ps.field<std::int32_t>("phase").data,
-            ps.field<std::int32_t>("body").data,
-            ps.field<Real>("mass").data,
-            ps.field<Real>("density").data,
-            ps.field<Real>("volume_mass").data,
-            ps.field<Real>("solid_mass").data,
-            ps.field<Real>("activation_energy").data,
-            ps.field<Real>("excitation").data,
-            ps.field<Real>("dissolved_at").data,
-            ps.field<Real>("solid_fraction").data,
-            ps.size()};
+    const Views v = views_of(ps);
     // Spinning bodies publish omega and centre; fixed ones have none.
     BodyMotion motion{nullptr, nullptr, 0};
     if (spin_) {
@@ -125,7 +130,7 @@ class Dissolution final : public Plugin {
     if (ready > 0) SOLVO_RUN_KERNEL(sim.backend(), dissolution_detach, v, settings_, sim.time());
   }
 
-  double activation_;
+  double activation_, specific_;
   Settings settings_;
   bool spin_;
   int bodies_ = 0;

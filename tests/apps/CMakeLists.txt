@@ -27,3 +27,20 @@ add_test(NAME app.log_file COMMAND sh -c "\"$1\" run \"$2\" --quiet --out \"$3/o
 add_test(NAME app.run_sampled_solids COMMAND ${expect} 0 "solid 'hollow_ball': [0-9]+ particles by 'random'"
   $<TARGET_FILE:solvo> run ${scenes}/sampled_solids.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/solids)
 set_tests_properties(app.run_sampled_solids PROPERTIES ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
+
+# The reduced sphere pour (docs/dissolution.md): a short run dissolves part of the sphere.
+add_test(NAME app.sphere_pour_dissolves COMMAND sh -c
+  "\"$1\" run \"$2\" --quiet --out \"$3\" --set time.end=0.25 --set time.output_interval=0.05 && /usr/bin/python3 \"$4\" \"$3\""
+  sh $<TARGET_FILE:solvo> ${scenes}/sphere_pour_small_coarse.yaml ${CMAKE_CURRENT_BINARY_DIR}/pour
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_pour.py)
+set_tests_properties(app.sphere_pour_dissolves PROPERTIES
+  ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
+# Resolution independence (label validation, about 7 minutes: ctest --preset validation):
+# the two reduced sphere pours dissolve alike; the issue's goal is 3.4 %, measured 3.9 %, so
+# this guards against regressions at 5 %.
+add_test(NAME validation.sphere_pour_resolution COMMAND sh -c
+  "set -e; \"$1\" run \"$2/sphere_pour_small_coarse.yaml\" --quiet --out \"$3/coarse\"; \"$1\" run \"$2/sphere_pour_small_fine.yaml\" --quiet --out \"$3/fine\"; /usr/bin/python3 \"$4\" \"$3/curve.png\" coarse=\"$3/coarse\" fine=\"$3/fine\"; /usr/bin/python3 -c \"import json,sys; d=json.load(open('$3/curve.json')); m=d['runs']['fine']['max_difference_vs_coarse']; print('largest difference', m); sys.exit(0 if m < 0.05 else 1)\""
+  sh $<TARGET_FILE:solvo> ${scenes} ${CMAKE_CURRENT_BINARY_DIR}/resolution
+  ${CMAKE_SOURCE_DIR}/scripts/dissolution-curves.py)
+set_tests_properties(validation.sphere_pour_resolution PROPERTIES LABELS "validation" TIMEOUT 1800
+  ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)

@@ -6,6 +6,7 @@
 
 #include "backend_fixture.hpp"
 #include "dissolution_kernels.hpp"
+#include "dissolution_views.hpp"
 #include "solvo/buffer.hpp"
 #include "solvo/particle_set.hpp"
 #include "solvo/phase.hpp"
@@ -40,21 +41,7 @@ struct Scene {
     ps.upload("activation_energy", std::vector<Real>{1e30f, 0, 0, 0});
     ps.upload("dissolved_at", std::vector<Real>{-1, -1, -1, -1});
   }
-  dissolution::Views views() {
-    return {ps.field<Vec3>("position").data,
-            ps.field<Vec3>("velocity").data,
-            ps.field<std::int32_t>("phase").data,
-            ps.field<std::int32_t>("body").data,
-            ps.field<Real>("mass").data,
-            ps.field<Real>("density").data,
-            ps.field<Real>("volume_mass").data,
-            ps.field<Real>("solid_mass").data,
-            ps.field<Real>("activation_energy").data,
-            ps.field<Real>("excitation").data,
-            ps.field<Real>("dissolved_at").data,
-            ps.field<Real>("solid_fraction").data,
-            ps.size()};
-  }
+  dissolution::Views views() { return dissolution::views_of(ps); }
 };
 
 double excite(Backend& b, Scene& s, bool unit,

@@ -58,3 +58,5 @@ scene_error(solid_overlap solid_overlap.yaml "solid 'second' \\(.*solid_overlap.
 scene_error(solid_no_spacing solid_no_spacing.yaml "solid 'ball' .*: give 'spacing' or 'count'")
 scene_error(solid_mesh_missing solid_mesh_missing.yaml
   "solid_mesh_missing.yaml:4:25: shape 'mesh': 'file': no such file .*no_such_bunny.off")
+scene_error(dissolution_two_energies dissolution_two_energies.yaml
+  "dissolution_two_energies.yaml:5:13: dissolution: give exactly one of activation_energy")
