@@ -63,6 +63,61 @@ std::string write_stl(const TriangleMesh& m, const std::string& name) {
   return path;
 }
 
+std::string write_ply(const TriangleMesh& m, const std::string& name) {
+  const std::string path = temp(name);
+  std::ofstream out(path);
+  out << "ply\nformat ascii 1.0\nelement vertex " << m.vertices.size()
+      << "\nproperty float x\nproperty float y\nproperty float z\nelement face " << m.faces.size()
+      << "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (const auto& v : m.vertices) out << v.x << " " << v.y << " " << v.z << "\n";
+  for (const auto& f : m.faces) out << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+  return path;
+}
+
+/// A glTF 2.0 file with its buffer inline (base64 data URI): positions, then indices.
+std::string write_gltf(const TriangleMesh& m, const std::string& name) {
+  std::string bytes;
+  for (const auto& v : m.vertices)
+    for (double c : {v.x, v.y, v.z}) {
+      const float f = float(c);
+      bytes.append(reinterpret_cast<const char*>(&f), 4);
+    }
+  const std::size_t index_offset = bytes.size();
+  for (const auto& f : m.faces)
+    for (int k : f) {
+      const std::uint32_t u = std::uint32_t(k);
+      bytes.append(reinterpret_cast<const char*>(&u), 4);
+    }
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string b64;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    std::uint32_t n = std::uint32_t(std::uint8_t(bytes[i])) << 16;
+    if (i + 1 < bytes.size()) n |= std::uint32_t(std::uint8_t(bytes[i + 1])) << 8;
+    if (i + 2 < bytes.size()) n |= std::uint32_t(std::uint8_t(bytes[i + 2]));
+    b64 += table[(n >> 18) & 63];
+    b64 += table[(n >> 12) & 63];
+    b64 += i + 1 < bytes.size() ? table[(n >> 6) & 63] : '=';
+    b64 += i + 2 < bytes.size() ? table[n & 63] : '=';
+  }
+  const Aabb b = m.bounds();
+  const std::string path = temp(name);
+  std::ofstream out(path);
+  out << R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+  "nodes": [{"mesh": 0}],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+  "buffers": [{"byteLength": )"
+      << bytes.size() << R"(, "uri": "data:application/octet-stream;base64,)" << b64 << R"("}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": )"
+      << index_offset << R"(}, {"buffer": 0, "byteOffset": )" << index_offset
+      << R"(, "byteLength": )" << bytes.size() - index_offset << R"(}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": )"
+      << m.vertices.size() << R"(, "type": "VEC3", "min": [)" << b.lo.x << "," << b.lo.y << ","
+      << b.lo.z << R"(], "max": [)" << b.hi.x << "," << b.hi.y << "," << b.hi.z << R"(]},
+    {"bufferView": 1, "componentType": 5125, "count": )"
+      << 3 * m.faces.size() << R"(, "type": "SCALAR"}]})";
+  return path;
+}
+
 void expect_cube_distances(const Shape& s) {
   CHECK(s.distance({0, 0, 0}) == Approx(-0.5));
   CHECK(s.distance({1, 0, 0}) == Approx(0.5));
@@ -74,9 +129,10 @@ void expect_cube_distances(const Shape& s) {
 
 }  // namespace
 
-TEST_CASE("a cube reads the same from OFF, OBJ and STL and gives exact distances") {
-  for (const std::string& path : {write_off(cube(), "cube.off"), write_obj(cube(), "cube.obj"),
-                                  write_stl(cube(), "cube.stl")}) {
+TEST_CASE("a cube reads the same from OFF, OBJ, STL, PLY and glTF and gives exact distances") {
+  for (const std::string& path :
+       {write_off(cube(), "cube.off"), write_obj(cube(), "cube.obj"), write_stl(cube(), "cube.stl"),
+        write_ply(cube(), "cube.ply"), write_gltf(cube(), "cube.gltf")}) {
     INFO(path);
     std::vector<std::string> notes;
     auto shape = load_mesh_shape(path, notes);
