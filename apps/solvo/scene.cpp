@@ -30,6 +30,7 @@ const std::vector<SceneSection>& scene_sections() {
       {"fluid", "the fluid solver: a block {plugin: NAME, ...}"},
       {"boundary", "the boundary handler: a block {plugin: NAME, ...}"},
       {"solids", "list of solids, each {name, shape, sampler, spacing, ...} (see below)"},
+      {"rigid", "the rigid-body solver for moving solids: a block {plugin: rigid_bodies, ...}"},
       {"phenomena", "list of phenomenon blocks, run in this order"},
       {"writers", "list of writer blocks (hdf5, vtk); none: no output files"},
   };
@@ -80,6 +81,7 @@ struct SectionKind {
 };
 constexpr SectionKind plugin_sections[] = {{"fluid", PluginKind::fluid, false},
                                            {"boundary", PluginKind::boundary, false},
+                                           {"rigid", PluginKind::rigid, false},
                                            {"phenomena", PluginKind::phenomenon, true},
                                            {"writers", PluginKind::writer, true}};
 
@@ -176,7 +178,11 @@ void read_solids(const YAML::Node& root, const std::string& path, const fs::path
         Parameters::bind("solid", geometry::solid_schema(),
                          YamlSource(block, path, dotted, overridden, {"shape", "sampler"}), errors);
     if (errors.items().size() == before) {
-      geometry::read_solid_keys(p, spec);
+      try {
+        geometry::read_solid_keys(p, spec);
+      } catch (const Error& e) {
+        errors.error(spec.location, e.what());
+      }
       if (!names.insert(spec.name).second)
         errors.error(p.location("name"), "a second solid named '" + spec.name + "'");
     }
@@ -292,8 +298,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   // Top-level keys.
   std::vector<std::string> known;
   for (const auto& s : scene_sections()) known.push_back(s.key);
-  std::set<std::string> not_scalar{"time",     "output", "plugins",   "fluid",
-                                   "boundary", "solids", "phenomena", "writers"};
+  std::set<std::string> not_scalar{"time",   "output", "plugins",   "fluid",  "boundary",
+                                   "solids", "rigid",  "phenomena", "writers"};
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string key = it->first.Scalar();
     if (std::find(known.begin(), known.end(), key) != known.end()) continue;

@@ -131,6 +131,13 @@ class Akinci2012 final : public Plugin {
       SOLVO_RUN_KERNEL(s.backend(), akinci_reaction, s.grid().view(), views(s),
                        settings_.support_radius, settings_.kernel);
     });
+    // Moving solids need the fluid's force on them every step (two-way coupling).
+    sim.schedule(Stage::forces, "akinci2012 reaction", [this](Simulation& s) {
+      if (!s.shared<geometry::ReactionForcesWanted>()) return;
+      SOLVO_RUN_KERNEL(s.backend(), akinci_reaction, s.grid().view(), views(s),
+                       settings_.support_radius, settings_.kernel);
+    });
+    sim.share(geometry::ContainerBox{lo_, hi_, open_top_});
   }
 
  private:

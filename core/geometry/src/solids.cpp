@@ -21,6 +21,12 @@ const Schema& solid_schema() {
            "activation energy E0 of its particles (dissolution); 0: the dissolution plugin's")
         .at_least(0);
     x.vec3("velocity", std::array<double, 3>{0, 0, 0}, "m/s", "velocity at start");
+    x.choice("motion", {"fixed", "kinematic", "dynamic"}, "fixed",
+             "fixed: never moves; kinematic: moves with its velocity and angular_velocity; "
+             "dynamic: moved by gravity, the fluid and contact (needs rigid: {plugin: "
+             "rigid_bodies})");
+    x.vec3("angular_velocity", std::array<double, 3>{0, 0, 0}, "rad/s",
+           "spin about the centre of mass (kinematic: for ever; dynamic: at start)");
     x.boolean("cache", true, "reuse samples cached by an earlier run of the same solid");
     return x;
   }();
@@ -34,6 +40,13 @@ void read_solid_keys(const Parameters& p, SolidSpec& spec) {
   spec.density = p.real("density");
   spec.activation_energy = p.real("activation_energy");
   spec.velocity = p.vec3("velocity");
+  spec.motion = p.string("motion");
+  spec.angular_velocity = p.vec3("angular_velocity");
+  if (spec.motion == "kinematic" && norm(spec.velocity) == 0 && norm(spec.angular_velocity) == 0)
+    throw Error("solid '" + spec.name +
+                "': a kinematic body needs a velocity or an "
+                "angular_velocity (" +
+                p.location("motion") + ")");
   spec.cache = p.boolean("cache");
 }
 
@@ -83,7 +96,8 @@ void Solids::setup(Simulation& sim) {
       log_(line);
     }
     set.solids.push_back({spec.name, int(b), s.count, s.volume, spec.density, s.spacing,
-                          spec.activation_energy, spec.shape});
+                          spec.activation_energy, spec.shape, spec.motion, spec.velocity,
+                          spec.angular_velocity});
   }
 
   // Fluid where a solid is goes: particles closer than half a fluid spacing to a solid.

@@ -27,6 +27,8 @@ struct SolidSpec {
   double density = 1000;
   double activation_energy = 0;  ///< E0 for dissolution; 0: the dissolution plugin's
   Vec3 velocity{0, 0, 0};
+  std::string motion = "fixed";  ///< fixed, kinematic or dynamic (a rigid-body plugin moves it)
+  Vec3 angular_velocity{0, 0, 0};
   bool cache = true;
 };
 
@@ -45,10 +47,21 @@ struct SolidInfo {
   double spacing = 0;            ///< (V / N)^(1/3)
   double activation_energy = 0;  ///< J; 0: the dissolution plugin's
   ShapePtr shape;
+  std::string motion = "fixed";
+  Vec3 velocity{0, 0, 0}, angular_velocity{0, 0, 0};
 };
 struct SolidSet {
   std::vector<SolidInfo> solids;
 };
+/// The container's inner box, published by the boundary plugin (contact for rigid bodies).
+struct ContainerBox {
+  Vec3 lo, hi;
+  bool open_top = true;
+};
+/// Published by a rigid-body plugin: the boundary plugin then computes the fluid's force on
+/// every solid particle each step (`boundary_force`), not only at output times.
+struct ReactionForcesWanted {};
+
 /// Rigid motion of the bodies, published by a rigid-body plugin for those that need a
 /// body's spin (the v_w term of Eq. 2): omega and centre of mass, by body id.
 struct BodyMotionSet {

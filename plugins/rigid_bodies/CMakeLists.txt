@@ -1,0 +1,2 @@
+solvo_add_plugin(rigid_bodies SOURCES rigid_bodies.cpp)
+target_link_libraries(rigid_bodies PUBLIC solvo_geometry Eigen3::Eigen)

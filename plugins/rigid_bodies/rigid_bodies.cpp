@@ -1,0 +1,225 @@
+// rigid_bodies: each solid of the scene is a rigid body (Eigen on the host): mass, centre
+// of mass and inertia tensor from its particles' volume masses (Eq. 4), moved by gravity,
+// the fluid's pressure on its particles (Akinci 2012 reaction forces, equal and opposite to
+// what the fluid receives) and contact with the container (a penalty spring and damper on
+// every particle past a wall face), integrated with symplectic Euler and a unit quaternion.
+// A solid's `motion` key makes it `fixed` (never moves), `kinematic` (moves with its
+// prescribed velocity and angular_velocity, as the paper's spinning bunny) or `dynamic`. When
+// dissolution takes particles away, the mass properties are recomputed from those left. Publishes
+// each body's spin and centre for the v_w term of dissolution (Eq. 2).
+//
+// Not yet: splitting a body into its connected parts (solvo::connected_components is ready
+// for it) and contact between bodies.
+//
+// | key               | type   | default        | unit    | doc                                |
+// |-------------------|--------|----------------|---------|------------------------------------|
+// | gravity           | vec3   | [0, -9.81, 0]  | m/s^2   | gravitational acceleration         |
+// | contact_stiffness | real   | 2e4            | 1/s^2   | wall spring per unit particle mass |
+// | contact_damping   | real   | 100            | 1/s     | wall damper per unit particle mass |
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include "solvo/geometry/solids.hpp"
+#include "solvo/phase.hpp"
+#include "solvo/registry.hpp"
+#include "solvo/simulation.hpp"
+
+namespace solvo::rigid_bodies {
+
+using Eigen::Matrix3d;
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+
+enum class Motion { fixed, kinematic, dynamic };
+
+struct Body {
+  Motion motion = Motion::dynamic;
+  double mass = 0;
+  Vector3d centre = Vector3d::Zero();   ///< of mass, world frame
+  Matrix3d inertia = Matrix3d::Zero();  ///< about the centre, body frame
+  Quaterniond q = Quaterniond::Identity();
+  Vector3d v = Vector3d::Zero(), omega = Vector3d::Zero();
+  std::int64_t count = 0;  ///< particles the mass properties were computed from
+};
+
+inline Vector3d eig(Vec3 a) {
+  return {double(a.x), double(a.y), double(a.z)};
+}
+inline Vec3 vec(const Vector3d& a) {
+  return {Real(a.x()), Real(a.y()), Real(a.z())};
+}
+
+class RigidBodies final : public Plugin {
+ public:
+  static constexpr const char* doc =
+      "solids as rigid bodies (fixed, kinematic or dynamic) moved by gravity, the fluid and "
+      "wall contact";
+  static void declare(Schema& s) {
+    s.vec3("gravity", std::array<double, 3>{0, -9.81, 0}, "m/s^2", "gravitational acceleration");
+    s.real("contact_stiffness", 2e4, "1/s^2", "wall contact spring per unit particle mass")
+        .positive();
+    s.real("contact_damping", 100.0, "1/s", "wall contact damper per unit particle mass")
+        .at_least(0);
+  }
+  explicit RigidBodies(const Parameters& p)
+      : gravity_(eig(p.vec3("gravity"))),
+        stiffness_(p.real("contact_stiffness")),
+        damping_(p.real("contact_damping")) {}
+
+  void setup(Simulation& sim) override {
+    const auto* solids = sim.shared<geometry::SolidSet>();
+    if (!solids || solids->solids.empty())
+      throw Error("rigid_bodies: the scene has no solids (add a 'solids:' section)");
+    const std::size_t n = solids->solids.size();
+    bodies_.resize(n);
+    for (std::size_t b = 0; b < n; ++b) {
+      const auto& info = solids->solids[b];
+      bodies_[b].motion = info.motion == "fixed"       ? Motion::fixed
+                          : info.motion == "kinematic" ? Motion::kinematic
+                                                       : Motion::dynamic;
+      if (bodies_[b].motion != Motion::fixed) {
+        bodies_[b].v = eig(info.velocity);
+        bodies_[b].omega = eig(info.angular_velocity);
+      }
+    }
+    if (const auto* box = sim.shared<geometry::ContainerBox>()) box_ = *box;
+    ParticleSet& ps = sim.particles();
+    ps.add_field<Vec3>("body_offset", "m", false, "position in its body's frame");
+    ps.add_field<Vec3>("boundary_force", "N", true, "force of the fluid on a particle");
+    sim.share(geometry::ReactionForcesWanted{});
+    update_mass_properties(ps, true);
+    publish(sim);
+    sim.schedule(Stage::integrate, "rigid_bodies", [this](Simulation& s) { step(s); });
+  }
+
+ private:
+  /// Mass, centre and body-frame inertia from the bodies' remaining particles; offsets in
+  /// the body frame. `all`: every body; else only those whose particle count changed.
+  void update_mass_properties(ParticleSet& ps, bool all) {
+    const auto x = ps.download<Vec3>("position");
+    const auto body = ps.download<std::int32_t>("body");
+    const auto phase = ps.download<std::int32_t>("phase");
+    const auto m = ps.download<Real>("volume_mass");
+    std::vector<std::int64_t> count(bodies_.size(), 0);
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (phase[i] == phase::solid && body[i] >= 0) ++count[std::size_t(body[i])];
+    std::vector<char> redo(bodies_.size(), 0);
+    bool any = false;
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+      redo[b] = all || count[b] != bodies_[b].count;
+      any = any || redo[b];
+    }
+    if (!any) return;
+    std::vector<double> mass(bodies_.size(), 0);
+    std::vector<Vector3d> moment(bodies_.size(), Vector3d::Zero());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (phase[i] != phase::solid || body[i] < 0 || !redo[std::size_t(body[i])]) continue;
+      mass[std::size_t(body[i])] += double(m[i]);
+      moment[std::size_t(body[i])] += double(m[i]) * eig(x[i]);
+    }
+    std::vector<Matrix3d> inertia(bodies_.size(), Matrix3d::Zero());
+    auto offsets = ps.download<Vec3>("body_offset");
+    for (std::size_t b = 0; b < bodies_.size(); ++b)
+      if (redo[b] && mass[b] > 0) bodies_[b].centre = moment[b] / mass[b];
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (phase[i] != phase::solid || body[i] < 0 || !redo[std::size_t(body[i])]) continue;
+      Body& B = bodies_[std::size_t(body[i])];
+      const Vector3d r = B.q.conjugate() * (eig(x[i]) - B.centre);  // body frame
+      offsets[i] = vec(r);
+      inertia[std::size_t(body[i])] +=
+          double(m[i]) * (r.squaredNorm() * Matrix3d::Identity() - r * r.transpose());
+    }
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+      if (!redo[b]) continue;
+      bodies_[b].mass = mass[b];
+      bodies_[b].inertia = inertia[b];
+      bodies_[b].count = count[b];
+    }
+    ps.upload("body_offset", offsets);
+  }
+
+  void step(Simulation& sim) {
+    ParticleSet& ps = sim.particles();
+    update_mass_properties(ps, false);
+    const double dt = sim.dt();
+    const auto x = ps.download<Vec3>("position");
+    const auto body = ps.download<std::int32_t>("body");
+    const auto phase = ps.download<std::int32_t>("phase");
+    const auto force = ps.download<Vec3>("boundary_force");
+    const auto m = ps.download<Real>("volume_mass");
+    const auto u = ps.download<Vec3>("velocity");
+    std::vector<Vector3d> F(bodies_.size(), Vector3d::Zero()), T(bodies_.size(), Vector3d::Zero());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (phase[i] != phase::solid || body[i] < 0) continue;
+      const std::size_t b = std::size_t(body[i]);
+      const Vector3d xi = eig(x[i]), r = xi - bodies_[b].centre;
+      Vector3d f = eig(force[i]) + double(m[i]) * gravity_;
+      if (box_) f += double(m[i]) * contact(xi, eig(u[i]));
+      F[b] += f;
+      T[b] += r.cross(f);
+    }
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+      Body& B = bodies_[b];
+      if (B.motion == Motion::fixed || B.mass <= 0) continue;
+      if (B.motion == Motion::dynamic) {
+        // Symplectic Euler: velocities from the forces, then positions from the velocities.
+        B.v += dt * F[b] / B.mass;
+        const Matrix3d R = B.q.toRotationMatrix();
+        const Matrix3d I_world = R * B.inertia * R.transpose();
+        const Vector3d L = I_world * B.omega;  // gyroscopic term from the angular momentum
+        B.omega += dt * I_world.inverse() * (T[b] - B.omega.cross(L));
+      }
+      B.centre += dt * B.v;
+      const double angle = B.omega.norm() * dt;
+      if (angle > 0)
+        B.q = (Quaterniond(Eigen::AngleAxisd(angle, B.omega.normalized())) * B.q).normalized();
+    }
+    // Move the particles rigidly with their bodies.
+    const auto offsets = ps.download<Vec3>("body_offset");
+    std::vector<Vec3> xn = x, vn = u;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (phase[i] != phase::solid || body[i] < 0) continue;
+      const Body& B = bodies_[std::size_t(body[i])];
+      const Vector3d r = B.q * eig(offsets[i]);
+      xn[i] = vec(B.centre + r);
+      vn[i] = vec(B.v + B.omega.cross(r));
+    }
+    ps.upload("position", xn);
+    ps.upload("velocity", vn);
+    publish(sim);
+  }
+
+  /// Penalty acceleration pushing a particle back inside the container's faces.
+  Vector3d contact(const Vector3d& p, const Vector3d& v) const {
+    Vector3d a = Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) {
+      const double below = double(at(box_->lo, k)) - p[k];
+      const double above = p[k] - double(at(box_->hi, k));
+      if (below > 0) a[k] += stiffness_ * below - damping_ * std::min(v[k], 0.0);
+      if (above > 0 && !(box_->open_top && k == 1))
+        a[k] -= stiffness_ * above + damping_ * std::max(v[k], 0.0);
+    }
+    return a;
+  }
+
+  void publish(Simulation& sim) const {
+    geometry::BodyMotionSet motion;
+    for (const auto& b : bodies_) {
+      motion.omega.push_back(vec(b.omega));
+      motion.centre.push_back(vec(b.centre));
+    }
+    sim.share(motion);
+  }
+
+  Vector3d gravity_;
+  double stiffness_, damping_;
+  std::optional<geometry::ContainerBox> box_;
+  std::vector<Body> bodies_;
+};
+
+}  // namespace solvo::rigid_bodies
+
+SOLVO_REGISTER_PLUGIN(rigid, rigid_bodies, solvo::rigid_bodies::RigidBodies)

@@ -1,0 +1,108 @@
+// rigid_bodies: mass properties from the volume masses, free fall (symplectic Euler, exact
+// to rounding), and a kinematic spin that turns every particle about the centre of mass.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "backend_fixture.hpp"
+#include "plugin_fixture.hpp"
+#include "solvo/geometry/shape_catalog.hpp"
+#include "solvo/geometry/solids.hpp"
+#include "solvo/phase.hpp"
+#include "solvo/simulation.hpp"
+
+using namespace solvo;
+
+namespace {
+
+/// A 10 cm cube of density 500 sampled on a 1 cm grid, centred at (0, 1, 0), with the
+/// given motion, and the rigid_bodies plugin; no fluid.
+std::unique_ptr<Simulation> cube(Backend& b, const std::string& motion, Vec3 omega, double end) {
+  TimeSettings t;
+  t.end_time = end;
+  t.dt_max = 1e-3;
+  auto sim = std::make_unique<Simulation>(b, t);
+  geometry::SolidSpec spec;
+  spec.name = "cube";
+  spec.location = "test";
+  spec.shape = geometry::make_transformed(geometry::make_box({0.1, 0.1, 0.1}),
+                                          {{0, 1, 0}, geometry::Mat3d::identity(), 1});
+  spec.sampler_name = "grid";
+  auto plugin = test::create_plugin(PluginKind::sampler, "grid", {});
+  spec.sampler.reset(dynamic_cast<geometry::Sampler*>(plugin.release()));
+  spec.spacing = 0.01;
+  spec.density = 500;
+  spec.cache = false;
+  spec.motion = motion;
+  spec.angular_velocity = omega;
+  sim->add_plugin("solids",
+                  std::make_unique<geometry::Solids>(std::vector<geometry::SolidSpec>{spec}));
+  sim->add_plugin("rigid_bodies", test::create_plugin(PluginKind::rigid, "rigid_bodies", {}));
+  return sim;
+}
+
+Vec3 centre_of(const ParticleSet& ps) {
+  const auto x = ps.download<Vec3>("position");
+  const auto m = ps.download<Real>("volume_mass");
+  double total = 0, c[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    total += double(m[i]);
+    for (int a = 0; a < 3; ++a) c[a] += double(m[i]) * double(at(x[i], a));
+  }
+  return {Real(c[0] / total), Real(c[1] / total), Real(c[2] / total)};
+}
+
+}  // namespace
+
+TEST_CASE("a dynamic body falls as symplectic Euler predicts") {
+  auto sim = cube(test::backend(), "dynamic", {0, 0, 0}, 0.1);
+  sim->initialise();
+  const Vec3 c0 = centre_of(sim->particles());
+  CHECK(c0.y == Approx(1).margin(1e-5));
+  sim->run();
+  const double dt = 1e-3;
+  const double n = double(sim->step());
+  CHECK(n == 100);
+  // v_k = -g k dt, y_n = y0 - g dt^2 n (n + 1) / 2.
+  const Vec3 c = centre_of(sim->particles());
+  CHECK(c.y == Approx(1 - 9.81 * dt * dt * n * (n + 1) / 2).epsilon(1e-5));
+  CHECK(c.x == Approx(0).margin(1e-5));
+  const auto v = sim->particles().download<Vec3>("velocity");
+  CHECK(v[0].y == Approx(-9.81 * dt * n).epsilon(1e-5));
+}
+
+TEST_CASE("a kinematic body spins about its centre of mass") {
+  auto sim = cube(test::backend(), "kinematic", {0, 2, 0}, 0.5);
+  sim->initialise();
+  const auto x0 = sim->particles().download<Vec3>("position");
+  const auto id0 = sim->particles().download<std::int32_t>("id");
+  sim->run();
+  const auto x1 = sim->particles().download<Vec3>("position");
+  const auto id1 = sim->particles().download<std::int32_t>("id");
+  REQUIRE(x0.size() == x1.size());
+  const double angle = 2 * 0.5;  // omega t about +y: x' = x cos + z sin, z' = -x sin + z cos
+  std::vector<Vec3> start(x0.size());
+  for (std::size_t i = 0; i < x0.size(); ++i) start[std::size_t(id0[i])] = x0[i];
+  double worst = 0;
+  for (std::size_t i = 0; i < x1.size(); ++i) {
+    const Vec3 p = start[std::size_t(id1[i])];
+    const double ex = p.x * std::cos(angle) + p.z * std::sin(angle);
+    const double ez = -p.x * std::sin(angle) + p.z * std::cos(angle);
+    worst = std::max({worst, std::fabs(double(x1[i].x) - ex), std::fabs(double(x1[i].z) - ez),
+                      std::fabs(double(x1[i].y - p.y))});
+  }
+  CHECK(worst < 1e-5);
+  const Vec3 c = centre_of(sim->particles());
+  CHECK(c.y == Approx(1).margin(1e-5));  // spins in place
+}
+
+TEST_CASE("a kinematic body without a motion is refused") {
+  geometry::SolidSpec spec;
+  Diagnostics errors;
+  const Parameters p =
+      Parameters::bind("solid", geometry::solid_schema(),
+                       MapSource({{"name", "spinner"}, {"motion", "kinematic"}}), errors);
+  REQUIRE(errors.empty());
+  CHECK_THROWS_WITH(geometry::read_solid_keys(p, spec),
+                    Catch::Contains("kinematic body needs a velocity or an angular_velocity"));
+}
