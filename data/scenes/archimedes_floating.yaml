@@ -1,0 +1,28 @@
+# Archimedes check: a dynamic cube of density 500 kg/m^3 (density ratio 0.5, no
+# dissolution) dropped onto water settles floating half submerged; with density 1500
+# (archimedes_sinking.yaml) it sinks to the floor.
+time:
+  end: 2.0
+  dt_max: 1.0e-3
+  output_interval: 0.05
+fluid:
+  plugin: wcsph
+  spacing: 0.01
+  block_min: [0, 0, 0]
+  block_max: [0.3, 0.15, 0.3]
+  alpha: 0.05
+boundary:
+  plugin: akinci2012
+  box_min: [0, 0, 0]
+  box_max: [0.3, 0.3, 0.3]
+solids:
+  - name: cube
+    shape: {type: box, size: [0.08, 0.08, 0.08], translate: [0.15, 0.2, 0.15]}
+    sampler: grid
+    spacing: 0.005
+    density: 500
+    motion: dynamic
+rigid:
+  plugin: rigid_bodies
+writers:
+  - plugin: hdf5
