@@ -14,8 +14,8 @@
 // | key               | type   | default        | unit    | doc                                |
 // |-------------------|--------|----------------|---------|------------------------------------|
 // | gravity           | vec3   | [0, -9.81, 0]  | m/s^2   | gravitational acceleration         |
-// | contact_stiffness | real   | 2e4            | 1/s^2   | wall spring per unit particle mass |
-// | contact_damping   | real   | 100            | 1/s     | wall damper per unit particle mass |
+// | contact_stiffness | real   | 1e6            | 1/s^2   | wall spring per unit particle mass |
+// | contact_damping   | real   | 2000           | 1/s     | wall damper per unit particle mass |
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <cmath>
@@ -59,9 +59,9 @@ class RigidBodies final : public Plugin {
       "wall contact";
   static void declare(Schema& s) {
     s.vec3("gravity", std::array<double, 3>{0, -9.81, 0}, "m/s^2", "gravitational acceleration");
-    s.real("contact_stiffness", 2e4, "1/s^2", "wall contact spring per unit particle mass")
+    s.real("contact_stiffness", 1e6, "1/s^2", "wall contact spring per unit particle mass")
         .positive();
-    s.real("contact_damping", 100.0, "1/s", "wall contact damper per unit particle mass")
+    s.real("contact_damping", 2000.0, "1/s", "wall contact damper per unit particle mass")
         .at_least(0);
   }
   explicit RigidBodies(const Parameters& p)
