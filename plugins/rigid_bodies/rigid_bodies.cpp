@@ -8,8 +8,9 @@
 // dissolution takes particles away, the mass properties are recomputed from those left. Publishes
 // each body's spin and centre for the v_w term of dissolution (Eq. 2).
 //
-// Not yet: splitting a body into its connected parts (solvo::connected_components is ready
-// for it) and contact between bodies.
+// When particles dissolve, a body whose particles no longer form one connected part splits:
+// each part but the largest becomes a body of its own (region growing by union-find on the
+// neighbour grid), with the parent's motion at its centre. Not yet: contact between bodies.
 //
 // | key               | type   | default        | unit    | doc                                |
 // |-------------------|--------|----------------|---------|------------------------------------|
@@ -18,10 +19,14 @@
 // | contact_damping   | real   | 2000           | 1/s     | wall damper per unit particle mass |
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <vector>
 
+#include "solvo/buffer.hpp"
+#include "solvo/connected_components.hpp"
 #include "solvo/geometry/solids.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/registry.hpp"
@@ -63,11 +68,18 @@ class RigidBodies final : public Plugin {
         .positive();
     s.real("contact_damping", 2000.0, "1/s", "wall contact damper per unit particle mass")
         .at_least(0);
+    s.boolean("split", true,
+              "when particles dissolve, split bodies into their connected parts (region "
+              "growing, paper 6.1), each a rigid body of its own");
+    s.real("link_factor", 1.5, "1", "particles closer than this many solid spacings are connected")
+        .range(1.01, 3);
   }
   explicit RigidBodies(const Parameters& p)
       : gravity_(eig(p.vec3("gravity"))),
         stiffness_(p.real("contact_stiffness")),
-        damping_(p.real("contact_damping")) {}
+        damping_(p.real("contact_damping")),
+        link_factor_(p.real("link_factor")),
+        split_(p.boolean("split")) {}
 
   void setup(Simulation& sim) override {
     const auto* solids = sim.shared<geometry::SolidSet>();
@@ -91,6 +103,11 @@ class RigidBodies final : public Plugin {
     ps.add_field<Vec3>("boundary_force", "N", true, "force of the fluid on a particle");
     sim.share(geometry::ReactionForcesWanted{});
     update_mass_properties(ps, true);
+    parent_.assign(bodies_.size(), -1);
+    if (split_) {
+      for (const auto& info : solids->solids) link_ = std::max(link_, link_factor_ * info.spacing);
+      sim.request_neighbours(Real(link_));
+    }
     publish(sim);
     sim.schedule(Stage::integrate, "rigid_bodies", [this](Simulation& s) { step(s); });
   }
@@ -98,7 +115,7 @@ class RigidBodies final : public Plugin {
  private:
   /// Mass, centre and body-frame inertia from the bodies' remaining particles; offsets in
   /// the body frame. `all`: every body; else only those whose particle count changed.
-  void update_mass_properties(ParticleSet& ps, bool all) {
+  bool update_mass_properties(ParticleSet& ps, bool all) {
     const auto x = ps.download<Vec3>("position");
     const auto body = ps.download<std::int32_t>("body");
     const auto phase = ps.download<std::int32_t>("phase");
@@ -112,7 +129,7 @@ class RigidBodies final : public Plugin {
       redo[b] = all || count[b] != bodies_[b].count;
       any = any || redo[b];
     }
-    if (!any) return;
+    if (!any) return false;
     std::vector<double> mass(bodies_.size(), 0);
     std::vector<Vector3d> moment(bodies_.size(), Vector3d::Zero());
     for (std::size_t i = 0; i < x.size(); ++i) {
@@ -139,11 +156,78 @@ class RigidBodies final : public Plugin {
       bodies_[b].count = count[b];
     }
     ps.upload("body_offset", offsets);
+    return true;
+  }
+
+  /// Region growing (paper 6.1): the connected parts of every body; each part but the
+  /// largest becomes a new body with the parent's motion, moving with the parent's velocity
+  /// at its centre (v + omega x (c_part - c)). Runs before the bodies move this step, when
+  /// solid particles sit where the neighbour grid sorted them.
+  void split_bodies(Simulation& sim) {
+    ParticleSet& ps = sim.particles();
+    Buffer<Index> labels(sim.backend(), ps.size());
+    connected_components(sim.backend(), sim.grid().view(), ps.field<Vec3>("position"),
+                         solid_groups(ps), Real(link_), labels.view(),
+                         ComponentAlgorithm::union_find);
+    const auto label = labels.to_host();
+    auto body = ps.download<std::int32_t>("body");
+    const auto phase = ps.download<std::int32_t>("phase");
+    // Particles per component, per body.
+    std::vector<std::map<Index, std::int64_t>> parts(bodies_.size());
+    for (std::size_t i = 0; i < body.size(); ++i)
+      if (phase[i] == phase::solid && body[i] >= 0) ++parts[std::size_t(body[i])][label[i]];
+    std::map<Index, std::int32_t> new_id;  // component label -> new body id
+    for (std::size_t b = 0; b < parts.size(); ++b) {
+      if (parts[b].size() < 2) continue;
+      Index keep = parts[b].begin()->first;
+      for (const auto& [l, n] : parts[b])
+        if (n > parts[b][keep]) keep = l;
+      for (const auto& [l, n] : parts[b]) {
+        if (l == keep) continue;
+        new_id[l] = std::int32_t(bodies_.size());
+        Body child = bodies_[b];
+        child.count = -1;  // mass properties to compute
+        parent_.push_back(int(b));
+        bodies_.push_back(child);
+      }
+    }
+    if (new_id.empty()) return;
+    for (std::size_t i = 0; i < body.size(); ++i)
+      if (phase[i] == phase::solid && body[i] >= 0)
+        if (auto it = new_id.find(label[i]); it != new_id.end()) body[i] = it->second;
+    ps.upload("body", body);
+    std::vector<Vector3d> old_centre;
+    for (const auto& b : bodies_) old_centre.push_back(b.centre);
+    update_mass_properties(ps, true);
+    // Parts, the one that keeps the parent's id too, move on with the parent's rigid
+    // motion taken at their new centres: v + omega x (c_part - c_parent).
+    std::vector<Vector3d> parent_v;
+    for (const auto& b : bodies_) parent_v.push_back(b.v);
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+      const int p = parent_[b] >= 0 ? parent_[b] : int(b);
+      const bool split_part =
+          parent_[b] >= 0 || std::find(parent_.begin(), parent_.end(), int(b)) != parent_.end();
+      if (!split_part) continue;
+      bodies_[b].v = parent_v[std::size_t(p)] + bodies_[std::size_t(p)].omega.cross(
+                                                    bodies_[b].centre - old_centre[std::size_t(p)]);
+    }
+    std::fill(parent_.begin(), parent_.end(), -1);
+    splits_ += int(new_id.size());
+  }
+
+  /// The body id of solid particles, -1 for the rest: the groups of the labelling.
+  View<const std::int32_t> solid_groups(ParticleSet& ps) {
+    const auto body = ps.download<std::int32_t>("body");
+    const auto phase = ps.download<std::int32_t>("phase");
+    std::vector<std::int32_t> g(body.size());
+    for (std::size_t i = 0; i < g.size(); ++i) g[i] = phase[i] == phase::solid ? body[i] : -1;
+    groups_ = Buffer<std::int32_t>(ps.backend(), g);
+    return groups_.view();
   }
 
   void step(Simulation& sim) {
     ParticleSet& ps = sim.particles();
-    update_mass_properties(ps, false);
+    if (update_mass_properties(ps, false) && split_) split_bodies(sim);
     const double dt = sim.dt();
     const auto x = ps.download<Vec3>("position");
     const auto body = ps.download<std::int32_t>("body");
@@ -216,8 +300,14 @@ class RigidBodies final : public Plugin {
 
   Vector3d gravity_;
   double stiffness_, damping_;
+  double link_factor_;
   std::optional<geometry::ContainerBox> box_;
   std::vector<Body> bodies_;
+  std::vector<int> parent_;  ///< by body: the body it split from this step, or -1
+  bool split_;
+  double link_ = 0;
+  int splits_ = 0;
+  Buffer<std::int32_t> groups_;
 };
 
 }  // namespace solvo::rigid_bodies

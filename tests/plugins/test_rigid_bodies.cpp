@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <map>
 
 #include "backend_fixture.hpp"
 #include "plugin_fixture.hpp"
@@ -17,16 +18,20 @@ namespace {
 
 /// A 10 cm cube of density 500 sampled on a 1 cm grid, centred at (0, 1, 0), with the
 /// given motion, and the rigid_bodies plugin; no fluid.
-std::unique_ptr<Simulation> cube(Backend& b, const std::string& motion, Vec3 omega, double end) {
+std::unique_ptr<Simulation> cube(Backend& b, const std::string& motion, Vec3 omega, double end,
+                                 geometry::ShapePtr shape = nullptr,
+                                 std::map<std::string, std::string> rigid = {}) {
   TimeSettings t;
   t.end_time = end;
   t.dt_max = 1e-3;
   auto sim = std::make_unique<Simulation>(b, t);
+  sim->set_domain({-1, -1, -1}, {1, 3, 1}, "test");  // no container: the grid's extent
   geometry::SolidSpec spec;
   spec.name = "cube";
   spec.location = "test";
-  spec.shape = geometry::make_transformed(geometry::make_box({0.1, 0.1, 0.1}),
-                                          {{0, 1, 0}, geometry::Mat3d::identity(), 1});
+  spec.shape = shape ? shape
+                     : geometry::make_transformed(geometry::make_box({0.1, 0.1, 0.1}),
+                                                  {{0, 1, 0}, geometry::Mat3d::identity(), 1});
   spec.sampler_name = "grid";
   auto plugin = test::create_plugin(PluginKind::sampler, "grid", {});
   spec.sampler.reset(dynamic_cast<geometry::Sampler*>(plugin.release()));
@@ -37,7 +42,7 @@ std::unique_ptr<Simulation> cube(Backend& b, const std::string& motion, Vec3 ome
   spec.angular_velocity = omega;
   sim->add_plugin("solids",
                   std::make_unique<geometry::Solids>(std::vector<geometry::SolidSpec>{spec}));
-  sim->add_plugin("rigid_bodies", test::create_plugin(PluginKind::rigid, "rigid_bodies", {}));
+  sim->add_plugin("rigid_bodies", test::create_plugin(PluginKind::rigid, "rigid_bodies", rigid));
   return sim;
 }
 
@@ -105,4 +110,72 @@ TEST_CASE("a kinematic body without a motion is refused") {
   REQUIRE(errors.empty());
   CHECK_THROWS_WITH(geometry::read_solid_keys(p, spec),
                     Catch::Contains("kinematic body needs a velocity or an angular_velocity"));
+}
+
+TEST_CASE("a body whose bridge dissolves splits into two, each with the parent's motion") {
+  // Two 6 cm cubes 20 cm apart joined by a 1 cm bar, spinning about z at 1 rad/s.
+  using geometry::make_box;
+  using geometry::make_transformed;
+  const geometry::Mat3d I = geometry::Mat3d::identity();
+  auto dumbbell = make_transformed(
+      geometry::make_union({make_transformed(make_box({0.06, 0.06, 0.06}), {{-0.1, 0, 0}, I, 1}),
+                            make_transformed(make_box({0.06, 0.06, 0.06}), {{0.1, 0, 0}, I, 1}),
+                            make_box({0.16, 0.01, 0.01})}),
+      {{0, 1, 0}, I, 1});
+  auto sim =
+      cube(test::backend(), "dynamic", {0, 0, 1}, 0.002, dumbbell, {{"gravity", "[0, 0, 0]"}});
+  sim->initialise();
+  ParticleSet& ps = sim->particles();
+  // Dissolve the bar: every solid particle with |x| < 0.07.
+  auto x = ps.download<Vec3>("position");
+  auto phase = ps.download<std::int32_t>("phase");
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (std::fabs(x[i].x) < 0.07f) phase[i] = phase::fluid;
+  ps.upload("phase", phase);
+  double before = 0, mass = 0;  // the parent's centre once the bar is gone
+  {
+    const auto m0 = ps.download<Real>("volume_mass");
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (phase[i] == phase::solid) {
+        before += double(m0[i]) * double(x[i].x);
+        mass += double(m0[i]);
+      }
+    before /= mass;
+  }
+  sim->advance();
+  const auto* motion = sim->shared<geometry::BodyMotionSet>();
+  REQUIRE(motion);
+  REQUIRE(motion->omega.size() == 2);
+  x = ps.download<Vec3>("position");
+  phase = ps.download<std::int32_t>("phase");
+  const auto body = ps.download<std::int32_t>("body");
+  const auto v = ps.download<Vec3>("velocity");
+  const auto m = ps.download<Real>("volume_mass");
+  // Mass-weighted: a rigid part's mean velocity is its centre's.
+  double vy[2] = {0, 0}, cx[2] = {0, 0}, n[2] = {0, 0};
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (phase[i] != phase::solid) continue;
+    const int side = x[i].x > 0 ? 1 : 0;
+    vy[side] += double(m[i]) * double(v[i].y);
+    cx[side] += double(m[i]) * double(x[i].x);
+    n[side] += double(m[i]);
+  }
+  // Each end is one body, the two differ.
+  std::int32_t id[2] = {-2, -2};
+  bool consistent = true;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (phase[i] != phase::solid) continue;
+    const int side = x[i].x > 0 ? 1 : 0;
+    if (id[side] == -2) id[side] = body[i];
+    consistent = consistent && id[side] == body[i];
+  }
+  CHECK(consistent);
+  CHECK(id[0] != id[1]);
+  // omega x (c_part - c) with omega = z: v_y = c_part,x - c_x (the grid's lattice is not
+  // quite symmetric, so the parent's centre is measured, not assumed at 0).
+  CHECK(vy[1] / n[1] == Approx(cx[1] / n[1] - before).epsilon(0.01));
+  CHECK(vy[0] / n[0] == Approx(cx[0] / n[0] - before).epsilon(0.01));
+  CHECK(cx[1] / n[1] == Approx(0.1).epsilon(0.15));
+  CHECK(motion->omega[0].z == Approx(1).epsilon(1e-3));
+  CHECK(motion->omega[1].z == Approx(1).epsilon(1e-3));
 }
