@@ -44,3 +44,11 @@ add_test(NAME validation.sphere_pour_resolution COMMAND sh -c
   ${CMAKE_SOURCE_DIR}/scripts/dissolution-curves.py)
 set_tests_properties(validation.sphere_pour_resolution PROPERTIES LABELS "validation" TIMEOUT 1800
   ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
+# The spinning bunny (Fig. 4; label validation, about 8 minutes): with the spin term of
+# Eq. 2 the bunny dissolves faster than without.
+add_test(NAME validation.spinning_bunny_spin_term COMMAND sh -c
+  "set -e; \"$1\" run \"$2/spinning_bunny.yaml\" --quiet --out \"$3/spin\"; \"$1\" run \"$2/spinning_bunny_no_spin.yaml\" --quiet --out \"$3/no_spin\"; /usr/bin/python3 \"$4\" \"$3/curve.png\" spin=\"$3/spin\" no_spin=\"$3/no_spin\"; /usr/bin/python3 -c \"import json,sys; d=json.load(open('$3/curve.json'))['runs']; s=d['spin']['remaining']; n=d['no_spin']['remaining']; k=len(s)//4; print('remaining at a quarter of the run: spin', s[k], 'no spin', n[k]); sys.exit(0 if s[k] < n[k] else 1)\""
+  sh $<TARGET_FILE:solvo> ${scenes} ${CMAKE_CURRENT_BINARY_DIR}/spinning
+  ${CMAKE_SOURCE_DIR}/scripts/dissolution-curves.py)
+set_tests_properties(validation.spinning_bunny_spin_term PROPERTIES LABELS "validation"
+  TIMEOUT 1800 ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
