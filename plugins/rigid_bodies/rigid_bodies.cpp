@@ -102,7 +102,8 @@ class RigidBodies final : public Plugin {
     ps.add_field<Vec3>("body_offset", "m", false, "position in its body's frame");
     ps.add_field<Vec3>("boundary_force", "N", true, "force of the fluid on a particle");
     sim.share(geometry::ReactionForcesWanted{});
-    update_mass_properties(ps, true);
+    Columns c = download(ps);
+    update_mass_properties(ps, c, true);
     parent_.assign(bodies_.size(), -1);
     if (split_) {
       for (const auto& info : solids->solids) link_ = std::max(link_, link_factor_ * info.spacing);
@@ -113,13 +114,26 @@ class RigidBodies final : public Plugin {
   }
 
  private:
+  /// The columns a step reads, on the host, each downloaded once per step.
+  struct Columns {
+    std::vector<Vec3> x, offsets;
+    std::vector<std::int32_t> body, phase;
+    std::vector<Real> m;
+  };
+  static Columns download(const ParticleSet& ps) {
+    return {ps.download<Vec3>("position"), ps.download<Vec3>("body_offset"),
+            ps.download<std::int32_t>("body"), ps.download<std::int32_t>("phase"),
+            ps.download<Real>("volume_mass")};
+  }
+
   /// Mass, centre and body-frame inertia from the bodies' remaining particles; offsets in
-  /// the body frame. `all`: every body; else only those whose particle count changed.
-  bool update_mass_properties(ParticleSet& ps, bool all) {
-    const auto x = ps.download<Vec3>("position");
-    const auto body = ps.download<std::int32_t>("body");
-    const auto phase = ps.download<std::int32_t>("phase");
-    const auto m = ps.download<Real>("volume_mass");
+  /// the body frame (in `c` and on the backend). `all`: every body; else only those whose
+  /// particle count changed.
+  bool update_mass_properties(ParticleSet& ps, Columns& c, bool all) {
+    const auto& x = c.x;
+    const auto& body = c.body;
+    const auto& phase = c.phase;
+    const auto& m = c.m;
     std::vector<std::int64_t> count(bodies_.size(), 0);
     for (std::size_t i = 0; i < x.size(); ++i)
       if (phase[i] == phase::solid && body[i] >= 0) ++count[std::size_t(body[i])];
@@ -138,7 +152,7 @@ class RigidBodies final : public Plugin {
       moment[std::size_t(body[i])] += double(m[i]) * eig(x[i]);
     }
     std::vector<Matrix3d> inertia(bodies_.size(), Matrix3d::Zero());
-    auto offsets = ps.download<Vec3>("body_offset");
+    auto& offsets = c.offsets;
     for (std::size_t b = 0; b < bodies_.size(); ++b)
       if (redo[b] && mass[b] > 0) bodies_[b].centre = moment[b] / mass[b];
     for (std::size_t i = 0; i < x.size(); ++i) {
@@ -163,15 +177,19 @@ class RigidBodies final : public Plugin {
   /// largest becomes a new body with the parent's motion, moving with the parent's velocity
   /// at its centre (v + omega x (c_part - c)). Runs before the bodies move this step, when
   /// solid particles sit where the neighbour grid sorted them.
-  void split_bodies(Simulation& sim) {
+  void split_bodies(Simulation& sim, Columns& c) {
     ParticleSet& ps = sim.particles();
+    auto& body = c.body;
+    const auto& phase = c.phase;
+    // The labelling's groups: the body id of solid particles, -1 for the rest.
+    std::vector<std::int32_t> group(body.size());
+    for (std::size_t i = 0; i < group.size(); ++i)
+      group[i] = phase[i] == phase::solid ? body[i] : -1;
+    const Buffer<std::int32_t> groups(sim.backend(), group);
     Buffer<Index> labels(sim.backend(), ps.size());
     connected_components(sim.backend(), sim.grid().view(), ps.field<Vec3>("position"),
-                         solid_groups(ps), Real(link_), labels.view(),
-                         ComponentAlgorithm::union_find);
+                         groups.view(), Real(link_), labels.view(), ComponentAlgorithm::union_find);
     const auto label = labels.to_host();
-    auto body = ps.download<std::int32_t>("body");
-    const auto phase = ps.download<std::int32_t>("phase");
     // Particles per component, per body.
     std::vector<std::map<Index, std::int64_t>> parts(bodies_.size());
     for (std::size_t i = 0; i < body.size(); ++i)
@@ -198,7 +216,7 @@ class RigidBodies final : public Plugin {
     ps.upload("body", body);
     std::vector<Vector3d> old_centre;
     for (const auto& b : bodies_) old_centre.push_back(b.centre);
-    update_mass_properties(ps, true);
+    update_mass_properties(ps, c, true);
     // Parts, the one that keeps the parent's id too, move on with the parent's rigid
     // motion taken at their new centres: v + omega x (c_part - c_parent).
     std::vector<Vector3d> parent_v;
@@ -212,28 +230,18 @@ class RigidBodies final : public Plugin {
                                                     bodies_[b].centre - old_centre[std::size_t(p)]);
     }
     std::fill(parent_.begin(), parent_.end(), -1);
-    splits_ += int(new_id.size());
-  }
-
-  /// The body id of solid particles, -1 for the rest: the groups of the labelling.
-  View<const std::int32_t> solid_groups(ParticleSet& ps) {
-    const auto body = ps.download<std::int32_t>("body");
-    const auto phase = ps.download<std::int32_t>("phase");
-    std::vector<std::int32_t> g(body.size());
-    for (std::size_t i = 0; i < g.size(); ++i) g[i] = phase[i] == phase::solid ? body[i] : -1;
-    groups_ = Buffer<std::int32_t>(ps.backend(), g);
-    return groups_.view();
   }
 
   void step(Simulation& sim) {
     ParticleSet& ps = sim.particles();
-    if (update_mass_properties(ps, false) && split_) split_bodies(sim);
+    Columns c = download(ps);
+    if (update_mass_properties(ps, c, false) && split_) split_bodies(sim, c);
     const double dt = sim.dt();
-    const auto x = ps.download<Vec3>("position");
-    const auto body = ps.download<std::int32_t>("body");
-    const auto phase = ps.download<std::int32_t>("phase");
+    const auto& x = c.x;
+    const auto& body = c.body;
+    const auto& phase = c.phase;
+    const auto& m = c.m;
     const auto force = ps.download<Vec3>("boundary_force");
-    const auto m = ps.download<Real>("volume_mass");
     const auto u = ps.download<Vec3>("velocity");
     std::vector<Vector3d> F(bodies_.size(), Vector3d::Zero()), T(bodies_.size(), Vector3d::Zero());
     for (std::size_t i = 0; i < x.size(); ++i) {
@@ -262,7 +270,7 @@ class RigidBodies final : public Plugin {
         B.q = (Quaterniond(Eigen::AngleAxisd(angle, B.omega.normalized())) * B.q).normalized();
     }
     // Move the particles rigidly with their bodies.
-    const auto offsets = ps.download<Vec3>("body_offset");
+    const auto& offsets = c.offsets;
     std::vector<Vec3> xn = x, vn = u;
     for (std::size_t i = 0; i < x.size(); ++i) {
       if (phase[i] != phase::solid || body[i] < 0) continue;
@@ -306,8 +314,6 @@ class RigidBodies final : public Plugin {
   std::vector<int> parent_;  ///< by body: the body it split from this step, or -1
   bool split_;
   double link_ = 0;
-  int splits_ = 0;
-  Buffer<std::int32_t> groups_;
 };
 
 }  // namespace solvo::rigid_bodies
