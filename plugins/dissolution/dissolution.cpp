@@ -106,11 +106,8 @@ class Dissolution final : public Plugin {
     }
     ps.upload("activation_energy", e0);
     ps.upload("dissolved_at", when);
-    bodies_ = int(solids->solids.size());
     sim.schedule(Stage::phenomena, "dissolution", [this](Simulation& s) { step(s); });
   }
-
-  void finish(Simulation&) override {}
 
  private:
   void step(Simulation& sim) {
@@ -133,7 +130,6 @@ class Dissolution final : public Plugin {
   double activation_, specific_;
   Settings settings_;
   bool spin_;
-  int bodies_ = 0;
   Buffer<Vec3> omega_, centre_;
 };
 

@@ -9,18 +9,13 @@
 
 #include "solvo/atomic_file.hpp"
 #include "solvo/error.hpp"
+#include "solvo/geometry/hash.hpp"
 
 namespace solvo::geometry {
 
 namespace {
 
 constexpr char magic[8] = {'S', 'O', 'L', 'V', 'O', 'C', 'A', '1'};
-
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
 
 std::string default_dir() {
   if (const char* d = std::getenv("SOLVO_CACHE_DIR"); d && *d) return d;
@@ -35,7 +30,8 @@ Cache::Cache(std::string dir) : dir_(dir.empty() ? default_dir() : std::move(dir
 
 std::string Cache::path(const std::string& kind, const std::string& key) const {
   char name[32];
-  std::snprintf(name, sizeof name, "%016llx", static_cast<unsigned long long>(fnv1a(key)));
+  std::snprintf(name, sizeof name, "%016llx",
+                static_cast<unsigned long long>(fnv1a(key.data(), key.size())));
   return dir_ + "/" + kind + "/" + name + ".bin";
 }
 

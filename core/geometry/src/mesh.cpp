@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "solvo/error.hpp"
+#include "solvo/geometry/hash.hpp"
 #include "solvo/geometry/mesh.hpp"
 
 namespace solvo::geometry {
@@ -27,16 +28,8 @@ double TriangleMesh::area() const {
 }
 
 std::uint64_t TriangleMesh::content_hash() const {
-  // FNV-1a (64 bit): a cache key, not a security hash; written here as it is five lines
-  // and keeps the geometry module free of another dependency.
-  std::uint64_t h = 1469598103934665603ull;
-  auto feed = [&h](const void* data, std::size_t bytes) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
-  };
-  feed(vertices.data(), vertices.size() * sizeof(Vec3d));
-  feed(faces.data(), faces.size() * sizeof(faces[0]));
-  return h;
+  return fnv1a(faces.data(), faces.size() * sizeof(faces[0]),
+               fnv1a(vertices.data(), vertices.size() * sizeof(Vec3d)));
 }
 
 TriangleMesh make_spiky_cube(double volume, double area_at_unit_volume) {
