@@ -13,7 +13,6 @@
 #include "solvo/atomic_file.hpp"
 #include "solvo/geometry/sampling_metrics.hpp"
 #include "solvo/geometry/solid_sampling.hpp"
-#include "solvo/phase.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
 
@@ -30,16 +29,7 @@ class Samples final : public Plugin {
   void setup(Simulation& sim) override {
     ParticleSet& ps = sim.particles();
     const std::size_t n = solid_.positions.size();
-    ps.append(std::int64_t(n));
-    ps.upload("position", solid_.positions);
-    ps.upload("phase", std::vector<std::int32_t>(n, phase::solid));
-    ps.upload("body", std::vector<std::int32_t>(n, 0));
-    ps.add_field<Real>("volume_mass", "kg", true, "volume mass m_vs (paper Eq. 4)");
-    ps.upload("volume_mass", solid_.mass.volume_mass);
-    ps.add_field<std::int32_t>("surface", "1", true,
-                               "1: volume mass taken from the nearest interior particle");
-    std::vector<std::int32_t> surface(solid_.mass.surface.begin(), solid_.mass.surface.end());
-    ps.upload("surface", surface);
+    geometry::append_solid(ps, solid_, 0, {0, 0, 0});
     ps.add_field<Real>("signed_distance", "m", true, "distance to the surface, negative inside");
     const geometry::SdfView v = solid_.sdf.host_view();
     std::vector<Real> d(n);
@@ -144,15 +134,10 @@ int sample_shape(const SampleOptions& o) {
   request.count = o.count;
   request.density = o.density;
   request.use_cache = o.use_cache;
+  request.support_factor = o.support_factor;  // Eq. 4's support follows the spacing made
   geometry::SampledSolid solid;
   try {
-    // The Eq. 4 support follows the spacing, known only once the count is.
-    request.support = 0;
     solid = geometry::sample_solid(request, *backend, geometry::Cache());
-    if (o.support_factor != 2) {
-      solid.mass = geometry::compute_volume_mass(solid.positions, solid.sdf, solid.volume,
-                                                 o.density, o.support_factor * solid.spacing);
-    }
   } catch (const InputError&) {
     throw;
   } catch (const Error& e) {

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <sstream>
 
+#include "solvo/phase.hpp"
+
 namespace solvo::geometry {
 
 namespace {
@@ -74,10 +76,29 @@ SampledSolid sample_solid(const SolidRequest& r, Backend& backend, const Cache& 
   out.spacing = std::cbrt(out.volume / double(out.count));
 
   t0 = std::chrono::steady_clock::now();
-  const double support = r.support > 0 ? r.support : 2 * out.spacing;
+  const double support = r.support > 0 ? r.support : r.support_factor * out.spacing;
   out.mass = compute_volume_mass(out.positions, out.sdf, out.volume, r.density, support);
   out.volume_mass_seconds = seconds_since(t0);
   return out;
+}
+
+void append_solid(ParticleSet& ps, const SampledSolid& solid, std::int32_t body, Vec3 velocity) {
+  ps.add_field<Real>("volume_mass", "kg", true, "volume mass m_vs of solid particles (Eq. 4)");
+  ps.add_field<Real>("solid_mass", "kg", false,
+                     "mass m_s = rho_s V / N of a solid particle (it keeps it when it dissolves)");
+  ps.add_field<std::int32_t>("surface", "1", true,
+                             "1 where a solid particle took its volume mass from the nearest "
+                             "interior particle");
+  const std::size_t n = solid.positions.size();
+  const Index first = ps.append(std::int64_t(n));
+  ps.upload("position", solid.positions, first);
+  ps.upload("velocity", std::vector<Vec3>(n, velocity), first);
+  ps.upload("phase", std::vector<std::int32_t>(n, phase::solid), first);
+  ps.upload("body", std::vector<std::int32_t>(n, body), first);
+  ps.upload("volume_mass", solid.mass.volume_mass, first);
+  ps.upload("solid_mass", std::vector<Real>(n, Real(solid.mass.particle_mass)), first);
+  ps.upload("surface",
+            std::vector<std::int32_t>(solid.mass.surface.begin(), solid.mass.surface.end()), first);
 }
 
 }  // namespace solvo::geometry

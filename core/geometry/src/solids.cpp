@@ -123,26 +123,9 @@ void Solids::setup(Simulation& sim) {
     }
   }
 
-  ps.add_field<Real>("volume_mass", "kg", true, "volume mass m_vs of solid particles (Eq. 4)");
-  ps.add_field<Real>("solid_mass", "kg", false,
-                     "mass m_s = rho_s V / N of a solid particle (it keeps it when it dissolves)");
   ps.add_field<Real>("mass", "kg", true, "particle mass (boundary: Akinci 2012 Psi)");
-  ps.add_field<std::int32_t>("surface", "1", true,
-                             "1 where a solid particle took its volume mass from the nearest "
-                             "interior particle");
-  for (std::size_t b = 0; b < sampled.size(); ++b) {
-    const SampledSolid& s = sampled[b];
-    const std::size_t n = s.positions.size();
-    const Index first = ps.append(std::int64_t(n));
-    ps.upload("position", s.positions, first);
-    ps.upload("velocity", std::vector<Vec3>(n, specs_[b].velocity), first);
-    ps.upload("phase", std::vector<std::int32_t>(n, phase::solid), first);
-    ps.upload("body", std::vector<std::int32_t>(n, std::int32_t(b)), first);
-    ps.upload("volume_mass", s.mass.volume_mass, first);
-    ps.upload("solid_mass", std::vector<Real>(n, Real(s.mass.particle_mass)), first);
-    ps.upload("surface", std::vector<std::int32_t>(s.mass.surface.begin(), s.mass.surface.end()),
-              first);
-  }
+  for (std::size_t b = 0; b < sampled.size(); ++b)
+    append_solid(ps, sampled[b], std::int32_t(b), specs_[b].velocity);
   sim.share(set);
 }
 

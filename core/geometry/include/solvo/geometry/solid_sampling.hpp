@@ -9,6 +9,7 @@
 #include "solvo/geometry/sampler.hpp"
 #include "solvo/geometry/sdf_grid.hpp"
 #include "solvo/geometry/volume_mass.hpp"
+#include "solvo/particle_set.hpp"
 
 namespace solvo::geometry {
 
@@ -17,10 +18,11 @@ struct SolidRequest {
   ShapePtr shape;
   Sampler* sampler = nullptr;
   std::string sampler_name;
-  double spacing = 0;      ///< particle spacing; 0: from count
-  std::int64_t count = 0;  ///< number of particles; 0: V / spacing^3
-  double density = 1000;   ///< kg/m^3, for the particle mass of Eq. 4
-  double support = 0;      ///< SPH support h of Eq. 4; 0: 2 spacings
+  double spacing = 0;         ///< particle spacing; 0: from count
+  std::int64_t count = 0;     ///< number of particles; 0: V / spacing^3
+  double density = 1000;      ///< kg/m^3, for the particle mass of Eq. 4
+  double support = 0;         ///< SPH support h of Eq. 4; 0: support_factor spacings
+  double support_factor = 2;  ///< h in particle spacings when `support` is 0
   bool use_cache = true;
 };
 
@@ -38,5 +40,9 @@ struct SampledSolid {
 /// Errors (a spacing larger than the shape, a count that cannot be made) name
 /// `request.name`.
 SampledSolid sample_solid(const SolidRequest& request, Backend& backend, const Cache& cache);
+
+/// Appends the particles of `solid` to `ps` as phase solid of body `body` moving at
+/// `velocity`, with their columns volume_mass, solid_mass and surface (added if missing).
+void append_solid(ParticleSet& ps, const SampledSolid& solid, std::int32_t body, Vec3 velocity);
 
 }  // namespace solvo::geometry
