@@ -2,7 +2,6 @@
 // is wrong); manifold vertices, self-intersections and orientation come from CGAL's
 // Polygon Mesh Processing.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Side_of_triangle_mesh.h>
@@ -24,14 +23,19 @@ using Point = Kernel::Point_3;
 using Surface = CGAL::Surface_mesh<Point>;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
-Surface to_surface(const TriangleMesh& mesh) {
-  std::vector<Point> points;
-  points.reserve(mesh.vertices.size());
-  for (const auto& v : mesh.vertices) points.emplace_back(v.x, v.y, v.z);
+std::vector<std::array<std::size_t, 3>> soup_faces(const TriangleMesh& mesh) {
   std::vector<std::array<std::size_t, 3>> faces;
   faces.reserve(mesh.faces.size());
   for (const auto& f : mesh.faces)
     faces.push_back({std::size_t(f[0]), std::size_t(f[1]), std::size_t(f[2])});
+  return faces;
+}
+
+Surface to_surface(const TriangleMesh& mesh) {
+  std::vector<Point> points;
+  points.reserve(mesh.vertices.size());
+  for (const auto& v : mesh.vertices) points.emplace_back(v.x, v.y, v.z);
+  const auto faces = soup_faces(mesh);
   Surface surface;
   PMP::polygon_soup_to_polygon_mesh(points, faces, surface);
   return surface;
@@ -83,11 +87,7 @@ void check_mesh(TriangleMesh& mesh, const std::string& name, std::vector<std::st
     throw Error(name + ": the faces are not consistently oriented: " + std::to_string(flipped) +
                 " edges are traversed twice in the same direction, e.g. " + flipped_example);
 
-  std::vector<std::vector<std::size_t>> soup;
-  soup.reserve(mesh.faces.size());
-  for (const auto& f : mesh.faces)
-    soup.push_back({std::size_t(f[0]), std::size_t(f[1]), std::size_t(f[2])});
-  if (!PMP::is_polygon_soup_a_polygon_mesh(soup))
+  if (!PMP::is_polygon_soup_a_polygon_mesh(soup_faces(mesh)))
     throw Error(name +
                 ": the mesh has non-manifold vertices (two surface sheets touch at a point)");
 
