@@ -3,9 +3,13 @@ largest difference between the first run and each other one (in % of the initial
 
 usage: /usr/bin/python3 scripts/dissolution-curves.py OUT.png LABEL=RUN_FOLDER [LABEL=RUN_FOLDER ...]
 Each solid particle stands for V / N of its solid, so the remaining volume fraction is the
-fraction of its particles still solid. Prints one line per run and writes OUT.json beside
-the plot.
+fraction of its particles still solid. A run folder's dissolution.csv (the dissolution
+plugin's log, written even without writers) is read when present, else particles.h5; the
+first solid of the scene is plotted (LABEL=FOLDER:NAME picks the solid NAME).
+Prints one line per run and writes OUT.json beside the plot.
 """
+import csv
+import os
 import json
 import sys
 
@@ -20,6 +24,14 @@ SOLID = 2
 
 
 def curve(folder):
+    folder, _, name = folder.partition(":")
+    log = f"{folder}/dissolution.csv"
+    if os.path.exists(log):
+        with open(log) as f:
+            rows = list(csv.DictReader(f))
+        key = f"{name}_fraction" if name else next(k for k in rows[0] if k.endswith("_fraction"))
+        return (np.array([float(r["time_s"]) for r in rows]),
+                np.array([float(r[key]) for r in rows]))
     times, left = [], []
     with h5py.File(f"{folder}/particles.h5", "r") as f:
         steps = sorted(k for k in f if k.startswith("step_"))

@@ -77,9 +77,14 @@ void print_reference_markdown(std::ostream& out) {
          "sampler name, or a block `{plugin: NAME, ...}` with its keys, see *sampler plugins*; "
          "default `sph`). Fluid particles within half a fluid spacing of a solid are removed.\n\n";
   table(out, geometry::solid_schema());
+  out << "### `refine`\n\n"
+         "Non-homogeneous sampling (paper Fig. 5): `refine: {shape: {...}, spacing: H}` samples "
+         "the part of the solid inside that shape at spacing H and the rest at the solid's "
+         "`spacing`; the volume mass (Eq. 4) is computed over the whole solid.\n\n";
+  table(out, geometry::refine_schema());
   out << "## Shapes\n\n"
-         "Every shape also takes `translate`, `rotate` and `scale`. `union` and `difference` list "
-         "their parts under `of`.\n\n";
+         "Every shape also takes `translate`, `rotate` and `scale`. `union`, `difference` and "
+         "`intersection` list their parts under `of`.\n\n";
   for (const auto& t : geometry::shape_types()) {
     out << "### `" << t.name << "`\n\n" << escape(t.doc) << ".\n\n";
     table(out, t.schema);

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "progress.hpp"
+#include "solvo/phase.hpp"
 #include "scene.hpp"
 
 namespace solvo::app {
@@ -18,6 +19,19 @@ std::atomic<bool> g_stop{false};
 static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
 extern "C" void on_signal(int) {
   g_stop.store(true);
+}
+/// "103968 fluid, 64540 boundary, 8538 solid": what the scene is made of.
+std::string phase_counts(const ParticleSet& ps) {
+  Index count[4] = {0, 0, 0, 0};
+  for (const std::int32_t p : ps.download<std::int32_t>("phase"))
+    if (p >= 0 && p < 4) ++count[p];
+  static_assert(phase::fluid == 0 && phase::boundary == 1 && phase::solid == 2 &&
+                phase::bubble == 3);
+  const char* names[4] = {"fluid", "boundary", "solid", "bubble"};
+  std::string s;
+  for (int p = 0; p < 4; ++p)
+    if (count[p] > 0) s += fmt::format("{}{} {}", s.empty() ? "" : ", ", count[p], names[p]);
+  return s.empty() ? "empty" : s;
 }
 }  // namespace
 
@@ -47,8 +61,8 @@ int run_scene(const RunOptions& o) {
     if (!folder_existed) std::filesystem::remove_all(folder);
     throw InputError({{o.scene, e.what()}}, e.what());
   }
-  spdlog::info("{} particles, t = 0 .. {} s, output to {}", sim.particles().size(),
-               scene.time.end_time, folder);
+  spdlog::info("{} particles ({}), t = 0 .. {} s, output to {}", sim.particles().size(),
+               phase_counts(sim.particles()), scene.time.end_time, folder);
 
   g_stop = false;
   auto old_int = std::signal(SIGINT, on_signal);

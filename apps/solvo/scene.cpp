@@ -176,7 +176,8 @@ void read_solids(const YAML::Node& root, const std::string& path, const fs::path
     spec.location = where(path, block);
     const Parameters p =
         Parameters::bind("solid", geometry::solid_schema(),
-                         YamlSource(block, path, dotted, overridden, {"shape", "sampler"}), errors);
+                         YamlSource(block, path, dotted, overridden, {"shape", "sampler", "refine"}),
+                         errors);
     if (errors.items().size() == before) {
       try {
         geometry::read_solid_keys(p, spec);
@@ -193,6 +194,22 @@ void read_solids(const YAML::Node& root, const std::string& path, const fs::path
       spec.shape = read_shape(block["shape"], dotted + ".shape",
                               ShapeContext{path, dir.string(), &overridden}, errors, notes);
       for (const auto& n : notes) spdlog::warn("{}", n);
+    }
+    // Non-homogeneous sampling (Fig. 5): refine: {shape: {...}, spacing: H}.
+    if (const YAML::Node refine = block["refine"]) {
+      const std::size_t before_refine = errors.items().size();
+      const Parameters rp = Parameters::bind(
+          "refine", geometry::refine_schema(),
+          YamlSource(refine, path, dotted + ".refine", overridden, {"shape"}), errors);
+      if (errors.items().size() == before_refine) spec.refine_spacing = rp.real("spacing");
+      if (!refine.IsMap() || !refine["shape"]) {
+        errors.error(where(path, refine), "refine needs a 'shape' and a 'spacing'");
+      } else {
+        std::vector<std::string> notes;
+        spec.refine = read_shape(refine["shape"], dotted + ".refine.shape",
+                                 ShapeContext{path, dir.string(), &overridden}, errors, notes);
+        for (const auto& n : notes) spdlog::warn("{}", n);
+      }
     }
     // The sampler: a block {plugin: NAME, ...}; sph with its defaults when absent.
     YAML::Node sampler = block["sampler"];

@@ -1,2 +1,2 @@
-solvo_add_plugin(dissolution SOURCES dissolution.cpp KERNELS dissolution.kernels.inl)
+solvo_add_plugin(dissolution SOURCES dissolution.cpp dissolution_log.cpp KERNELS dissolution.kernels.inl)
 target_link_libraries(dissolution PUBLIC solvo_geometry solvo_sph)

@@ -19,6 +19,7 @@
 // | direction         | choice | unit    |      | Eq. 3 with the unit direction or as printed |
 // | spin              | bool   | true    |      | include v_w = omega x r (Eq. 2)        |
 // | exposure          | real   | 0.9     | 1    | detach only where phi_s <= this (surface) |
+// | log               | string | dissolution | | NAME.csv: remaining solid per output (empty: none) |
 //
 // Only exposed particles detach: phi_s = sum over the particle's own body of V_b W_sb
 // (V_b = Psi_b / rho0 from the Akinci volumes) is about 1 inside a solid; the outermost
@@ -27,10 +28,13 @@
 // turn fluid only once the layer above them has gone; converted inside the solid, a fluid
 // particle would be crushed by the boundary pressure and shot out.
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 #include "dissolution_kernels.hpp"
+#include "dissolution_log.hpp"
 #include "dissolution_views.hpp"
+#include "solvo/atomic_file.hpp"
 #include "solvo/buffer.hpp"
 #include "solvo/geometry/solids.hpp"
 #include "solvo/phase.hpp"
@@ -64,13 +68,18 @@ class Dissolution final : public Plugin {
            "dissolution proceeds from "
            "the surface in, not inside the solid where the new fluid would be crushed")
         .range(0.05, 1.5);
+    s.string("log", "dissolution",
+             "file name (no folder) of the remaining-solid log: NAME.csv in the output folder, "
+             "one row per output time with each solid's particles and volume fraction left; "
+             "empty: no log");
   }
   explicit Dissolution(const Parameters& p)
       : activation_(p.real("activation_energy")),
         specific_(p.real("specific_activation_energy")),
         settings_{0, Real(p.real("epsilon")), p.string("direction") == "unit", 0,
                   Real(p.real("exposure"))},
-        spin_(p.boolean("spin")) {
+        spin_(p.boolean("spin")),
+        log_name_(p.string("log").empty() ? "" : plain_file_name(p, "log") + ".csv") {
     if ((activation_ > 0) == (specific_ > 0))
       throw Error(
           "dissolution: give exactly one of activation_energy (J per particle) and "
@@ -107,6 +116,13 @@ class Dissolution final : public Plugin {
     ps.upload("activation_energy", e0);
     ps.upload("dissolved_at", when);
     sim.schedule(Stage::phenomena, "dissolution", [this](Simulation& s) { step(s); });
+    std::vector<std::string> names;
+    for (const auto& s : solids->solids) names.push_back(s.name);
+    log_ = DissolutionLog(
+        log_name_.empty() ? "" : (std::filesystem::path(sim.run_info().output_folder) / log_name_).string(),
+        names);
+    sim.schedule(Stage::output, "dissolution",
+                 [this](Simulation& s) { log_.record(s.particles(), s.time()); });
   }
 
  private:
@@ -130,6 +146,8 @@ class Dissolution final : public Plugin {
   double activation_, specific_;
   Settings settings_;
   bool spin_;
+  std::string log_name_;
+  DissolutionLog log_{"", {}};
   Buffer<Vec3> omega_, centre_;
 };
 

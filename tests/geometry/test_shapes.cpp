@@ -60,7 +60,7 @@ TEST_CASE("closed-form volumes agree with the integrated SDF") {
   CHECK(*make_torus(1, 0.5)->volume() == Approx(2 * pi * pi * 0.25));
 }
 
-TEST_CASE("union, difference and transforms") {
+TEST_CASE("union, difference, intersection and transforms") {
   auto a = make_sphere(0.5);
   auto moved = make_transformed(a, {{1, 0, 0}, Mat3d::identity(), 1});
   auto both = make_union({a, moved});
@@ -70,6 +70,13 @@ TEST_CASE("union, difference and transforms") {
   CHECK(hollow->distance({0, 0, 0}) == Approx(0.5));  // in the hole
   CHECK(hollow->distance({0.75, 0, 0}) == Approx(-0.25));
   CHECK(grid_volume(*hollow, 0.02) == Approx(4.0 / 3.0 * pi * (1 - 0.125)).epsilon(0.01));
+  // A half ball: the unit ball cut by the half-space x > 0 (a box reaching past it).
+  auto half = make_intersection(
+      {make_sphere(1), make_transformed(make_box({2, 4, 4}), {{1, 0, 0}, Mat3d::identity(), 1})});
+  CHECK(half->distance({0.5, 0, 0}) == Approx(-0.5));
+  CHECK(half->distance({-0.5, 0, 0}) == Approx(0.5));
+  CHECK(half->bounds().lo.x == Approx(0));
+  CHECK(grid_volume(*half, 0.02) == Approx(2.0 / 3.0 * pi).epsilon(0.01));
 
   Transform t;
   t.translation = {1, 2, 3};

@@ -1,5 +1,5 @@
-// Union, difference and rigid transform with uniform scale. Union (min) and difference
-// (max(a, -b)) are exact distances outside and near the surface away from the seams, and
+// Union, difference, intersection and rigid transform with uniform scale. Union (min),
+// difference (max(a, -b)) and intersection (max(a, b)) are exact distances outside and near the surface away from the seams, and
 // bounds elsewhere, which is all an SdfGrid near the surface needs.
 #include <cmath>
 #include <sstream>
@@ -11,12 +11,15 @@ namespace solvo::geometry {
 
 namespace {
 
-class Union final : public Shape {
+/// The first shape combined with the others: union min(a, b), difference max(a, -b),
+/// intersection max(a, b).
+class Boolean final : public Shape {
  public:
-  explicit Union(std::vector<ShapePtr> parts) : parts_(std::move(parts)) {}
+  enum Op { unite, subtract, intersect };
+  Boolean(Op op, std::vector<ShapePtr> parts) : op_(op), parts_(std::move(parts)) {}
   double distance(const Vec3d& p) const override {
     double d = parts_[0]->distance(p);
-    for (std::size_t i = 1; i < parts_.size(); ++i) d = std::fmin(d, parts_[i]->distance(p));
+    for (std::size_t i = 1; i < parts_.size(); ++i) d = combine(d, parts_[i]->distance(p));
     return d;
   }
   void distance_along(const Vec3d& start, const Vec3d& step, int n, double* out) const override {
@@ -24,12 +27,21 @@ class Union final : public Shape {
     std::vector<double> other(static_cast<std::size_t>(n));
     for (std::size_t k = 1; k < parts_.size(); ++k) {
       parts_[k]->distance_along(start, step, n, other.data());
-      for (int i = 0; i < n; ++i) out[i] = std::fmin(out[i], other[std::size_t(i)]);
+      for (int i = 0; i < n; ++i) out[i] = combine(out[i], other[std::size_t(i)]);
     }
   }
   Aabb bounds() const override {
-    Aabb b;
-    for (const auto& s : parts_) b.add(s->bounds());
+    if (op_ == subtract) return parts_[0]->bounds();
+    Aabb b = parts_[0]->bounds();
+    for (std::size_t i = 1; i < parts_.size(); ++i) {
+      const Aabb o = parts_[i]->bounds();
+      if (op_ == unite) {
+        b.add(o);
+      } else {
+        b.lo = {std::fmax(b.lo.x, o.lo.x), std::fmax(b.lo.y, o.lo.y), std::fmax(b.lo.z, o.lo.z)};
+        b.hi = {std::fmin(b.hi.x, o.hi.x), std::fmin(b.hi.y, o.hi.y), std::fmin(b.hi.z, o.hi.z)};
+      }
+    }
     return b;
   }
   std::optional<double> volume() const override {
@@ -37,45 +49,17 @@ class Union final : public Shape {
     return std::nullopt;
   }
   std::string key() const override {
-    std::string k = "union(";
+    std::string k = op_ == unite ? "union(" : op_ == subtract ? "difference(" : "intersection(";
     for (const auto& s : parts_) k += s->key() + ";";
     return k + ")";
   }
 
  private:
+  double combine(double a, double b) const {
+    return op_ == unite ? std::fmin(a, b) : op_ == subtract ? std::fmax(a, -b) : std::fmax(a, b);
+  }
+  Op op_;
   std::vector<ShapePtr> parts_;
-};
-
-class Difference final : public Shape {
- public:
-  Difference(ShapePtr base, std::vector<ShapePtr> removed)
-      : base_(std::move(base)), removed_(std::move(removed)) {}
-  double distance(const Vec3d& p) const override {
-    double d = base_->distance(p);
-    for (const auto& s : removed_) d = std::fmax(d, -s->distance(p));
-    return d;
-  }
-  void distance_along(const Vec3d& start, const Vec3d& step, int n, double* out) const override {
-    base_->distance_along(start, step, n, out);
-    std::vector<double> other(static_cast<std::size_t>(n));
-    for (const auto& s : removed_) {
-      s->distance_along(start, step, n, other.data());
-      for (int i = 0; i < n; ++i) out[i] = std::fmax(out[i], -other[std::size_t(i)]);
-    }
-  }
-  Aabb bounds() const override { return base_->bounds(); }
-  std::optional<double> volume() const override {
-    return removed_.empty() ? base_->volume() : std::nullopt;
-  }
-  std::string key() const override {
-    std::string k = "difference(" + base_->key() + ";";
-    for (const auto& s : removed_) k += s->key() + ";";
-    return k + ")";
-  }
-
- private:
-  ShapePtr base_;
-  std::vector<ShapePtr> removed_;
 };
 
 class Transformed final : public Shape {
@@ -145,11 +129,17 @@ Mat3d Transform::rotation_from_degrees(const Vec3d& deg) {
 
 ShapePtr make_union(std::vector<ShapePtr> parts) {
   if (parts.empty()) throw Error("union: needs at least one shape");
-  return std::make_shared<Union>(std::move(parts));
+  return std::make_shared<Boolean>(Boolean::unite, std::move(parts));
 }
 
 ShapePtr make_difference(ShapePtr base, std::vector<ShapePtr> removed) {
-  return std::make_shared<Difference>(std::move(base), std::move(removed));
+  removed.insert(removed.begin(), std::move(base));
+  return std::make_shared<Boolean>(Boolean::subtract, std::move(removed));
+}
+
+ShapePtr make_intersection(std::vector<ShapePtr> parts) {
+  if (parts.empty()) throw Error("intersection: needs at least one shape");
+  return std::make_shared<Boolean>(Boolean::intersect, std::move(parts));
 }
 
 ShapePtr make_transformed(ShapePtr shape, const Transform& t) {

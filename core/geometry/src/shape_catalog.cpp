@@ -133,6 +133,12 @@ std::vector<ShapeType> build_types() {
         return make_difference(std::move(base), std::move(parts));
       },
       true));
+  t.push_back(type(
+      "intersection", "the part common to all the shapes listed under `of`", [](Schema&) {},
+      [](const Parameters&, std::vector<ShapePtr> parts, auto&) {
+        return make_intersection(std::move(parts));
+      },
+      true));
   return t;
 }
 

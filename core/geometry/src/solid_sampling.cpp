@@ -1,5 +1,6 @@
 #include "solvo/geometry/solid_sampling.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -15,9 +16,47 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// The two parts of a refined solid sampled on their own, joined, and given one volume mass.
+SampledSolid sample_refined(const SolidRequest& r, Backend& backend, const Cache& cache) {
+  if (r.count > 0 || r.spacing <= 0)
+    throw Error(r.name + ": a refined solid needs a 'spacing' (not a 'count')");
+  if (!(r.refine_spacing > 0)) throw Error(r.name + ": refine: 'spacing' must be positive");
+  SolidRequest coarse = r;
+  coarse.refine = nullptr;
+  coarse.shape = make_difference(r.shape, {r.refine});
+  coarse.name = r.name + ", outside 'refine'";
+  SolidRequest fine = coarse;
+  fine.shape = make_intersection({r.shape, r.refine});
+  fine.spacing = r.refine_spacing;
+  fine.name = r.name + ", inside 'refine'";
+  SampledSolid out = sample_solid(coarse, backend, cache);
+  const SampledSolid inner = sample_solid(fine, backend, cache);
+  out.positions.insert(out.positions.end(), inner.positions.begin(), inner.positions.end());
+  out.sampling_seconds += inner.sampling_seconds;
+  out.sdf_seconds += inner.sdf_seconds;
+  out.samples_from_cache = out.samples_from_cache && inner.samples_from_cache;
+
+  const double spacing = std::min(r.spacing, r.refine_spacing);
+  auto t0 = std::chrono::steady_clock::now();
+  bool cached = false;
+  out.sdf = SdfGrid::cached(*r.shape, 0.5 * spacing, 3 * spacing, cache, &cached);
+  out.sdf_seconds += seconds_since(t0);
+  out.sdf_from_cache = out.sdf_from_cache && inner.sdf_from_cache && cached;
+  const std::optional<double> exact = r.shape->volume();
+  out.volume = exact ? *exact : out.sdf.volume();
+  out.count = std::int64_t(out.positions.size());
+  out.spacing = std::cbrt(out.volume / double(out.count));
+  t0 = std::chrono::steady_clock::now();
+  const double support = r.support > 0 ? r.support : r.support_factor * out.spacing;
+  out.mass = compute_volume_mass(out.positions, out.sdf, out.volume, r.density, support);
+  out.volume_mass_seconds = seconds_since(t0);
+  return out;
+}
+
 }  // namespace
 
 SampledSolid sample_solid(const SolidRequest& r, Backend& backend, const Cache& cache) {
+  if (r.refine) return sample_refined(r, backend, cache);
   if (!r.shape || !r.sampler) throw Error(r.name + ": no shape or no sampler");
   if (r.spacing <= 0 && r.count <= 0) throw Error(r.name + ": give a spacing or a count");
   SampledSolid out;
@@ -89,12 +128,17 @@ void append_solid(ParticleSet& ps, const SampledSolid& solid, std::int32_t body,
   ps.add_field<std::int32_t>("surface", "1", true,
                              "1 where a solid particle took its volume mass from the nearest "
                              "interior particle");
+  ps.add_field<std::int32_t>("origin", "1",
+                             true,
+                             "1 + index of the scene solid a particle was sampled in (it keeps "
+                             "it when it dissolves or its body splits); 0: not from a solid");
   const std::size_t n = solid.positions.size();
   const Index first = ps.append(std::int64_t(n));
   ps.upload("position", solid.positions, first);
   ps.upload("velocity", std::vector<Vec3>(n, velocity), first);
   ps.upload("phase", std::vector<std::int32_t>(n, phase::solid), first);
   ps.upload("body", std::vector<std::int32_t>(n, body), first);
+  ps.upload("origin", std::vector<std::int32_t>(n, body + 1), first);
   ps.upload("volume_mass", solid.mass.volume_mass, first);
   ps.upload("solid_mass", std::vector<Real>(n, Real(solid.mass.particle_mass)), first);
   ps.upload("surface",

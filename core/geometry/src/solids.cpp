@@ -33,6 +33,17 @@ const Schema& solid_schema() {
   return s;
 }
 
+const Schema& refine_schema() {
+  static const Schema s = [] {
+    Schema x;
+    x.real("spacing", std::nullopt, "m",
+           "particle spacing inside the refine shape (the solid's own spacing elsewhere)")
+        .positive();
+    return x;
+  }();
+  return s;
+}
+
 void read_solid_keys(const Parameters& p, SolidSpec& spec) {
   spec.name = p.string("name");
   spec.spacing = p.real("spacing");
@@ -71,6 +82,8 @@ void Solids::setup(Simulation& sim) {
     r.density = spec.density;
     r.support = fluid ? double(fluid->support_radius) : 0.0;
     r.use_cache = spec.cache;
+    r.refine = spec.refine;
+    r.refine_spacing = spec.refine_spacing;
     sampled.push_back(sample_solid(r, sim.backend(), cache));
     const SampledSolid& s = sampled.back();
     if (sim.has_domain()) {

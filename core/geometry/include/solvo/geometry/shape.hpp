@@ -54,9 +54,10 @@ ShapePtr make_capsule(double radius, double length);
 /// In the xz plane: `major` from the axis to the tube's centre, `minor` the tube radius.
 ShapePtr make_torus(double major, double minor);
 
-/// Union and difference (a minus the others).
+/// Union, difference (a minus the others) and intersection.
 ShapePtr make_union(std::vector<ShapePtr> parts);
 ShapePtr make_difference(ShapePtr base, std::vector<ShapePtr> removed);
+ShapePtr make_intersection(std::vector<ShapePtr> parts);
 
 /// x_world = translation + rotation * (scale * x_local).
 struct Transform {

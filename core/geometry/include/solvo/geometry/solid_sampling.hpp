@@ -24,6 +24,10 @@ struct SolidRequest {
   double support = 0;         ///< SPH support h of Eq. 4; 0: support_factor spacings
   double support_factor = 2;  ///< h in particle spacings when `support` is 0
   bool use_cache = true;
+  /// Non-homogeneous sampling (paper Fig. 5): the part of `shape` inside `refine` is sampled
+  /// at `refine_spacing`, the rest at `spacing`; one solid, one volume mass (Eq. 4) over all.
+  ShapePtr refine;
+  double refine_spacing = 0;
 };
 
 struct SampledSolid {
@@ -42,7 +46,8 @@ struct SampledSolid {
 SampledSolid sample_solid(const SolidRequest& request, Backend& backend, const Cache& cache);
 
 /// Appends the particles of `solid` to `ps` as phase solid of body `body` moving at
-/// `velocity`, with their columns volume_mass, solid_mass and surface (added if missing).
+/// `velocity`, with their columns volume_mass, solid_mass, surface and origin (body + 1: the
+/// scene solid, which survives splits and dissolution; added if missing).
 void append_solid(ParticleSet& ps, const SampledSolid& solid, std::int32_t body, Vec3 velocity);
 
 }  // namespace solvo::geometry

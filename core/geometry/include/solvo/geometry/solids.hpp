@@ -30,10 +30,14 @@ struct SolidSpec {
   std::string motion = "fixed";  ///< fixed, kinematic or dynamic (a rigid-body plugin moves it)
   Vec3 angular_velocity{0, 0, 0};
   bool cache = true;
+  ShapePtr refine;            ///< non-homogeneous sampling: this part at refine_spacing
+  double refine_spacing = 0;  ///< m
 };
 
 /// The scalar keys of a `solids:` entry (shape and sampler are blocks of their own).
 const Schema& solid_schema();
+/// The keys of a solid's `refine:` block besides its shape (non-homogeneous sampling).
+const Schema& refine_schema();
 /// Reads those keys into `spec` (shape and sampler are set by the caller).
 void read_solid_keys(const Parameters& p, SolidSpec& spec);
 

@@ -1,0 +1,38 @@
+#!/usr/bin/env python3
+"""scene_rate.py LABEL LOG [LOG...] --out OUT.json: steps per second of `solvo run` logs.
+
+Reads each log's particle counts, summary and "time by stage" lines (as printed by
+`solvo run`) and writes one JSON record per log: steps/s, ms per step, the split by stage,
+simulated seconds per wall-clock second. The benchmark scripts (dam_break.sh,
+sphere_pour.sh) run the scenes; this turns their logs into figures.
+"""
+import argparse
+import json
+import re
+
+ap = argparse.ArgumentParser()
+ap.add_argument("backend")
+ap.add_argument("logs", nargs="+")
+ap.add_argument("--out", required=True)
+a = ap.parse_args()
+results = []
+for path in a.logs:
+    log = open(path).read()
+    m = re.search(r"summary: (\d+) steps to t = ([0-9.e-]+) s in ([0-9.]+) s wall", log)
+    if not m:
+        raise SystemExit(f"{path}: no summary line (did the run fail?)")
+    steps, t, wall = int(m[1]), float(m[2]), float(m[3])
+    counts = {name: int(n) for n, name in
+              re.findall(r"(\d+) (fluid|boundary|solid|bubble)", log.split(" particles (")[1].split(")")[0])}
+    split = {k: float(v) for k, v in re.findall(r"(\w+) ([0-9.]+) s \(", log.split("time by stage:")[1])}
+    r = {"backend": a.backend, "log": path.rsplit("/", 1)[-1], "particles": counts,
+         "steps": steps, "wall_s": wall, "steps_per_s": steps / wall, "ms_per_step": 1000 * wall / steps,
+         "simulated_s_per_wall_s": t / wall,
+         "ms_per_step_by_stage": {k: 1000 * v / steps for k, v in split.items()}}
+    results.append(r)
+    stages = ", ".join(f"{k} {v:.2f}" for k, v in r["ms_per_step_by_stage"].items() if v > 0)
+    what = ", ".join(f"{n} {k}" for k, n in counts.items())
+    print(f"{a.backend}: {what}: {r['steps_per_s']:8.1f} steps/s, {r['ms_per_step']:8.2f} ms/step "
+          f"({stages} ms), {r['simulated_s_per_wall_s']:.4f} sim s per wall s")
+json.dump(results, open(a.out, "w"), indent=2)
+print("wrote", a.out)
