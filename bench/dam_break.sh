@@ -12,7 +12,8 @@ steps=${3:-20}
 json=${4:-dam_break_$backend.json}
 work=$(mktemp -d)
 logs=()
-for d in ${SIZES:-"0.0108 0.00504"}; do
+sizes=${SIZES:-0.0108 0.00504}
+for d in $sizes; do
   "$solvo" run "$here/../data/scenes/dam_break.yaml" --backend "$backend" --quiet --out "$work/out" \
     --set "fluid.spacing=$d" --set "time.max_steps=$steps" --set 'writers=[]' ${EXTRA:-} \
     >"$work/dam_break_$d.log" 2>&1 ||

@@ -2,13 +2,44 @@
 # Runs on the GPU machine: the carried CUDA tests and benchmarks; if the carried binaries
 # cannot run there, builds the header-only configuration (core, backends, tests, bench)
 # with the machine's own nvcc and runs that. Results go to $OUT (or ./device-out).
+# `device-run.sh scenes` instead runs the paper's dissolution scenes for their full time on
+# the GPU without writers (each run's dissolution.csv and log come back) and the sphere-pour
+# benchmark.
 set -uo pipefail
 out=${OUT:-device-out}
+mode=${1:-tests}
 mkdir -p "$out"
 nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv | tee "$out/gpu.txt"
 [ -f .device/pack.tar.xz ] && tar -C .device -xJf .device/pack.tar.xz
 export LD_LIBRARY_PATH="$PWD/.device/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 bin=.device/bin
+if [ "$mode" = scenes ]; then
+  mkdir -p build/cpu/data/meshes && cp .device/meshes/bunny00.off build/cpu/data/meshes/
+  export SOLVO_CACHE_DIR="$PWD/device-cache"
+  bash bench/sphere_pour.sh .device/bin/solvo cuda 2000 "$out/sphere_pour_cuda.json" | tee "$out/bench.txt"
+  bash bench/sphere_pour.sh .device/bin/solvo openmp 100 "$out/sphere_pour_openmp.json" | tee -a "$out/bench.txt"
+  scene() {  # NAME LABEL [--set ...]: one full run, its log and dissolution.csv kept
+    local name=$1 label=$2
+    shift 2
+    echo "== $label"
+    timeout 300 .device/bin/solvo run "data/scenes/$name.yaml" --backend cuda --quiet \
+      --set 'writers=[]' --out "$out/scenes/$label" "$@" >"$out/scenes/$label.log" 2>&1
+    echo "rc $?"
+    grep -E "particles \(|summary|error" "$out/scenes/$label.log"
+  }
+  mkdir -p "$out/scenes"
+  scene sphere_pour sphere_pour
+  scene sphere_pour_fine sphere_pour_fine
+  scene sphere_pour_small_coarse sphere_pour_small_coarse
+  scene sphere_pour_small_fine sphere_pour_small_fine
+  for s in sph grid random; do scene sphere_samplers "sphere_samplers_$s" --set "solids.0.sampler=$s"; done
+  scene spinning_bunny spinning_bunny
+  scene spinning_bunny_no_spin spinning_bunny_no_spin
+  scene bunny_resolutions bunny_resolutions
+  scene bunny_density_ratios bunny_density_ratios
+  scene antacid_pills antacid_pills
+  exit 0
+fi
 if ! "$bin/test_core_backend" "reorder permutes every column" >"$out/carried.log" 2>&1; then
   cat "$out/carried.log"
   export LD_LIBRARY_PATH=
@@ -29,6 +60,7 @@ status=0
 export SOLVO_BUNNY="$PWD/.device/meshes/bunny00.off" SOLVO_CACHE_DIR="$PWD/device-cache"
 tests=(test_core_backend test_gravity_box test_wcsph test_sph_sampler)
 [ -x "$bin/test_dissolution" ] && tests+=(test_dissolution)
+[ -x "$bin/test_rigid_bodies" ] && tests+=(test_rigid_bodies)
 [ -x "$bin/test_samplers" ] && tests+=(test_samplers)
 for t in "${tests[@]}"; do
   for backend in cuda openmp; do

@@ -64,35 +64,33 @@ void akinci_reaction(Backend& b, GridView grid, akinci::BoundaryViews v, Real h,
     parallel_for(b, v.n, Reaction<sph::CubicSpline>{grid, v, sph::CubicSpline(h)});
 }
 
-Index akinci_contain(Backend& b, View<Vec3> x, View<Vec3> v, View<const std::int32_t> phase,
-                     Vec3 lo, Vec3 hi, bool open_top) {
+void akinci_contain(Backend& b, View<Vec3> x, View<Vec3> v, View<const std::int32_t> phase,
+                    Vec3 lo, Vec3 hi, bool open_top) {
   Vec3* pos = x.data;
   Vec3* vel = v.data;
   const std::int32_t* ph = phase.data;
-  return transform_reduce(
-      b, x.size, Index(0),
-      SOLVO_LAMBDA(Index i)->Index {
-        if (ph[i] != phase::fluid) return 0;
+  // No count comes back: a reduction would make the host wait for the GPU every step.
+  parallel_for(
+      b, x.size, SOLVO_LAMBDA(Index i) {
+        if (ph[i] != phase::fluid) return;
         Vec3 p = pos[i], u = vel[i];
-        Index hit = 0;
+        bool hit = false;
         for (int a = 0; a < 3; ++a) {
           if (at(p, a) < at(lo, a)) {
             at(p, a) = at(lo, a);
             if (at(u, a) < Real(0)) at(u, a) = 0;
-            hit = 1;
+            hit = true;
           } else if (at(p, a) > at(hi, a) && !(open_top && a == 1)) {
             at(p, a) = at(hi, a);
             if (at(u, a) > Real(0)) at(u, a) = 0;
-            hit = 1;
+            hit = true;
           }
         }
         if (hit) {
           pos[i] = p;
           vel[i] = u;
         }
-        return hit;
-      },
-      Plus{});
+      });
 }
 
 SOLVO_KERNELS_END

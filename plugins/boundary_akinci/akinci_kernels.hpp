@@ -35,7 +35,6 @@ SOLVO_DECLARE_KERNEL(void, akinci_reaction,
 
 /// Keeps fluid particles inside [lo, hi] (the top face too unless open_top): a particle past a
 /// face is put back on it and its outward velocity removed (Müller et al. 2003, sec. 5.1).
-/// Returns how many were put back.
-SOLVO_DECLARE_KERNEL(Index, akinci_contain,
+SOLVO_DECLARE_KERNEL(void, akinci_contain,
                      (Backend & b, View<Vec3> x, View<Vec3> v, View<const std::int32_t> phase,
                       Vec3 lo, Vec3 hi, bool open_top))

@@ -138,9 +138,8 @@ class Dissolution final : public Plugin {
         motion = {omega_.data(), centre_.data(), int(m->omega.size())};
       }
     }
-    const Index ready = SOLVO_RUN_KERNEL(sim.backend(), dissolution_excite, sim.grid().view(), v,
-                                         settings_, motion);
-    if (ready > 0) SOLVO_RUN_KERNEL(sim.backend(), dissolution_detach, v, settings_, sim.time());
+    SOLVO_RUN_KERNEL(sim.backend(), dissolution_excite, sim.grid().view(), v, settings_, motion);
+    SOLVO_RUN_KERNEL(sim.backend(), dissolution_detach, v, settings_, sim.time());
   }
 
   double activation_, specific_;

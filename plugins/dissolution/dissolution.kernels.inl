@@ -5,12 +5,11 @@
 
 SOLVO_KERNELS_BEGIN
 
-Index dissolution_excite(Backend& b, GridView grid, dissolution::Views v, dissolution::Settings s,
-                         dissolution::BodyMotion motion) {
-  return transform_reduce(
-      b, v.n, Index(0),
-      SOLVO_LAMBDA(Index i)->Index {
-        if (v.phase[i] != phase::solid) return 0;
+void dissolution_excite(Backend& b, GridView grid, dissolution::Views v, dissolution::Settings s,
+                        dissolution::BodyMotion motion) {
+  parallel_for(
+      b, v.n, SOLVO_LAMBDA(Index i) {
+        if (v.phase[i] != phase::solid) return;
         const sph::Poly6 W(s.h);
         const Vec3 xs = v.x[i], vs = v.v[i];
         // v_w = omega x r, r from the body's centre to the particle (Eq. 2).
@@ -39,9 +38,7 @@ Index dissolution_excite(Backend& b, GridView grid, dissolution::Views v, dissol
         const Real e = v.excitation[i] + Real(0.5) * v.volume_mass[i] * sum;
         v.excitation[i] = e;
         v.solid_fraction[i] = phi;
-        return e > v.activation[i] && phi <= s.exposure ? 1 : 0;
-      },
-      Plus{});
+      });
 }
 
 void dissolution_detach(Backend& b, dissolution::Views v, dissolution::Settings s, double time) {

@@ -40,9 +40,9 @@ struct BodyMotion {
 }  // namespace solvo::dissolution
 
 /// Eq. 2: E_s += 1/2 m_vs sum_f (m_f / rho_f) (|v_l| + |v_w| + eps)^2 W_poly6(x_s - x_f, h)
-/// for every solid particle, and its solid fraction phi_s; returns how many may detach: past
-/// their activation energy and exposed (phi_s <= exposure).
-SOLVO_DECLARE_KERNEL(Index, dissolution_excite,
+/// for every solid particle, and its solid fraction phi_s (nothing comes back to the host:
+/// dissolution_detach runs every step and finds the particles past E0 itself).
+SOLVO_DECLARE_KERNEL(void, dissolution_excite,
                      (Backend & b, GridView grid, dissolution::Views v, dissolution::Settings s,
                       dissolution::BodyMotion motion))
 /// Exposed solid particles past E0 become fluid: phase, body -1, mass m_s, dissolved_at.

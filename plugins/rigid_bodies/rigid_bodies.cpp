@@ -10,13 +10,19 @@
 //
 // When particles dissolve, a body whose particles no longer form one connected part splits:
 // each part but the largest becomes a body of its own (region growing by union-find on the
-// neighbour grid), with the parent's motion at its centre. Not yet: contact between bodies.
+// neighbour grid), with the parent's motion at its centre.
+//
+// Bodies touch through their particles: particles of two bodies closer than the contact
+// distance (the larger solid spacing) push each other apart with a spring and damper on
+// their reduced mass (body_contact.kernels.inl, on the backend), summed into each body's
+// force and torque like the fluid's.
 //
 // | key               | type   | default        | unit    | doc                                |
 // |-------------------|--------|----------------|---------|------------------------------------|
 // | gravity           | vec3   | [0, -9.81, 0]  | m/s^2   | gravitational acceleration         |
 // | contact_stiffness | real   | 1e6            | 1/s^2   | wall spring per unit particle mass |
 // | contact_damping   | real   | 2000           | 1/s     | wall damper per unit particle mass |
+// | body_contact      | bool   | true           |         | contact between bodies             |
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -25,6 +31,7 @@
 #include <optional>
 #include <vector>
 
+#include "body_contact_kernels.hpp"
 #include "solvo/buffer.hpp"
 #include "solvo/connected_components.hpp"
 #include "solvo/geometry/solids.hpp"
@@ -48,6 +55,7 @@ struct Body {
   Quaterniond q = Quaterniond::Identity();
   Vector3d v = Vector3d::Zero(), omega = Vector3d::Zero();
   std::int64_t count = 0;  ///< particles the mass properties were computed from
+  double spacing = 0;      ///< of its particles: each is a cube of this edge (own inertia)
 };
 
 inline Vector3d eig(Vec3 a) {
@@ -64,10 +72,15 @@ class RigidBodies final : public Plugin {
       "wall contact";
   static void declare(Schema& s) {
     s.vec3("gravity", std::array<double, 3>{0, -9.81, 0}, "m/s^2", "gravitational acceleration");
-    s.real("contact_stiffness", 1e6, "1/s^2", "wall contact spring per unit particle mass")
+    s.real("contact_stiffness", 1e6, "1/s^2",
+           "contact spring per unit particle mass (walls) or reduced mass (between bodies)")
         .positive();
-    s.real("contact_damping", 2000.0, "1/s", "wall contact damper per unit particle mass")
+    s.real("contact_damping", 2000.0, "1/s",
+           "contact damper per unit particle mass (walls) or reduced mass (between bodies)")
         .at_least(0);
+    s.boolean("body_contact", true,
+              "contact between bodies: particles of two bodies closer than the larger solid "
+              "spacing repel (penalty spring and damper)");
     s.boolean("split", true,
               "when particles dissolve, split bodies into their connected parts (region "
               "growing, paper 6.1), each a rigid body of its own");
@@ -79,7 +92,8 @@ class RigidBodies final : public Plugin {
         stiffness_(p.real("contact_stiffness")),
         damping_(p.real("contact_damping")),
         link_factor_(p.real("link_factor")),
-        split_(p.boolean("split")) {}
+        split_(p.boolean("split")),
+        body_contact_(p.boolean("body_contact")) {}
 
   void setup(Simulation& sim) override {
     const auto* solids = sim.shared<geometry::SolidSet>();
@@ -92,6 +106,7 @@ class RigidBodies final : public Plugin {
       bodies_[b].motion = info.motion == "fixed"       ? Motion::fixed
                           : info.motion == "kinematic" ? Motion::kinematic
                                                        : Motion::dynamic;
+      bodies_[b].spacing = info.spacing;
       if (bodies_[b].motion != Motion::fixed) {
         bodies_[b].v = eig(info.velocity);
         bodies_[b].omega = eig(info.angular_velocity);
@@ -105,9 +120,18 @@ class RigidBodies final : public Plugin {
     Columns c = download(ps);
     update_mass_properties(ps, c, true);
     parent_.assign(bodies_.size(), -1);
+    double spacing = 0;
+    for (const auto& info : solids->solids) spacing = std::max(spacing, info.spacing);
     if (split_) {
-      for (const auto& info : solids->solids) link_ = std::max(link_, link_factor_ * info.spacing);
+      link_ = link_factor_ * spacing;
       sim.request_neighbours(Real(link_));
+    }
+    // Contact between bodies matters once one of two or more bodies moves (or splits).
+    const bool moving = std::any_of(bodies_.begin(), bodies_.end(),
+                                    [](const Body& b) { return b.motion != Motion::fixed; });
+    if (body_contact_ && moving && (n > 1 || split_)) {
+      contact_distance_ = spacing;
+      sim.request_neighbours(Real(contact_distance_));
     }
     publish(sim);
     sim.schedule(Stage::integrate, "rigid_bodies", [this](Simulation& s) { step(s); });
@@ -160,8 +184,11 @@ class RigidBodies final : public Plugin {
       Body& B = bodies_[std::size_t(body[i])];
       const Vector3d r = B.q.conjugate() * (eig(x[i]) - B.centre);  // body frame
       offsets[i] = vec(r);
+      // The point's parallel-axis term plus its own, a cube of edge s (m s^2 / 6): the
+      // tensor stays invertible for parts of one or two particles left by dissolution.
       inertia[std::size_t(body[i])] +=
-          double(m[i]) * (r.squaredNorm() * Matrix3d::Identity() - r * r.transpose());
+          double(m[i]) * ((r.squaredNorm() + B.spacing * B.spacing / 6) * Matrix3d::Identity() -
+                          r * r.transpose());
     }
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
       if (!redo[b]) continue;
@@ -243,6 +270,7 @@ class RigidBodies final : public Plugin {
     const auto& m = c.m;
     const auto force = ps.download<Vec3>("boundary_force");
     const auto u = ps.download<Vec3>("velocity");
+    const std::vector<Vec3> touch = contact_forces(sim);
     std::vector<Vector3d> F(bodies_.size(), Vector3d::Zero()), T(bodies_.size(), Vector3d::Zero());
     for (std::size_t i = 0; i < x.size(); ++i) {
       if (phase[i] != phase::solid || body[i] < 0) continue;
@@ -250,6 +278,7 @@ class RigidBodies final : public Plugin {
       const Vector3d xi = eig(x[i]), r = xi - bodies_[b].centre;
       Vector3d f = eig(force[i]) + double(m[i]) * gravity_;
       if (box_) f += double(m[i]) * contact(xi, eig(u[i]));
+      if (!touch.empty()) f += eig(touch[i]);
       F[b] += f;
       T[b] += r.cross(f);
     }
@@ -284,6 +313,23 @@ class RigidBodies final : public Plugin {
     publish(sim);
   }
 
+  /// Contact forces between bodies on every particle (empty when bodies cannot touch).
+  std::vector<Vec3> contact_forces(Simulation& sim) {
+    if (contact_distance_ <= 0 || bodies_.size() < 2) return {};
+    ParticleSet& ps = sim.particles();
+    if (contact_force_.size() != ps.size())
+      contact_force_ = Buffer<Vec3>(sim.backend(), ps.size());
+    const ContactViews v{ps.field<Vec3>("position").data, ps.field<Vec3>("velocity").data,
+                         ps.field<std::int32_t>("phase").data, ps.field<std::int32_t>("body").data,
+                         ps.field<Real>("volume_mass").data,  contact_force_.data(),
+                         ps.size()};
+    const ContactSettings s{Real(contact_distance_), Real(stiffness_), Real(damping_)};
+    const Index touching =
+        SOLVO_RUN_KERNEL(sim.backend(), body_contact, sim.grid().view(), v, s);
+    if (touching == 0) return {};
+    return contact_force_.to_host();
+  }
+
   /// Penalty acceleration pushing a particle back inside the container's faces.
   Vector3d contact(const Vector3d& p, const Vector3d& v) const {
     Vector3d a = Vector3d::Zero();
@@ -313,7 +359,10 @@ class RigidBodies final : public Plugin {
   std::vector<Body> bodies_;
   std::vector<int> parent_;  ///< by body: the body it split from this step, or -1
   bool split_;
+  bool body_contact_;
   double link_ = 0;
+  double contact_distance_ = 0;  ///< 0: no contact between bodies
+  Buffer<Vec3> contact_force_;
 };
 
 }  // namespace solvo::rigid_bodies

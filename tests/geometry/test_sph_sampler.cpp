@@ -49,7 +49,7 @@ std::vector<Vec3> sample_sphere(Backend& b, std::int64_t count) {
 
 }  // namespace
 
-TEST_CASE("sph samples are exact in number, deterministic and below the surface layer") {
+TEST_CASE("sph samples are exact in number, deterministic on OpenMP and below the surface layer") {
   const std::int64_t n = 3000;
   const auto a = sample_sphere(test::backend(), n), b = sample_sphere(test::backend(), n);
   REQUIRE(std::int64_t(a.size()) == n);
@@ -61,7 +61,11 @@ TEST_CASE("sph samples are exact in number, deterministic and below the surface 
     // Half a spacing deep, less what the last half-step projection leaves (a quarter).
     outside += norm(a[i]) > 0.05 - 0.25 * spacing;
   }
-  CHECK(same == a.size());
+  // On OpenMP the grid's order, and so every sum, is the same each run: the samples are
+  // identical. CUDA's counting sort orders a cell's particles by atomics (design.md), so
+  // the sums' rounding differs from run to run and the paths part: there the two runs are
+  // alike in distribution (checked against the reference in the next test case).
+  if (test::backend().kind() == BackendKind::openmp) CHECK(same == a.size());
   CHECK(outside == 0);
 }
 

@@ -93,9 +93,9 @@ TEST_CASE("past E0 a solid particle becomes fluid with its own mass") {
   NeighbourGrid grid(b, {-2, -2, -2}, {2, 2, 2}, 1);
   grid.build(s.ps);
   const dissolution::Settings settings{1, Real(1e-5), true, 1000, Real(0.75)};
-  const Index ready = SOLVO_RUN_KERNEL(b, dissolution_excite, grid.view(), s.views(), settings,
-                                       dissolution::BodyMotion{nullptr, nullptr, 0});
-  CHECK(ready == 1);  // 2.64e-3 J > 2e-3 J, and alone in its body: phi_s = Psi W(0) / rho0
+  SOLVO_RUN_KERNEL(b, dissolution_excite, grid.view(), s.views(), settings,
+                   dissolution::BodyMotion{nullptr, nullptr, 0});
+  // 2.64e-3 J > 2e-3 J, and alone in its body: phi_s = Psi W(0) / rho0
   {
     const auto phi = s.ps.download<Real>("solid_fraction");
     const auto ids = s.ps.download<std::int32_t>("id");

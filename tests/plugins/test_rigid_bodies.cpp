@@ -1,5 +1,6 @@
 // rigid_bodies: mass properties from the volume masses, free fall (symplectic Euler, exact
-// to rounding), and a kinematic spin that turns every particle about the centre of mass.
+// to rounding), a kinematic spin that turns every particle about the centre of mass, splitting,
+// and an elastic collision between two bodies.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -16,22 +17,14 @@ using namespace solvo;
 
 namespace {
 
-/// A 10 cm cube of density 500 sampled on a 1 cm grid, centred at (0, 1, 0), with the
-/// given motion, and the rigid_bodies plugin; no fluid.
-std::unique_ptr<Simulation> cube(Backend& b, const std::string& motion, Vec3 omega, double end,
-                                 geometry::ShapePtr shape = nullptr,
-                                 std::map<std::string, std::string> rigid = {}) {
-  TimeSettings t;
-  t.end_time = end;
-  t.dt_max = 1e-3;
-  auto sim = std::make_unique<Simulation>(b, t);
-  sim->set_domain({-1, -1, -1}, {1, 3, 1}, "test");  // no container: the grid's extent
+/// A solid of density 500 sampled on a 1 cm grid.
+geometry::SolidSpec solid(const std::string& name, geometry::ShapePtr shape,
+                          const std::string& motion, Vec3 velocity = {0, 0, 0},
+                          Vec3 omega = {0, 0, 0}) {
   geometry::SolidSpec spec;
-  spec.name = "cube";
+  spec.name = name;
   spec.location = "test";
-  spec.shape = shape ? shape
-                     : geometry::make_transformed(geometry::make_box({0.1, 0.1, 0.1}),
-                                                  {{0, 1, 0}, geometry::Mat3d::identity(), 1});
+  spec.shape = std::move(shape);
   spec.sampler_name = "grid";
   auto plugin = test::create_plugin(PluginKind::sampler, "grid", {});
   spec.sampler.reset(dynamic_cast<geometry::Sampler*>(plugin.release()));
@@ -39,11 +32,36 @@ std::unique_ptr<Simulation> cube(Backend& b, const std::string& motion, Vec3 ome
   spec.density = 500;
   spec.cache = false;
   spec.motion = motion;
+  spec.velocity = velocity;
   spec.angular_velocity = omega;
-  sim->add_plugin("solids",
-                  std::make_unique<geometry::Solids>(std::vector<geometry::SolidSpec>{spec}));
+  return spec;
+}
+
+/// The solids and the rigid_bodies plugin; no fluid, no container.
+std::unique_ptr<Simulation> bodies(Backend& b, std::vector<geometry::SolidSpec> specs, double end,
+                                   std::map<std::string, std::string> rigid = {},
+                                   double dt = 1e-3) {
+  TimeSettings t;
+  t.end_time = end;
+  t.dt_max = dt;
+  auto sim = std::make_unique<Simulation>(b, t);
+  sim->set_domain({-1, -1, -1}, {1, 3, 1}, "test");  // no container: the grid's extent
+  sim->add_plugin("solids", std::make_unique<geometry::Solids>(std::move(specs)));
   sim->add_plugin("rigid_bodies", test::create_plugin(PluginKind::rigid, "rigid_bodies", rigid));
   return sim;
+}
+
+geometry::ShapePtr cube_at(Vec3 centre, double edge = 0.1) {
+  return geometry::make_transformed(geometry::make_box({edge, edge, edge}),
+                                    {{centre.x, centre.y, centre.z}, geometry::Mat3d::identity(), 1});
+}
+
+/// A 10 cm cube centred at (0, 1, 0) (or `shape`) with the given motion.
+std::unique_ptr<Simulation> cube(Backend& b, const std::string& motion, Vec3 omega, double end,
+                                 geometry::ShapePtr shape = nullptr,
+                                 std::map<std::string, std::string> rigid = {}) {
+  return bodies(b, {solid("cube", shape ? shape : cube_at({0, 1, 0}), motion, {0, 0, 0}, omega)},
+                end, std::move(rigid));
 }
 
 Vec3 centre_of(const ParticleSet& ps) {
@@ -178,4 +196,71 @@ TEST_CASE("a body whose bridge dissolves splits into two, each with the parent's
   CHECK(cx[1] / n[1] == Approx(0.1).epsilon(0.15));
   CHECK(motion->omega[0].z == Approx(1).epsilon(1e-3));
   CHECK(motion->omega[1].z == Approx(1).epsilon(1e-3));
+}
+
+TEST_CASE("two bodies that collide head-on bounce apart, momentum conserved") {
+  // Two 6 cm cubes 4 cm apart approach at 0.5 m/s each, without gravity or damping: an
+  // elastic contact reverses the velocities, and the pair forces are equal and opposite.
+  const double v0 = 0.5;
+  auto sim = bodies(test::backend(),
+                    {solid("left", cube_at({-0.05, 1, 0}, 0.06), "dynamic", {Real(v0), 0, 0}),
+                     solid("right", cube_at({0.05, 1, 0}, 0.06), "dynamic", {Real(-v0), 0, 0})},
+                    0.12, {{"gravity", "[0, 0, 0]"}, {"contact_damping", "0"}}, 1e-4);
+  sim->initialise();
+  ParticleSet& ps = sim->particles();
+  double closest = 1, worst_momentum = 0;
+  while (sim->advance()) {
+    const auto x = ps.download<Vec3>("position");
+    const auto v = ps.download<Vec3>("velocity");
+    const auto body = ps.download<std::int32_t>("body");
+    const auto m = ps.download<Real>("volume_mass");
+    double p = 0, scale = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      p += double(m[i]) * double(v[i].x);
+      scale += double(m[i]) * v0;
+      for (std::size_t j = 0; j < x.size(); ++j)
+        if (body[i] != body[j] && body[i] == 0)
+          closest = std::min(closest, double(norm(x[i] - x[j])));
+    }
+    worst_momentum = std::max(worst_momentum, std::fabs(p) / scale);
+  }
+  const auto v = ps.download<Vec3>("velocity");
+  const auto body = ps.download<std::int32_t>("body");
+  const auto x = ps.download<Vec3>("position");
+  double vx[2] = {0, 0}, n[2] = {0, 0};
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    vx[body[i]] += double(v[i].x);
+    n[body[i]] += 1;
+  }
+  // Which body is which: the sampled order is left (0) then right (1).
+  CHECK(vx[0] / n[0] == Approx(-v0).epsilon(0.05));
+  CHECK(vx[1] / n[1] == Approx(v0).epsilon(0.05));
+  CHECK(worst_momentum < 1e-4);
+  // They touched (closer than the 4 cm start gap plus a spacing) but never overlapped:
+  // penetration v / omega is about 2.4 mm of the 1 cm contact distance.
+  CHECK(closest < 0.01);
+  CHECK(closest > 0.005);
+}
+
+TEST_CASE("a body left with one particle, or none, moves on without a NaN") {
+  auto sim = cube(test::backend(), "dynamic", {0, 0, 3}, 0.01);
+  sim->initialise();
+  ParticleSet& ps = sim->particles();
+  auto phase = ps.download<std::int32_t>("phase");
+  const auto x = ps.download<Vec3>("position");
+  // Keep the corner particle (largest x + y + z) of the cube only.
+  std::size_t corner = 0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (x[i].x + x[i].y + x[i].z > x[corner].x + x[corner].y + x[corner].z) corner = i;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (i != corner) phase[i] = phase::fluid;
+  ps.upload("phase", phase);
+  sim->advance();
+  for (const Vec3& v : ps.download<Vec3>("velocity")) REQUIRE(std::isfinite(double(norm(v))));
+  for (const Vec3& p : ps.download<Vec3>("position")) REQUIRE(std::isfinite(double(norm(p))));
+  // Then none: the body is empty, the step still runs.
+  std::fill(phase.begin(), phase.end(), phase::fluid);
+  ps.upload("phase", phase);
+  sim->advance();
+  for (const Vec3& p : ps.download<Vec3>("position")) REQUIRE(std::isfinite(double(norm(p))));
 }
