@@ -20,14 +20,14 @@ boundary:
 solids:
   - name: pill_a
     shape: {type: pill, radius: 0.0125, height: 0.006, rim: 0.002, rotate: [20, 0, 0],
-            translate: [0.04, 0.12, 0.038]}
-    spacing: 0.0012
+            translate: [0.04, 0.095, 0.038]}
+    spacing: 0.0015
     density: 2000
     motion: dynamic
   - name: pill_b
     shape: {type: pill, radius: 0.0125, height: 0.006, rim: 0.002, rotate: [0, 0, -30],
-            translate: [0.042, 0.16, 0.042]}
-    spacing: 0.0012
+            translate: [0.042, 0.125, 0.042]}
+    spacing: 0.0015
     density: 2000
     motion: dynamic
     angular_velocity: [0, 0, 2]
@@ -37,7 +37,7 @@ phenomena:
   - plugin: akinci2013
     surface_tension: 0.5
   - plugin: dissolution
-    specific_activation_energy: 2
+    specific_activation_energy: 20
 writers:
   - plugin: hdf5
   - plugin: vtk

@@ -52,3 +52,13 @@ add_test(NAME validation.spinning_bunny_spin_term COMMAND sh -c
   ${CMAKE_SOURCE_DIR}/scripts/dissolution-curves.py)
 set_tests_properties(validation.spinning_bunny_spin_term PROPERTIES LABELS "validation"
   TIMEOUT 1800 ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
+
+# Every dissolution scene of the paper runs from a fresh clone and opens in ParaView: the
+# first steps of each, with its own writers (full runs: scripts/figures.sh, on a GPU).
+foreach(scene sphere_pour sphere_pour_fine sphere_samplers bunny_resolutions
+        bunny_density_ratios antacid_pills spinning_bunny archimedes_floating archimedes_sinking)
+  add_test(NAME app.scene_opens.${scene} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene_opens.sh
+    $<TARGET_FILE:solvo> ${scenes}/${scene}.yaml ${CMAKE_CURRENT_BINARY_DIR}/scenes/${scene})
+  set_tests_properties(app.scene_opens.${scene} PROPERTIES
+    ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
+endforeach()

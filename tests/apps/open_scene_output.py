@@ -1,0 +1,38 @@
+"""Opens every .xdmf and .pvd a run wrote in ParaView (pvpython), as a user would.
+
+usage: scripts/pvpython open_scene_output.py FOLDER PARTICLES
+Each must load, have at least two time steps (t = 0 and the last), PARTICLES points at the
+last one, and solid particles (phase 2) in its phase array.
+"""
+import glob
+import sys
+
+from paraview import servermanager
+from paraview.simple import OpenDataFile, UpdatePipeline
+from vtkmodules.numpy_interface import dataset_adapter as dsa
+
+folder, particles = sys.argv[1], int(sys.argv[2])
+files = sorted(glob.glob(f"{folder}/*.xdmf") + glob.glob(f"{folder}/*.pvd"))
+failures = [] if files else [f"{folder}: no .xdmf or .pvd written"]
+for path in files:
+    reader = OpenDataFile(path)
+    if reader is None:
+        failures.append(f"{path}: ParaView cannot open it")
+        continue
+    times = list(reader.TimestepValues)
+    if len(times) < 2:
+        failures.append(f"{path}: {len(times)} time steps, expected at least 2")
+        continue
+    UpdatePipeline(time=times[-1], proxy=reader)
+    data = dsa.WrapDataObject(servermanager.Fetch(reader))
+    n = data.GetNumberOfPoints()
+    if n != particles:
+        failures.append(f"{path}: {n} points at t = {times[-1]}, expected {particles}")
+    phase = data.PointData["phase"]
+    solid = int((phase == 2).sum()) if phase is not None else 0
+    if solid == 0:
+        failures.append(f"{path}: no solid particles (phase 2) in the last step")
+    print(f"{path}: {len(times)} steps, {n} points, {solid} solid")
+if failures:
+    print("\n".join(failures))
+    sys.exit(1)
