@@ -9,8 +9,8 @@
 #include <filesystem>
 
 #include "progress.hpp"
-#include "solvo/phase.hpp"
 #include "scene.hpp"
+#include "solvo/phase.hpp"
 
 namespace solvo::app {
 

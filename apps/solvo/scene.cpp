@@ -174,10 +174,9 @@ void read_solids(const YAML::Node& root, const std::string& path, const fs::path
     const std::size_t before = errors.items().size();
     geometry::SolidSpec spec;
     spec.location = where(path, block);
-    const Parameters p =
-        Parameters::bind("solid", geometry::solid_schema(),
-                         YamlSource(block, path, dotted, overridden, {"shape", "sampler", "refine"}),
-                         errors);
+    const Parameters p = Parameters::bind(
+        "solid", geometry::solid_schema(),
+        YamlSource(block, path, dotted, overridden, {"shape", "sampler", "refine"}), errors);
     if (errors.items().size() == before) {
       try {
         geometry::read_solid_keys(p, spec);

@@ -64,8 +64,8 @@ void akinci_reaction(Backend& b, GridView grid, akinci::BoundaryViews v, Real h,
     parallel_for(b, v.n, Reaction<sph::CubicSpline>{grid, v, sph::CubicSpline(h)});
 }
 
-void akinci_contain(Backend& b, View<Vec3> x, View<Vec3> v, View<const std::int32_t> phase,
-                    Vec3 lo, Vec3 hi, bool open_top) {
+void akinci_contain(Backend& b, View<Vec3> x, View<Vec3> v, View<const std::int32_t> phase, Vec3 lo,
+                    Vec3 hi, bool open_top) {
   Vec3* pos = x.data;
   Vec3* vel = v.data;
   const std::int32_t* ph = phase.data;

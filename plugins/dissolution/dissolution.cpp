@@ -19,7 +19,8 @@
 // | direction         | choice | unit    |      | Eq. 3 with the unit direction or as printed |
 // | spin              | bool   | true    |      | include v_w = omega x r (Eq. 2)        |
 // | exposure          | real   | 0.9     | 1    | detach only where phi_s <= this (surface) |
-// | log               | string | dissolution | | NAME.csv: remaining solid per output (empty: none) |
+// | log               | string | dissolution | | NAME.csv: remaining solid per output (empty: none)
+// |
 //
 // Only exposed particles detach: phi_s = sum over the particle's own body of V_b W_sb
 // (V_b = Psi_b / rho0 from the Akinci volumes) is about 1 inside a solid; the outermost
@@ -119,7 +120,9 @@ class Dissolution final : public Plugin {
     std::vector<std::string> names;
     for (const auto& s : solids->solids) names.push_back(s.name);
     log_ = DissolutionLog(
-        log_name_.empty() ? "" : (std::filesystem::path(sim.run_info().output_folder) / log_name_).string(),
+        log_name_.empty()
+            ? ""
+            : (std::filesystem::path(sim.run_info().output_folder) / log_name_).string(),
         names);
     sim.schedule(Stage::output, "dissolution",
                  [this](Simulation& s) { log_.record(s.particles(), s.time()); });

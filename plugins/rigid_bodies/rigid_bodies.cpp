@@ -317,15 +317,16 @@ class RigidBodies final : public Plugin {
   std::vector<Vec3> contact_forces(Simulation& sim) {
     if (contact_distance_ <= 0 || bodies_.size() < 2) return {};
     ParticleSet& ps = sim.particles();
-    if (contact_force_.size() != ps.size())
-      contact_force_ = Buffer<Vec3>(sim.backend(), ps.size());
-    const ContactViews v{ps.field<Vec3>("position").data, ps.field<Vec3>("velocity").data,
-                         ps.field<std::int32_t>("phase").data, ps.field<std::int32_t>("body").data,
-                         ps.field<Real>("volume_mass").data,  contact_force_.data(),
+    if (contact_force_.size() != ps.size()) contact_force_ = Buffer<Vec3>(sim.backend(), ps.size());
+    const ContactViews v{ps.field<Vec3>("position").data,
+                         ps.field<Vec3>("velocity").data,
+                         ps.field<std::int32_t>("phase").data,
+                         ps.field<std::int32_t>("body").data,
+                         ps.field<Real>("volume_mass").data,
+                         contact_force_.data(),
                          ps.size()};
     const ContactSettings s{Real(contact_distance_), Real(stiffness_), Real(damping_)};
-    const Index touching =
-        SOLVO_RUN_KERNEL(sim.backend(), body_contact, sim.grid().view(), v, s);
+    const Index touching = SOLVO_RUN_KERNEL(sim.backend(), body_contact, sim.grid().view(), v, s);
     if (touching == 0) return {};
     return contact_force_.to_host();
   }

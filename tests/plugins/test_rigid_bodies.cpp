@@ -52,8 +52,9 @@ std::unique_ptr<Simulation> bodies(Backend& b, std::vector<geometry::SolidSpec> 
 }
 
 geometry::ShapePtr cube_at(Vec3 centre, double edge = 0.1) {
-  return geometry::make_transformed(geometry::make_box({edge, edge, edge}),
-                                    {{centre.x, centre.y, centre.z}, geometry::Mat3d::identity(), 1});
+  return geometry::make_transformed(
+      geometry::make_box({edge, edge, edge}),
+      {{centre.x, centre.y, centre.z}, geometry::Mat3d::identity(), 1});
 }
 
 /// A 10 cm cube centred at (0, 1, 0) (or `shape`) with the given motion.

@@ -1,6 +1,7 @@
 // Union, difference, intersection and rigid transform with uniform scale. Union (min),
-// difference (max(a, -b)) and intersection (max(a, b)) are exact distances outside and near the surface away from the seams, and
-// bounds elsewhere, which is all an SdfGrid near the surface needs.
+// difference (max(a, -b)) and intersection (max(a, b)) are exact distances outside and near the
+// surface away from the seams, and bounds elsewhere, which is all an SdfGrid near the surface
+// needs.
 #include <cmath>
 #include <sstream>
 

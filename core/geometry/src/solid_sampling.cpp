@@ -128,8 +128,7 @@ void append_solid(ParticleSet& ps, const SampledSolid& solid, std::int32_t body,
   ps.add_field<std::int32_t>("surface", "1", true,
                              "1 where a solid particle took its volume mass from the nearest "
                              "interior particle");
-  ps.add_field<std::int32_t>("origin", "1",
-                             true,
+  ps.add_field<std::int32_t>("origin", "1", true,
                              "1 + index of the scene solid a particle was sampled in (it keeps "
                              "it when it dissolves or its body splits); 0: not from a solid");
   const std::size_t n = solid.positions.size();
