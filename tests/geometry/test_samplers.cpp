@@ -118,6 +118,42 @@ TEST_CASE("volume mass (Eq. 4) is independent of the sampling resolution") {
   CHECK(total[1] == Approx(total[0]).epsilon(0.01));
 }
 
+TEST_CASE("a refined solid is sampled finer inside its refine shape (Fig. 5)") {
+  // A ball of 5 cm, 6 mm spacing below y = 0, 4 mm above (the box covers the upper half).
+  auto ball = make_sphere(0.05);
+  auto upper = make_transformed(make_box({0.2, 0.1, 0.2}), {{0, 0.05, 0}, Mat3d::identity(), 1});
+  auto s = sampler("sph");
+  SolidRequest q;
+  q.name = "ball";
+  q.shape = ball;
+  q.sampler = s.get();
+  q.sampler_name = "sph";
+  q.spacing = 0.006;
+  q.refine = upper;
+  q.refine_spacing = 0.004;
+  q.density = 1000;
+  q.use_cache = false;
+  const SampledSolid solid = sample_solid(q, test::backend(), Cache("/nonexistent"));
+  const double half = 0.5 * *ball->volume();
+  std::int64_t below = 0, above = 0;
+  double m_below = 0, m_above = 0;
+  std::int64_t n_below = 0, n_above = 0;
+  for (std::size_t i = 0; i < solid.positions.size(); ++i) {
+    const Vec3 p = solid.positions[i];
+    (p.y > 0 ? above : below) += 1;
+    if (solid.mass.surface[i] || std::fabs(p.y) < 0.01f) continue;  // away from the seam
+    (p.y > 0 ? m_above : m_below) += double(solid.mass.volume_mass[i]);
+    (p.y > 0 ? n_above : n_below) += 1;
+  }
+  CHECK(double(below) == Approx(half / (0.006 * 0.006 * 0.006)).epsilon(0.03));
+  CHECK(double(above) == Approx(half / (0.004 * 0.004 * 0.004)).epsilon(0.03));
+  CHECK(solid.count == below + above);
+  // One particle mass m_s = rho V / N; Eq. 4's m_vs = (V / N) rho_s with rho_s the local
+  // kernel sum, so the finely sampled half has the larger volume mass, by (6/4)^3 = 3.4.
+  CHECK(solid.mass.particle_mass == Approx(1000 * *ball->volume() / double(solid.count)));
+  CHECK((m_above / double(n_above)) / (m_below / double(n_below)) == Approx(3.375).epsilon(0.1));
+}
+
 #ifdef SOLVO_BUNNY_PATH
 TEST_CASE("sph sampling of the bunny meets the blue-noise goals") {
   std::vector<std::string> notes;

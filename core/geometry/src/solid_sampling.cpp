@@ -16,6 +16,16 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// Count, spacing and volume mass (Eq. 4) of the sampled positions.
+void finish_solid(const SolidRequest& r, SampledSolid& out) {
+  out.count = std::int64_t(out.positions.size());
+  out.spacing = std::cbrt(out.volume / double(out.count));
+  const auto t0 = std::chrono::steady_clock::now();
+  const double support = r.support > 0 ? r.support : r.support_factor * out.spacing;
+  out.mass = compute_volume_mass(out.positions, out.sdf, out.volume, r.density, support);
+  out.volume_mass_seconds = seconds_since(t0);
+}
+
 /// The two parts of a refined solid sampled on their own, joined, and given one volume mass.
 SampledSolid sample_refined(const SolidRequest& r, Backend& backend, const Cache& cache) {
   if (r.count > 0 || r.spacing <= 0)
@@ -44,12 +54,7 @@ SampledSolid sample_refined(const SolidRequest& r, Backend& backend, const Cache
   out.sdf_from_cache = out.sdf_from_cache && inner.sdf_from_cache && cached;
   const std::optional<double> exact = r.shape->volume();
   out.volume = exact ? *exact : out.sdf.volume();
-  out.count = std::int64_t(out.positions.size());
-  out.spacing = std::cbrt(out.volume / double(out.count));
-  t0 = std::chrono::steady_clock::now();
-  const double support = r.support > 0 ? r.support : r.support_factor * out.spacing;
-  out.mass = compute_volume_mass(out.positions, out.sdf, out.volume, r.density, support);
-  out.volume_mass_seconds = seconds_since(t0);
+  finish_solid(r, out);
   return out;
 }
 
@@ -111,13 +116,7 @@ SampledSolid sample_solid(const SolidRequest& r, Backend& backend, const Cache& 
                               out.positions.size() * sizeof(Vec3)));
   }
   out.sampling_seconds = seconds_since(t0);
-  out.count = std::int64_t(out.positions.size());
-  out.spacing = std::cbrt(out.volume / double(out.count));
-
-  t0 = std::chrono::steady_clock::now();
-  const double support = r.support > 0 ? r.support : r.support_factor * out.spacing;
-  out.mass = compute_volume_mass(out.positions, out.sdf, out.volume, r.density, support);
-  out.volume_mass_seconds = seconds_since(t0);
+  finish_solid(r, out);
   return out;
 }
 
