@@ -22,7 +22,7 @@
 // | log               | string | dissolution | | NAME.csv: remaining solid per output (empty: none)
 // |
 //
-// Only exposed particles detach: phi_s = sum over the particle's own body of V_b W_sb
+// Only exposed particles detach: phi_s = sum over the solids and walls around of V_b W_sb
 // (V_b = Psi_b / rho0 from the Akinci volumes) is about 1 inside a solid; the outermost
 // layer of an sph-sampled sphere (half a spacing deep, h = 2.6 solid spacings) measured
 // 0.87 to 0.95. Particles deeper than the surface still gather energy from fluid within h, but
@@ -64,7 +64,7 @@ class Dissolution final : public Plugin {
              "particle (a speed), or on the unnormalised vector as printed (speed x distance)");
     s.boolean("spin", true, "include the body's spin v_w = omega x r (Eq. 2)");
     s.real("exposure", 0.9, "1",
-           "a particle detaches only where its own body fills at most this fraction of its "
+           "a particle detaches only where solids and walls fill at most this fraction of its "
            "kernel (phi_s, about 1 inside, 0.85 in the outermost layer of an sph-sampled solid): "
            "dissolution proceeds from "
            "the surface in, not inside the solid where the new fluid would be crushed")
@@ -101,7 +101,7 @@ class Dissolution final : public Plugin {
     ps.add_field<Real>("activation_energy", "J", false, "activation energy E0");
     ps.add_field<Real>("dissolved_at", "s", true, "time a particle dissolved; -1: never");
     ps.add_field<Real>("solid_fraction", "1", true,
-                       "phi_s: how much of its kernel a solid particle's own body fills");
+                       "phi_s: how much of a solid particle's kernel solids and walls fill");
     const auto body = ps.download<std::int32_t>("body");
     const auto volume_mass = ps.download<Real>("volume_mass");
     const auto phase = ps.download<std::int32_t>("phase");

@@ -23,7 +23,8 @@ void dissolution_excite(Backend& b, GridView grid, dissolution::Views v, dissolu
         const dissolution::Views vv = v;
         const Real inv_rho0 = Real(1) / s.rest_density;
         for_each_neighbour(grid, vv.x, xs, [&](Index f, Vec3 r, Real r2) {
-          if (vv.phase[f] == phase::solid && vv.body[f] == body) {
+          // Every solid (this body or another) and wall: the room left for new fluid.
+          if (vv.phase[f] == phase::solid || vv.phase[f] == phase::boundary) {
             phi += vv.mass[f] * inv_rho0 * W.W(r2);  // Psi_b / rho0 = V_b (Akinci 2012)
             return;
           }

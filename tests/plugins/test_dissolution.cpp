@@ -120,3 +120,30 @@ TEST_CASE("past E0 a solid particle becomes fluid with its own mass") {
     }
   }
 }
+
+TEST_CASE("a solid particle against a wall stays solid past E0 (no room for fluid)") {
+  // The case above, with the receding fluid particle f2 turned into a wall particle of
+  // Psi 1200: phi_s = (0.1 W(0) + 1200 W(0.5)) / rho0 = 0.79 > exposure 0.75.
+  Backend& b = test::backend();
+  Scene s(b);
+  s.ps.upload("activation_energy", std::vector<Real>{2e-3f, 0, 0, 0});
+  s.ps.upload("phase",
+              std::vector<std::int32_t>{phase::solid, phase::fluid, phase::boundary, phase::fluid});
+  s.ps.upload("mass", std::vector<Real>{0.1f, 1, 1200, 1});
+  NeighbourGrid grid(b, {-2, -2, -2}, {2, 2, 2}, 1);
+  grid.build(s.ps);
+  const dissolution::Settings settings{1, Real(1e-5), true, 1000, Real(0.75)};
+  SOLVO_RUN_KERNEL(b, dissolution_excite, grid.view(), s.views(), settings,
+                   dissolution::BodyMotion{nullptr, nullptr, 0});
+  SOLVO_RUN_KERNEL(b, dissolution_detach, s.views(), settings, 0.25);
+  const auto phase = s.ps.download<std::int32_t>("phase");
+  const auto id = s.ps.download<std::int32_t>("id");
+  const auto e = s.ps.download<Real>("excitation");
+  const auto phi = s.ps.download<Real>("solid_fraction");
+  for (std::size_t i = 0; i < phase.size(); ++i)
+    if (id[i] == 0) {
+      CHECK(e[i] > 2e-3f);  // excited past E0 by f1 ...
+      CHECK(phi[i] == Approx((0.1 * poly6(0, 1) + 1200 * poly6(0.25, 1)) / 1000).epsilon(1e-4));
+      CHECK(phase[i] == phase::solid);  // ... but walled in
+    }
+}
