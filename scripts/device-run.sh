@@ -3,8 +3,8 @@
 # cannot run there, builds the header-only configuration (core, backends, tests, bench)
 # with the machine's own nvcc and runs that. Results go to $OUT (or ./device-out).
 # `device-run.sh scenes` instead runs the paper's dissolution scenes for their full time on
-# the GPU without writers (each run's dissolution.csv and log come back) and the sphere-pour
-# benchmark.
+# the GPU without writers (scripts/figures.sh run; each run's dissolution.csv and log come
+# back in scenes.tgz, for `scripts/figures.sh plot`) and the sphere-pour benchmark.
 set -uo pipefail
 out=${OUT:-device-out}
 mode=${1:-tests}
@@ -18,26 +18,9 @@ if [ "$mode" = scenes ]; then
   export SOLVO_CACHE_DIR="$PWD/device-cache"
   bash bench/sphere_pour.sh .device/bin/solvo cuda 2000 "$out/sphere_pour_cuda.json" | tee "$out/bench.txt"
   bash bench/sphere_pour.sh .device/bin/solvo openmp 100 "$out/sphere_pour_openmp.json" | tee -a "$out/bench.txt"
-  scene() {  # NAME LABEL [--set ...]: one full run, its log and dissolution.csv kept
-    local name=$1 label=$2
-    shift 2
-    echo "== $label"
-    timeout 300 .device/bin/solvo run "data/scenes/$name.yaml" --backend cuda --quiet \
-      --set 'writers=[]' --out "$out/scenes/$label" "$@" >"$out/scenes/$label.log" 2>&1
-    echo "rc $?"
-    grep -E "particles \(|summary|error" "$out/scenes/$label.log"
-  }
-  mkdir -p "$out/scenes"
-  scene sphere_pour sphere_pour
-  scene sphere_pour_fine sphere_pour_fine
-  scene sphere_pour_small_coarse sphere_pour_small_coarse
-  scene sphere_pour_small_fine sphere_pour_small_fine
-  for s in sph grid random; do scene sphere_samplers "sphere_samplers_$s" --set "solids.0.sampler=$s"; done
-  scene spinning_bunny spinning_bunny
-  scene spinning_bunny_no_spin spinning_bunny_no_spin
-  scene bunny_resolutions bunny_resolutions
-  scene bunny_density_ratios bunny_density_ratios
-  scene antacid_pills antacid_pills
+  bash scripts/figures.sh run .device/bin/solvo cuda "$out/scenes"
+  # Many small files do not come back from the device: one archive does.
+  tar -C "$out" -czf "$out/scenes.tgz" scenes && rm -rf "$out/scenes"
   exit 0
 fi
 if ! "$bin/test_core_backend" "reorder permutes every column" >"$out/carried.log" 2>&1; then
