@@ -21,15 +21,22 @@ std::unique_ptr<Sampler> sampler(const std::string& name,
   return std::unique_ptr<Sampler>(dynamic_cast<Sampler*>(p.release()));
 }
 
-SampledSolid sample(ShapePtr shape, Sampler& s, double spacing, std::int64_t count = 0) {
+/// A request for `shape` sampled by `s` (no cache); spacing and count left to the caller.
+SolidRequest request(const std::string& name, ShapePtr shape, Sampler& s,
+                     const std::string& sampler_name = "sph") {
   SolidRequest r;
-  r.name = "test solid";
+  r.name = name;
   r.shape = std::move(shape);
   r.sampler = &s;
-  r.sampler_name = "test";
+  r.sampler_name = sampler_name;
+  r.use_cache = false;
+  return r;
+}
+
+SampledSolid sample(ShapePtr shape, Sampler& s, double spacing, std::int64_t count = 0) {
+  SolidRequest r = request("test solid", std::move(shape), s, "test");
   r.spacing = spacing;
   r.count = count;
-  r.use_cache = false;
   return sample_solid(r, test::backend(), Cache("/nonexistent/solvo-test-cache"));
 }
 
@@ -99,14 +106,9 @@ TEST_CASE("volume mass (Eq. 4) is independent of the sampling resolution") {
   double total[2];
   const std::int64_t counts[2] = {8538, 22274};
   for (int r = 0; r < 2; ++r) {
-    SolidRequest q;
-    q.name = "sphere";
-    q.shape = sphere;
-    q.sampler = s.get();
-    q.sampler_name = "sph";
+    SolidRequest q = request("sphere", sphere, *s);
     q.count = counts[r];
     q.density = 1200;
-    q.use_cache = false;
     const SampledSolid solid = sample_solid(q, test::backend(), Cache("/nonexistent"));
     total[r] = 0;
     for (Real m : solid.mass.volume_mass) total[r] += double(m);
@@ -123,16 +125,11 @@ TEST_CASE("a refined solid is sampled finer inside its refine shape (Fig. 5)") {
   auto ball = make_sphere(0.05);
   auto upper = make_transformed(make_box({0.2, 0.1, 0.2}), {{0, 0.05, 0}, Mat3d::identity(), 1});
   auto s = sampler("sph");
-  SolidRequest q;
-  q.name = "ball";
-  q.shape = ball;
-  q.sampler = s.get();
-  q.sampler_name = "sph";
+  SolidRequest q = request("ball", ball, *s);
   q.spacing = 0.006;
   q.refine = upper;
   q.refine_spacing = 0.004;
   q.density = 1000;
-  q.use_cache = false;
   const SampledSolid solid = sample_solid(q, test::backend(), Cache("/nonexistent"));
   const double half = 0.5 * *ball->volume();
   std::int64_t below = 0, above = 0;
@@ -161,13 +158,8 @@ TEST_CASE("sph sampling of the bunny meets the blue-noise goals") {
   const char* path = std::getenv("SOLVO_BUNNY") ? std::getenv("SOLVO_BUNNY") : SOLVO_BUNNY_PATH;
   auto bunny = load_mesh_shape(path, notes);
   auto s = sampler("sph");
-  SolidRequest q;
-  q.name = "bunny";
-  q.shape = bunny;
-  q.sampler = s.get();
-  q.sampler_name = "sph";
+  SolidRequest q = request("bunny", bunny, *s);
   q.count = 22000;
-  q.use_cache = false;
   const SampledSolid solid = sample_solid(q, test::backend(), Cache("/nonexistent"));
   const SamplingMetrics m = measure_sampling(solid.positions, solid.sdf, solid.volume);
   INFO("rho_avg " << m.rho_avg << " rho_min " << m.rho_min << " q6 " << m.q6 << " std "
