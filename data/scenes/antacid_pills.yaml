@@ -37,7 +37,7 @@ phenomena:
   - plugin: akinci2013
     surface_tension: 0.5
   - plugin: dissolution
-    specific_activation_energy: 20
+    specific_activation_energy: 5
 writers:
   - plugin: hdf5
   - plugin: vtk
