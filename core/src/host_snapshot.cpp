@@ -1,5 +1,7 @@
 #include "solvo/host_snapshot.hpp"
 
+#include <algorithm>
+
 namespace solvo {
 
 const HostColumn& HostSnapshot::column(const std::string& name) const {
@@ -8,16 +10,45 @@ const HostColumn& HostSnapshot::column(const std::string& name) const {
   throw Error("snapshot: no exported column '" + name + "'");
 }
 
-HostSnapshot snapshot_exported(const ParticleSet& particles) {
+HostSnapshot snapshot_exported(const ParticleSet& particles, const std::vector<std::string>& only,
+                               const std::string& what) {
+  for (const std::string& name : only) {
+    bool found = false;
+    std::string names;
+    for (const FieldInfo& info : particles.fields()) {
+      if (!info.exported) continue;
+      found = found || info.name == name;
+      names += (names.empty() ? "" : ", ") + info.name;
+    }
+    if (!found)
+      throw Error(what + ": no exported column '" + name + "' (there are: " + names + ")");
+  }
   HostSnapshot s;
   s.size = particles.size();
   for (const FieldInfo& info : particles.fields()) {
     if (!info.exported) continue;
+    if (!only.empty() && info.name != "position" &&
+        std::find(only.begin(), only.end(), info.name) == only.end())
+      continue;
     HostColumn c{info, std::vector<unsigned char>(element_size(info.type) * std::size_t(s.size))};
     particles.download_raw(info.name, c.bytes.data());
     s.columns.push_back(std::move(c));
   }
   return s;
+}
+
+std::vector<std::string> field_list(const std::string& text) {
+  std::vector<std::string> names;
+  std::string name;
+  for (const char c : text + ",") {
+    if (c == ',' || c == ' ' || c == '\t') {
+      if (!name.empty()) names.push_back(name);
+      name.clear();
+    } else {
+      name += c;
+    }
+  }
+  return names;
 }
 
 }  // namespace solvo

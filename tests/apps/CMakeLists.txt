@@ -62,3 +62,11 @@ foreach(scene sphere_pour sphere_pour_fine sphere_samplers bunny_resolutions
   set_tests_properties(app.scene_opens.${scene} PROPERTIES
     ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
 endforeach()
+
+# Writers' `fields`: only the columns asked for (and position); an unknown one is bad input.
+add_test(NAME app.writer_fields COMMAND sh -c
+  "\"$1\" run \"$2\" --quiet --out \"$3\" --set 'writers=[{plugin: hdf5, fields: \"phase\"}]' && /usr/bin/python3 -c \"import h5py,sys; k=sorted(h5py.File('$3/particles.h5')['step_000000']); print(k); sys.exit(0 if k == ['phase', 'position'] else 1)\""
+  sh $<TARGET_FILE:solvo> ${CMAKE_SOURCE_DIR}/tests/output/small_scene.yaml ${CMAKE_CURRENT_BINARY_DIR}/fields)
+add_test(NAME app.writer_fields_unknown COMMAND ${expect} 2 "no exported column 'densty' \\(there are: id, phase"
+  $<TARGET_FILE:solvo> run ${CMAKE_SOURCE_DIR}/tests/output/small_scene.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/fields_bad
+  --set "writers=[{plugin: vtk, fields: \"phase, densty\"}]")

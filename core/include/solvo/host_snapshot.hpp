@@ -1,6 +1,7 @@
 #pragma once
 // Every exported column of a particle set copied to the host, for writers.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "solvo/particle_set.hpp"
@@ -25,6 +26,15 @@ struct HostSnapshot {
   const HostColumn& column(const std::string& name) const;
 };
 
-HostSnapshot snapshot_exported(const ParticleSet& particles);
+/// The exported columns, or only those named in `only` (position always: writers place the
+/// particles by it). A name in `only` that is not an exported column is an Error naming
+/// `what` (the writer's key) and listing the columns there are.
+HostSnapshot snapshot_exported(const ParticleSet& particles,
+                               const std::vector<std::string>& only = {},
+                               const std::string& what = "fields");
+
+/// A writer's `fields` key: column names separated by commas or spaces ("position, phase");
+/// empty: every exported column.
+std::vector<std::string> field_list(const std::string& text);
 
 }  // namespace solvo
