@@ -30,6 +30,7 @@ struct Reaction {
   GridView grid;
   akinci::BoundaryViews v;
   Gradient G;
+  Real mirror;  ///< 1 / rho0^2 when the fluid mirrors its pressure onto walls (p_b = p_i), else 0
   SOLVO_HD void operator()(Index b) const {
     if (v.phase[b] != phase::boundary && v.phase[b] != phase::solid) return;
     const akinci::BoundaryViews bv = v;
@@ -41,7 +42,8 @@ struct Reaction {
       const Real rho = bv.density[i];
       // grad_i W(x_i - x_b) = -grad W(x_b - x_i).
       const Vec3 grad_i = -g.grad(xbi, sqrt(r2));
-      f += (bv.mass[i] * bv.mass[b] * bv.pressure[i] / (rho * rho)) * grad_i;
+      const Real m = mirror;
+      f += (bv.mass[i] * bv.mass[b] * bv.pressure[i] * (Real(1) / (rho * rho) + m)) * grad_i;
     });
     bv.force[b] = f;
   }
@@ -57,11 +59,11 @@ void akinci_psi(Backend& b, GridView grid, akinci::BoundaryViews v, Real rest_de
 }
 
 void akinci_reaction(Backend& b, GridView grid, akinci::BoundaryViews v, Real h,
-                     akinci::KernelKind kernel) {
+                     akinci::KernelKind kernel, Real mirror) {
   if (kernel == akinci::KernelKind::muller)
-    parallel_for(b, v.n, Reaction<sph::SpikyGradient>{grid, v, sph::SpikyGradient(h)});
+    parallel_for(b, v.n, Reaction<sph::SpikyGradient>{grid, v, sph::SpikyGradient(h), mirror});
   else
-    parallel_for(b, v.n, Reaction<sph::CubicSpline>{grid, v, sph::CubicSpline(h)});
+    parallel_for(b, v.n, Reaction<sph::CubicSpline>{grid, v, sph::CubicSpline(h), mirror});
 }
 
 void akinci_contain(Backend& b, View<Vec3> x, View<Vec3> v, View<const std::int32_t> phase, Vec3 lo,

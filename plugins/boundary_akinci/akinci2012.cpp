@@ -67,6 +67,8 @@ class Akinci2012 final : public Plugin {
     if (!sph)
       throw Error("akinci2012: needs a fluid plugin (fluid: {plugin: wcsph, ...}) before it");
     settings_ = *sph;
+    // The reaction is the opposite of the fluid's wall force, mirrored term included.
+    mirror_ = sph->mirror_pressure ? Real(1) / (sph->rest_density * sph->rest_density) : Real(0);
     if (lattice_volume_ && layers_ * d < double(settings_.support_radius) * (1 - 1e-6))
       throw Error("akinci2012: volume 'lattice' needs walls at least h thick: " +
                   std::to_string(layers_) + " layers of " + std::to_string(d) +
@@ -129,13 +131,13 @@ class Akinci2012 final : public Plugin {
     // bodies compute theirs every step.
     sim.schedule(Stage::output, "akinci2012", [this](Simulation& s) {
       SOLVO_RUN_KERNEL(s.backend(), akinci_reaction, s.grid().view(), views(s),
-                       settings_.support_radius, settings_.kernel);
+                       settings_.support_radius, settings_.kernel, mirror_);
     });
     // Moving solids need the fluid's force on them every step (two-way coupling).
     sim.schedule(Stage::forces, "akinci2012 reaction", [this](Simulation& s) {
       if (!s.shared<geometry::ReactionForcesWanted>()) return;
       SOLVO_RUN_KERNEL(s.backend(), akinci_reaction, s.grid().view(), views(s),
-                       settings_.support_radius, settings_.kernel);
+                       settings_.support_radius, settings_.kernel, mirror_);
     });
     sim.share(geometry::ContainerBox{lo_, hi_, open_top_});
   }
@@ -194,6 +196,7 @@ class Akinci2012 final : public Plugin {
   bool open_top_;
   bool contain_;
   bool lattice_volume_;
+  Real mirror_ = 0;
   sph::Settings settings_{};
   bool psi_ready_ = false;
 };

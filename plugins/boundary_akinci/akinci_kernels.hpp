@@ -31,7 +31,7 @@ SOLVO_DECLARE_KERNEL(void, akinci_psi,
 /// eq. 10's contribution to each fluid neighbour, F_b = sum_f m_f Psi_b p_f / rho_f^2 grad W_fb.
 SOLVO_DECLARE_KERNEL(void, akinci_reaction,
                      (Backend & b, GridView grid, akinci::BoundaryViews v, Real h,
-                      akinci::KernelKind kernel))
+                      akinci::KernelKind kernel, Real mirror))
 
 /// Keeps fluid particles inside [lo, hi] (the top face too unless open_top): a particle past a
 /// face is put back on it and its outward velocity removed (Müller et al. 2003, sec. 5.1).

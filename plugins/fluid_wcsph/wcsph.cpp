@@ -145,7 +145,8 @@ class Wcsph final : public Plugin {
     ps.upload("density", rho, first);
     sim.share(hydro);
     sim.set_particle_spacing(spacing_);
-    sim.share(sph::Settings{params_.h, params_.rest_density, params_.sound_speed, params_.kernel});
+    sim.share(sph::Settings{params_.h, params_.rest_density, params_.sound_speed, params_.kernel,
+                            params_.mirror_pressure});
     sim.request_neighbours(params_.h, cells_per_radius_);
 
     sim.schedule(Stage::density, "wcsph", [this](Simulation& s) {

@@ -212,3 +212,35 @@ TEST_CASE("surface tension pulls a cube of fluid towards a ball", "[akinci2013]"
   // With it, at least three quarters of the way to a ball (measured: 1.23).
   REQUIRE(with < cube - 0.75 * (cube - ball));
 }
+
+TEST_CASE("the walls' reaction is opposite to their force on the fluid", "[wcsph]") {
+  // Sum over fluid of m a = M g + (force of the walls on the fluid): the fluid-fluid terms
+  // cancel in pairs. The walls' boundary_force column must sum to minus that force, with
+  // Akinci's single pressure term and with the mirrored one (cubic spline).
+  for (const Keys& keys : {Keys{}, Keys{{"kernel", "cubic_spline"}},
+                           Keys{{"kernel", "cubic_spline"}, {"mirror_pressure", "true"}}}) {
+    auto sim = dam_break(test::backend(), 0.05, keys);
+    sim->run();
+    const ParticleSet& ps = sim->particles();
+    const auto phase = ps.download<std::int32_t>("phase");
+    const auto m = ps.download<Real>("mass");
+    const auto a = ps.download<Vec3>("acceleration");
+    const auto f = ps.download<Vec3>("boundary_force");
+    double ma[3] = {0, 0, 0}, reaction[3] = {0, 0, 0}, weight = 0;
+    for (std::size_t i = 0; i < phase.size(); ++i) {
+      for (int k = 0; k < 3; ++k) {
+        if (phase[i] == phase::fluid) ma[k] += double(m[i]) * double(at(a[i], k));
+        if (phase[i] == phase::boundary) reaction[k] += double(at(f[i], k));
+      }
+      if (phase[i] == phase::fluid) weight += 9.81 * double(m[i]);
+    }
+    INFO("kernel " << (keys.empty() ? "muller" : "cubic_spline, mirrored"));
+    INFO("sum m a = " << ma[0] << ", " << ma[1] << "; reaction " << reaction[0] << ", "
+                      << reaction[1] << "; weight " << weight);
+    CHECK(std::fabs(reaction[1] - weight) > 0.05 * weight);  // the walls do work here ...
+    // ... and the wall force on the fluid, sum m a - M g, is minus the reaction. The
+    // reaction is taken after the last move (positions advanced by v dt): 1 % of M g.
+    CHECK(std::fabs(ma[0] + reaction[0]) < 0.01 * weight);
+    CHECK(std::fabs(ma[1] + weight + reaction[1]) < 0.01 * weight);
+  }
+}

@@ -14,6 +14,7 @@ struct Settings {
   Real rest_density;    ///< rho0
   Real sound_speed;     ///< c
   Kernel kernel;
+  bool mirror_pressure = false;  ///< walls push with p_b = p_i (the reaction too)
 };
 
 }  // namespace solvo::sph
