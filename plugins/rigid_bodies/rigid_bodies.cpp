@@ -195,6 +195,12 @@ class RigidBodies final : public Plugin {
       bodies_[b].mass = mass[b];
       bodies_[b].inertia = inertia[b];
       bodies_[b].count = count[b];
+      if (count[b] == 0) {
+        // Dissolved completely: the id stays (ids index the bodies) but the body is gone,
+        // at rest and fixed, with no spin to publish.
+        bodies_[b].motion = Motion::fixed;
+        bodies_[b].v = bodies_[b].omega = Vector3d::Zero();
+      }
     }
     ps.upload("body_offset", offsets);
     return true;

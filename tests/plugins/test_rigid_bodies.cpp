@@ -264,4 +264,7 @@ TEST_CASE("a body left with one particle, or none, moves on without a NaN") {
   ps.upload("phase", phase);
   sim->advance();
   for (const Vec3& p : ps.download<Vec3>("position")) REQUIRE(std::isfinite(double(norm(p))));
+  const auto* motion = sim->shared<geometry::BodyMotionSet>();
+  REQUIRE(motion);
+  CHECK(norm(motion->omega[0]) == 0);  // the empty body no longer spins
 }
