@@ -35,8 +35,15 @@ for k in names:
     t.append(float(s.attrs["time"]))
 layers = np.arange(0, H, 0.02)
 profiles = []
-for k in names[-6:]:
+end = float(f[names[-1]].attrs["time"])
+reaction, weight = [], 0.0
+for k in names:
     s = f[k]
+    if float(s.attrs["time"]) < end - 0.5:
+        continue
+    phase = s["phase"][()]
+    reaction.append(-float(s["boundary_force"][()][phase == 1, 1].sum()))
+    weight = 9.81 * float(s["mass"][()][phase == 0].sum())
     fluid = s["phase"][()] == 0
     y, p = s["position"][()][fluid][:, 1], s["pressure"][()][fluid]
     profiles.append([p[(y >= lo) & (y < lo + 0.02)].mean() for lo in layers])
@@ -44,7 +51,7 @@ p_mean = np.mean(profiles, axis=0)
 yc = layers + 0.01
 fig, ax = plt.subplots(1, 2, figsize=(10, 4))
 ax[0].plot(rho0 * g * (H - yc), yc, "k-", label=r"$\rho_0 g (H - y)$")
-ax[0].plot(p_mean, yc, "o", label="wcsph, layer means (last 0.5 s)")
+ax[0].plot(p_mean, yc, "o", label="wcsph, layer means (last 0.5 s, every 4 ms)")
 ax[0].set_xlabel("pressure [Pa]")
 ax[0].set_ylabel("height y [m]")
 ax[0].legend()
@@ -57,6 +64,8 @@ fig.tight_layout()
 fig.savefig(os.path.join(figures, "hydrostatic.png"), dpi=110)
 err = 100 * (p_mean - rho0 * g * (H - yc)) / (rho0 * g * H)
 print("hydrostatic: error per layer (% of rho0 g H), bottom to top:", " ".join(f"{e:+.1f}" for e in err))
+print(f"hydrostatic: walls' vertical reaction / fluid weight, mean over the last 0.5 s: "
+      f"{np.mean(reaction) / weight:.4f} ({len(reaction)} outputs)")
 
 # Martin & Moyce: surge front against the experiment.
 csv = os.path.join(here, "..", "..", "shared", "validation", "martin_moyce_1952_surge_front.csv")
