@@ -37,6 +37,8 @@ HostSnapshot snapshot_exported(const ParticleSet& particles, const std::vector<s
   return s;
 }
 
+namespace {
+
 std::vector<std::string> field_list(const std::string& text) {
   std::vector<std::string> names;
   std::string name;
@@ -50,5 +52,16 @@ std::vector<std::string> field_list(const std::string& text) {
   }
   return names;
 }
+
+}  // namespace
+
+void FieldSelection::declare(Schema& s) {
+  s.string("fields", "",
+           "columns to write, separated by commas (\"phase, velocity\"; position always); "
+           "empty: every exported column");
+}
+
+FieldSelection::FieldSelection(const Parameters& p)
+    : names_(field_list(p.string("fields"))), what_("fields (" + p.location("fields") + ")") {}
 
 }  // namespace solvo

@@ -75,16 +75,13 @@ class Hdf5Writer final : public Plugin {
   static void declare(Schema& s) {
     s.string("file", "particles", "file name without extension: writes NAME.h5 and NAME.xdmf");
     s.integer("compression", 0, "gzip level of the datasets, 0 (off, fastest) to 9").range(0, 9);
-    s.string("fields", "",
-             "columns to write, separated by commas (\"phase, velocity\"; position always); "
-             "empty: every exported column");
+    FieldSelection::declare(s);
   }
 
   explicit Hdf5Writer(const Parameters& p)
       : name_(plain_file_name(p, "file")),
         compression_(int(p.integer("compression"))),
-        fields_(field_list(p.string("fields"))),
-        fields_key_(p.location("fields")) {}
+        fields_(p) {}
 
   ~Hdf5Writer() override { close(); }
 
@@ -116,8 +113,7 @@ class Hdf5Writer final : public Plugin {
 
  private:
   void write_step(Simulation& sim) {
-    const HostSnapshot snap =
-        snapshot_exported(sim.particles(), fields_, "fields (" + fields_key_ + ")");
+    const HostSnapshot snap = fields_.snapshot(sim.particles());
     char group_name[32];
     std::snprintf(group_name, sizeof group_name, "/step_%06zu", steps_.size());
     const hid_t group = H5Gcreate2(file_, group_name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -165,8 +161,7 @@ class Hdf5Writer final : public Plugin {
 
   std::string name_;
   int compression_;
-  std::vector<std::string> fields_;  ///< empty: every exported column
-  std::string fields_key_;
+  FieldSelection fields_;
   std::string h5_path_, xdmf_path_;
   hid_t file_ = -1;
   std::vector<XdmfStep> steps_;

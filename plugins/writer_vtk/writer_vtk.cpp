@@ -69,16 +69,11 @@ class VtkWriter final : public Plugin {
     s.string("file", "particles", "base name: writes NAME.pvd and NAME_000000.vtp, ...");
     s.choice("compression", {"lz4", "zlib", "none"}, "lz4",
              "compression of the binary data: lz4 (fast), zlib (smaller, over 10x slower), none");
-    s.string("fields", "",
-             "columns to write, separated by commas (\"phase, velocity\"; position always); "
-             "empty: every exported column");
+    FieldSelection::declare(s);
   }
 
   explicit VtkWriter(const Parameters& p)
-      : name_(plain_file_name(p, "file")),
-        compression_(p.string("compression")),
-        fields_(field_list(p.string("fields"))),
-        fields_key_(p.location("fields")) {}
+      : name_(plain_file_name(p, "file")), compression_(p.string("compression")), fields_(p) {}
 
   void setup(Simulation& sim) override {
     folder_ = sim.run_info().output_folder;
@@ -87,8 +82,7 @@ class VtkWriter final : public Plugin {
 
  private:
   void write_step(Simulation& sim) {
-    const HostSnapshot snap =
-        snapshot_exported(sim.particles(), fields_, "fields (" + fields_key_ + ")");
+    const HostSnapshot snap = fields_.snapshot(sim.particles());
     vtkNew<vtkPolyData> poly;
     vtkNew<vtkPoints> points;
     points->SetDataType(sizeof(Real) == 4 ? VTK_FLOAT : VTK_DOUBLE);
@@ -148,8 +142,7 @@ class VtkWriter final : public Plugin {
 
   std::string name_;
   std::string compression_;
-  std::vector<std::string> fields_;  ///< empty: every exported column
-  std::string fields_key_;
+  FieldSelection fields_;
   std::string folder_;
   std::vector<std::pair<double, std::string>> times_;
 };

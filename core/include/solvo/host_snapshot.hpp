@@ -1,9 +1,10 @@
 #pragma once
-// Every exported column of a particle set copied to the host, for writers.
+// Every exported column of a particle set (or a writer's selection) copied to the host.
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "solvo/parameters.hpp"
 #include "solvo/particle_set.hpp"
 
 namespace solvo {
@@ -33,8 +34,21 @@ HostSnapshot snapshot_exported(const ParticleSet& particles,
                                const std::vector<std::string>& only = {},
                                const std::string& what = "fields");
 
-/// A writer's `fields` key: column names separated by commas or spaces ("position, phase");
-/// empty: every exported column.
-std::vector<std::string> field_list(const std::string& text);
+/// A writer's `fields` key, declared and read here for every writer: column names separated
+/// by commas or spaces ("phase, velocity"); empty: every exported column.
+class FieldSelection {
+ public:
+  static void declare(Schema& s);
+  explicit FieldSelection(const Parameters& p);
+  /// The selected columns (and position) on the host; an unknown name is an Error naming
+  /// the key's location.
+  HostSnapshot snapshot(const ParticleSet& particles) const {
+    return snapshot_exported(particles, names_, what_);
+  }
+
+ private:
+  std::vector<std::string> names_;
+  std::string what_;
+};
 
 }  // namespace solvo
