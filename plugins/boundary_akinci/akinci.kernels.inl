@@ -31,8 +31,9 @@ struct Reaction {
   akinci::BoundaryViews v;
   Gradient G;
   Real mirror;  ///< 1 / rho0^2 when the fluid mirrors its pressure onto walls (p_b = p_i), else 0
+  bool solids_only;
   SOLVO_HD void operator()(Index b) const {
-    if (v.phase[b] != phase::boundary && v.phase[b] != phase::solid) return;
+    if (v.phase[b] != phase::solid && (solids_only || v.phase[b] != phase::boundary)) return;
     const akinci::BoundaryViews bv = v;
     const Gradient g = G;
     const Vec3 xb = bv.x[b];
@@ -59,11 +60,13 @@ void akinci_psi(Backend& b, GridView grid, akinci::BoundaryViews v, Real rest_de
 }
 
 void akinci_reaction(Backend& b, GridView grid, akinci::BoundaryViews v, Real h,
-                     akinci::KernelKind kernel, Real mirror) {
+                     akinci::KernelKind kernel, Real mirror, bool solids_only) {
   if (kernel == akinci::KernelKind::muller)
-    parallel_for(b, v.n, Reaction<sph::SpikyGradient>{grid, v, sph::SpikyGradient(h), mirror});
+    parallel_for(b, v.n,
+                 Reaction<sph::SpikyGradient>{grid, v, sph::SpikyGradient(h), mirror, solids_only});
   else
-    parallel_for(b, v.n, Reaction<sph::CubicSpline>{grid, v, sph::CubicSpline(h), mirror});
+    parallel_for(b, v.n,
+                 Reaction<sph::CubicSpline>{grid, v, sph::CubicSpline(h), mirror, solids_only});
 }
 
 void akinci_contain(Backend& b, View<Vec3> x, View<Vec3> v, View<const std::int32_t> phase, Vec3 lo,

@@ -67,8 +67,6 @@ class Akinci2012 final : public Plugin {
     if (!sph)
       throw Error("akinci2012: needs a fluid plugin (fluid: {plugin: wcsph, ...}) before it");
     settings_ = *sph;
-    // The reaction is the opposite of the fluid's wall force, mirrored term included.
-    mirror_ = sph->mirror_pressure ? Real(1) / (sph->rest_density * sph->rest_density) : Real(0);
     if (lattice_volume_ && layers_ * d < double(settings_.support_radius) * (1 - 1e-6))
       throw Error("akinci2012: volume 'lattice' needs walls at least h thick: " +
                   std::to_string(layers_) + " layers of " + std::to_string(d) +
@@ -129,15 +127,10 @@ class Akinci2012 final : public Plugin {
     // The container is static: nothing moves it, so its reaction forces are only computed
     // for the output (wall loads in ParaView), saving a neighbour pass per step; rigid
     // bodies compute theirs every step.
-    sim.schedule(Stage::output, "akinci2012", [this](Simulation& s) {
-      SOLVO_RUN_KERNEL(s.backend(), akinci_reaction, s.grid().view(), views(s),
-                       settings_.support_radius, settings_.kernel, mirror_);
-    });
+    sim.schedule(Stage::output, "akinci2012", [this](Simulation& s) { reaction(s, false); });
     // Moving solids need the fluid's force on them every step (two-way coupling).
     sim.schedule(Stage::forces, "akinci2012 reaction", [this](Simulation& s) {
-      if (!s.shared<geometry::ReactionForcesWanted>()) return;
-      SOLVO_RUN_KERNEL(s.backend(), akinci_reaction, s.grid().view(), views(s),
-                       settings_.support_radius, settings_.kernel, mirror_);
+      if (s.shared<geometry::ReactionForcesWanted>()) reaction(s, true);
     });
     sim.share(geometry::ContainerBox{lo_, hi_, open_top_});
   }
@@ -175,6 +168,16 @@ class Akinci2012 final : public Plugin {
     }
   }
 
+  /// boundary_force on walls and solids, or on solids only (each step, for moving bodies:
+  /// the walls' are read only at output times). The reaction is the opposite of the fluid's
+  /// wall force, mirrored term included.
+  void reaction(Simulation& s, bool solids_only) const {
+    const Real rho0 = settings_.rest_density;
+    const Real mirror = settings_.mirror_pressure ? Real(1) / (rho0 * rho0) : Real(0);
+    SOLVO_RUN_KERNEL(s.backend(), akinci_reaction, s.grid().view(), views(s),
+                     settings_.support_radius, settings_.kernel, mirror, solids_only);
+  }
+
   BoundaryViews views(Simulation& s) const {
     ParticleSet& ps = s.particles();
     Real* mass = ps.field<Real>("mass").data;
@@ -196,7 +199,6 @@ class Akinci2012 final : public Plugin {
   bool open_top_;
   bool contain_;
   bool lattice_volume_;
-  Real mirror_ = 0;
   sph::Settings settings_{};
   bool psi_ready_ = false;
 };
