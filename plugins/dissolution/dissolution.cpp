@@ -136,8 +136,8 @@ class Dissolution final : public Plugin {
     BodyMotion motion{nullptr, nullptr, 0};
     if (spin_) {
       if (const auto* m = sim.shared<geometry::BodyMotionSet>(); m && !m->omega.empty()) {
-        omega_ = Buffer<Vec3>(sim.backend(), m->omega);
-        centre_ = Buffer<Vec3>(sim.backend(), m->centre);
+        omega_.upload(sim.backend(), m->omega);  // no allocation once large enough
+        centre_.upload(sim.backend(), m->centre);
         motion = {omega_.data(), centre_.data(), int(m->omega.size())};
       }
     }

@@ -323,7 +323,7 @@ class RigidBodies final : public Plugin {
   std::vector<Vec3> contact_forces(Simulation& sim) {
     if (contact_distance_ <= 0 || bodies_.size() < 2) return {};
     ParticleSet& ps = sim.particles();
-    if (contact_force_.size() != ps.size()) contact_force_ = Buffer<Vec3>(sim.backend(), ps.size());
+    contact_force_.resize(sim.backend(), ps.size());
     const ContactViews v{ps.field<Vec3>("position").data,
                          ps.field<Vec3>("velocity").data,
                          ps.field<std::int32_t>("phase").data,

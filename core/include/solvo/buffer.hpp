@@ -51,9 +51,12 @@ class Buffer {
  public:
   Buffer() = default;
   Buffer(Backend& backend, Index size) { resize(backend, size); }
-  Buffer(Backend& backend, const std::vector<T>& host) {
+  Buffer(Backend& backend, const std::vector<T>& host) { upload(backend, host); }
+
+  /// Replaces the contents with `host`, reusing the allocation when it is large enough.
+  void upload(Backend& backend, const std::vector<T>& host) {
     resize(backend, Index(host.size()));
-    backend.copy_from_host(raw_.data(), host.data(), host.size() * sizeof(T));
+    if (!host.empty()) backend.copy_from_host(raw_.data(), host.data(), host.size() * sizeof(T));
   }
 
   /// Sets the size; contents are undefined after a resize that grows.
