@@ -2,7 +2,7 @@
 """scene_rate.py LABEL LOG [LOG...] --out OUT.json: steps per second of `solvo run` logs.
 
 Reads each log's particle counts, summary and "time by stage" lines (as printed by
-`solvo run`) and writes one JSON record per log: steps/s, ms per step, the split by stage,
+`solvo run`), and with `solvo run --profile` the time of each plugin's work, and writes one JSON record per log: steps/s, ms per step, the split by stage,
 simulated seconds per wall-clock second. The benchmark scripts (dam_break.sh,
 sphere_pour.sh) run the scenes; this turns their logs into figures.
 """
@@ -24,11 +24,18 @@ for path in a.logs:
     steps, t, wall = int(m[1]), float(m[2]), float(m[3])
     counts = {name: int(n) for n, name in
               re.findall(r"(\d+) (fluid|boundary|solid|bubble)", log.split(" particles (")[1].split(")")[0])}
-    split = {k: float(v) for k, v in re.findall(r"(\w+) ([0-9.]+) s \(", log.split("time by stage:")[1])}
+    stage_line = log.split("time by stage:")[1].split("\n")[0]
+    split = {k: float(v) for k, v in re.findall(r"(\w+) ([0-9.]+) s \(", stage_line)}
+    # `solvo run --profile`: each plugin's work, synchronised.
+    work = {w: float(ms) for ms, w in
+            re.findall(r"info:\s+([0-9.]+) ms/step\s+[0-9.]+ %\s+(.+) \(\d+ calls\)", log)}
     r = {"backend": a.backend, "log": path.rsplit("/", 1)[-1], "particles": counts,
          "steps": steps, "wall_s": wall, "steps_per_s": steps / wall, "ms_per_step": 1000 * wall / steps,
          "simulated_s_per_wall_s": t / wall,
          "ms_per_step_by_stage": {k: 1000 * v / steps for k, v in split.items()}}
+    if work:
+        r["profiled"] = True
+        r["ms_per_step_by_work"] = work
     results.append(r)
     stages = ", ".join(f"{k} {v:.2f}" for k, v in r["ms_per_step_by_stage"].items() if v > 0)
     what = ", ".join(f"{n} {k}" for k, n in counts.items())

@@ -5,6 +5,9 @@
 # `device-run.sh scenes` instead runs the paper's dissolution scenes for their full time on
 # the GPU without writers (scripts/figures.sh run; each run's dissolution.csv and log come
 # back in scenes.tgz, for `scripts/figures.sh plot`) and the sphere-pour benchmark.
+# `device-run.sh profile` runs the sphere pour and the 100k/1M dam break plain and with
+# `solvo run --profile` (each plugin's work timed), Nsight Systems' kernel table when nsys is
+# there, and the region-growing benchmark.
 set -uo pipefail
 out=${OUT:-device-out}
 mode=${1:-tests}
@@ -21,6 +24,31 @@ if [ "$mode" = scenes ]; then
   bash scripts/figures.sh run .device/bin/solvo cuda "$out/scenes"
   # Many small files do not come back from the device: one archive does.
   tar -C "$out" -czf "$out/scenes.tgz" scenes && rm -rf "$out/scenes"
+  exit 0
+fi
+if [ "$mode" = profile ]; then
+  s=.device/bin/solvo
+  bash bench/sphere_pour.sh $s cuda 2000 "$out/sphere_pour_cuda.json" | tee "$out/bench.txt"
+  EXTRA=--profile bash bench/sphere_pour.sh $s cuda 2000 "$out/sphere_pour_cuda_profile.json" | tee -a "$out/bench.txt"
+  bash bench/dam_break.sh $s cuda 1000 "$out/dam_break_cuda.json" | tee -a "$out/bench.txt"
+  EXTRA=--profile bash bench/dam_break.sh $s cuda 1000 "$out/dam_break_cuda_profile.json" | tee -a "$out/bench.txt"
+  for backend in cuda openmp; do
+    "$bin/bench_components" --backend $backend --out "$out/bench_components_$backend.json" | tee -a "$out/bench.txt"
+  done
+  nsys=$(command -v nsys || ls /usr/local/cuda/bin/nsys /opt/nvidia/nsight-systems/*/bin/nsys 2>/dev/null | head -1)
+  if [ -n "$nsys" ]; then
+    for scene in sphere_pour dam_break; do
+      "$nsys" profile -o "$out/$scene" --force-overwrite true $s run data/scenes/$scene.yaml \
+        --backend cuda --quiet --out "$out/run" --set time.max_steps=1000 --set 'writers=[]' \
+        >"$out/nsys_$scene.log" 2>&1
+      "$nsys" stats -r cuda_gpu_kern_sum,cuda_api_sum -f csv -o "$out/$scene" "$out/$scene.nsys-rep" \
+        >>"$out/nsys_$scene.log" 2>&1
+      rm -f "$out/$scene.nsys-rep" "$out/$scene.sqlite"
+    done
+    rm -rf "$out/run"
+  else
+    echo "no nsys here" | tee -a "$out/bench.txt"
+  fi
   exit 0
 fi
 if ! "$bin/test_core_backend" "reorder permutes every column" >"$out/carried.log" 2>&1; then

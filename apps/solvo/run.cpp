@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -32,6 +33,19 @@ std::string phase_counts(const ParticleSet& ps) {
   for (int p = 0; p < 4; ++p)
     if (count[p] > 0) s += fmt::format("{}{} {}", s.empty() ? "" : ", ", count[p], names[p]);
   return s.empty() ? "empty" : s;
+}
+/// --profile: each work's device-synchronised time per step, largest first.
+void print_profile(const Simulation& sim, double wall) {
+  auto rows = sim.profile();
+  std::sort(rows.begin(), rows.end(), [](auto& a, auto& b) { return a.seconds > b.seconds; });
+  double total = 0;
+  for (const auto& r : rows) total += r.seconds;
+  const double steps = double(std::max<std::int64_t>(sim.step(), 1));
+  spdlog::info("profile (synchronised after each; {:.3f} ms/step of {:.3f} ms/step wall):",
+               1e3 * total / steps, 1e3 * wall / steps);
+  for (const auto& r : rows)
+    spdlog::info("  {:>9.4f} ms/step {:5.1f} %  {} ({} calls)", 1e3 * r.seconds / steps,
+                 100 * r.seconds / std::max(total, 1e-12), r.what, r.calls);
 }
 }  // namespace
 
@@ -76,6 +90,7 @@ int run_scene(const RunOptions& o) {
     }
   } restore{old_int, old_term};
 
+  sim.set_profiling(o.profile);
   Progress progress(Progress::detect(o.quiet));
   const auto start = std::chrono::steady_clock::now();
   try {
@@ -107,6 +122,7 @@ int run_scene(const RunOptions& o) {
         fmt::format("{}{} {:.3f} s ({:.1f} %)", st ? ", " : "", to_string(Stage(st)),
                     sim.stage_seconds()[st], 100 * sim.stage_seconds()[st] / std::max(wall, 1e-12));
   spdlog::info("time by stage: {}", split);
+  if (o.profile) print_profile(sim, wall);
   return exit_ok;
 }
 

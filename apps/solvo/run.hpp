@@ -23,6 +23,7 @@ struct RunOptions {
   std::vector<std::string> overrides;
   std::vector<std::string> plugins;
   bool quiet = false;
+  bool profile = false;  ///< time every plugin's work, synchronised (slower)
 };
 
 int run_scene(const RunOptions& options);

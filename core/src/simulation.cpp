@@ -113,9 +113,30 @@ void Simulation::initialise() {
   write_output();
 }
 
+template <class F>
+auto Simulation::profiled(const char* group, const std::string& who, F&& f) {
+  if (!profiling_) return f();
+  const std::string what = std::string(group) + "/" + who;
+  auto [it, added] = profile_slot_.try_emplace(what, profile_.size());
+  if (added) profile_.push_back({what, 0, 0});
+  backend_->synchronize();
+  const auto start = std::chrono::steady_clock::now();
+  struct Charge {  // also when f throws
+    Backend& b;
+    WorkTime& w;
+    std::chrono::steady_clock::time_point start;
+    ~Charge() {
+      b.synchronize();
+      w.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      ++w.calls;
+    }
+  } charge{*backend_, profile_[it->second], start};
+  return f();
+}
+
 void Simulation::run_stage(Stage stage) {
   const auto start = std::chrono::steady_clock::now();
-  for (auto& s : stages_[int(stage)]) s.work(*this);
+  for (auto& s : stages_[int(stage)]) profiled(to_string(stage), s.who, [&] { s.work(*this); });
   stage_seconds_[int(stage)] +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -137,7 +158,7 @@ bool Simulation::advance() {
   double dt = settings_.dt_max;
   std::string limited_by = "dt_max";
   for (const auto& l : limits_) {
-    const double d = l.limit(*this);
+    const double d = profiled("time step", l.who, [&] { return l.limit(*this); });
     if (!(d >= 0)) {
       std::ostringstream m;
       m << "step " << step_ << ", t = " << time_ << " s: time-step limit of '" << l.who << "' is "

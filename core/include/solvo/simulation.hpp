@@ -119,6 +119,18 @@ class Simulation {
   /// Wall seconds spent in each stage so far (index: Stage). On CUDA, asynchronous work
   /// is counted in the stage that waits for it.
   const double* stage_seconds() const { return stage_seconds_; }
+
+  /// Profiling: when on, the backend is synchronised after every scheduled work and every
+  /// time-step limit, so that each is charged its own device time (slower: for finding
+  /// where the time goes, not for production runs).
+  void set_profiling(bool on) { profiling_ = on; }
+  struct WorkTime {
+    std::string what;  ///< "stage/who", or "time step/who" for a limit
+    double seconds = 0;
+    std::int64_t calls = 0;
+  };
+  /// Seconds per scheduled work and limit so far (empty unless profiling), in pipeline order.
+  const std::vector<WorkTime>& profile() const { return profile_; }
   /// Number of outputs written so far (the initial state included).
   std::int64_t outputs_written() const { return outputs_written_; }
 
@@ -132,6 +144,10 @@ class Simulation {
     std::function<double(const Simulation&)> limit;
   };
   void run_stage(Stage stage);
+  double evaluate_limit(std::size_t index);
+  /// Runs f; when profiling, synchronised and charged to "<group>/<who>".
+  template <class F>
+  auto profiled(const char* group, const std::string& who, F&& f);
   void write_output();
 
   Backend* backend_;
@@ -156,6 +172,9 @@ class Simulation {
   double last_output_time_ = -1.0;
   std::int64_t outputs_written_ = 0;
   double stage_seconds_[stage_count] = {};
+  bool profiling_ = false;
+  std::vector<WorkTime> profile_;
+  std::map<std::string, std::size_t> profile_slot_;
   bool initialised_ = false;
   bool finished_ = false;
 };
