@@ -1,13 +1,17 @@
 // Region growing (connected components) as in the paper's section 6.1 test: 2 bodies of
 // 70 000 particles and 4 of 35 000, on a jittered lattice, linked within 1.5 spacings;
 // the neighbour grid is built beforehand (the fluid has it), so only labelling is timed.
-// Prints the figures and writes JSON. usage: bench_components [--backend B] [--out F]
+// Prints the figures and writes JSON.
+// The link graph (found once, then reused) is timed too: its build and labelling on it.
+// usage: bench_components [--backend B] [--out F] [--algorithm NAME] (NAME: one of
+// label_propagation, union_find, link_graph_build, link_graph)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -17,10 +21,11 @@
 using namespace solvo;
 
 int main(int argc, char** argv) {
-  std::string backend_name = "openmp", out = "bench_components.json";
+  std::string backend_name = "openmp", out = "bench_components.json", only;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--backend")) backend_name = argv[i + 1];
     if (!std::strcmp(argv[i], "--out")) out = argv[i + 1];
+    if (!std::strcmp(argv[i], "--algorithm")) only = argv[i + 1];
   }
   auto backend = make_backend(backend_name, BackendOptions{0, 0});
   Backend& b = *backend;
@@ -57,33 +62,49 @@ int main(int argc, char** argv) {
                        2);
     grid.build(ps);
     Buffer<Index> labels(b, ps.size());
-    for (auto algorithm : {ComponentAlgorithm::label_propagation, ComponentAlgorithm::union_find}) {
+    // Median of 10 timed runs after 2 warm-up runs; prints and records it.
+    const auto timed = [&](const std::string& name, auto&& label) {
+      if (!only.empty() && only != name) return;
       std::vector<double> ms;
       ComponentsResult r;
       for (int rep = 0; rep < 12; ++rep) {
         b.synchronize();
         const auto t0 = std::chrono::steady_clock::now();
-        r = connected_components(b, grid.view(), ps.field<Vec3>("position"),
-                                 ps.field<std::int32_t>("body"), 1.5f * d, labels.view(),
-                                 algorithm);
+        r = label();
         b.synchronize();
         ms.push_back(
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                 .count());
       }
-      std::sort(ms.begin() + 2, ms.end());  // two warm-up runs, then the median
+      std::sort(ms.begin() + 2, ms.end());
       const double median = ms[2 + (ms.size() - 2) / 2];
-      std::cout << bodies << " x " << per_body << " particles, " << to_string(algorithm) << ": "
-                << median << " ms (" << r.components << " components, " << r.sweeps
-                << " sweeps) on " << b.description() << "\n";
+      std::cout << bodies << " x " << per_body << " particles, " << name << ": " << median
+                << " ms (" << r.components << " components, " << r.sweeps << " sweeps) on "
+                << b.description() << "\n";
       results.push_back({{"bodies", bodies},
                          {"particles_per_body", per_body},
-                         {"algorithm", to_string(algorithm)},
+                         {"algorithm", name},
                          {"median_ms", median},
                          {"components", r.components},
                          {"sweeps", r.sweeps},
                          {"backend", b.description()}});
-    }
+    };
+    const auto pos = ps.field<Vec3>("position");
+    const auto body = ps.field<std::int32_t>("body");
+    const auto id = ps.field<std::int32_t>("id");
+    for (auto algorithm : {ComponentAlgorithm::label_propagation, ComponentAlgorithm::union_find})
+      timed(to_string(algorithm), [&] {
+        return connected_components(b, grid.view(), pos, body, 1.5f * d, labels.view(), algorithm);
+      });
+    // The link graph: its one-off build, then labelling on it (what region growing costs
+    // each step once the graph exists).
+    std::unique_ptr<LinkGraph> graph;
+    timed("link_graph_build", [&] {
+      graph = std::make_unique<LinkGraph>(b, grid.view(), pos, body, id, 1.5f * d);
+      return ComponentsResult{};
+    });
+    if (!graph) graph = std::make_unique<LinkGraph>(b, grid.view(), pos, body, id, 1.5f * d);
+    timed("link_graph", [&] { return connected_components(b, *graph, body, id, labels.view()); });
   }
   std::ofstream(out) << results.dump(2) << "\n";
   std::cout << "wrote " << out << "\n";

@@ -1,6 +1,7 @@
 // Compiled once per backend by solvo_add_kernels(); see solvo/connected_components.hpp.
 #include "connected_components_kernels.hpp"
 #include "solvo/atomic.hpp"
+#include "solvo/functional.hpp"
 
 SOLVO_KERNELS_BEGIN
 
@@ -19,8 +20,9 @@ SOLVO_HD SOLVO_INLINE Index find_root(Index* parent, Index v) {
 }
 
 /// Joins the sets of a and b: the larger root is hooked under the smaller, so that roots
-/// end as the smallest index of their component.
-SOLVO_HD SOLVO_INLINE void unite(Index* parent, Index a, Index b) {
+/// end as the smallest index of their component. Returns a node of the joined set near its
+/// root, a good start for the next union of the same a (ECL-CC keeps it so).
+SOLVO_HD SOLVO_INLINE Index unite(Index* parent, Index a, Index b) {
   Index ra = find_root(parent, a), rb = find_root(parent, b);
   while (ra != rb) {
     if (ra > rb) {
@@ -29,38 +31,58 @@ SOLVO_HD SOLVO_INLINE void unite(Index* parent, Index a, Index b) {
       rb = t;
     }
     const Index seen = atomic_cas(parent + rb, rb, ra);
-    if (seen == rb) return;  // hooked
+    if (seen == rb) return ra;  // hooked
     // rb was hooked by someone else meanwhile: continue from where it went.
     rb = find_root(parent, seen);
     ra = find_root(parent, ra);
   }
+  return ra;
 }
 
-/// Calls f(j, r2) for the particles j < i within the grid's reach of particle i. The grid
-/// sorts particles by cell, rows of cells in z-major, y, x order, so every particle of a
-/// later row has a larger index: rows past i's own are skipped, half the stencil.
+/// Distance along one axis from coordinate c to cell k of n (of size w from lo): 0 inside.
+/// The first and last cells also hold everything beyond the grid (positions are clamped
+/// into them), so they reach out to infinity.
+SOLVO_HD SOLVO_INLINE Real cell_gap(Real c, Real lo, Real w, int k, int n) {
+  const Real start = lo + Real(k) * w;
+  const Real below = k > 0 ? start - c : Real(0);
+  const Real above = k < n - 1 ? c - (start + w) : Real(0);
+  return below > Real(0) ? below : (above > Real(0) ? above : Real(0));
+}
+
+/// Calls f(j) for the particles j < i closer to particle i than sqrt(link2) (at most the
+/// grid's radius). The grid sorts particles by cell, rows of cells in z-major, y, x order,
+/// so every particle of a later row has a larger index: rows past i's own are skipped, half
+/// the stencil. Rows of cells farther than the link radius are skipped too, and each row is
+/// cut to the x range the link sphere crosses: with the link radius 1.5 spacings in a grid of
+/// 2 spacings, that visits about half the cells of the full stencil.
 template <class F>
-SOLVO_HD SOLVO_INLINE void for_each_lower_neighbour(const GridView& g, const Vec3* x, Index i,
-                                                    F&& f) {
+SOLVO_HD SOLVO_INLINE void for_each_lower_link(const GridView& g, const Vec3* x, Index i,
+                                               Real link2, F&& f) {
   const Vec3 xi = x[i];
-  const int cx = GridView::axis_cell(xi.x, g.origin.x, g.inv_cell, g.nx);
+  const Real cell = Real(1) / g.inv_cell;
   const int cy = GridView::axis_cell(xi.y, g.origin.y, g.inv_cell, g.ny);
   const int cz = GridView::axis_cell(xi.z, g.origin.z, g.inv_cell, g.nz);
   const int R = g.reach;
-  const int x0 = cx > R ? cx - R : 0, x1 = cx + R < g.nx ? cx + R : g.nx - 1;
   const int y0 = cy > R ? cy - R : 0, y1 = cy + R < g.ny ? cy + R : g.ny - 1;
   const int z0 = cz > R ? cz - R : 0;
   for (int z = z0; z <= cz; ++z) {
+    const Real dz = cell_gap(xi.z, g.origin.z, cell, z, g.nz);
+    if (dz * dz >= link2) continue;
     const int ylast = z == cz ? cy : y1;
     for (int y = y0; y <= ylast; ++y) {
+      const Real dy = cell_gap(xi.y, g.origin.y, cell, y, g.ny);
+      const Real rest = link2 - dz * dz - dy * dy;
+      if (rest <= Real(0)) continue;
+      const Real rx = std::sqrt(rest);
+      const int x0 = GridView::axis_cell(xi.x - rx, g.origin.x, g.inv_cell, g.nx);
+      const int x1 = GridView::axis_cell(xi.x + rx, g.origin.x, g.inv_cell, g.nx);
       const std::uint32_t row =
           (std::uint32_t(z) * std::uint32_t(g.ny) + std::uint32_t(y)) * std::uint32_t(g.nx);
       Index end = g.cell_start[row + x1 + 1];
       if (end > i) end = i;
       for (Index j = g.cell_start[row + x0]; j < end; ++j) {
         const Vec3 r = xi - x[j];
-        const Real r2 = dot(r, r);
-        if (r2 < g.radius2) f(j, r2);
+        if (dot(r, r) < link2) f(j);
       }
     }
   }
@@ -112,8 +134,9 @@ void components_union_find(Backend& b, GridView grid, View<const Vec3> x,
         const std::int32_t gi = g[i];
         if (gi < 0) return;
         // Each link once: from the larger index to the smaller.
-        for_each_lower_neighbour(grid, pos, i, [&](Index j, Real r2) {
-          if (r2 < link2 && g[j] == gi) unite(p, i, j);
+        Index ri = i;
+        for_each_lower_link(grid, pos, i, link2, [&](Index j) {
+          if (g[j] == gi) ri = unite(p, ri, j);
         });
       });
   parallel_for(
@@ -126,6 +149,125 @@ Index components_count(Backend& b, View<const Index> labels) {
   const Index* l = labels.data;
   return transform_reduce(
       b, labels.size, Index(0), SOLVO_LAMBDA(Index i)->Index { return l[i] == i ? 1 : 0; }, Plus{});
+}
+
+void links_count(Backend& b, GridView grid, View<const Vec3> x, View<const std::int32_t> group,
+                 Real link2, View<Index> offset, View<Index> slot) {
+  const Vec3* pos = x.data;
+  const std::int32_t* g = group.data;
+  Index* off = offset.data;
+  Index* sl = slot.data;
+  const Index n = x.size;
+  parallel_for(
+      b, n + 1, SOLVO_LAMBDA(Index i) {
+        const std::int32_t gi = i < n ? g[i] : -1;
+        Index links = 0;
+        if (gi >= 0)
+          for_each_lower_link(grid, pos, i, link2, [&](Index j) { links += g[j] == gi ? 1 : 0; });
+        off[i] = links;
+        sl[i] = gi >= 0 ? 1 : 0;
+      });
+  exclusive_scan(b, off, off, n + 1);
+  exclusive_scan(b, sl, sl, n + 1);
+}
+
+void links_fill(Backend& b, GridView grid, View<const Vec3> x, View<const std::int32_t> group,
+                View<const std::int32_t> id, Real link2, View<const Index> slot,
+                View<const Index> offset, View<Index> slot_of_id, View<Index> row_start,
+                View<Index> links) {
+  const Vec3* pos = x.data;
+  const std::int32_t* g = group.data;
+  const std::int32_t* ids = id.data;
+  const Index* sl = slot.data;
+  const Index* off = offset.data;
+  Index* of_id = slot_of_id.data;
+  Index* rows = row_start.data;
+  Index* l = links.data;
+  const Index n = x.size, members = row_start.size - 1, total = links.size;
+  parallel_for(
+      b, slot_of_id.size, SOLVO_LAMBDA(Index k) { of_id[k] = -1; });
+  parallel_for(
+      b, 1, SOLVO_LAMBDA(Index) { rows[members] = total; });
+  parallel_for(
+      b, n, SOLVO_LAMBDA(Index i) {
+        const std::int32_t gi = g[i];
+        if (gi < 0) return;
+        const Index s = sl[i];
+        rows[s] = off[i];
+        of_id[ids[i]] = s;
+        Index k = off[i];
+        for_each_lower_link(grid, pos, i, link2, [&](Index j) {
+          if (g[j] == gi) l[k++] = sl[j];
+        });
+      });
+}
+
+Index links_union_find(Backend& b, View<const Index> slot_of_id, View<const Index> row_start,
+                       View<const Index> links, View<const std::int32_t> group,
+                       View<const std::int32_t> id, View<std::int32_t> slot_group,
+                       View<Index> parent, View<Index> index_of, View<Index> smallest,
+                       View<Index> labels) {
+  const Index* of_id = slot_of_id.data;
+  const Index ids_known = slot_of_id.size;
+  const Index* rows = row_start.data;
+  const Index* l = links.data;
+  const std::int32_t* g = group.data;
+  const std::int32_t* ids = id.data;
+  std::int32_t* sg = slot_group.data;
+  Index* p = parent.data;
+  Index* at = index_of.data;
+  Index* low = smallest.data;
+  Index* out = labels.data;
+  const Index members = slot_group.size, n = group.size;
+  parallel_for(
+      b, members, SOLVO_LAMBDA(Index s) {
+        sg[s] = -1;
+        low[s] = Index(0x7fffffff);
+      });
+  // The members present now, by slot: their group and where they sit in the particle set.
+  const Index unknown = transform_reduce(
+      b, n, Index(0),
+      SOLVO_LAMBDA(Index i)->Index {
+        const std::int32_t k = ids[i];
+        const Index s = k >= 0 && k < ids_known ? of_id[k] : Index(-1);
+        if (s >= 0) {
+          sg[s] = g[i];
+          at[s] = i;
+          return 0;
+        }
+        return g[i] >= 0 ? 1 : 0;
+      },
+      Plus{});
+  if (unknown > 0) return unknown;
+  parallel_for(
+      b, members, SOLVO_LAMBDA(Index s) { p[s] = sg[s] >= 0 ? s : Index(-1); });
+  parallel_for(
+      b, members, SOLVO_LAMBDA(Index s) {
+        const std::int32_t gs = sg[s];
+        if (gs < 0) return;
+        Index rs = s;
+        for (Index e = rows[s]; e < rows[s + 1]; ++e)
+          if (sg[l[e]] == gs) rs = unite(p, rs, l[e]);
+      });
+  // Roots, and each component's smallest particle index at its root.
+  parallel_for(
+      b, members, SOLVO_LAMBDA(Index s) {
+        if (sg[s] < 0) return;
+        atomic_min(low + find_root(p, s), at[s]);
+      });
+  parallel_for(
+      b, n, SOLVO_LAMBDA(Index i) {
+        const std::int32_t k = ids[i];
+        const Index s = g[i] >= 0 && k >= 0 && k < ids_known ? of_id[k] : Index(-1);
+        out[i] = s >= 0 ? low[find_root(p, s)] : Index(-1);
+      });
+  return 0;
+}
+
+std::int32_t links_max_id(Backend& b, View<const std::int32_t> id) {
+  const std::int32_t* ids = id.data;
+  return transform_reduce(
+      b, id.size, std::int32_t(-1), SOLVO_LAMBDA(Index i)->std::int32_t { return ids[i]; }, Max{});
 }
 
 SOLVO_KERNELS_END

@@ -17,3 +17,25 @@ SOLVO_DECLARE_KERNEL(void, components_union_find,
                       View<const std::int32_t> group, Real link2, View<Index> parent))
 /// Members whose label is their own index: one per component.
 SOLVO_DECLARE_KERNEL(Index, components_count, (Backend & b, View<const Index> labels))
+
+/// For a LinkGraph: offset = exclusive scan of each particle's lower links, slot = of the
+/// member flags (group >= 0); both n + 1 long, ending with the totals.
+SOLVO_DECLARE_KERNEL(void, links_count,
+                     (Backend & b, GridView grid, View<const Vec3> x,
+                      View<const std::int32_t> group, Real link2, View<Index> offset,
+                      View<Index> slot))
+/// Fills a LinkGraph from links_count's scans.
+SOLVO_DECLARE_KERNEL(void, links_fill,
+                     (Backend & b, GridView grid, View<const Vec3> x,
+                      View<const std::int32_t> group, View<const std::int32_t> id, Real link2,
+                      View<const Index> slot, View<const Index> offset, View<Index> slot_of_id,
+                      View<Index> row_start, View<Index> links))
+/// Union-find over a LinkGraph; writes labels and returns how many members the graph lacks.
+SOLVO_DECLARE_KERNEL(Index, links_union_find,
+                     (Backend & b, View<const Index> slot_of_id, View<const Index> row_start,
+                      View<const Index> links, View<const std::int32_t> group,
+                      View<const std::int32_t> id, View<std::int32_t> slot_group,
+                      View<Index> parent, View<Index> index_of, View<Index> smallest,
+                      View<Index> labels))
+/// The largest id, -1 when there are none.
+SOLVO_DECLARE_KERNEL(std::int32_t, links_max_id, (Backend & b, View<const std::int32_t> id))

@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -220,8 +221,14 @@ class RigidBodies final : public Plugin {
       group[i] = phase[i] == phase::solid ? body[i] : -1;
     const Buffer<std::int32_t> groups(sim.backend(), group);
     Buffer<Index> labels(sim.backend(), ps.size());
-    connected_components(sim.backend(), sim.grid().view(), ps.field<Vec3>("position"),
-                         groups.view(), Real(link_), labels.view(), ComponentAlgorithm::union_find);
+    // The links are found once: a body's particles keep their distances, and bodies only
+    // lose particles and split (connected_components.hpp).
+    if (!links_)
+      links_ =
+          std::make_unique<LinkGraph>(sim.backend(), sim.grid().view(), ps.field<Vec3>("position"),
+                                      groups.view(), ps.field<std::int32_t>("id"), Real(link_));
+    connected_components(sim.backend(), *links_, groups.view(), ps.field<std::int32_t>("id"),
+                         labels.view());
     const auto label = labels.to_host();
     // Particles per component, per body.
     std::vector<std::map<Index, std::int64_t>> parts(bodies_.size());
@@ -368,7 +375,8 @@ class RigidBodies final : public Plugin {
   bool split_;
   bool body_contact_;
   double link_ = 0;
-  double contact_distance_ = 0;  ///< 0: no contact between bodies
+  std::unique_ptr<LinkGraph> links_;  ///< built at the first split check
+  double contact_distance_ = 0;       ///< 0: no contact between bodies
   Buffer<Vec3> contact_force_;
 };
 

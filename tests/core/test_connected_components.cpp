@@ -1,6 +1,8 @@
 // Connected components (region growing) against a brute-force breadth-first search: both
-// algorithms, on every backend, give the oracle's labels.
+// algorithms and the link graph, on every backend, give the oracle's labels.
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <map>
 #include <queue>
 #include <random>
 
@@ -107,6 +109,80 @@ TEST_CASE("both component algorithms equal breadth-first search", "[components]"
       if (algorithm == ComponentAlgorithm::label_propagation) CHECK(r.sweeps > 1);
     }
     CHECK(roots > 6);  // the blobs and the loners: not a vacuous case
+  }
+}
+
+TEST_CASE("a link graph labels like the grid while members leave and split", "[components]") {
+  Backend& b = test::backend();
+  for (unsigned seed : {1u, 2u}) {
+    INFO("seed " << seed);
+    const Case c = make_case(seed);
+    ParticleSet ps(b);
+    ps.append(Index(c.x.size()));
+    ps.upload("position", c.x);
+    ps.upload("body", c.group);
+    std::map<std::int32_t, std::int32_t> first_group;  // by id
+    {
+      const auto id = ps.download<std::int32_t>("id");
+      for (std::size_t i = 0; i < id.size(); ++i) first_group[id[i]] = c.group[i];
+    }
+    const Real link = Real(0.015);
+    NeighbourGrid grid(b, {-0.1f, -0.1f, -0.1f}, {0.6f, 0.6f, 0.4f}, link, 2);
+    grid.build(ps);
+    const LinkGraph graph(b, grid.view(), ps.field<Vec3>("position"),
+                          ps.field<std::int32_t>("body"), ps.field<std::int32_t>("id"), link);
+    Index members = 0;
+    for (auto g : c.group) members += g >= 0;
+    CHECK(graph.members() == members);
+    std::mt19937 rng(seed);
+    for (int round = 0; round < 3; ++round) {
+      INFO("round " << round);
+      // The particle set moves on: shuffled (as a moving fluid reorders it), a third of
+      // the members dissolve, and the part of each group at x > 0.3 becomes a new group
+      // (a body that split). Positions do not change: rigid bodies keep their distances.
+      auto x = ps.download<Vec3>("position");
+      auto g = ps.download<std::int32_t>("body");
+      auto id = ps.download<std::int32_t>("id");
+      std::uniform_real_distribution<float> u(0, 1);
+      for (std::size_t i = 0; i < g.size(); ++i) {
+        if (g[i] >= 0 && u(rng) < 0.33f) g[i] = -1;
+        if (g[i] >= 0 && g[i] < 100 && x[i].x > 0.3f) g[i] += 100;
+      }
+      std::vector<std::size_t> order(x.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::shuffle(order.begin(), order.end(), rng);
+      std::vector<Vec3> xs;
+      std::vector<std::int32_t> gs, ids;
+      for (std::size_t i : order) {
+        xs.push_back(x[i]);
+        gs.push_back(g[i]);
+        ids.push_back(id[i]);
+      }
+      ps.upload("position", xs);
+      ps.upload("body", gs);
+      ps.upload("id", ids);
+      Buffer<Index> labels(b, ps.size());
+      const ComponentsResult r = connected_components(b, graph, ps.field<std::int32_t>("body"),
+                                                      ps.field<std::int32_t>("id"), labels.view());
+      const std::vector<Index> expected = brute_force(xs, gs, link);
+      Index roots = 0;
+      for (std::size_t i = 0; i < expected.size(); ++i) roots += expected[i] == Index(i);
+      CHECK(labels.to_host() == expected);
+      CHECK(r.components == roots);
+      CHECK(roots > 6);
+    }
+    // A particle that was not a member when the graph was built cannot join.
+    auto g = ps.download<std::int32_t>("body");
+    const auto id = ps.download<std::int32_t>("id");
+    std::size_t outsider = 0;
+    while (outsider < g.size() && first_group[id[outsider]] >= 0) ++outsider;
+    REQUIRE(outsider < g.size());
+    g[outsider] = 7;
+    ps.upload("body", g);
+    Buffer<Index> labels(b, ps.size());
+    CHECK_THROWS_WITH(connected_components(b, graph, ps.field<std::int32_t>("body"),
+                                           ps.field<std::int32_t>("id"), labels.view()),
+                      Catch::Contains("joined after the link graph was built"));
   }
 }
 

@@ -11,6 +11,13 @@
 // - union_find, the fast path: ECL-CC style (Jaiganesh & Burtscher 2018) hooking of the
 //   larger root under the smaller with compare-and-swap, finds with path halving, then one
 //   pass that points every particle at its root. Near-linear work, three kernel launches.
+//
+// Most of union_find's time is the neighbour search. A LinkGraph does that search once and
+// keeps the links by stable particle id; labelling on it then reads each link once, in
+// order (ECL-CC on a compressed graph). That is right for rigid bodies, whose particles
+// keep their distances: while members only leave (dissolve) or split off into new groups,
+// the links among the members of a group stay exactly the grid's. The paper's region
+// growing likewise reuses "the same neighbouring information" (section 6.1).
 #include "solvo/backend.hpp"
 #include "solvo/buffer.hpp"
 #include "solvo/neighbour_grid.hpp"
@@ -32,5 +39,39 @@ struct ComponentsResult {
 ComponentsResult connected_components(Backend& backend, const GridView& grid, View<const Vec3> x,
                                       View<const std::int32_t> group, Real link_radius,
                                       View<Index> labels, ComponentAlgorithm algorithm);
+
+/// The links between members (group >= 0) of equal group within a link radius, found once
+/// with the grid and kept by the particles' stable ids: for every member, the members
+/// before it in the build's order that it links to (a compressed row each).
+class LinkGraph {
+ public:
+  /// `id` is the particle set's "id" column (unique, non-negative); `grid` must be built
+  /// for the current order of `x`.
+  LinkGraph(Backend& backend, const GridView& grid, View<const Vec3> x,
+            View<const std::int32_t> group, View<const std::int32_t> id, Real link_radius);
+  Index members() const { return members_; }
+  std::int64_t links() const { return links_.size(); }
+  Real link_radius() const { return link_radius_; }
+
+ private:
+  friend ComponentsResult connected_components(Backend&, const LinkGraph&, View<const std::int32_t>,
+                                               View<const std::int32_t>, View<Index>);
+  Index members_ = 0;
+  Real link_radius_ = 0;
+  Buffer<Index> slot_of_id_;  ///< member slot of each id, -1 for non-members
+  Buffer<Index> row_start_;   ///< members + 1 offsets into links_
+  Buffer<Index> links_;       ///< per member slot, the lower slots it links to
+  // Labelling's work space, by slot.
+  mutable Buffer<std::int32_t> slot_group_;
+  mutable Buffer<Index> parent_, index_of_, smallest_;
+};
+
+/// Labels as above (the smallest particle index of each component, -1 for non-members),
+/// linking members of equal group that `graph` links: particles of the same group now
+/// must have been members of one group when the graph was built (bodies split, never
+/// merge). A member the graph does not know (it joined later) is an error.
+ComponentsResult connected_components(Backend& backend, const LinkGraph& graph,
+                                      View<const std::int32_t> group, View<const std::int32_t> id,
+                                      View<Index> labels);
 
 }  // namespace solvo
