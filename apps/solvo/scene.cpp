@@ -196,18 +196,22 @@ void read_solids(const YAML::Node& root, const std::string& path, const fs::path
     }
     // Non-homogeneous sampling (Fig. 5): refine: {shape: {...}, spacing: H}.
     if (const YAML::Node refine = block["refine"]) {
-      const std::size_t before_refine = errors.items().size();
-      const Parameters rp = Parameters::bind(
-          "refine", geometry::refine_schema(),
-          YamlSource(refine, path, dotted + ".refine", overridden, {"shape"}), errors);
-      if (errors.items().size() == before_refine) spec.refine_spacing = rp.real("spacing");
-      if (!refine.IsMap() || !refine["shape"]) {
-        errors.error(where(path, refine), "refine needs a 'shape' and a 'spacing'");
+      if (!refine.IsMap()) {
+        errors.error(where(path, refine), "refine is a mapping {shape: {...}, spacing: H}");
       } else {
-        std::vector<std::string> notes;
-        spec.refine = read_shape(refine["shape"], dotted + ".refine.shape",
-                                 ShapeContext{path, dir.string(), &overridden}, errors, notes);
-        for (const auto& n : notes) spdlog::warn("{}", n);
+        const std::size_t before_refine = errors.items().size();
+        const Parameters rp = Parameters::bind(
+            "refine", geometry::refine_schema(),
+            YamlSource(refine, path, dotted + ".refine", overridden, {"shape"}), errors);
+        if (errors.items().size() == before_refine) spec.refine_spacing = rp.real("spacing");
+        if (!refine["shape"]) {
+          errors.error(where(path, refine), "refine needs a 'shape' and a 'spacing'");
+        } else {
+          std::vector<std::string> notes;
+          spec.refine = read_shape(refine["shape"], dotted + ".refine.shape",
+                                   ShapeContext{path, dir.string(), &overridden}, errors, notes);
+          for (const auto& n : notes) spdlog::warn("{}", n);
+        }
       }
     }
     // The sampler: a block {plugin: NAME, ...}; sph with its defaults when absent.

@@ -52,9 +52,10 @@ GridView NeighbourGrid::view() const {
                   reach_, cell_start_.data()};
 }
 
-void NeighbourGrid::build(ParticleSet& particles) {
+void NeighbourGrid::build(ParticleSet& particles, bool check_now) {
   if (&particles.backend() != backend_)
     throw Error("neighbour grid: the particle set lives on another backend");
+  check(particles);  // the last build's, if deferred
   const Index n = particles.size();
   cells_.resize(*backend_, n);
   order_.resize(*backend_, n);
@@ -66,7 +67,16 @@ void NeighbourGrid::build(ParticleSet& particles) {
   SOLVO_RUN_KERNEL(*backend_, sort_by_cell, View<const std::uint32_t>{cells_.data(), n}, cells + 1,
                    cell_start_.data(), order_.data());
   particles.reorder(order_.view());
-  const Index finite = cell_start_.at(Index(cells));
+  unchecked_ = true;
+  built_size_ = n;
+  if (check_now) check(particles);
+}
+
+void NeighbourGrid::check(const ParticleSet& particles) {
+  if (!unchecked_) return;
+  unchecked_ = false;
+  const Index n = built_size_;
+  const Index finite = cell_start_.at(Index(cell_count()));
   if (finite < n) {
     const Vec3 p = particles.download<Vec3>("position")[finite];
     const std::int32_t id = particles.download<std::int32_t>("id")[finite];

@@ -190,4 +190,8 @@ Index ParticleSet::remove(View<const std::int32_t> remove_flags) {
   return removed;
 }
 
+Index ParticleSet::first_non_finite(const std::string& name) const {
+  return SOLVO_RUN_KERNEL(*backend_, first_non_finite_vec3, View<const Vec3>(field<Vec3>(name)));
+}
+
 }  // namespace solvo

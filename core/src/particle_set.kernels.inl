@@ -1,5 +1,6 @@
 // Compiled once per backend by solvo_add_kernels(); see particle_set_kernels.hpp.
 #include "particle_set_kernels.hpp"
+#include "solvo/functional.hpp"
 
 SOLVO_KERNELS_BEGIN
 
@@ -60,6 +61,13 @@ void fill_value(Backend& b, View<std::int32_t> values, std::int32_t value) {
   std::int32_t* v = values.data;
   parallel_for(
       b, values.size, SOLVO_LAMBDA(Index i) { v[i] = value; });
+}
+
+Index first_non_finite_vec3(Backend& b, View<const Vec3> x) {
+  const Vec3* p = x.data;
+  const Index n = x.size;
+  return transform_reduce(
+      b, n, n, SOLVO_LAMBDA(Index i)->Index { return isfinite(p[i]) ? n : i; }, Min{});
 }
 
 SOLVO_KERNELS_END

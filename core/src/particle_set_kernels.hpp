@@ -19,3 +19,5 @@ SOLVO_DECLARE_KERNEL(void, fill_sequence,
                      (Backend & b, View<std::int32_t> values, std::int32_t first))
 /// values[i] = value.
 SOLVO_DECLARE_KERNEL(void, fill_value, (Backend & b, View<std::int32_t> values, std::int32_t value))
+/// The smallest i with a non-finite x[i], or x.size.
+SOLVO_DECLARE_KERNEL(Index, first_non_finite_vec3, (Backend & b, View<const Vec3> x))

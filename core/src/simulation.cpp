@@ -105,7 +105,9 @@ void Simulation::initialise() {
                                             requested_cells_per_radius_);
     stages_[int(Stage::neighbours)].insert(
         stages_[int(Stage::neighbours)].begin(),
-        Scheduled{"neighbour grid", [](Simulation& s) { s.grid_->build(s.particles_); }});
+        Scheduled{"neighbour grid", [](Simulation& s) {
+                    s.guard_grid([&] { s.grid_->build(s.particles_, false); });
+                  }});
     run_stage(Stage::neighbours);  // so that the initial output sees sorted, ready particles
   }
   initialised_ = true;
@@ -134,6 +136,32 @@ auto Simulation::profiled(const char* group, const std::string& who, F&& f) {
   return f();
 }
 
+void Simulation::check_finite() {
+  if (grid_) guard_grid([&] { grid_->check(particles_); });
+  for (const char* name : {"position", "velocity"}) {
+    if (!particles_.has_field(name)) continue;
+    const Index bad = particles_.first_non_finite(name);
+    if (bad >= particles_.size()) continue;
+    const Vec3 value = particles_.download<Vec3>(name)[std::size_t(bad)];
+    const std::int32_t id = particles_.download<std::int32_t>("id")[std::size_t(bad)];
+    std::ostringstream m;
+    m << "step " << step_ << ", t = " << time_ << " s: particle " << bad << " (id " << id
+      << ") has a non-finite " << name << " " << to_string(value);
+    throw DivergenceError(m.str());
+  }
+}
+
+template <class F>
+void Simulation::guard_grid(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    std::ostringstream m;
+    m << "step " << step_ << ", t = " << time_ << " s: " << e.what();
+    throw DivergenceError(m.str());
+  }
+}
+
 void Simulation::run_stage(Stage stage) {
   const auto start = std::chrono::steady_clock::now();
   for (auto& s : stages_[int(stage)]) profiled(to_string(stage), s.who, [&] { s.work(*this); });
@@ -142,6 +170,7 @@ void Simulation::run_stage(Stage stage) {
 }
 
 void Simulation::write_output() {
+  check_finite();  // no output with a NaN
   run_stage(Stage::output);
   ++outputs_written_;
   last_output_time_ = time_;

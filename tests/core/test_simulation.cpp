@@ -1,5 +1,7 @@
 // The simulation loop: stage order, time-step limits, output times, collapse detection.
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <limits>
 
 #include "backend_fixture.hpp"
 #include "solvo/simulation.hpp"
@@ -66,4 +68,62 @@ TEST_CASE("impossible time settings are rejected by name", "[simulation]") {
   t = TimeSettings{};
   t.dt_min = 1;
   REQUIRE_THROWS_WITH(Simulation(test::backend(), t), Catch::Contains("'dt_min'"));
+}
+
+namespace {
+/// Two particles in a box with neighbour search; at step `poison_at` its integrate work
+/// makes particle 1's position NaN.
+struct Poisoner final : Plugin {
+  std::int64_t poison_at;
+  std::vector<double>* outputs;
+  Poisoner(std::int64_t at, std::vector<double>* o) : poison_at(at), outputs(o) {}
+  void setup(Simulation& sim) override {
+    sim.particles().append(2);
+    sim.particles().upload("position", std::vector<Vec3>{{0.1f, 0.1f, 0.1f}, {0.2f, 0.2f, 0.2f}});
+    sim.set_domain({0, 0, 0}, {1, 1, 1}, "poisoner");
+    sim.request_neighbours(Real(0.1));
+    sim.schedule(Stage::integrate, "poison", [this](Simulation& s) {
+      if (s.step() != poison_at) return;
+      auto x = s.particles().download<Vec3>("position");
+      x[1].y = std::numeric_limits<Real>::quiet_NaN();
+      s.particles().upload("position", x);
+    });
+    sim.schedule(Stage::output, "probe", [this](Simulation& s) { outputs->push_back(s.time()); });
+  }
+};
+}  // namespace
+
+TEST_CASE("a non-finite position stops the run before the next output", "[simulation]") {
+  // Every output is preceded by a finiteness check of positions and velocities; between
+  // outputs the grid reads its count of non-finite positions back one build late (no wait
+  // per step), the bad particle sorted past every cell meanwhile.
+  for (bool every_step : {true, false}) {
+    INFO("output every step: " << every_step);
+    TimeSettings t;
+    t.end_time = 1;
+    t.dt_max = 0.01;
+    t.output_interval = every_step ? 0.01 : 0.5;
+    Simulation sim(test::backend(), t);
+    std::vector<double> outputs;
+    sim.add_plugin("poisoner", std::make_unique<Poisoner>(3, &outputs));
+    sim.set_profiling(true);
+    bool stopped = false;
+    try {
+      for (int k = 0; k < 10; ++k) sim.advance();
+    } catch (const DivergenceError& e) {
+      stopped = true;
+      CHECK_THAT(e.what(), Catch::Contains("non-finite position") && Catch::Contains("(id 1)"));
+    }
+    REQUIRE(stopped);
+    // Poisoned in the fourth step: with an output after it, stopped there (outputs at 0 and
+    // after steps 1-3); otherwise at the grid build two steps on (only the initial output).
+    CHECK(sim.step() == (every_step ? 4 : 5));
+    CHECK(outputs.size() == (every_step ? 4u : 1u));
+    // --profile's table: each work, "stage/who", once per step it ran.
+    const auto& p = sim.profile();
+    const auto grid = std::find_if(p.begin(), p.end(),
+                                   [](auto& w) { return w.what == "neighbours/neighbour grid"; });
+    REQUIRE(grid != p.end());
+    CHECK(grid->calls >= 4);
+  }
 }

@@ -56,6 +56,9 @@ scene_error(solid_bad_sampler solid_bad_sampler.yaml
   "solid_bad_sampler.yaml:5:28: sampler 'sph': value -4 of 'iterations' is out of range")
 scene_error(solid_overlap solid_overlap.yaml "solid 'second' \\(.*solid_overlap.yaml:7:5\\): overlaps solid 'first'")
 scene_error(solid_no_spacing solid_no_spacing.yaml "solid 'ball' .*: give 'spacing' or 'count'")
+# One error for one mistake: refine given as a number, not a block.
+scene_error(solid_refine_scalar solid_refine_scalar.yaml
+  "solid_refine_scalar.yaml:6:13: refine is a mapping")
 scene_error(solid_mesh_missing solid_mesh_missing.yaml
   "solid_mesh_missing.yaml:4:25: shape 'mesh': 'file': no such file .*no_such_bunny.off")
 scene_error(dissolution_two_energies dissolution_two_energies.yaml

@@ -89,7 +89,13 @@ class NeighbourGrid {
                 int cells_per_radius = 1);
 
   /// Sorts the particle set by cell (reordering every column) and builds the cell table.
-  void build(ParticleSet& particles);
+  /// Throws when a position is not finite (such particles sort past every cell, so that
+  /// neighbour loops never meet them). That check reads a count back from the device:
+  /// with `check_now` false it waits for the next build() or check(), where the device has
+  /// usually finished anyway (the simulation loop defers it so, saving a wait per step).
+  void build(ParticleSet& particles, bool check_now = true);
+  /// Throws for a non-finite position the last build found, if not checked yet.
+  void check(const ParticleSet& particles);
 
   /// Valid after build() until the particle set changes.
   GridView view() const;
@@ -110,6 +116,8 @@ class NeighbourGrid {
   Buffer<Index> cell_start_;
   Buffer<std::uint32_t> cells_;
   Buffer<Index> order_;
+  bool unchecked_ = false;  ///< the last build's finiteness not read back yet
+  Index built_size_ = 0;
 };
 
 }  // namespace solvo

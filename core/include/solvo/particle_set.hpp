@@ -80,6 +80,9 @@ class ParticleSet {
                              values.data(), values.size() * sizeof(T));
   }
 
+  /// The first particle whose Vec3 column `name` is not finite, or size() when none is.
+  Index first_non_finite(const std::string& name) const;
+
   /// The id the next appended particle gets.
   std::int32_t next_id() const { return next_id_; }
 

@@ -144,7 +144,11 @@ class Simulation {
     std::function<double(const Simulation&)> limit;
   };
   void run_stage(Stage stage);
-  double evaluate_limit(std::size_t index);
+  /// Before an output: a non-finite position or velocity is a divergence.
+  void check_finite();
+  /// Runs f (a grid build or check); its error (a non-finite position) is a divergence.
+  template <class F>
+  void guard_grid(F&& f);
   /// Runs f; when profiling, synchronised and charged to "<group>/<who>".
   template <class F>
   auto profiled(const char* group, const std::string& who, F&& f);
