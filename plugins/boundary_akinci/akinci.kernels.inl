@@ -12,8 +12,9 @@ struct Psi {
   Real rest_density;
   Kernel W;
   std::int32_t target;
+  const Index* changed;  ///< skip unless *changed (null: always)
   SOLVO_HD void operator()(Index b) const {
-    if (v.phase[b] != target) return;
+    if (v.phase[b] != target || (changed && *changed == 0)) return;
     Real sum = 0;
     const akinci::BoundaryViews bv = v;
     const Kernel w = W;
@@ -52,11 +53,15 @@ struct Reaction {
 }  // namespace
 
 void akinci_psi(Backend& b, GridView grid, akinci::BoundaryViews v, Real rest_density, Real h,
-                akinci::KernelKind kernel, std::int32_t target) {
+                akinci::KernelKind kernel, std::int32_t target, Index* changed) {
   if (kernel == akinci::KernelKind::muller)
-    parallel_for(b, v.n, Psi<sph::Poly6>{grid, v, rest_density, sph::Poly6(h), target});
+    parallel_for(b, v.n, Psi<sph::Poly6>{grid, v, rest_density, sph::Poly6(h), target, changed});
   else
-    parallel_for(b, v.n, Psi<sph::CubicSpline>{grid, v, rest_density, sph::CubicSpline(h), target});
+    parallel_for(
+        b, v.n, Psi<sph::CubicSpline>{grid, v, rest_density, sph::CubicSpline(h), target, changed});
+  if (changed)  // on the device: no wait for the host
+    parallel_for(
+        b, 1, SOLVO_LAMBDA(Index) { *changed = 0; });
 }
 
 void akinci_reaction(Backend& b, GridView grid, akinci::BoundaryViews v, Real h,

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "akinci_kernels.hpp"
+#include "solvo/buffer.hpp"
 #include "solvo/geometry/solids.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/registry.hpp"
@@ -104,15 +105,18 @@ class Akinci2012 final : public Plugin {
     sim.schedule(Stage::neighbours, "akinci2012", [this](Simulation& s) {
       if (psi_ready_) return;
       SOLVO_RUN_KERNEL(s.backend(), akinci_psi, s.grid().view(), views(s), settings_.rest_density,
-                       settings_.support_radius, settings_.kernel, phase::boundary);
+                       settings_.support_radius, settings_.kernel, phase::boundary, nullptr);
       psi_ready_ = true;
     });
     // Solids are boundaries too, each body with its own Psi (eq. 4 over its own particles),
-    // recomputed every step: dissolution removes particles and thins the neighbourhoods.
+    // recomputed when dissolution or a split changed them (geometry::SolidsChanged).
+    solids_changed_.upload(sim.backend(), std::vector<Index>{1});
+    sim.share(geometry::SolidsChanged{solids_changed_.data()});
     sim.schedule(Stage::neighbours, "akinci2012 solids", [this](Simulation& s) {
       if (!s.shared<geometry::SolidSet>()) return;
       SOLVO_RUN_KERNEL(s.backend(), akinci_psi, s.grid().view(), views(s), settings_.rest_density,
-                       settings_.support_radius, settings_.kernel, phase::solid);
+                       settings_.support_radius, settings_.kernel, phase::solid,
+                       solids_changed_.data());
     });
     // Akinci's wall pressure is the fluid particle's own, clamped at zero: a thin splash
     // (under-dense, no pressure) meets no resistance and would pass the walls. The
@@ -201,6 +205,7 @@ class Akinci2012 final : public Plugin {
   bool lattice_volume_;
   sph::Settings settings_{};
   bool psi_ready_ = false;
+  Buffer<Index> solids_changed_;  ///< geometry::SolidsChanged
 };
 
 }  // namespace solvo::akinci

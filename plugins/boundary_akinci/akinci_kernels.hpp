@@ -24,9 +24,10 @@ using KernelKind = sph::Kernel;
 
 /// Psi_b = rho0 V_b, V_b = 1 / sum_k W(x_b - x_k) over neighbours k of the same phase and
 /// body (Akinci 2012, eq. 4 and 5), for every particle of phase `target` (walls or solids).
+/// With `changed` (device memory), only when *changed is non-zero, which it then clears.
 SOLVO_DECLARE_KERNEL(void, akinci_psi,
                      (Backend & b, GridView grid, akinci::BoundaryViews v, Real rest_density,
-                      Real h, akinci::KernelKind kernel, std::int32_t target))
+                      Real h, akinci::KernelKind kernel, std::int32_t target, Index* changed))
 /// The force each boundary particle receives from the fluid's pressure: the opposite of
 /// eq. 10's contribution to each fluid neighbour, F_b = sum_f m_f Psi_b p_f (1 / rho_f^2 +
 /// mirror) grad W_fb, mirror = 1 / rho0^2 when the fluid mirrors its pressure onto walls,

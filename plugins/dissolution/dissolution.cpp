@@ -142,7 +142,9 @@ class Dissolution final : public Plugin {
       }
     }
     SOLVO_RUN_KERNEL(sim.backend(), dissolution_excite, sim.grid().view(), v, settings_, motion);
-    SOLVO_RUN_KERNEL(sim.backend(), dissolution_detach, v, settings_, sim.time());
+    const auto* changed = sim.shared<geometry::SolidsChanged>();
+    SOLVO_RUN_KERNEL(sim.backend(), dissolution_detach, v, settings_, sim.time(),
+                     changed ? changed->flag : nullptr);
   }
 
   double activation_, specific_;

@@ -1,5 +1,6 @@
 // Compiled once per backend by solvo_add_kernels(); see dissolution_kernels.hpp.
 #include "dissolution_kernels.hpp"
+#include "solvo/atomic.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/sph/kernels.hpp"
 
@@ -42,7 +43,8 @@ void dissolution_excite(Backend& b, GridView grid, dissolution::Views v, dissolu
       });
 }
 
-void dissolution_detach(Backend& b, dissolution::Views v, dissolution::Settings s, double time) {
+void dissolution_detach(Backend& b, dissolution::Views v, dissolution::Settings s, double time,
+                        Index* solids_changed) {
   parallel_for(
       b, v.n, SOLVO_LAMBDA(Index i) {
         if (v.phase[i] != phase::solid || !(v.excitation[i] > v.activation[i]) ||
@@ -52,6 +54,7 @@ void dissolution_detach(Backend& b, dissolution::Views v, dissolution::Settings 
         v.body[i] = -1;
         v.mass[i] = v.solid_mass[i];  // mass is conserved; rho_s / rho0 sets the volume change
         v.dissolved_at[i] = Real(time);
+        if (solids_changed) atomic_cas(solids_changed, 0, 1);
       });
 }
 

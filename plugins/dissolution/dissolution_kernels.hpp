@@ -45,6 +45,8 @@ struct BodyMotion {
 SOLVO_DECLARE_KERNEL(void, dissolution_excite,
                      (Backend & b, GridView grid, dissolution::Views v, dissolution::Settings s,
                       dissolution::BodyMotion motion))
-/// Exposed solid particles past E0 become fluid: phase, body -1, mass m_s, dissolved_at.
+/// Exposed solid particles past E0 become fluid: phase, body -1, mass m_s, dissolved_at;
+/// each sets *solids_changed = 1 when given (geometry::SolidsChanged).
 SOLVO_DECLARE_KERNEL(void, dissolution_detach,
-                     (Backend & b, dissolution::Views v, dissolution::Settings s, double time))
+                     (Backend & b, dissolution::Views v, dissolution::Settings s, double time,
+                      Index* solids_changed))

@@ -254,6 +254,8 @@ class RigidBodies final : public Plugin {
       if (phase[i] == phase::solid && body[i] >= 0)
         if (auto it = new_id.find(label[i]); it != new_id.end()) body[i] = it->second;
     ps.upload("body", body);
+    if (const auto* changed = sim.shared<geometry::SolidsChanged>())  // new bodies: new Psi
+      sim.backend().copy_from_host(changed->flag, std::vector<Index>{1}.data(), sizeof(Index));
     std::vector<Vector3d> old_centre;
     for (const auto& b : bodies_) old_centre.push_back(b.centre);
     update_mass_properties(ps, c, true);

@@ -6,4 +6,6 @@ target_include_directories(test_dissolution PRIVATE ${CMAKE_SOURCE_DIR}/plugins/
 if(TARGET rigid_bodies)
   solvo_add_backend_test(test_rigid_bodies SOURCES test_rigid_bodies.cpp
     LIBS solvo_plugins solvo_geometry)
+  solvo_add_backend_test(test_solid_boundaries SOURCES test_solid_boundaries.cpp
+    LIBS solvo_plugins solvo_geometry)
 endif()

@@ -102,7 +102,9 @@ TEST_CASE("past E0 a solid particle becomes fluid with its own mass") {
     for (std::size_t i = 0; i < ids.size(); ++i)
       if (ids[i] == 0) CHECK(phi[i] == Approx(0.1 / 1000 * poly6(0, 1)).epsilon(1e-5));
   }
-  SOLVO_RUN_KERNEL(b, dissolution_detach, s.views(), settings, 0.25);
+  Buffer<Index> changed(b, std::vector<Index>{0});
+  SOLVO_RUN_KERNEL(b, dissolution_detach, s.views(), settings, 0.25, changed.data());
+  CHECK(changed.at(0) == 1);  // the boundary plugin recomputes the solids' Psi
   const auto phase = s.ps.download<std::int32_t>("phase");
   const auto body = s.ps.download<std::int32_t>("body");
   const auto mass = s.ps.download<Real>("mass");
@@ -135,7 +137,9 @@ TEST_CASE("a solid particle against a wall stays solid past E0 (no room for flui
   const dissolution::Settings settings{1, Real(1e-5), true, 1000, Real(0.75)};
   SOLVO_RUN_KERNEL(b, dissolution_excite, grid.view(), s.views(), settings,
                    dissolution::BodyMotion{nullptr, nullptr, 0});
-  SOLVO_RUN_KERNEL(b, dissolution_detach, s.views(), settings, 0.25);
+  Buffer<Index> changed(b, std::vector<Index>{0});
+  SOLVO_RUN_KERNEL(b, dissolution_detach, s.views(), settings, 0.25, changed.data());
+  CHECK(changed.at(0) == 0);  // nothing detached: the solids' Psi stays
   const auto phase = s.ps.download<std::int32_t>("phase");
   const auto id = s.ps.download<std::int32_t>("id");
   const auto e = s.ps.download<Real>("excitation");

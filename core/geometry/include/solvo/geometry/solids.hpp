@@ -66,6 +66,15 @@ struct ContainerBox {
 /// every solid particle each step (`boundary_force`), not only at output times.
 struct ReactionForcesWanted {};
 
+/// A flag in device memory, published by the boundary plugin: a plugin that changes which
+/// particles are solid or which body they belong to (dissolution, region growing) sets
+/// *flag = 1, on the device or from the host; the boundary plugin then recomputes the solids'
+/// volumes Psi in its next neighbours stage and clears it. Bodies are rigid, so nothing else
+/// changes a solid particle's Psi, and unchanged solids cost no neighbour pass.
+struct SolidsChanged {
+  Index* flag = nullptr;
+};
+
 /// Rigid motion of the bodies, published by a rigid-body plugin for those that need a
 /// body's spin (the v_w term of Eq. 2): omega and centre of mass, by body id.
 struct BodyMotionSet {
