@@ -11,7 +11,7 @@ rm -rf .device && mkdir -p .device/bin .device/lib .device/include/catch2 .devic
 bins=("$build/tests/core/test_core_backend" "$build/tests/plugins/test_gravity_box"
       "$build/tests/plugins/test_wcsph" "$build/tests/geometry/test_sph_sampler"
       "$build/tests/geometry/test_samplers" "$build/tests/plugins/test_dissolution"
-      "$build/tests/plugins/test_rigid_bodies"
+      "$build/tests/plugins/test_rigid_bodies" "$build/tests/plugins/test_solid_boundaries"
       "$build/bench/bench_neighbours" "$build/bench/bench_components" "$build/apps/solvo/solvo")
 for b in "${bins[@]}"; do cp "$b" .device/bin/; done
 for b in "${bins[@]}"; do

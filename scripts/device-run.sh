@@ -72,6 +72,7 @@ export SOLVO_BUNNY="$PWD/.device/meshes/bunny00.off" SOLVO_CACHE_DIR="$PWD/devic
 tests=(test_core_backend test_gravity_box test_wcsph test_sph_sampler)
 [ -x "$bin/test_dissolution" ] && tests+=(test_dissolution)
 [ -x "$bin/test_rigid_bodies" ] && tests+=(test_rigid_bodies)
+[ -x "$bin/test_solid_boundaries" ] && tests+=(test_solid_boundaries)
 [ -x "$bin/test_samplers" ] && tests+=(test_samplers)
 for t in "${tests[@]}"; do
   for backend in cuda openmp; do
