@@ -1,6 +1,8 @@
 // The particle set: typed columns, errors, append / remove / reorder keep columns aligned.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <numeric>
+#include <random>
 
 #include "backend_fixture.hpp"
 #include "solvo/buffer.hpp"
@@ -112,4 +114,58 @@ TEST_CASE("reorder permutes every column", "[particles]") {
   for (Index i = 0; i < n; ++i) REQUIRE(id[i] == n - 1 - i);
   Buffer<Index> short_order(test::backend(), std::vector<Index>(3));
   REQUIRE_THROWS_WITH(ps.reorder(short_order.view()), Catch::Contains("needs 4097 indices"));
+}
+
+TEST_CASE("reorder moves every column of every type with its particle", "[particles]") {
+  // More columns than one batched gather holds (16 on CUDA), of all four element sizes,
+  // each value tied to the particle's id; a random permutation must keep them together.
+  ParticleSet ps(test::backend());
+  const Index n = 3001;
+  ps.append(n);
+  const auto id0 = ps.download<std::int32_t>("id");
+  for (int c = 0; c < 6; ++c) {
+    const std::string k = std::to_string(c);
+    ps.add_field<Real>("r" + k, "1", false);
+    ps.add_field<Vec3>("v" + k, "1", false);
+    ps.add_field<std::int32_t>("i" + k, "1", false);
+    ps.add_field<double>("d" + k, "1", false);
+    std::vector<Real> r(n);
+    std::vector<Vec3> v(n);
+    std::vector<std::int32_t> in(n);
+    std::vector<double> d(n);
+    for (Index i = 0; i < n; ++i) {
+      const int q = id0[std::size_t(i)];
+      r[std::size_t(i)] = Real(q + c);
+      v[std::size_t(i)] = {Real(q), Real(-q), Real(c)};
+      in[std::size_t(i)] = 7 * q + c;
+      d[std::size_t(i)] = 0.5 * q + 1e-9 * c;
+    }
+    ps.upload("r" + k, r);
+    ps.upload("v" + k, v);
+    ps.upload("i" + k, in);
+    ps.upload("d" + k, d);
+  }
+  std::vector<Index> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), std::mt19937(3));
+  Buffer<Index> o(test::backend(), order);
+  ps.reorder(o.view());
+  ps.reorder(o.view());  // twice: the spares swapped in must be whole columns too
+  const auto id = ps.download<std::int32_t>("id");
+  for (Index i = 0; i < n; ++i)
+    REQUIRE(id[std::size_t(i)] == id0[std::size_t(order[std::size_t(order[std::size_t(i)])])]);
+  for (int c = 0; c < 6; ++c) {
+    const std::string k = std::to_string(c);
+    const auto r = ps.download<Real>("r" + k);
+    const auto v = ps.download<Vec3>("v" + k);
+    const auto in = ps.download<std::int32_t>("i" + k);
+    const auto d = ps.download<double>("d" + k);
+    for (Index i = 0; i < n; ++i) {
+      const int q = id[std::size_t(i)];
+      const std::size_t j = std::size_t(i);
+      if (r[j] != Real(q + c) || v[j].x != Real(q) || v[j].y != Real(-q) || v[j].z != Real(c) ||
+          in[j] != 7 * q + c || d[j] != 0.5 * q + 1e-9 * c)
+        FAIL("column set " << c << " wrong at particle " << i << " (id " << q << ")");
+    }
+  }
 }
