@@ -11,6 +11,7 @@ namespace solvo {
 struct ParticleSet::Column {
   FieldInfo info;
   RawBuffer storage;
+  RawBuffer spare;  ///< where reorder gathers to, then swapped in
 };
 
 struct ParticleSet::Spare {
@@ -152,16 +153,44 @@ Index ParticleSet::append(std::int64_t count) {
 }
 
 void ParticleSet::gather_all(View<const Index> order, Index count) {
+  const View<const Index> o{order.data, count};
+  if (backend_->kind() != BackendKind::cuda) {
+    // A column at a time into a spare of its element size, swapped in: the next column
+    // of that size gathers into the storage just read, still in cache.
+    for (auto& c : columns_) {
+      const std::size_t elem = element_size(c->info.type);
+      auto& spare = spares_[elem];
+      if (!spare) spare = std::make_unique<Spare>();
+      spare->storage.ensure(*backend_, std::size_t(capacity_) * elem);
+      SOLVO_RUN_KERNEL(*backend_, gather_words,
+                       static_cast<const std::uint32_t*>(c->storage.data()),
+                       static_cast<std::uint32_t*>(spare->storage.data()), o, int(elem / 4));
+      c->storage.swap(spare->storage);
+    }
+    return;
+  }
+  // On a GPU a launch costs about as much as gathering a column of 100k particles, and a
+  // grid build reorders every column every step: all columns in as few launches as
+  // ColumnGather holds (fewer where columns x particles would overflow an Index), each into
+  // a spare of its own, then swapped in.
+  const int per_launch = int(std::min<std::int64_t>(
+      ColumnGather::capacity,
+      std::max<std::int64_t>(1, std::int64_t(0x7fffffff) / std::max<Index>(count, 1))));
+  ColumnGather g;
+  const auto flush = [&] {
+    if (g.count > 0) SOLVO_RUN_KERNEL(*backend_, gather_columns, g, o);
+    g.count = 0;
+  };
   for (auto& c : columns_) {
     const std::size_t elem = element_size(c->info.type);
-    auto& spare = spares_[elem];
-    if (!spare) spare = std::make_unique<Spare>();
-    spare->storage.ensure(*backend_, std::size_t(capacity_) * elem);
-    SOLVO_RUN_KERNEL(*backend_, gather_words, static_cast<const std::uint32_t*>(c->storage.data()),
-                     static_cast<std::uint32_t*>(spare->storage.data()),
-                     View<const Index>{order.data, count}, int(elem / 4));
-    c->storage.swap(spare->storage);
+    c->spare.ensure(*backend_, std::size_t(capacity_) * elem);
+    g.src[g.count] = static_cast<const std::uint32_t*>(c->storage.data());
+    g.dst[g.count] = static_cast<std::uint32_t*>(c->spare.data());
+    g.words[g.count] = int(elem / 4);
+    if (++g.count == per_launch) flush();
   }
+  flush();
+  for (auto& c : columns_) c->storage.swap(c->spare);
 }
 
 void ParticleSet::reorder(View<const Index> order) {

@@ -16,6 +16,10 @@ struct GatherWords {
     for (int k = 0; k < Words; ++k) d[k] = s[k];
   }
 };
+template <int Words>
+SOLVO_HD SOLVO_INLINE void copy_words(const std::uint32_t* s, std::uint32_t* d) {
+  for (int k = 0; k < Words; ++k) d[k] = s[k];
+}
 }  // namespace
 
 void gather_words(Backend& b, const std::uint32_t* src, std::uint32_t* dst, View<const Index> order,
@@ -32,6 +36,34 @@ void gather_words(Backend& b, const std::uint32_t* src, std::uint32_t* dst, View
     default:
       throw Error("gather_words: unsupported element size of " + std::to_string(words) + " words");
   }
+}
+
+void gather_columns(Backend& b, ColumnGather g, View<const Index> order) {
+  const Index* o = order.data;
+  const Index n = order.size;
+  // One element of one column per index, column by column (coalesced on a GPU).
+  parallel_for(
+      b, g.count * n, SOLVO_LAMBDA(Index k) {
+        const int c = int(k / n);
+        const Index i = k - Index(c) * n;
+        const int w = g.words[c];
+        const std::uint32_t* s = g.src[c] + std::size_t(o[i]) * std::size_t(w);
+        std::uint32_t* d = g.dst[c] + std::size_t(i) * std::size_t(w);
+        switch (w) {
+          case 1:
+            copy_words<1>(s, d);
+            break;
+          case 2:
+            copy_words<2>(s, d);
+            break;
+          case 3:
+            copy_words<3>(s, d);
+            break;
+          default:
+            copy_words<6>(s, d);
+            break;
+        }
+      });
 }
 
 Index compaction_order(Backend& b, View<const std::int32_t> remove_flags, Index* order,
