@@ -137,7 +137,8 @@ auto Simulation::profiled(const char* group, const std::string& who, F&& f) {
 }
 
 void Simulation::check_finite() {
-  if (grid_) guard_grid([&] { grid_->check(particles_); });
+  // Positions and velocities as they are now: this covers the grid's deferred check of the
+  // positions at its last build too.
   for (const char* name : {"position", "velocity"}) {
     if (!particles_.has_field(name)) continue;
     const Index bad = particles_.first_non_finite(name);
