@@ -6,20 +6,18 @@ SOLVO_KERNELS_BEGIN
 
 namespace {
 template <int Words>
+SOLVO_HD SOLVO_INLINE void copy_words(const std::uint32_t* s, std::uint32_t* d) {
+  for (int k = 0; k < Words; ++k) d[k] = s[k];
+}
+template <int Words>
 struct GatherWords {
   const std::uint32_t* src;
   std::uint32_t* dst;
   const Index* order;
   SOLVO_HD void operator()(Index i) const {
-    const std::uint32_t* s = src + std::size_t(order[i]) * Words;
-    std::uint32_t* d = dst + std::size_t(i) * Words;
-    for (int k = 0; k < Words; ++k) d[k] = s[k];
+    copy_words<Words>(src + std::size_t(order[i]) * Words, dst + std::size_t(i) * Words);
   }
 };
-template <int Words>
-SOLVO_HD SOLVO_INLINE void copy_words(const std::uint32_t* s, std::uint32_t* d) {
-  for (int k = 0; k < Words; ++k) d[k] = s[k];
-}
 }  // namespace
 
 void gather_words(Backend& b, const std::uint32_t* src, std::uint32_t* dst, View<const Index> order,
