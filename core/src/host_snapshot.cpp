@@ -12,17 +12,15 @@ const HostColumn& HostSnapshot::column(const std::string& name) const {
 
 HostSnapshot snapshot_exported(const ParticleSet& particles, const std::vector<std::string>& only,
                                const std::string& what) {
-  for (const std::string& name : only) {
-    bool found = false;
-    std::string names;
-    for (const FieldInfo& info : particles.fields()) {
-      if (!info.exported) continue;
-      found = found || info.name == name;
-      names += (names.empty() ? "" : ", ") + info.name;
-    }
-    if (!found)
+  std::vector<std::string> exported;
+  for (const FieldInfo& info : particles.fields())
+    if (info.exported) exported.push_back(info.name);
+  for (const std::string& name : only)
+    if (std::find(exported.begin(), exported.end(), name) == exported.end()) {
+      std::string names;
+      for (const std::string& e : exported) names += (names.empty() ? "" : ", ") + e;
       throw Error(what + ": no exported column '" + name + "' (there are: " + names + ")");
-  }
+    }
   HostSnapshot s;
   s.size = particles.size();
   for (const FieldInfo& info : particles.fields()) {
