@@ -19,8 +19,7 @@
 // | direction         | choice | unit    |      | Eq. 3 with the unit direction or as printed |
 // | spin              | bool   | true    |      | include v_w = omega x r (Eq. 2)        |
 // | exposure          | real   | 0.9     | 1    | detach only where phi_s <= this (surface) |
-// | log               | string | dissolution | | NAME.csv: remaining solid per output (empty: none)
-// |
+// | log               | string | dissolution | | NAME.csv: solid left per output; empty: none |
 //
 // Only exposed particles detach: phi_s = sum over the solids and walls around of V_b W_sb
 // (V_b = Psi_b / rho0 from the Akinci volumes) is about 1 inside a solid; the outermost
