@@ -31,7 +31,7 @@ struct Reaction {
   GridView grid;
   akinci::BoundaryViews v;
   Gradient G;
-  Real mirror;  ///< 1 / rho0^2 when the fluid mirrors its pressure onto walls (p_b = p_i), else 0
+  sph::WallPressureModel wall;  ///< the fluid's p_b
   bool solids_only;
   SOLVO_HD void operator()(Index b) const {
     if (v.phase[b] != phase::solid && (solids_only || v.phase[b] != phase::boundary)) return;
@@ -44,8 +44,8 @@ struct Reaction {
       const Real rho = bv.density[i];
       // grad_i W(x_i - x_b) = -grad W(x_b - x_i).
       const Vec3 grad_i = -g.grad(xbi, sqrt(r2));
-      const Real m = mirror;
-      f += (bv.mass[i] * bv.mass[b] * bv.pressure[i] * (Real(1) / (rho * rho) + m)) * grad_i;
+      const Real p = bv.pressure[i];
+      f += (bv.mass[i] * bv.mass[b] * (p / (rho * rho) + wall.term(p, rho, -xbi))) * grad_i;
     });
     bv.force[b] = f;
   }
@@ -65,13 +65,13 @@ void akinci_psi(Backend& b, GridView grid, akinci::BoundaryViews v, Real rest_de
 }
 
 void akinci_reaction(Backend& b, GridView grid, akinci::BoundaryViews v, Real h,
-                     akinci::KernelKind kernel, Real mirror, bool solids_only) {
+                     akinci::KernelKind kernel, sph::WallPressureModel wall, bool solids_only) {
   if (kernel == akinci::KernelKind::muller)
     parallel_for(b, v.n,
-                 Reaction<sph::SpikyGradient>{grid, v, sph::SpikyGradient(h), mirror, solids_only});
+                 Reaction<sph::SpikyGradient>{grid, v, sph::SpikyGradient(h), wall, solids_only});
   else
     parallel_for(b, v.n,
-                 Reaction<sph::CubicSpline>{grid, v, sph::CubicSpline(h), mirror, solids_only});
+                 Reaction<sph::CubicSpline>{grid, v, sph::CubicSpline(h), wall, solids_only});
 }
 
 void akinci_contain(Backend& b, View<Vec3> x, View<Vec3> v, View<const std::int32_t> phase, Vec3 lo,

@@ -174,12 +174,11 @@ class Akinci2012 final : public Plugin {
 
   /// boundary_force on walls and solids, or on solids only (each step, for moving bodies:
   /// the walls' are read only at output times). The reaction is the opposite of the fluid's
-  /// wall force, mirrored term included.
+  /// wall force, with the same wall pressure.
   void reaction(Simulation& s, bool solids_only) const {
-    const Real rho0 = settings_.rest_density;
-    const Real mirror = settings_.mirror_pressure ? Real(1) / (rho0 * rho0) : Real(0);
     SOLVO_RUN_KERNEL(s.backend(), akinci_reaction, s.grid().view(), views(s),
-                     settings_.support_radius, settings_.kernel, mirror, solids_only);
+                     settings_.support_radius, settings_.kernel, settings_.wall_pressure,
+                     solids_only);
   }
 
   BoundaryViews views(Simulation& s) const {

@@ -29,12 +29,12 @@ SOLVO_DECLARE_KERNEL(void, akinci_psi,
                      (Backend & b, GridView grid, akinci::BoundaryViews v, Real rest_density,
                       Real h, akinci::KernelKind kernel, std::int32_t target, Index* changed))
 /// The force each boundary particle receives from the fluid's pressure: the opposite of
-/// eq. 10's contribution to each fluid neighbour, F_b = sum_f m_f Psi_b p_f (1 / rho_f^2 +
-/// mirror) grad W_fb, mirror = 1 / rho0^2 when the fluid mirrors its pressure onto walls,
-/// else 0. For wall and solid particles, or solid particles only (`solids_only`).
+/// eq. 10's contribution to each fluid neighbour, F_b = sum_f m_f Psi_b (p_f / rho_f^2 +
+/// p_b / rho0^2) grad W_fb, p_b from the fluid's wall pressure model (sph::WallPressureModel).
+/// For wall and solid particles, or solid particles only (`solids_only`).
 SOLVO_DECLARE_KERNEL(void, akinci_reaction,
                      (Backend & b, GridView grid, akinci::BoundaryViews v, Real h,
-                      akinci::KernelKind kernel, Real mirror, bool solids_only))
+                      akinci::KernelKind kernel, sph::WallPressureModel wall, bool solids_only))
 
 /// Keeps fluid particles inside [lo, hi] (the top face too unless open_top): a particle past a
 /// face is put back on it and its outward velocity removed (Müller et al. 2003, sec. 5.1).

@@ -45,9 +45,10 @@ class Wcsph final : public Plugin {
     s.vec3("gravity", std::array<double, 3>{0, -9.81, 0}, "m/s^2", "gravitational acceleration");
     s.real("cfl", 0.4, "1", "Courant number: dt <= cfl d / (c + |v|max), d the spacing")
         .range(0.01, 1);
-    s.boolean("mirror_pressure", false,
-              "walls push with the fluid particle's pressure mirrored onto them (p_b = p_i), "
-              "twice Akinci 2012 eq. 10 as printed; stable with cubic_spline only");
+    s.choice("wall_pressure", {"akinci2012", "mirrored", "hydrostatic"}, "akinci2012",
+             "pressure p_b of boundary neighbours in the pressure term: akinci2012: none "
+             "(eq. 10 as printed, p_i / rho_i^2 alone); mirrored: p_b = p_i; hydrostatic: "
+             "p_b = p_i + rho_i g . (x_b - x_i) (Adami et al. 2012)");
     s.boolean("hydrostatic_start", false,
               "start at hydrostatic density (masses from the Tait law at each depth) instead of "
               "rest density, so that a column at rest does not drop and ring");
@@ -77,7 +78,12 @@ class Wcsph final : public Plugin {
     params_.alpha = Real(p.real("alpha"));
     params_.nu = Real(p.real("viscosity"));
     params_.gravity = p.vec3("gravity");
-    params_.mirror_pressure = p.boolean("mirror_pressure");
+    const std::string wall = p.string("wall_pressure");
+    params_.wall_pressure.mode = wall == "mirrored"      ? sph::WallPressure::mirrored
+                                 : wall == "hydrostatic" ? sph::WallPressure::hydrostatic
+                                                         : sph::WallPressure::akinci2012;
+    params_.wall_pressure.rest_density = params_.rest_density;
+    params_.wall_pressure.gravity = params_.gravity;
     params_.kernel = p.string("kernel") == "muller" ? KernelKind::muller : KernelKind::cubic_spline;
     params_.viscosity = p.string("viscosity_model") == "laminar" ? ViscosityKind::laminar
                                                                  : ViscosityKind::artificial;
@@ -146,7 +152,7 @@ class Wcsph final : public Plugin {
     sim.share(hydro);
     sim.set_particle_spacing(spacing_);
     sim.share(sph::Settings{params_.h, params_.rest_density, params_.sound_speed, params_.kernel,
-                            params_.mirror_pressure});
+                            params_.wall_pressure});
     sim.request_neighbours(params_.h, cells_per_radius_);
 
     sim.schedule(Stage::density, "wcsph", [this](Simulation& s) {

@@ -48,9 +48,7 @@ struct Forces {
   SOLVO_HD void operator()(Index i) const {
     if (f.phase[i] != phase::fluid) return;
     const Vec3 xi = f.x[i], vi = f.v[i];
-    const Real rhoi = f.density[i], pi_rho2 = f.pressure[i] / (rhoi * rhoi);
-    const Real mirror =
-        p.mirror_pressure ? f.pressure[i] / (p.rest_density * p.rest_density) : Real(0);
+    const Real rhoi = f.density[i], p_i = f.pressure[i], pi_rho2 = p_i / (rhoi * rhoi);
     const Real h = p.h, eps = Real(0.01) * h * h;
     Vec3 a = p.gravity;
     const FluidViews fv = f;
@@ -81,13 +79,11 @@ struct Forces {
         }
       } else {
         // Akinci 2012: boundary neighbours contribute with Psi_b (stored as their mass).
-        // Pressure: eq. 10 as printed (p_i / rho_i^2), or with the fluid particle's pressure
-        // mirrored onto the wall (p_b = p_i at rho_b = rho0), so that a wall holds the fluid
-        // as fluid of the same pressure would. With the single term the wall is half as stiff
-        // and fluid packs against it (a tank at rest loses 7 % of its height); mirrored, the
-        // volume holds, but with the Müller kernels the run goes unstable (docs/validation.md).
+        // Pressure: eq. 10 as printed (p_i / rho_i^2), or with a wall pressure p_b, mirrored
+        // or extrapolated hydrostatically from the fluid particle (sph::WallPressureModel;
+        // measured in docs/validation.md).
         const Real psi = fv.mass[j];
-        a -= (psi * (pi_rho2 + mirror)) * grad;
+        a -= (psi * (pi_rho2 + pp.wall_pressure.term(p_i, rhoi, xij))) * grad;
         // ... and friction (eq. 11) with the boundary particle's coefficient sigma.
         const Real sigma = fv.boundary_viscosity[j];
         if (sigma > Real(0) && vx < 0) {

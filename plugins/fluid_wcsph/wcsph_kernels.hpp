@@ -35,7 +35,7 @@ struct FluidParameters {
   Vec3 gravity;
   KernelKind kernel;
   ViscosityKind viscosity;
-  bool mirror_pressure;  ///< wall pressure p_b = p_i (true) or Akinci's single term (false)
+  sph::WallPressureModel wall_pressure;  ///< p_b of boundary neighbours
 };
 
 struct StepCheck {

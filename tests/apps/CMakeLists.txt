@@ -48,7 +48,7 @@ set_tests_properties(validation.sphere_pour_resolution PROPERTIES LABELS "valida
 # wall pressure, the best settings measured; guards what holds (no escape, the walls carry
 # the weight, the upper half within the 2 % goal, every layer within 6 %), prints the rest.
 add_test(NAME validation.hydrostatic_tank COMMAND sh -c
-  "set -e; \"$1\" run \"$2/hydrostatic.yaml\" --quiet --out \"$3\" --set time.end=2 --set time.output_interval=0.004 --set fluid.kernel=cubic_spline --set fluid.mirror_pressure=true --set 'writers=[{plugin: hdf5, fields: \"phase, pressure, velocity, mass, boundary_force\"}]'; /usr/bin/python3 \"$4\" \"$3\""
+  "set -e; \"$1\" run \"$2/hydrostatic.yaml\" --quiet --out \"$3\" --set time.end=2 --set time.output_interval=0.004 --set fluid.kernel=cubic_spline --set fluid.wall_pressure=mirrored --set 'writers=[{plugin: hdf5, fields: \"phase, pressure, velocity, mass, boundary_force\"}]'; /usr/bin/python3 \"$4\" \"$3\""
   sh $<TARGET_FILE:solvo> ${scenes} ${CMAKE_CURRENT_BINARY_DIR}/hydrostatic
   ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py)
 set_tests_properties(validation.hydrostatic_tank PROPERTIES LABELS "validation" TIMEOUT 900)

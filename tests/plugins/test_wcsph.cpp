@@ -216,9 +216,11 @@ TEST_CASE("surface tension pulls a cube of fluid towards a ball", "[akinci2013]"
 TEST_CASE("the walls' reaction is opposite to their force on the fluid", "[wcsph]") {
   // Sum over fluid of m a = M g + (force of the walls on the fluid): the fluid-fluid terms
   // cancel in pairs. The walls' boundary_force column must sum to minus that force, with
-  // Akinci's single pressure term and with the mirrored one (cubic spline).
+  // Akinci's single pressure term and with the mirrored and hydrostatic wall pressures.
   for (const Keys& keys : {Keys{}, Keys{{"kernel", "cubic_spline"}},
-                           Keys{{"kernel", "cubic_spline"}, {"mirror_pressure", "true"}}}) {
+                           Keys{{"kernel", "cubic_spline"}, {"wall_pressure", "mirrored"}},
+                           Keys{{"wall_pressure", "hydrostatic"}},
+                           Keys{{"kernel", "cubic_spline"}, {"wall_pressure", "hydrostatic"}}}) {
     auto sim = dam_break(test::backend(), 0.05, keys);
     sim->run();
     const ParticleSet& ps = sim->particles();
@@ -234,7 +236,9 @@ TEST_CASE("the walls' reaction is opposite to their force on the fluid", "[wcsph
       }
       if (phase[i] == phase::fluid) weight += 9.81 * double(m[i]);
     }
-    INFO("kernel " << (keys.empty() ? "muller" : "cubic_spline, mirrored"));
+    std::string setting;
+    for (const auto& [key, value] : keys) setting += key + " " + value + "; ";
+    INFO("settings: " << setting);
     INFO("sum m a = " << ma[0] << ", " << ma[1] << "; reaction " << reaction[0] << ", "
                       << reaction[1] << "; weight " << weight);
     CHECK(std::fabs(reaction[1] - weight) > 0.05 * weight);  // the walls do work here ...

@@ -9,12 +9,41 @@ namespace solvo::sph {
 
 enum class Kernel : int { muller, cubic_spline };
 
+/// The pressure p_b that a fluid particle i assigns to a boundary neighbour b in the
+/// symmetric pressure term m_b (p_i / rho_i^2 + p_b / rho0^2) grad W_ib (rho_b = rho0):
+/// - akinci2012: none (Akinci et al. 2012 eq. 10 as printed: p_i / rho_i^2 alone), which
+///   holds fluid at half the stiffness of fluid and lets it pack against walls;
+/// - mirrored: p_b = p_i;
+/// - hydrostatic: p_b = p_i + rho_i g . (x_b - x_i), the mirrored pressure plus the weight of
+///   the fluid between i and b (Adami, Hu & Adams 2012, eq. 27, with one fluid neighbour
+///   and the wall's own acceleration left out), so that a wall below fluid at rest pushes
+///   with the pressure the fluid would have there.
+enum class WallPressure : int { akinci2012, mirrored, hydrostatic };
+
+struct WallPressureModel {
+  WallPressure mode = WallPressure::akinci2012;
+  Real rest_density = 1000;
+  Vec3 gravity{0, 0, 0};
+
+  /// p_b / rho0^2 for fluid particle i (pressure p_i, density rho_i) and boundary neighbour
+  /// b at x_ib = x_i - x_b.
+  SOLVO_HD Real term(Real p_i, Real rho_i, Vec3 x_ib) const {
+    if (mode == WallPressure::akinci2012) return 0;
+    Real p_b = p_i;
+    if (mode == WallPressure::hydrostatic) {
+      p_b -= rho_i * dot(gravity, x_ib);
+      if (p_b < Real(0)) p_b = 0;  // as the fluid's own pressure, clamped at zero
+    }
+    return p_b / (rest_density * rest_density);
+  }
+};
+
 struct Settings {
   Real support_radius;  ///< h
   Real rest_density;    ///< rho0
   Real sound_speed;     ///< c
   Kernel kernel;
-  bool mirror_pressure = false;  ///< walls push with p_b = p_i (the reaction too)
+  WallPressureModel wall_pressure{};  ///< how walls push (the reaction uses the same)
 };
 
 }  // namespace solvo::sph
