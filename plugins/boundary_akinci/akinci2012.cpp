@@ -144,7 +144,7 @@ class Akinci2012 final : public Plugin {
     std::vector<Vec3> out;
     int n[3];
     for (int a = 0; a < 3; ++a)
-      n[a] = std::max(1, int(std::floor((double(at(hi_, a)) - double(at(lo_, a))) / d + 1e-4)));
+      n[a] = sph::lattice_cells(double(at(hi_, a)) - double(at(lo_, a)), d);
     const int L = layers_;
     for (int k = -L; k < n[2] + L; ++k)
       for (int j = -L; j < n[1] + (open_top_ ? 0 : L); ++j)

@@ -174,7 +174,7 @@ class Wcsph final : public Plugin {
  private:
   std::int64_t lattice_count(int axis) const {
     const double extent = double(at(block_max_, axis)) - double(at(block_min_, axis));
-    return std::max<std::int64_t>(1, std::int64_t(std::floor(extent / spacing_ + 1e-4)));
+    return sph::lattice_cells(extent, spacing_);
   }
 
   FluidViews views(Simulation& s) const {

@@ -2,12 +2,20 @@
 // Sums of a kernel over a perfect cubic lattice: the density a lattice of unit masses has,
 // used to calibrate particle masses (and wall volumes) so that fluid at rest on the initial
 // lattice is exactly at rest density.
+#include <algorithm>
 #include <cmath>
 
 #include "solvo/sph/kernels.hpp"
 #include "solvo/sph/settings.hpp"
 
 namespace solvo::sph {
+
+/// Cells of spacing d that fit in `extent` (at least 1), counting a cell that fits to within
+/// a hundredth of d: extents and spacings given to four digits (2a = 0.1143 m at d = a / 16 =
+/// 0.003572 m is 31.999 d) give the whole number of cells meant, not one fewer.
+inline int lattice_cells(double extent, double d) {
+  return std::max(1, int(std::floor(extent / d + 1e-2)));
+}
 
 /// sum_j W(x_j) over the points of a cubic lattice of spacing d around the origin.
 template <class K>
