@@ -64,4 +64,43 @@ void CudaBackend::synchronize() {
   check(cudaDeviceSynchronize(), "synchronize");
 }
 
+namespace {
+/// Pinned host memory, an asynchronous copy on the default stream (behind the work queued so
+/// far, ahead of the work queued later) and an event to wait for that copy alone.
+class PinnedCopy final : public ReadBack {
+ public:
+  explicit PinnedCopy(std::size_t bytes) : bytes_(bytes) {
+    check(cudaMallocHost(&host_, bytes_ ? bytes_ : 1), "pinned read-back memory");
+    if (const cudaError_t e = cudaEventCreateWithFlags(&done_, cudaEventDisableTiming);
+        e != cudaSuccess) {
+      cudaFreeHost(host_);
+      check(e, "read-back event");
+    }
+  }
+  ~PinnedCopy() override {
+    cudaEventDestroy(done_);
+    cudaFreeHost(host_);
+  }
+  PinnedCopy(const PinnedCopy&) = delete;
+  PinnedCopy& operator=(const PinnedCopy&) = delete;
+  void start(const void* src) override {
+    if (bytes_) check(cudaMemcpyAsync(host_, src, bytes_, cudaMemcpyDeviceToHost), "read-back");
+    check(cudaEventRecord(done_), "read-back event record");
+  }
+  const void* wait() override {
+    check(cudaEventSynchronize(done_), "read-back wait");
+    return host_;
+  }
+
+ private:
+  std::size_t bytes_;
+  void* host_ = nullptr;
+  cudaEvent_t done_{};
+};
+}  // namespace
+
+std::unique_ptr<ReadBack> CudaBackend::read_back(std::size_t bytes) {
+  return std::make_unique<PinnedCopy>(bytes);
+}
+
 }  // namespace solvo::cuda

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <new>
 #include <string>
+#include <vector>
 
 #include "solvo/error.hpp"
 
@@ -45,6 +46,26 @@ void OpenMPBackend::copy(void* dst, const void* src, std::size_t bytes) {
 }
 void OpenMPBackend::fill_zero(void* dst, std::size_t bytes) {
   if (bytes) std::memset(dst, 0, bytes);
+}
+
+namespace {
+/// Host memory is where the OpenMP backend computes: the copy is done when start() returns.
+class HostCopy final : public ReadBack {
+ public:
+  explicit HostCopy(std::size_t bytes) : bytes_(bytes), data_(bytes) {}
+  void start(const void* src) override {
+    if (bytes_) std::memcpy(data_.data(), src, bytes_);
+  }
+  const void* wait() override { return data_.data(); }
+
+ private:
+  std::size_t bytes_;
+  std::vector<unsigned char> data_;
+};
+}  // namespace
+
+std::unique_ptr<ReadBack> OpenMPBackend::read_back(std::size_t bytes) {
+  return std::make_unique<HostCopy>(bytes);
 }
 
 }  // namespace solvo::openmp

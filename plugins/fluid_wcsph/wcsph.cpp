@@ -9,9 +9,12 @@
 // spacing, so that the initial block is at rest density (not rho0 d^3, which is off by the
 // kernel's lattice sum, several per cent for poly6 at h = 2d).
 #include <cmath>
+#include <memory>
 #include <sstream>
+#include <utility>
 #include <vector>
 
+#include "solvo/buffer.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
@@ -168,6 +171,8 @@ class Wcsph final : public Plugin {
     // reduction, one wait for the GPU) and before every output, so nothing diverged is
     // ever written.
     sim.schedule(Stage::output, "wcsph", [this](Simulation& s) { check(s); });
+    checks_.resize(sim.backend(), 2);
+    for (auto& r : read_backs_) r = sim.backend().read_back(sizeof(StepCheck));
     sim.limit_time_step("wcsph", [this](const Simulation& s) { return time_step(s); });
   }
 
@@ -194,8 +199,23 @@ class Wcsph final : public Plugin {
   /// particle spacing d: with Müller kernels the support h is twice the smoothing length
   /// that these conditions are stated for, and a Courant number of 0.4 on h (0.8 on d)
   /// pumps energy into a tank at rest. Checks for divergence on the way.
-  double time_step(const Simulation& s) const {
-    const StepCheck e = check(s);
+  ///
+  /// The speeds and accelerations come one step late: this step's check is queued and read
+  /// back at the next step, so the host never waits for the GPU's queue to drain (that wait
+  /// cost 0.026 of 0.23 ms per step at 100k particles on an H100). The same on every backend,
+  /// so they take the same steps. A Courant number of 0.4 on d leaves room for the lag. A
+  /// particle found invalid one step late is looked up again in the current state, so the
+  /// error names it as it is now.
+  double time_step(const Simulation& s) {
+    const FluidViews f = views(const_cast<Simulation&>(s));
+    const auto [lo, hi] = domain(s);
+    const int slot = int(checks_queued_ % 2);
+    SOLVO_RUN_KERNEL(s.backend(), wcsph_check_to, f, lo, hi, checks_.data() + slot);
+    read_backs_[slot]->start(checks_.data() + slot);
+    const int last = checks_queued_ > 0 ? 1 - slot : slot;
+    ++checks_queued_;
+    StepCheck e = *static_cast<const StepCheck*>(read_backs_[last]->wait());
+    if (e.first_invalid < f.n) e = check(s);  // throws when it still holds
     const double d = spacing_;
     double dt = cfl_ * d / (double(params_.sound_speed) + std::sqrt(double(e.v2)));
     if (e.a2 > 0) dt = std::min(dt, 0.25 * std::sqrt(d / std::sqrt(double(e.a2))));
@@ -204,12 +224,16 @@ class Wcsph final : public Plugin {
     return dt;
   }
 
+  std::pair<Vec3, Vec3> domain(const Simulation& s) const {
+    if (!s.has_domain()) return {Vec3{-1e30f, -1e30f, -1e30f}, Vec3{1e30f, 1e30f, 1e30f}};
+    return {s.domain_min(), s.domain_max()};
+  }
+
   /// Divergence guard: a non-finite state or a particle outside the domain stops the run,
   /// naming the step, particle and field.
   StepCheck check(const Simulation& s) const {
     const FluidViews f = views(const_cast<Simulation&>(s));
-    const Vec3 lo = s.has_domain() ? s.domain_min() : Vec3{-1e30f, -1e30f, -1e30f};
-    const Vec3 hi = s.has_domain() ? s.domain_max() : Vec3{1e30f, 1e30f, 1e30f};
+    const auto [lo, hi] = domain(s);
     const StepCheck e = SOLVO_RUN_KERNEL(s.backend(), wcsph_check, f, lo, hi);
     const Index bad = e.first_invalid;
     if (bad >= f.n) return e;
@@ -237,6 +261,9 @@ class Wcsph final : public Plugin {
   bool hydrostatic_start_;
   double mass_ = 0;
   FluidParameters params_{};
+  Buffer<StepCheck> checks_;                 ///< two slots, alternating by step
+  std::unique_ptr<ReadBack> read_backs_[2];  ///< their copies to the host
+  std::int64_t checks_queued_ = 0;
 };
 
 }  // namespace solvo::wcsph

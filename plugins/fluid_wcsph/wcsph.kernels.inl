@@ -124,6 +124,19 @@ void wcsph_integrate(Backend& b, wcsph::FluidViews f, Real dt) {
 }
 
 namespace {
+struct CheckParticle {
+  wcsph::FluidViews f;
+  Vec3 lo, hi;
+  SOLVO_HD wcsph::StepCheck operator()(Index i) const {
+    const Index n = f.n;
+    if (f.phase[i] != phase::fluid) return wcsph::StepCheck{0, 0, n};
+    const Vec3 x = f.x[i], v = f.v[i];
+    const bool inside = x.x >= lo.x && x.y >= lo.y && x.z >= lo.z && x.x <= hi.x && x.y <= hi.y &&
+                        x.z <= hi.z;  // false for NaN too
+    return wcsph::StepCheck{norm2(v), norm2(f.a[i]), isfinite(v) && inside ? n : i};
+  }
+};
+
 struct CombineChecks {
   SOLVO_HD wcsph::StepCheck operator()(wcsph::StepCheck l, wcsph::StepCheck r) const {
     return {l.v2 > r.v2 ? l.v2 : r.v2, l.a2 > r.a2 ? l.a2 : r.a2,
@@ -133,17 +146,13 @@ struct CombineChecks {
 }  // namespace
 
 wcsph::StepCheck wcsph_check(Backend& b, wcsph::FluidViews f, Vec3 lo, Vec3 hi) {
-  const Index n = f.n;
-  return transform_reduce(
-      b, n, wcsph::StepCheck{0, 0, n},
-      SOLVO_LAMBDA(Index i) {
-        if (f.phase[i] != phase::fluid) return wcsph::StepCheck{0, 0, n};
-        const Vec3 x = f.x[i], v = f.v[i];
-        const bool inside = x.x >= lo.x && x.y >= lo.y && x.z >= lo.z && x.x <= hi.x &&
-                            x.y <= hi.y && x.z <= hi.z;  // false for NaN too
-        return wcsph::StepCheck{norm2(v), norm2(f.a[i]), isfinite(v) && inside ? n : i};
-      },
-      CombineChecks{});
+  return transform_reduce(b, f.n, wcsph::StepCheck{0, 0, f.n}, CheckParticle{f, lo, hi},
+                          CombineChecks{});
+}
+
+void wcsph_check_to(Backend& b, wcsph::FluidViews f, Vec3 lo, Vec3 hi, wcsph::StepCheck* out) {
+  transform_reduce_to(b, f.n, wcsph::StepCheck{0, 0, f.n}, CheckParticle{f, lo, hi},
+                      CombineChecks{}, out);
 }
 
 SOLVO_KERNELS_END

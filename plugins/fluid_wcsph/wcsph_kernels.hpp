@@ -61,3 +61,6 @@ SOLVO_DECLARE_KERNEL(void, wcsph_integrate, (Backend & b, wcsph::FluidViews f, R
 /// finite or whose position lies outside [lo, hi] (n when there is none).
 SOLVO_DECLARE_KERNEL(wcsph::StepCheck, wcsph_check,
                      (Backend & b, wcsph::FluidViews f, Vec3 lo, Vec3 hi))
+/// The same, queued into `out` (backend memory) without waiting.
+SOLVO_DECLARE_KERNEL(void, wcsph_check_to,
+                     (Backend & b, wcsph::FluidViews f, Vec3 lo, Vec3 hi, wcsph::StepCheck* out))

@@ -14,6 +14,12 @@ double test_sum(Backend& b, View<const double> values) {
       b, values.size, 0.0, SOLVO_LAMBDA(Index i) { return v[i]; }, Plus{});
 }
 
+void test_sum_to(Backend& b, View<const double> values, double* out) {
+  const double* v = values.data;
+  transform_reduce_to(
+      b, values.size, 0.0, SOLVO_LAMBDA(Index i) { return v[i]; }, Plus{}, out);
+}
+
 std::int32_t test_max(Backend& b, View<const std::int32_t> values) {
   const std::int32_t* v = values.data;
   return transform_reduce(

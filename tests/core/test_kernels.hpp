@@ -7,6 +7,8 @@
 
 SOLVO_DECLARE_KERNEL(void, test_square, (Backend & b, View<Real> values))
 SOLVO_DECLARE_KERNEL(double, test_sum, (Backend & b, View<const double> values))
+/// The same sum, queued into `out` (backend memory).
+SOLVO_DECLARE_KERNEL(void, test_sum_to, (Backend & b, View<const double> values, double* out))
 SOLVO_DECLARE_KERNEL(std::int32_t, test_max, (Backend & b, View<const std::int32_t> values))
 SOLVO_DECLARE_KERNEL(void, test_exclusive_scan, (Backend & b, View<std::int32_t> values))
 SOLVO_DECLARE_KERNEL(void, test_sort_by_key,

@@ -48,6 +48,29 @@ TEST_CASE("transform_reduce sums and maxima", "[primitives]") {
   }
 }
 
+TEST_CASE("a read-back returns the result queued before it, not later ones", "[primitives]") {
+  // The lagged time step of wcsph: a reduction queued into backend memory, a read-back
+  // started behind it, more work (here a second reduction into the same memory) queued
+  // after; wait() must return the first result. Exact sums: small integers.
+  Backend& b = test::backend();
+  const Index n = 300001;
+  std::vector<double> ones(std::size_t(n), 1.0), twos(std::size_t(n), 2.0);
+  Buffer<double> a(b, ones), c(b, twos), out(b, 2);
+  auto first = b.read_back(sizeof(double)), second = b.read_back(sizeof(double));
+  SOLVO_RUN_KERNEL(b, test_sum_to, View<const double>(a.view()), out.data());
+  first->start(out.data());
+  SOLVO_RUN_KERNEL(b, test_sum_to, View<const double>(c.view()), out.data());
+  SOLVO_RUN_KERNEL(b, test_sum_to, View<const double>(a.view()), out.data() + 1);
+  second->start(out.data() + 1);
+  REQUIRE(*static_cast<const double*>(first->wait()) == double(n));
+  REQUIRE(*static_cast<const double*>(second->wait()) == double(n));
+  REQUIRE(out.at(0) == 2.0 * double(n));
+  // Of nothing: the initial value.
+  SOLVO_RUN_KERNEL(b, test_sum_to, View<const double>{c.data(), 0}, out.data());
+  first->start(out.data());
+  REQUIRE(*static_cast<const double*>(first->wait()) == 0.0);
+}
+
 TEST_CASE("exclusive_scan matches std::exclusive_scan, in place", "[primitives]") {
   Backend& b = test::backend();
   std::mt19937 rng(11);

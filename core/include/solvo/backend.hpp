@@ -12,6 +12,17 @@ namespace solvo {
 
 enum class BackendKind { openmp, cuda };
 
+/// A copy to host memory that waits only for the work queued before it. start() queues the
+/// copy behind the work queued so far and returns at once; wait() blocks until that copy is
+/// done (not the work queued after start()) and returns the bytes, valid until the next
+/// start(). The host can so read a result one step late without draining the GPU's queue.
+class ReadBack {
+ public:
+  virtual ~ReadBack() = default;
+  virtual void start(const void* src) = 0;
+  virtual const void* wait() = 0;
+};
+
 const char* to_string(BackendKind kind);
 
 class Backend {
@@ -33,6 +44,9 @@ class Backend {
   virtual void fill_zero(void* dst, std::size_t bytes) = 0;
   /// Waits until all queued work is done (a no-op on OpenMP).
   virtual void synchronize() = 0;
+  /// A read-back of `bytes` (CUDA: pinned memory, an asynchronous copy and an event; OpenMP:
+  /// a plain copy).
+  virtual std::unique_ptr<ReadBack> read_back(std::size_t bytes) = 0;
 
   /// Scratch memory for library primitives (CUB temporaries); grows, never shrinks.
   /// Valid only within one primitive call.

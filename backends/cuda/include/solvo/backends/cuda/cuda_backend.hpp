@@ -21,6 +21,7 @@ class CudaBackend final : public Backend {
   void copy(void* dst, const void* src, std::size_t bytes) override;
   void fill_zero(void* dst, std::size_t bytes) override;
   void synchronize() override;
+  std::unique_ptr<ReadBack> read_back(std::size_t bytes) override;
 
  private:
   int device_;

@@ -40,6 +40,25 @@ struct MapToValue {
   SOLVO_HD T operator()(Index i) const { return T(map(i)); }
 };
 
+/// combine(init, map(0), map(1), ...) with cub::DeviceReduce into `out` (device memory),
+/// queued: nothing waits, a ReadBack picks the result up later.
+template <class T, class Map, class Combine>
+void transform_reduce_to(Backend& b, Index n, T init, const Map& map, const Combine& combine,
+                         T* out) {
+  if (n <= 0) {
+    check(cudaMemcpyAsync(out, &init, sizeof(T), cudaMemcpyHostToDevice), "reduce of nothing");
+    return;
+  }
+  auto values =
+      thrust::make_transform_iterator(thrust::counting_iterator<Index>(0), MapToValue<Map, T>{map});
+  std::size_t temp_bytes = 0;
+  check(cub::DeviceReduce::Reduce(nullptr, temp_bytes, values, static_cast<T*>(nullptr), n, combine,
+                                  init),
+        "reduce (size query)");
+  check(cub::DeviceReduce::Reduce(b.scratch(temp_bytes), temp_bytes, values, out, n, combine, init),
+        "reduce");
+}
+
 /// combine(init, map(0), map(1), ...) with cub::DeviceReduce; returns to the host.
 template <class T, class Map, class Combine>
 T transform_reduce(Backend& b, Index n, T init, const Map& map, const Combine& combine) {
@@ -52,7 +71,7 @@ T transform_reduce(Backend& b, Index n, T init, const Map& map, const Combine& c
         "reduce (size query)");
   auto* scratch = static_cast<unsigned char*>(b.scratch(temp_bytes + sizeof(T) + 16));
   T* result = reinterpret_cast<T*>(scratch + (temp_bytes + 15) / 16 * 16);
-  check(cub::DeviceReduce::Reduce(scratch, temp_bytes, values, result, n, combine, init), "reduce");
+  transform_reduce_to(b, n, init, map, combine, result);
   T host{};
   check(cudaMemcpy(&host, result, sizeof(T), cudaMemcpyDeviceToHost), "reduce result copy");
   return host;

@@ -59,6 +59,13 @@ T transform_reduce(Backend& b, Index n, T init, const Map& map, const Combine& c
   return result;
 }
 
+/// transform_reduce into `out` (memory of this backend), for a ReadBack to pick up later.
+template <class T, class Map, class Combine>
+void transform_reduce_to(Backend& b, Index n, T init, const Map& map, const Combine& combine,
+                         T* out) {
+  *out = transform_reduce(b, n, init, map, combine);
+}
+
 /// out[i] = in[0] + ... + in[i-1]; out[0] = 0. `in` and `out` may be the same array.
 /// std::exclusive_scan per chunk plus a pass of chunk offsets: libstdc++'s parallel
 /// policies need TBB, which solvo does not otherwise use.

@@ -18,6 +18,7 @@ class OpenMPBackend final : public Backend {
   void copy(void* dst, const void* src, std::size_t bytes) override;
   void fill_zero(void* dst, std::size_t bytes) override;
   void synchronize() override {}
+  std::unique_ptr<ReadBack> read_back(std::size_t bytes) override;
 
   int threads() const { return threads_; }
 
