@@ -8,6 +8,9 @@
 # `device-run.sh profile` runs the sphere pour and the 100k/1M dam break plain and with
 # `solvo run --profile` (each plugin's work timed), Nsight Systems' kernel table when nsys is
 # there, and the region-growing benchmark.
+# `device-run.sh physics` runs validation scenes that take too long on a 2-core CPU (the
+# Archimedes check at two resolutions and wall-pressure models, the hydrostatic tank) and
+# analyses them there; h5py comes as a wheel in .whl (README's device notes).
 set -uo pipefail
 out=${OUT:-device-out}
 mode=${1:-tests}
@@ -24,6 +27,37 @@ if [ "$mode" = scenes ]; then
   bash scripts/figures.sh run .device/bin/solvo cuda "$out/scenes"
   # Many small files do not come back from the device: one archive does.
   tar -C "$out" -czf "$out/scenes.tgz" scenes && rm -rf "$out/scenes"
+  exit 0
+fi
+if [ "$mode" = physics ]; then
+  python3 -m pip install -q --no-index --no-deps --no-compile --no-cache-dir --target /tmp/site \
+    .whl/*.whl && export PYTHONPATH=/tmp/site
+  s=.device/bin/solvo
+  for t in test_core_backend test_wcsph; do
+    echo "== $t [cuda]"; SOLVO_TEST_BACKEND=cuda "$bin/$t" 2>&1 | tail -2
+  done
+  bash bench/dam_break.sh $s cuda 1000 "$out/dam_break_cuda.json" | tee "$out/bench.txt"
+  bash bench/sphere_pour.sh $s cuda 2000 "$out/sphere_pour_cuda.json" | tee -a "$out/bench.txt"
+  hydro="--set time.end=2 --set time.output_interval=0.004 --set fluid.kernel=cubic_spline"
+  $s run data/scenes/hydrostatic.yaml --backend cuda --quiet --out "$out/run" $hydro \
+    --set fluid.wall_pressure=hydrostatic \
+    --set 'writers=[{plugin: hdf5, fields: "phase, pressure, velocity, mass, boundary_force"}]'
+  echo "== hydrostatic tank, cuda, cubic spline, wall_pressure hydrostatic"
+  python3 tests/apps/check_hydrostatic.py "$out/run" | tee -a "$out/physics.txt"
+  rm -rf "$out/run"
+  for d in 0.01 0.007; do
+    for wall in hydrostatic mirrored; do
+      echo "== archimedes_floating, cuda, spacing $d, cubic spline, wall_pressure $wall" |
+        tee -a "$out/physics.txt"
+      $s run data/scenes/archimedes_floating.yaml --backend cuda --quiet --out "$out/run" \
+        --set time.end=6 --set fluid.spacing=$d --set "solids.0.spacing=$(python3 -c "print($d/2)")" \
+        --set fluid.kernel=cubic_spline --set fluid.wall_pressure=$wall \
+        --set 'writers=[{plugin: hdf5, fields: "phase"}]' 2>&1 | tail -1
+      python3 scripts/archimedes.py "$out/run" 0.08 $d | awk 'NR % 5 == 0 || /mean/' |
+        tee -a "$out/physics.txt"
+      rm -rf "$out/run"
+    done
+  done
   exit 0
 fi
 if [ "$mode" = profile ]; then

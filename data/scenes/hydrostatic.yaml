@@ -1,5 +1,8 @@
 # Hydrostatic tank: water 0.2 m deep at rest in a 0.2 x 0.3 x 0.2 m tank settles to
-# p(y) = rho0 g (H - y). 20 x 20 x 20 = 8 000 fluid particles at 1 cm.
+# p(y) = rho0 g (H - y). 20 x 20 x 20 = 8 000 fluid particles at 1 cm. The cubic spline with
+# the walls' pressure extrapolated hydrostatically from each fluid particle: every 2 cm layer
+# within 1 % of rho0 g H (docs/validation.md); the paper's Müller kernels with Akinci's wall
+# term leave the floor layer 37 % high.
 time:
   end: 1.0
   dt_max: 1.0e-3
@@ -10,6 +13,8 @@ fluid:
   block_min: [0, 0, 0]
   block_max: [0.2, 0.2, 0.2]
   alpha: 0.05
+  kernel: cubic_spline
+  wall_pressure: hydrostatic
 boundary:
   plugin: akinci2012
   box_min: [0, 0, 0]

@@ -44,14 +44,14 @@ add_test(NAME validation.sphere_pour_resolution COMMAND sh -c
   ${CMAKE_SOURCE_DIR}/scripts/dissolution-curves.py)
 set_tests_properties(validation.sphere_pour_resolution PROPERTIES LABELS "validation" TIMEOUT 1800
   ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
-# The hydrostatic tank (label validation, about 70 s): with the cubic spline and mirrored
-# wall pressure, the best settings measured; guards what holds (no escape, the walls carry
-# the weight, the upper half within the 2 % goal, every layer within 6 %), prints the rest.
-add_test(NAME validation.hydrostatic_tank COMMAND sh -c
-  "set -e; \"$1\" run \"$2/hydrostatic.yaml\" --quiet --out \"$3\" --set time.end=2 --set time.output_interval=0.004 --set fluid.kernel=cubic_spline --set fluid.wall_pressure=mirrored --set 'writers=[{plugin: hdf5, fields: \"phase, pressure, velocity, mass, boundary_force\"}]'; /usr/bin/python3 \"$4\" \"$3\""
+# The hydrostatic tank (about 70 s; data/scenes/hydrostatic.yaml: cubic spline, hydrostatic
+# wall pressure): no escape, the walls carry the weight, every layer within the 2 % goal, the
+# kinetic energy decays from its peak (tests/apps/check_hydrostatic.py).
+add_test(NAME app.hydrostatic_tank COMMAND sh -c
+  "set -e; \"$1\" run \"$2/hydrostatic.yaml\" --quiet --out \"$3\" --set time.end=2 --set time.output_interval=0.004 --set 'writers=[{plugin: hdf5, fields: \"phase, pressure, velocity, mass, boundary_force\"}]'; /usr/bin/python3 \"$4\" \"$3\""
   sh $<TARGET_FILE:solvo> ${scenes} ${CMAKE_CURRENT_BINARY_DIR}/hydrostatic
   ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py)
-set_tests_properties(validation.hydrostatic_tank PROPERTIES LABELS "validation" TIMEOUT 900)
+set_tests_properties(app.hydrostatic_tank PROPERTIES TIMEOUT 900)
 # The spinning bunny (Fig. 4; label validation, about 8 minutes): with the spin term of
 # Eq. 2 the bunny dissolves faster than without.
 add_test(NAME validation.spinning_bunny_spin_term COMMAND sh -c

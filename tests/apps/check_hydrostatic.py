@@ -5,14 +5,12 @@ Time-averaged pressure per 2 cm layer over the last 0.5 s (outputs 4 ms apart av
 tank's acoustic ringing, period about 4 H / c = 0.04 s). Checks, with the measured values in
 docs/validation.md:
 - no fluid particle leaves the tank, at any output;
-- the walls carry the fluid's weight: vertical reaction / M g within 1 %;
-- from mid-depth up (y >= 0.1 m) every layer within 2 % of rho0 g H (the issue's goal);
-- every layer within 6 % of rho0 g H: a guard at the best measured profile (+4.9 % at the
-  floor with the cubic spline and mirrored wall pressure), not the 2 % goal, which the
-  lower layers miss.
-The kinetic energy is printed, not checked: the issue asks that it decay, and with these
-settings it does not (0.02-0.03 J throughout, particles jittering at up to 0.5 m/s); that
-goal is open. Exit 1 with the figures when a check fails.
+- the walls carry the fluid's weight: vertical reaction / M g within 1 % (measured 1.002);
+- every layer within 2 % of rho0 g H, the issue's goal (measured: within 0.9 %);
+- the kinetic energy decays: at most 15 % of its peak (the lattice settling, 0.05-0.08 J at
+  0.1-0.2 s) anywhere in the last 0.5 s (measured 10 %; it levels off there, at speeds of a
+  few cm/s, the weakly compressible fluid's acoustic noise).
+Exit 1 with the figures when a check fails.
 """
 import os
 import sys
@@ -53,11 +51,11 @@ print(f"walls' vertical reaction / weight: {ratio:.4f}; kinetic energy: peak {ma
       f"last 0.5 s at most {max(ke_late):.3g} J")
 if abs(ratio - 1) > 0.01:
     failures.append(f"walls carry {ratio:.4f} of the weight (1 within 1 %)")
-upper = layers >= 0.1 - 1e-9
-if np.any(np.abs(err[upper]) > 2):
-    failures.append("a layer above mid-depth is off by more than 2 % of rho0 g H")
-if np.any(np.abs(err) > 6):
-    failures.append("a layer is off by more than 6 % of rho0 g H")
+if np.any(np.abs(err) > 2):
+    failures.append("a layer is off by more than 2 % of rho0 g H")
+if max(ke_late) > 0.15 * max(ke):
+    failures.append(f"the kinetic energy does not decay: {max(ke_late):.3g} J in the last 0.5 s, "
+                    f"more than 15 % of its peak {max(ke):.3g} J")
 for line in failures:
     print("FAIL:", line)
 sys.exit(1 if failures else 0)
