@@ -67,6 +67,8 @@ void NeighbourGrid::build(ParticleSet& particles, bool check_now) {
   SOLVO_RUN_KERNEL(*backend_, sort_by_cell, View<const std::uint32_t>{cells_.data(), n}, cells + 1,
                    cell_start_.data(), order_.data());
   particles.reorder(order_.view());
+  if (!finite_count_) finite_count_ = backend_->read_back(sizeof(Index));
+  finite_count_->start(cell_start_.data() + cells);
   unchecked_ = true;
   built_size_ = n;
   if (check_now) check(particles);
@@ -76,7 +78,7 @@ void NeighbourGrid::check(const ParticleSet& particles) {
   if (!unchecked_) return;
   unchecked_ = false;
   const Index n = built_size_;
-  const Index finite = cell_start_.at(Index(cell_count()));
+  const Index finite = *static_cast<const Index*>(finite_count_->wait());
   if (finite < n) {
     const Vec3 p = particles.download<Vec3>("position")[finite];
     const std::int32_t id = particles.download<std::int32_t>("id")[finite];

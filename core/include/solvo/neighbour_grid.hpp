@@ -13,6 +13,7 @@
 // exact; only its speed suffers if many particles leave. Non-finite positions are an
 // error naming the particle.
 #include <cstdint>
+#include <memory>
 
 #include "solvo/buffer.hpp"
 #include "solvo/particle_set.hpp"
@@ -90,9 +91,10 @@ class NeighbourGrid {
 
   /// Sorts the particle set by cell (reordering every column) and builds the cell table.
   /// Throws when a position is not finite (such particles sort past every cell, so that
-  /// neighbour loops never meet them). That check reads a count back from the device:
-  /// with `check_now` false it waits for the next build() or check(), where the device has
-  /// usually finished anyway (the simulation loop defers it so, saving a wait per step).
+  /// neighbour loops never meet them). That check reads a count back from the device
+  /// (a ReadBack queued behind the build): with `check_now` false it is read at the next
+  /// build() or check(), waiting for this build alone, not for the work queued after it
+  /// (the simulation loop defers it so: the GPU's queue never drains for it).
   void build(ParticleSet& particles, bool check_now = true);
   /// Throws for a non-finite position the last build found, if not checked yet.
   void check(const ParticleSet& particles);
@@ -118,6 +120,8 @@ class NeighbourGrid {
   Buffer<Index> order_;
   bool unchecked_ = false;  ///< the last build's finiteness not read back yet
   Index built_size_ = 0;
+  /// The last build's count of finite positions, read back without waiting for later work.
+  std::unique_ptr<ReadBack> finite_count_;
 };
 
 }  // namespace solvo
