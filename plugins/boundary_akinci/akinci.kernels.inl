@@ -45,7 +45,7 @@ struct Reaction {
       // grad_i W(x_i - x_b) = -grad W(x_b - x_i).
       const Vec3 grad_i = -g.grad(xbi, sqrt(r2));
       const Real p = bv.pressure[i];
-      f += (bv.mass[i] * bv.mass[b] * (p / (rho * rho) + wall.term(p, rho, -xbi))) * grad_i;
+      f += (bv.mass[i] * bv.mass[b] * (p / (rho * rho) + wall.at(p, rho).term(-xbi))) * grad_i;
     });
     bv.force[b] = f;
   }

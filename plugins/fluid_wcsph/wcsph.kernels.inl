@@ -55,6 +55,7 @@ struct Forces {
     const Gradient g = G;
     const sph::ViscosityLaplacian lap = L;
     const FluidParameters pp = p;
+    const sph::WallPressureModel::ForParticle wall = p.wall_pressure.at(p_i, rhoi);
     for_each_neighbour(grid, fv.x, xi, [&](Index j, Vec3 xij, Real r2) {
       if (j == i) return;
       const Real r = sqrt(r2);
@@ -83,7 +84,7 @@ struct Forces {
         // or extrapolated hydrostatically from the fluid particle (sph::WallPressureModel;
         // measured in docs/validation.md).
         const Real psi = fv.mass[j];
-        a -= (psi * (pi_rho2 + pp.wall_pressure.term(p_i, rhoi, xij))) * grad;
+        a -= (psi * (pi_rho2 + wall.term(xij))) * grad;
         // ... and friction (eq. 11) with the boundary particle's coefficient sigma.
         const Real sigma = fv.boundary_viscosity[j];
         if (sigma > Real(0) && vx < 0) {

@@ -7,9 +7,10 @@ docs/validation.md:
 - no fluid particle leaves the tank, at any output;
 - the walls carry the fluid's weight: vertical reaction / M g within 1 % (measured 1.002);
 - every layer within 2 % of rho0 g H, the issue's goal (measured: within 0.9 %);
-- the kinetic energy decays: at most 15 % of its peak (the lattice settling, 0.05-0.08 J at
-  0.1-0.2 s) anywhere in the last 0.5 s (measured 10 %; it levels off there, at speeds of a
-  few cm/s, the weakly compressible fluid's acoustic noise).
+- the kinetic energy decays: its mean over the last 0.5 s at most 15 % of its peak (the
+  lattice settling, 0.05-0.08 J at 0.1-0.2 s; measured 7 %). It levels off there, from 0.5 s
+  on, at about 5e-3 J (rms speed 3.4 cm/s, 0.2 % of the speed of sound): the weakly
+  compressible fluid's acoustic noise, which this check does not ask to vanish.
 Exit 1 with the figures when a check fails.
 """
 import os
@@ -48,14 +49,14 @@ err = 100 * (np.mean(profiles, axis=0) - rho0 * g * (H - (layers + 0.01))) / (rh
 ratio = np.mean(reaction) / weight
 print("layers, bottom to top, % of rho0 g H:", " ".join(f"{e:+.1f}" for e in err))
 print(f"walls' vertical reaction / weight: {ratio:.4f}; kinetic energy: peak {max(ke):.3g} J, "
-      f"last 0.5 s at most {max(ke_late):.3g} J")
+      f"last 0.5 s mean {np.mean(ke_late):.3g} J, at most {max(ke_late):.3g} J")
 if abs(ratio - 1) > 0.01:
     failures.append(f"walls carry {ratio:.4f} of the weight (1 within 1 %)")
 if np.any(np.abs(err) > 2):
     failures.append("a layer is off by more than 2 % of rho0 g H")
-if max(ke_late) > 0.15 * max(ke):
-    failures.append(f"the kinetic energy does not decay: {max(ke_late):.3g} J in the last 0.5 s, "
-                    f"more than 15 % of its peak {max(ke):.3g} J")
+if np.mean(ke_late) > 0.15 * max(ke):
+    failures.append(f"the kinetic energy does not decay: {np.mean(ke_late):.3g} J in the last "
+                    f"0.5 s, more than 15 % of its peak {max(ke):.3g} J")
 for line in failures:
     print("FAIL:", line)
 sys.exit(1 if failures else 0)

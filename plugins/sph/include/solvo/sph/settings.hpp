@@ -25,16 +25,26 @@ struct WallPressureModel {
   Real rest_density = 1000;
   Vec3 gravity{0, 0, 0};
 
-  /// p_b / rho0^2 for fluid particle i (pressure p_i, density rho_i) and boundary neighbour
-  /// b at x_ib = x_i - x_b.
-  SOLVO_HD Real term(Real p_i, Real rho_i, Vec3 x_ib) const {
-    if (mode == WallPressure::akinci2012) return 0;
-    Real p_b = p_i;
-    if (mode == WallPressure::hydrostatic) {
-      p_b -= rho_i * dot(gravity, x_ib);
-      if (p_b < Real(0)) p_b = 0;  // as the fluid's own pressure, clamped at zero
+  /// p_b / rho0^2 for the boundary neighbours of one fluid particle, set up once per
+  /// particle so that the neighbour loop does a dot product and a max, with no branch and
+  /// four registers: p_b / rho0^2 = max(c + k . x_ib, 0), c = p_i / rho0^2 (0 for
+  /// akinci2012), k = -rho_i g / rho0^2 (hydrostatic) or 0.
+  struct ForParticle {
+    Real c;
+    Vec3 k;
+    /// x_ib = x_i - x_b.
+    SOLVO_HD Real term(Vec3 x_ib) const {
+      const Real t = c + dot(k, x_ib);
+      return t > Real(0) ? t : Real(0);  // p_b clamped at zero, as p_i is
     }
-    return p_b / (rest_density * rest_density);
+  };
+
+  /// For fluid particle i with pressure p_i and density rho_i.
+  SOLVO_HD ForParticle at(Real p_i, Real rho_i) const {
+    const Real inv = Real(1) / (rest_density * rest_density);
+    const Real c = mode == WallPressure::akinci2012 ? Real(0) : p_i * inv;
+    const Real k = mode == WallPressure::hydrostatic ? -rho_i * inv : Real(0);
+    return {c, k * gravity};
   }
 };
 
