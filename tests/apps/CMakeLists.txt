@@ -39,7 +39,7 @@ set_tests_properties(app.sphere_pour_dissolves PROPERTIES
 # the two reduced sphere pours dissolve alike; the issue's goal is 3.4 %, measured 3.9 %, so
 # this guards against regressions at 5 %.
 add_test(NAME validation.sphere_pour_resolution COMMAND sh -c
-  "set -e; \"$1\" run \"$2/sphere_pour_small_coarse.yaml\" --quiet --out \"$3/coarse\"; \"$1\" run \"$2/sphere_pour_small_fine.yaml\" --quiet --out \"$3/fine\"; /usr/bin/python3 \"$4\" \"$3/curve.png\" coarse=\"$3/coarse\" fine=\"$3/fine\"; /usr/bin/python3 -c \"import json,sys; d=json.load(open('$3/curve.json')); m=d['runs']['fine']['max_difference_vs_coarse']; print('largest difference', m); sys.exit(0 if m < 0.05 else 1)\""
+  "set -e; \"$1\" run \"$2/sphere_pour_small_coarse.yaml\" --quiet --out \"$3/coarse\"; \"$1\" run \"$2/sphere_pour_small_fine.yaml\" --quiet --out \"$3/fine\"; /usr/bin/python3 \"$4\" \"$3/curve.png\" coarse=\"$3/coarse\" fine=\"$3/fine\"; /usr/bin/python3 -c \"import json,sys; d=json.load(open('$3/curve.json')); m=d['runs']['fine']['max_difference_vs_coarse']; print('largest difference', m); sys.exit(0 if m <= 0.034 else 1)\""
   sh $<TARGET_FILE:solvo> ${scenes} ${CMAKE_CURRENT_BINARY_DIR}/resolution
   ${CMAKE_SOURCE_DIR}/scripts/dissolution-curves.py)
 set_tests_properties(validation.sphere_pour_resolution PROPERTIES LABELS "validation" TIMEOUT 1800
