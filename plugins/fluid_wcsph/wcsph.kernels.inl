@@ -101,23 +101,18 @@ struct Forces {
 }  // namespace
 
 void wcsph_density(Backend& b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p) {
-  // Eight blocks per multiprocessor (32 registers, no spills; six at 40), as for the forces.
   if (p.kernel == wcsph::KernelKind::muller)
-    parallel_for_bounded<8>(b, f.n, Density<sph::Poly6>{grid, f, p, sph::Poly6(p.h)});
+    parallel_for(b, f.n, Density<sph::Poly6>{grid, f, p, sph::Poly6(p.h)});
   else
-    parallel_for_bounded<8>(b, f.n, Density<sph::CubicSpline>{grid, f, p, sph::CubicSpline(p.h)});
+    parallel_for(b, f.n, Density<sph::CubicSpline>{grid, f, p, sph::CubicSpline(p.h)});
 }
 
 void wcsph_forces(Backend& b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p) {
   const sph::ViscosityLaplacian lap(p.h);
-  // Four blocks per multiprocessor (64 registers, no spills) instead of three at 72: the
-  // neighbour loop waits on memory, and more resident warps hide more of it.
   if (p.kernel == wcsph::KernelKind::muller)
-    parallel_for_bounded<4>(b, f.n,
-                            Forces<sph::SpikyGradient>{grid, f, p, sph::SpikyGradient(p.h), lap});
+    parallel_for(b, f.n, Forces<sph::SpikyGradient>{grid, f, p, sph::SpikyGradient(p.h), lap});
   else
-    parallel_for_bounded<4>(b, f.n,
-                            Forces<sph::CubicSpline>{grid, f, p, sph::CubicSpline(p.h), lap});
+    parallel_for(b, f.n, Forces<sph::CubicSpline>{grid, f, p, sph::CubicSpline(p.h), lap});
 }
 
 void wcsph_integrate(Backend& b, wcsph::FluidViews f, Real dt) {

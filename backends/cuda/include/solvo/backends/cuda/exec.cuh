@@ -34,24 +34,6 @@ void parallel_for(Backend&, Index n, const F& f) {
   check(cudaGetLastError(), "parallel_for launch");
 }
 
-template <int MinBlocksPerSM, class F>
-__global__ void __launch_bounds__(256, MinBlocksPerSM) parallel_for_bounded_kernel(Index n, F f) {
-  const Index i = Index(blockIdx.x) * Index(blockDim.x) + Index(threadIdx.x);
-  if (i < n) f(i);
-}
-
-/// parallel_for that keeps at least MinBlocksPerSM blocks of 256 threads resident on each
-/// multiprocessor: the compiler fits the kernel in 65536 / (256 MinBlocksPerSM) registers (64
-/// for 4). For neighbour loops that wait on memory, where more resident warps hide more of
-/// the latency than the registers given up cost (measure: spills would undo it).
-template <int MinBlocksPerSM, class F>
-void parallel_for_bounded(Backend&, Index n, const F& f) {
-  if (n <= 0) return;
-  constexpr int block = 256;
-  parallel_for_bounded_kernel<MinBlocksPerSM><<<(n + block - 1) / block, block>>>(n, f);
-  check(cudaGetLastError(), "parallel_for launch");
-}
-
 template <class Map, class T>
 struct MapToValue {
   Map map;

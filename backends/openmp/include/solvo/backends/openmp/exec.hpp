@@ -41,12 +41,6 @@ void parallel_for(Backend& b, Index n, const F& f) {
   for (Index i = 0; i < n; ++i) f(i);
 }
 
-/// parallel_for with an occupancy hint for GPUs (see the CUDA backend); the same here.
-template <int MinBlocksPerSM, class F>
-void parallel_for_bounded(Backend& b, Index n, const F& f) {
-  parallel_for(b, n, f);
-}
-
 /// combine(init, map(0), map(1), ...), in a fixed order per thread count.
 template <class T, class Map, class Combine>
 T transform_reduce(Backend& b, Index n, T init, const Map& map, const Combine& combine) {
