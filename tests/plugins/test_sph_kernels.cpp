@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "solvo/sph/kernels.hpp"
+#include "solvo/sph/settings.hpp"
 
 using namespace solvo;
 
@@ -57,4 +58,24 @@ TEST_CASE("gradients are the derivatives of their kernels", "[sph]") {
   const sph::ViscosityLaplacian lap{Real(h)};
   REQUIRE(double(lap.laplacian(0)) == Approx(45 / (M_PI * std::pow(h, 5))).epsilon(1e-5));
   REQUIRE(lap.laplacian(Real(h)) == 0);
+}
+
+TEST_CASE("wall pressure models: p_b of a boundary neighbour", "[sph]") {
+  // Fluid particle i at p_i = 2000 Pa, rho_i = 1010 kg/m^3; rho0 = 1000; g = -9.81 y.
+  sph::WallPressureModel m;
+  m.rest_density = 1000;
+  m.gravity = {0, Real(-9.81), 0};
+  const Real p = 2000, rho = 1010, inv = Real(1e-6);  // 1 / rho0^2
+  const Vec3 below{0, Real(0.01), 0};                 // x_i - x_b: the wall 1 cm below i
+  const Vec3 beside{Real(0.01), 0, 0};
+  m.mode = sph::WallPressure::akinci2012;  // eq. 10 as printed: no p_b
+  REQUIRE(m.at(p, rho).term(below) == 0);
+  m.mode = sph::WallPressure::mirrored;
+  REQUIRE(double(m.at(p, rho).term(below)) == Approx(double(p * inv)).epsilon(1e-6));
+  m.mode = sph::WallPressure::hydrostatic;
+  // Below: the weight of 1 cm of fluid at rho_i added, 2000 + 1010 * 9.81 * 0.01 = 2099.081.
+  REQUIRE(double(m.at(p, rho).term(below)) == Approx(2099.081e-6).epsilon(1e-5));
+  // Beside: as mirrored; above, 1 m up: clamped at zero, as the fluid's own pressure is.
+  REQUIRE(double(m.at(p, rho).term(beside)) == Approx(double(p * inv)).epsilon(1e-6));
+  REQUIRE(m.at(p, rho).term(Vec3{0, -1, 0}) == 0);
 }
