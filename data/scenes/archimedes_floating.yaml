@@ -18,7 +18,9 @@ boundary:
 solids:
   - name: cube
     shape: {type: box, size: [0.08, 0.08, 0.08], translate: [0.15, 0.2, 0.15]}
-    sampler: grid
+    # Offset half a spacing: 16 x 16 x 16 particles whose cubes tile the 8 cm exactly (a lattice
+    # through the centre fits only 15 layers inside, a 7.5 cm body).
+    sampler: {plugin: grid, offset: [0.5, 0.5, 0.5]}
     spacing: 0.005
     density: 500
     motion: dynamic
