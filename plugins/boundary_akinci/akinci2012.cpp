@@ -43,6 +43,11 @@ class Akinci2012 final : public Plugin {
              "boundary volume V_b: lattice, that of the wall lattice (walls at least h thick: "
              "fluid at a wall sees a full neighbourhood); sampled, Akinci 2012 eq. 4 from the "
              "boundary neighbours (for thin or irregular sampling)");
+    s.choice("solid_volume", {"sampled", "particle"}, "sampled",
+             "volume V_b of solid particles: sampled, Akinci 2012 eq. 4 over the body's own "
+             "particles (the paper's; its outer layer's sums lack the outside, so their volumes "
+             "come out too large); particle, the solid's V / N, as for the volume mass (no "
+             "recomputation when particles dissolve)");
   }
 
   explicit Akinci2012(const Parameters& p)
@@ -53,7 +58,8 @@ class Akinci2012 final : public Plugin {
         friction_(Real(p.real("friction"))),
         open_top_(p.boolean("open_top")),
         contain_(p.boolean("contain")),
-        lattice_volume_(p.string("volume") == "lattice") {
+        lattice_volume_(p.string("volume") == "lattice"),
+        particle_solid_volume_(p.string("solid_volume") == "particle") {
     for (int a = 0; a < 3; ++a)
       if (!(at(lo_, a) < at(hi_, a)))
         throw Error("akinci2012: box_min must lie below box_max on every axis (" +
@@ -113,7 +119,12 @@ class Akinci2012 final : public Plugin {
     solids_changed_.upload(sim.backend(), std::vector<Index>{1});
     sim.share(geometry::SolidsChanged{solids_changed_.data()});
     sim.schedule(Stage::neighbours, "akinci2012 solids", [this](Simulation& s) {
-      if (!s.shared<geometry::SolidSet>()) return;
+      const auto* solids = s.shared<geometry::SolidSet>();
+      if (!solids) return;
+      if (particle_solid_volume_) {
+        if (!solid_volumes_set_) set_solid_volumes(s, *solids);
+        return;
+      }
       SOLVO_RUN_KERNEL(s.backend(), akinci_psi, s.grid().view(), views(s), settings_.rest_density,
                        settings_.support_radius, settings_.kernel, phase::solid,
                        solids_changed_.data());
@@ -181,6 +192,27 @@ class Akinci2012 final : public Plugin {
                      solids_only);
   }
 
+  /// Psi_b = rho0 V / N of the scene solid each solid particle was sampled in (`origin`), once:
+  /// the volumes travel with their particles, and a particle that dissolves takes its fluid
+  /// mass from the dissolution plugin.
+  void set_solid_volumes(Simulation& s, const geometry::SolidSet& solids) {
+    ParticleSet& ps = s.particles();
+    const auto phase = ps.download<std::int32_t>("phase");
+    const auto origin = ps.download<std::int32_t>("origin");
+    auto mass = ps.download<Real>("mass");
+    for (std::size_t i = 0; i < phase.size(); ++i) {
+      if (phase[i] != phase::solid) continue;
+      const int k = origin[i] - 1;
+      if (k < 0 || k >= int(solids.solids.size()) || solids.solids[std::size_t(k)].count <= 0)
+        throw Error("akinci2012: solid particle " + std::to_string(i) +
+                    " has no scene solid (origin " + std::to_string(origin[i]) + ")");
+      const geometry::SolidInfo& info = solids.solids[std::size_t(k)];
+      mass[i] = Real(double(settings_.rest_density) * info.volume / double(info.count));
+    }
+    ps.upload("mass", mass);
+    solid_volumes_set_ = true;
+  }
+
   BoundaryViews views(Simulation& s) const {
     ParticleSet& ps = s.particles();
     Real* mass = ps.field<Real>("mass").data;
@@ -202,6 +234,8 @@ class Akinci2012 final : public Plugin {
   bool open_top_;
   bool contain_;
   bool lattice_volume_;
+  bool particle_solid_volume_;
+  bool solid_volumes_set_ = false;
   sph::Settings settings_{};
   bool psi_ready_ = false;
   Buffer<Index> solids_changed_;  ///< geometry::SolidsChanged
