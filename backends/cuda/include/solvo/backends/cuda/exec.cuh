@@ -40,6 +40,26 @@ struct MapToValue {
   SOLVO_HD T operator()(Index i) const { return T(map(i)); }
 };
 
+namespace detail {
+/// Queues combine(init, map(0), map(1), ...) with cub::DeviceReduce (n > 0) into `out`, or,
+/// with `out` null, into scratch memory behind the reduction's temporaries; returns where the
+/// result will be. Nothing waits.
+template <class T, class Map, class Combine>
+T* queue_reduce(Backend& b, Index n, T init, const Map& map, const Combine& combine, T* out) {
+  auto values =
+      thrust::make_transform_iterator(thrust::counting_iterator<Index>(0), MapToValue<Map, T>{map});
+  std::size_t temp_bytes = 0;
+  check(cub::DeviceReduce::Reduce(nullptr, temp_bytes, values, static_cast<T*>(nullptr), n, combine,
+                                  init),
+        "reduce (size query)");
+  const std::size_t result_at = (temp_bytes + 15) / 16 * 16;
+  auto* scratch = static_cast<unsigned char*>(b.scratch(out ? temp_bytes : result_at + sizeof(T)));
+  if (!out) out = reinterpret_cast<T*>(scratch + result_at);
+  check(cub::DeviceReduce::Reduce(scratch, temp_bytes, values, out, n, combine, init), "reduce");
+  return out;
+}
+}  // namespace detail
+
 /// combine(init, map(0), map(1), ...) with cub::DeviceReduce into `out` (device memory),
 /// queued: nothing waits, a ReadBack picks the result up later.
 template <class T, class Map, class Combine>
@@ -49,29 +69,14 @@ void transform_reduce_to(Backend& b, Index n, T init, const Map& map, const Comb
     check(cudaMemcpyAsync(out, &init, sizeof(T), cudaMemcpyHostToDevice), "reduce of nothing");
     return;
   }
-  auto values =
-      thrust::make_transform_iterator(thrust::counting_iterator<Index>(0), MapToValue<Map, T>{map});
-  std::size_t temp_bytes = 0;
-  check(cub::DeviceReduce::Reduce(nullptr, temp_bytes, values, static_cast<T*>(nullptr), n, combine,
-                                  init),
-        "reduce (size query)");
-  check(cub::DeviceReduce::Reduce(b.scratch(temp_bytes), temp_bytes, values, out, n, combine, init),
-        "reduce");
+  detail::queue_reduce(b, n, init, map, combine, out);
 }
 
 /// combine(init, map(0), map(1), ...) with cub::DeviceReduce; returns to the host.
 template <class T, class Map, class Combine>
 T transform_reduce(Backend& b, Index n, T init, const Map& map, const Combine& combine) {
   if (n <= 0) return init;
-  auto values =
-      thrust::make_transform_iterator(thrust::counting_iterator<Index>(0), MapToValue<Map, T>{map});
-  std::size_t temp_bytes = 0;
-  check(cub::DeviceReduce::Reduce(nullptr, temp_bytes, values, static_cast<T*>(nullptr), n, combine,
-                                  init),
-        "reduce (size query)");
-  auto* scratch = static_cast<unsigned char*>(b.scratch(temp_bytes + sizeof(T) + 16));
-  T* result = reinterpret_cast<T*>(scratch + (temp_bytes + 15) / 16 * 16);
-  transform_reduce_to(b, n, init, map, combine, result);
+  const T* result = detail::queue_reduce(b, n, init, map, combine, static_cast<T*>(nullptr));
   T host{};
   check(cudaMemcpy(&host, result, sizeof(T), cudaMemcpyDeviceToHost), "reduce result copy");
   return host;
