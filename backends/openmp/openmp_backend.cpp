@@ -52,14 +52,13 @@ namespace {
 /// Host memory is where the OpenMP backend computes: the copy is done when start() returns.
 class HostCopy final : public ReadBack {
  public:
-  explicit HostCopy(std::size_t bytes) : bytes_(bytes), data_(bytes) {}
+  explicit HostCopy(std::size_t bytes) : data_(bytes) {}
   void start(const void* src) override {
-    if (bytes_) std::memcpy(data_.data(), src, bytes_);
+    if (!data_.empty()) std::memcpy(data_.data(), src, data_.size());
   }
   const void* wait() override { return data_.data(); }
 
  private:
-  std::size_t bytes_;
   std::vector<unsigned char> data_;
 };
 }  // namespace

@@ -168,8 +168,8 @@ class Wcsph final : public Plugin {
       SOLVO_RUN_KERNEL(s.backend(), wcsph_integrate, views(s), Real(s.dt()));
     });
     // The divergence guard runs with the time step at the start of every step (one
-    // reduction, one wait for the GPU) and before every output, so nothing diverged is
-    // ever written.
+    // reduction, read back a step later: no wait for the GPU) and before every output
+    // (waiting), so nothing diverged is ever written.
     sim.schedule(Stage::output, "wcsph", [this](Simulation& s) { check(s); });
     checks_.resize(sim.backend(), 2);
     for (auto& r : read_backs_) r = sim.backend().read_back(sizeof(StepCheck));
