@@ -1,5 +1,5 @@
-// rigid_bodies: each solid of the scene is a rigid body (Eigen on the host): mass, centre
-// of mass and inertia tensor from its particles' volume masses (Eq. 4), moved by gravity,
+// rigid_bodies: each solid of the scene is a rigid body: mass, centre of mass and inertia
+// tensor from its particles' volume masses (Eq. 4), moved by gravity,
 // the fluid's pressure on its particles (Akinci 2012 reaction forces, equal and opposite to
 // what the fluid receives) and contact with the container (a penalty spring and damper on
 // every particle past a wall face), integrated with symplectic Euler and a unit quaternion.
@@ -7,6 +7,11 @@
 // prescribed velocity and angular_velocity, as the paper's spinning bunny) or `dynamic`. When
 // dissolution takes particles away, the mass properties are recomputed from those left. Publishes
 // each body's spin and centre for the v_w term of dissolution (Eq. 2).
+//
+// Every step the forces and torques are summed over each body's particles on the backend
+// (body_motion.kernels.inl), the host integrates the bodies (Eigen) from one record per
+// body, and the backend moves the particles. The particle columns come to the host only
+// when a body lost particles (mass properties, splitting).
 //
 // When particles dissolve, a body whose particles no longer form one connected part splits:
 // each part but the largest becomes a body of its own (region growing by union-find on the
@@ -33,6 +38,7 @@
 #include <vector>
 
 #include "body_contact_kernels.hpp"
+#include "body_motion_kernels.hpp"
 #include "solvo/buffer.hpp"
 #include "solvo/connected_components.hpp"
 #include "solvo/geometry/solids.hpp"
@@ -276,61 +282,84 @@ class RigidBodies final : public Plugin {
 
   void step(Simulation& sim) {
     ParticleSet& ps = sim.particles();
-    Columns c = download(ps);
-    if (update_mass_properties(ps, c, false) && split_) split_bodies(sim, c);
-    const double dt = sim.dt();
-    const auto& x = c.x;
-    const auto& body = c.body;
-    const auto& phase = c.phase;
-    const auto& m = c.m;
-    const auto force = ps.download<Vec3>("boundary_force");
-    const auto u = ps.download<Vec3>("velocity");
-    const std::vector<Vec3> touch = contact_forces(sim);
-    std::vector<Vector3d> F(bodies_.size(), Vector3d::Zero()), T(bodies_.size(), Vector3d::Zero());
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      if (phase[i] != phase::solid || body[i] < 0) continue;
-      const std::size_t b = std::size_t(body[i]);
-      const Vector3d xi = eig(x[i]), r = xi - bodies_[b].centre;
-      Vector3d f = eig(force[i]) + double(m[i]) * gravity_;
-      if (box_) f += double(m[i]) * contact(xi, eig(u[i]));
-      if (!touch.empty()) f += eig(touch[i]);
-      F[b] += f;
-      T[b] += r.cross(f);
+    std::vector<Loads> loads = gather_loads(sim);
+    // Particles left a body (dissolution): its mass properties, and its parts, anew.
+    bool changed = false;
+    for (std::size_t b = 0; b < bodies_.size(); ++b) changed |= loads[b].count != bodies_[b].count;
+    if (changed) {
+      Columns c = download(ps);
+      if (update_mass_properties(ps, c, false) && split_) split_bodies(sim, c);
+      loads = gather_loads(sim);
     }
+    const double dt = sim.dt();
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
       Body& B = bodies_[b];
       if (B.motion == Motion::fixed || B.mass <= 0) continue;
       if (B.motion == Motion::dynamic) {
+        const Vector3d F(loads[b].fx, loads[b].fy, loads[b].fz);
+        const Vector3d T(loads[b].tx, loads[b].ty, loads[b].tz);
         // Symplectic Euler: velocities from the forces, then positions from the velocities.
-        B.v += dt * F[b] / B.mass;
+        B.v += dt * F / B.mass;
         const Matrix3d R = B.q.toRotationMatrix();
         const Matrix3d I_world = R * B.inertia * R.transpose();
         const Vector3d L = I_world * B.omega;  // gyroscopic term from the angular momentum
-        B.omega += dt * I_world.inverse() * (T[b] - B.omega.cross(L));
+        B.omega += dt * I_world.inverse() * (T - B.omega.cross(L));
       }
       B.centre += dt * B.v;
       const double angle = B.omega.norm() * dt;
       if (angle > 0)
         B.q = (Quaterniond(Eigen::AngleAxisd(angle, B.omega.normalized())) * B.q).normalized();
     }
-    // Move the particles rigidly with their bodies.
-    const auto& offsets = c.offsets;
-    std::vector<Vec3> xn = x, vn = u;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      if (phase[i] != phase::solid || body[i] < 0) continue;
-      const Body& B = bodies_[std::size_t(body[i])];
-      const Vector3d r = B.q * eig(offsets[i]);
-      xn[i] = vec(B.centre + r);
-      vn[i] = vec(B.v + B.omega.cross(r));
-    }
-    ps.upload("position", xn);
-    ps.upload("velocity", vn);
+    move_particles(sim);
     publish(sim);
   }
 
-  /// Contact forces between bodies on every particle (empty when bodies cannot touch).
-  std::vector<Vec3> contact_forces(Simulation& sim) {
-    if (contact_distance_ <= 0 || bodies_.size() < 2) return {};
+  /// Each body's loads (body_loads), summed on the backend, one record per body read back.
+  std::vector<Loads> gather_loads(Simulation& sim) {
+    ParticleSet& ps = sim.particles();
+    const LoadViews v{ps.field<Vec3>("position").data,       ps.field<Vec3>("velocity").data,
+                      ps.field<Vec3>("boundary_force").data, contact_forces(sim),
+                      ps.field<std::int32_t>("phase").data,  ps.field<std::int32_t>("body").data,
+                      ps.field<Real>("volume_mass").data,    ps.size()};
+    WallContact wall{false, false, {0, 0, 0}, {0, 0, 0}, stiffness_, damping_};
+    if (box_) wall = {true, box_->open_top, box_->lo, box_->hi, stiffness_, damping_};
+    const Point g{gravity_.x(), gravity_.y(), gravity_.z()};
+    loads_.resize(sim.backend(), Index(bodies_.size()));
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+      const Vector3d& c = bodies_[b].centre;
+      if (bodies_[b].count == 0) {  // dissolved: nothing can join it again
+        sim.backend().fill_zero(loads_.data() + b, sizeof(Loads));
+        continue;
+      }
+      SOLVO_RUN_KERNEL(sim.backend(), body_loads, v, wall, g, std::int32_t(b),
+                       Point{c.x(), c.y(), c.z()}, loads_.data() + b);
+    }
+    return loads_.to_host();
+  }
+
+  /// Every solid particle where its body is now (body_move).
+  void move_particles(Simulation& sim) {
+    std::vector<BodyState> states(bodies_.size());
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+      const Body& B = bodies_[b];
+      const Matrix3d R = B.q.toRotationMatrix();
+      for (int k = 0; k < 9; ++k) states[b].rotation[k] = Real(R(k / 3, k % 3));
+      states[b].centre = vec(B.centre);
+      states[b].velocity = vec(B.v);
+      states[b].omega = vec(B.omega);
+    }
+    states_.upload(sim.backend(), states);
+    ParticleSet& ps = sim.particles();
+    const MoveViews v{ps.field<Vec3>("position").data,     ps.field<Vec3>("velocity").data,
+                      ps.field<Vec3>("body_offset").data,  ps.field<std::int32_t>("phase").data,
+                      ps.field<std::int32_t>("body").data, ps.size()};
+    SOLVO_RUN_KERNEL(sim.backend(), body_move, v, states_.data(), std::int32_t(bodies_.size()));
+  }
+
+  /// Contact forces between bodies on every particle, on the backend; null when no two
+  /// bodies touch (or cannot).
+  const Vec3* contact_forces(Simulation& sim) {
+    if (contact_distance_ <= 0 || bodies_.size() < 2) return nullptr;
     ParticleSet& ps = sim.particles();
     contact_force_.resize(sim.backend(), ps.size());
     const ContactViews v{ps.field<Vec3>("position").data,
@@ -342,21 +371,7 @@ class RigidBodies final : public Plugin {
                          ps.size()};
     const ContactSettings s{Real(contact_distance_), Real(stiffness_), Real(damping_)};
     const Index touching = SOLVO_RUN_KERNEL(sim.backend(), body_contact, sim.grid().view(), v, s);
-    if (touching == 0) return {};
-    return contact_force_.to_host();
-  }
-
-  /// Penalty acceleration pushing a particle back inside the container's faces.
-  Vector3d contact(const Vector3d& p, const Vector3d& v) const {
-    Vector3d a = Vector3d::Zero();
-    for (int k = 0; k < 3; ++k) {
-      const double below = double(at(box_->lo, k)) - p[k];
-      const double above = p[k] - double(at(box_->hi, k));
-      if (below > 0) a[k] += stiffness_ * below - damping_ * std::min(v[k], 0.0);
-      if (above > 0 && !(box_->open_top && k == 1))
-        a[k] -= stiffness_ * above + damping_ * std::max(v[k], 0.0);
-    }
-    return a;
+    return touching == 0 ? nullptr : contact_force_.data();
   }
 
   void publish(Simulation& sim) const {
@@ -380,6 +395,8 @@ class RigidBodies final : public Plugin {
   std::unique_ptr<LinkGraph> links_;  ///< built at the first split check
   double contact_distance_ = 0;       ///< 0: no contact between bodies
   Buffer<Vec3> contact_force_;
+  Buffer<Loads> loads_;
+  Buffer<BodyState> states_;
 };
 
 }  // namespace solvo::rigid_bodies
