@@ -49,33 +49,6 @@ void test_neighbour_counts(Backend& b, GridView grid, View<const Vec3> x, Index*
       });
 }
 
-void test_neighbour_counts_split(Backend& b, GridView grid, View<const Vec3> x, Index* counts) {
-  const Vec3* pos = x.data;
-  split_reduce<8>(
-      b, x.size, Index(0),
-      SOLVO_LAMBDA(Index i, int part)->Index {
-        Index c = 0;
-        for_each_neighbour_part<8>(grid, pos, pos[i], part, [&](Index, Vec3, Real) { ++c; });
-        return c;
-      },
-      Plus{}, SOLVO_LAMBDA(Index i, Index c) { counts[i] = c; });
-}
-
-void test_split_reduce(Backend& b, View<std::int64_t> out8, View<std::int64_t> out1) {
-  std::int64_t* o8 = out8.data;
-  std::int64_t* o1 = out1.data;
-  split_reduce<8>(
-      b, out8.size, std::int64_t(0),
-      SOLVO_LAMBDA(Index i, int part)->std::int64_t {
-        return (8 * std::int64_t(i) + part) * (part + 1);
-      },
-      Plus{}, SOLVO_LAMBDA(Index i, std::int64_t v) { o8[i] = v; });
-  split_reduce<1>(
-      b, out1.size, std::int64_t(-1),
-      SOLVO_LAMBDA(Index i, int)->std::int64_t { return 3 * std::int64_t(i); }, Plus{},
-      SOLVO_LAMBDA(Index i, std::int64_t v) { o1[i] = v; });
-}
-
 void test_neighbour_lists(Backend& b, GridView grid, View<const Vec3> x, const Index* offsets,
                           Index* list) {
   const Vec3* pos = x.data;

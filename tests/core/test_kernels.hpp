@@ -19,13 +19,6 @@ SOLVO_DECLARE_KERNEL(void, test_counting_sort,
 /// counts[i] = number of particles within h of particle i (itself included).
 SOLVO_DECLARE_KERNEL(void, test_neighbour_counts,
                      (Backend & b, GridView grid, View<const Vec3> x, Index* counts))
-/// counts[i] as test_neighbour_counts, gathered by split_reduce over 8 shares of the rows.
-SOLVO_DECLARE_KERNEL(void, test_neighbour_counts_split,
-                     (Backend & b, GridView grid, View<const Vec3> x, Index* counts))
-/// out[i] = sum over part < 8 of (8 i + part) * (part + 1), through split_reduce<8>, and
-/// out1[i] = 3 i through split_reduce<1>.
-SOLVO_DECLARE_KERNEL(void, test_split_reduce,
-                     (Backend & b, View<std::int64_t> out8, View<std::int64_t> out1))
 /// Writes the neighbours of i into list[offsets[i] .. offsets[i+1]).
 SOLVO_DECLARE_KERNEL(void, test_neighbour_lists,
                      (Backend & b, GridView grid, View<const Vec3> x, const Index* offsets,

@@ -138,25 +138,6 @@ TEST_CASE("the grid agrees with the reference backend on neighbour counts", "[ne
   REQUIRE(counts_by_id(test::backend()) == counts_by_id(test::reference()));
 }
 
-TEST_CASE("a neighbour loop split into shares of rows visits every neighbour once",
-          "[neighbours]") {
-  // for_each_neighbour_part's 8 shares, summed by split_reduce, count what the whole loop
-  // counts, at both cell sizes and near the grid's border (clipped rows).
-  const int cells_per_radius = GENERATE(1, 2);
-  std::mt19937 rng(5);
-  auto x = uniform(rng, 5000, {-0.1f, -0.1f, -0.1f}, {1.1f, 1.1f, 1.1f});
-  Backend& b = test::backend();
-  ParticleSet ps(b);
-  fill(ps, x);
-  NeighbourGrid grid(b, {0, 0, 0}, {1, 1, 1}, Real(0.07), cells_per_radius);
-  grid.build(ps);
-  Buffer<Index> whole(b, ps.size()), split(b, ps.size());
-  SOLVO_RUN_KERNEL(b, test_neighbour_counts, grid.view(), ps.field<Vec3>("position"), whole.data());
-  SOLVO_RUN_KERNEL(b, test_neighbour_counts_split, grid.view(), ps.field<Vec3>("position"),
-                   split.data());
-  REQUIRE(split.to_host() == whole.to_host());
-}
-
 TEST_CASE("bad grid input is a clear error", "[neighbours]") {
   Backend& b = test::backend();
   REQUIRE_THROWS_WITH(NeighbourGrid(b, {0, 0, 0}, {1, 1, 1}, 0),

@@ -23,24 +23,6 @@ TEST_CASE("parallel_for visits every index once", "[primitives]") {
   }
 }
 
-TEST_CASE("split_reduce combines every part of every item once", "[primitives]") {
-  // Sizes that end inside a warp and a block, so that lanes past n must take part in the
-  // GPU's shuffles without storing anything.
-  Backend& b = test::backend();
-  for (Index n : {0, 1, 3, 37, 100003}) {
-    Buffer<std::int64_t> out8(b, std::vector<std::int64_t>(std::size_t(n), -7));
-    Buffer<std::int64_t> out1(b, std::vector<std::int64_t>(std::size_t(n), -7));
-    SOLVO_RUN_KERNEL(b, test_split_reduce, out8.view(), out1.view());
-    const auto o8 = out8.to_host(), o1 = out1.to_host();
-    for (Index i = 0; i < n; ++i) {
-      std::int64_t expected = 0;
-      for (int part = 0; part < 8; ++part) expected += (8 * std::int64_t(i) + part) * (part + 1);
-      REQUIRE(o8[std::size_t(i)] == expected);
-      REQUIRE(o1[std::size_t(i)] == 3 * std::int64_t(i));
-    }
-  }
-}
-
 TEST_CASE("transform_reduce sums and maxima", "[primitives]") {
   Backend& b = test::backend();
   std::mt19937 rng(7);

@@ -48,12 +48,12 @@ struct GridView {
   }
 };
 
-/// for_each_neighbour's share `part` of `Parts`: the rows of cells (along x) numbered
-/// part, part + Parts, ... of those around xi, so that Parts threads can split one
-/// particle's neighbour loop (split_reduce). With Parts = 1, the whole loop.
-template <int Parts, class F>
-SOLVO_HD SOLVO_INLINE void for_each_neighbour_part(const GridView& g, const Vec3* x, Vec3 xi,
-                                                   int part, F&& f) {
+/// Calls f(j, xi - x[j], |xi - x[j]|^2) for every particle j with |xi - x[j]| < h,
+/// including the particle at xi itself. `x` holds the positions in grid order. With cells of
+/// size h it scans the 27 cells around xi; with cells of h / 2 (reach 2) the 125 cells of a
+/// (2.5 h)^3 block, 42 % less volume for more, shorter ranges.
+template <class F>
+SOLVO_HD SOLVO_INLINE void for_each_neighbour(const GridView& g, const Vec3* x, Vec3 xi, F&& f) {
   const int cx = GridView::axis_cell(xi.x, g.origin.x, g.inv_cell, g.nx);
   const int cy = GridView::axis_cell(xi.y, g.origin.y, g.inv_cell, g.ny);
   const int cz = GridView::axis_cell(xi.z, g.origin.z, g.inv_cell, g.nz);
@@ -64,10 +64,8 @@ SOLVO_HD SOLVO_INLINE void for_each_neighbour_part(const GridView& g, const Vec3
   const int z1 = cz + R < g.nz ? cz + R : g.nz - 1;
   const int y0 = cy > R ? cy - R : 0;
   const int y1 = cy + R < g.ny ? cy + R : g.ny - 1;
-  int k = 0;  // rows seen
   for (int z = z0; z <= z1; ++z) {
-    for (int y = y0; y <= y1; ++y, ++k) {
-      if (Parts > 1 && k % Parts != part) continue;
+    for (int y = y0; y <= y1; ++y) {
       const std::uint32_t row =
           (std::uint32_t(z) * std::uint32_t(g.ny) + std::uint32_t(y)) * std::uint32_t(g.nx);
       const Index end = g.cell_start[row + x1 + 1];
@@ -78,15 +76,6 @@ SOLVO_HD SOLVO_INLINE void for_each_neighbour_part(const GridView& g, const Vec3
       }
     }
   }
-}
-
-/// Calls f(j, xi - x[j], |xi - x[j]|^2) for every particle j with |xi - x[j]| < h,
-/// including the particle at xi itself. `x` holds the positions in grid order. With cells of
-/// size h it scans the 27 cells around xi; with cells of h / 2 (reach 2) the 125 cells of a
-/// (2.5 h)^3 block, 42 % less volume for more, shorter ranges.
-template <class F>
-SOLVO_HD SOLVO_INLINE void for_each_neighbour(const GridView& g, const Vec3* x, Vec3 xi, F&& f) {
-  for_each_neighbour_part<1>(g, x, xi, 0, static_cast<F&&>(f));
 }
 
 class NeighbourGrid {

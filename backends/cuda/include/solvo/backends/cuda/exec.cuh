@@ -7,7 +7,6 @@
 #include <thrust/iterator/transform_iterator.h>
 
 #include <cstdint>
-#include <cstring>
 #include <cub/device/device_radix_sort.cuh>
 #include <cub/device/device_reduce.cuh>
 #include <cub/device/device_scan.cuh>
@@ -33,49 +32,6 @@ void parallel_for(Backend&, Index n, const F& f) {
   constexpr int block = 256;
   parallel_for_kernel<<<(n + block - 1) / block, block>>>(n, f);
   check(cudaGetLastError(), "parallel_for launch");
-}
-
-namespace detail {
-/// v from the lane `delta` above in groups of `Width` lanes, word by word (T is a struct of
-/// 4-byte words: Real, Vec3, sums of them).
-template <int Width, class T>
-__device__ T shuffle_down(T v, int delta) {
-  static_assert(sizeof(T) % 4 == 0, "split_reduce: values must be made of 4-byte words");
-  unsigned words[sizeof(T) / 4];
-  memcpy(words, &v, sizeof(T));
-  for (unsigned& w : words) w = __shfl_down_sync(0xffffffffu, w, delta, Width);
-  memcpy(&v, words, sizeof(T));
-  return v;
-}
-
-template <int Parts, class T, class Map, class Combine, class Store>
-__global__ void split_reduce_kernel(Index n, T init, Map map, Combine combine, Store store) {
-  const std::int64_t t = std::int64_t(blockIdx.x) * blockDim.x + threadIdx.x;
-  const Index i = Index(t / Parts);
-  const int part = int(t % Parts);
-  // Every lane of a warp takes part in the shuffles, those past n with init.
-  T v = i < n ? map(i, part) : init;
-  for (int delta = Parts / 2; delta > 0; delta /= 2) v = combine(v, shuffle_down<Parts>(v, delta));
-  if (part == 0 && i < n) store(i, v);
-}
-}  // namespace detail
-
-/// store(i, combine of map(i, 0), ..., map(i, Parts - 1)) for every i in [0, n) (a tree of
-/// combines, not left to right as on OpenMP; `init` fills the lanes past n): Parts
-/// neighbouring threads share item i, and their results meet through warp shuffles. For
-/// few items with long loops (a solid's neighbour loop split by rows of cells), where one
-/// thread per item leaves most of the GPU idle.
-template <int Parts, class T, class Map, class Combine, class Store>
-void split_reduce(Backend&, Index n, T init, const Map& map, const Combine& combine,
-                  const Store& store) {
-  static_assert(Parts >= 1 && Parts <= 32 && (Parts & (Parts - 1)) == 0,
-                "split_reduce: Parts must be a power of two up to a warp");
-  if (n <= 0) return;
-  constexpr int block = 256;
-  const std::int64_t threads = std::int64_t(n) * Parts;
-  detail::split_reduce_kernel<Parts>
-      <<<unsigned((threads + block - 1) / block), block>>>(n, init, map, combine, store);
-  check(cudaGetLastError(), "split_reduce launch");
 }
 
 template <class Map, class T>

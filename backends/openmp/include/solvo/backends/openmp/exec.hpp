@@ -41,21 +41,6 @@ void parallel_for(Backend& b, Index n, const F& f) {
   for (Index i = 0; i < n; ++i) f(i);
 }
 
-/// store(i, combine(...combine(map(i, 0), map(i, 1))..., map(i, Parts - 1))) for every i
-/// in [0, n): the parts of one item in order, on one thread (the GPU spreads them over
-/// neighbouring threads; see the CUDA exec header). `init` is unused here.
-template <int Parts, class T, class Map, class Combine, class Store>
-void split_reduce(Backend& b, Index n, T /*init*/, const Map& map, const Combine& combine,
-                  const Store& store) {
-  static_assert(Parts >= 1 && Parts <= 32 && (Parts & (Parts - 1)) == 0,
-                "split_reduce: Parts must be a power of two up to a warp");
-  parallel_for(b, n, [&](Index i) {
-    T v = map(i, 0);
-    for (int part = 1; part < Parts; ++part) v = combine(v, map(i, part));
-    store(i, v);
-  });
-}
-
 /// combine(init, map(0), map(1), ...), in a fixed order per thread count.
 template <class T, class Map, class Combine>
 T transform_reduce(Backend& b, Index n, T init, const Map& map, const Combine& combine) {
