@@ -9,8 +9,10 @@
 # `solvo run --profile` (each plugin's work timed), Nsight Systems' kernel table when nsys is
 # there, and the region-growing benchmark.
 # `device-run.sh physics` runs validation scenes that take too long on a 2-core CPU (the
-# Archimedes check at two resolutions and wall-pressure models, the hydrostatic tank) and
+# hydrostatic tank, the Archimedes check's convergence, scripts/archimedes-study.sh) and
 # analyses them there; h5py comes as a wheel in .whl (README's device notes).
+# `device-run.sh pour` runs the full sphere pour at both resolutions with each solid volume
+# model (dissolution.csv of each into pour.tgz, for scripts/dissolution-curves.py here).
 set -uo pipefail
 out=${OUT:-device-out}
 mode=${1:-tests}
@@ -33,11 +35,6 @@ if [ "$mode" = physics ]; then
   python3 -m pip install -q --no-index --no-deps --no-compile --no-cache-dir --target /tmp/site \
     .whl/*.whl && export PYTHONPATH=/tmp/site
   s=.device/bin/solvo
-  for t in test_core_backend test_wcsph; do
-    echo "== $t [cuda]"; SOLVO_TEST_BACKEND=cuda "$bin/$t" 2>&1 | tail -2
-  done
-  bash bench/dam_break.sh $s cuda 1000 "$out/dam_break_cuda.json" | tee "$out/bench.txt"
-  bash bench/sphere_pour.sh $s cuda 2000 "$out/sphere_pour_cuda.json" | tee -a "$out/bench.txt"
   hydro="--set time.end=2 --set time.output_interval=0.004 --set fluid.kernel=cubic_spline"
   $s run data/scenes/hydrostatic.yaml --backend cuda --quiet --out "$out/run" $hydro \
     --set fluid.wall_pressure=hydrostatic \
@@ -45,19 +42,21 @@ if [ "$mode" = physics ]; then
   echo "== hydrostatic tank, cuda, cubic spline, wall_pressure hydrostatic"
   python3 tests/apps/check_hydrostatic.py "$out/run" | tee -a "$out/physics.txt"
   rm -rf "$out/run"
-  for d in 0.01 0.007; do
-    for wall in hydrostatic mirrored; do
-      echo "== archimedes_floating, cuda, spacing $d, cubic spline, wall_pressure $wall" |
-        tee -a "$out/physics.txt"
-      $s run data/scenes/archimedes_floating.yaml --backend cuda --quiet --out "$out/run" \
-        --set time.end=6 --set fluid.spacing=$d --set "solids.0.spacing=$(python3 -c "print($d/2)")" \
-        --set fluid.kernel=cubic_spline --set fluid.wall_pressure=$wall \
-        --set 'writers=[{plugin: hdf5, fields: "phase"}]' 2>&1 | tail -1
-      python3 scripts/archimedes.py "$out/run" 0.08 $d | awk 'NR % 5 == 0 || /mean/' |
-        tee -a "$out/physics.txt"
-      rm -rf "$out/run"
+  bash scripts/archimedes-study.sh $s cuda "$out/archimedes" | tee -a "$out/physics.txt"
+  exit 0
+fi
+if [ "$mode" = pour ]; then
+  mkdir -p "$out/pour"
+  for volume in sampled particle; do
+    for scene in sphere_pour sphere_pour_fine; do
+      echo "== $scene, solid_volume $volume" | tee -a "$out/pour.txt"
+      timeout 200 .device/bin/solvo run data/scenes/$scene.yaml --backend cuda --quiet \
+        --set 'writers=[]' --set boundary.solid_volume=$volume --out "$out/pour/$scene-$volume" \
+        >"$out/pour/$scene-$volume.log" 2>&1
+      grep -E "steps to t|error" "$out/pour/$scene-$volume.log" | tee -a "$out/pour.txt"
     done
   done
+  tar -C "$out" -czf "$out/pour.tgz" pour && rm -rf "$out/pour"
   exit 0
 fi
 if [ "$mode" = profile ]; then
@@ -79,6 +78,12 @@ if [ "$mode" = profile ]; then
         >>"$out/nsys_$scene.log" 2>&1
       rm -f "$out/$scene.nsys-rep" "$out/$scene.sqlite"
     done
+    "$nsys" profile -o "$out/components" --force-overwrite true "$bin/bench_components" \
+      --backend cuda --algorithm union_find --out "$out/components_nsys.json" \
+      >"$out/nsys_components.log" 2>&1
+    "$nsys" stats -r cuda_gpu_kern_sum,cuda_api_sum -f csv -o "$out/components" \
+      "$out/components.nsys-rep" >>"$out/nsys_components.log" 2>&1
+    rm -f "$out/components.nsys-rep" "$out/components.sqlite"
     rm -rf "$out/run"
   else
     echo "no nsys here" | tee -a "$out/bench.txt"
