@@ -1,9 +1,18 @@
 """Submerged fraction of the floating body over time, from a run's particles.h5.
 
 usage: /usr/bin/python3 scripts/archimedes.py RUN_FOLDER EDGE [SPACING]
-EDGE: the cube's edge (m). The water level is the mean height of the top layer of fluid
-particles far from the body, plus half the fluid spacing; the body's bottom is its centre
-minus half the edge. Prints the fraction at each output and its mean over the last 0.5 s.
+EDGE: the cube's edge (m); SPACING: the fluid's spacing (default 0.01 m).
+
+The water level is the height of the top layer of fluid particles far from the body, plus
+half the fluid spacing. The submerged fraction is Archimedes' own quantity, the body's
+volume below that level over its whole volume: every solid particle stands for a cube of
+edge s = EDGE / N^(1/3) (the sampling spacing of a cube tiled by N particles), of which
+the part below the level counts. This holds whatever the body's attitude: a cube of
+density ratio 0.5 cannot float flat (its metacentre lies below its centre of buoyancy for
+density ratios between 0.21 and 0.79) and rolls onto an edge, so its centre's height says
+nothing about its draught. The body's height (top to bottom of its particles' cubes, EDGE
+when flat, EDGE sqrt 2 on an edge) shows its attitude. Prints the fraction at some outputs
+and its mean over the last 0.5 s.
 """
 import sys
 
@@ -18,13 +27,18 @@ with h5py.File(f"{folder}/particles.h5", "r") as f:
         g = f[name]
         x, phase = g["position"][()], g["phase"][()]
         solid, fluid = x[phase == 2], x[phase == 0]
+        s = edge / np.cbrt(len(solid))
         centre = solid.mean(axis=0)
         far = fluid[np.hypot(fluid[:, 0] - centre[0], fluid[:, 2] - centre[2]) > 1.5 * edge]
         # The free surface: the top of the columns of fluid away from the body.
         level = np.percentile(far[:, 1], 99) + 0.5 * spacing
-        fraction = (level - (centre[1] - 0.5 * edge)) / edge
-        rows.append((float(g.attrs["time"]), float(centre[1]), float(level), float(fraction)))
-for t, c, l, fr in rows[::4]:
-    print(f"t = {t:.2f} s  centre {c:.4f} m  water level {l:.4f} m  submerged {fr:.3f}")
-tail = [fr for t, c, l, fr in rows if t >= rows[-1][0] - 0.5]
+        below = np.clip((level - (solid[:, 1] - 0.5 * s)) / s, 0.0, 1.0)
+        height = solid[:, 1].max() - solid[:, 1].min() + s
+        rows.append((float(g.attrs["time"]), float(centre[1]), float(level), float(height),
+                     float(below.mean())))
+step = max(1, len(rows) // 10)
+for t, c, l, hgt, fr in rows[::step]:
+    print(f"t = {t:.2f} s  centre {c:.4f} m  water level {l:.4f} m  body height {hgt:.4f} m"
+          f"  submerged {fr:.3f}")
+tail = [fr for t, c, l, hgt, fr in rows if t >= rows[-1][0] - 0.5]
 print(f"mean submerged fraction over the last 0.5 s: {np.mean(tail):.3f}")
