@@ -12,10 +12,10 @@ solvo=$1 backend=$2 out=$3
 shift 3
 spacings=("$@")
 [ ${#spacings[@]} -gt 0 ] || spacings=(0.01 0.008 0.005333333333 0.004 0.002666666667)
-py=/usr/bin/python3
-[ -x $py ] || py=python3
+py=python3  # the first with h5py and numpy
+for p in python3 /usr/bin/python3; do $p -c "import h5py, numpy" 2>/dev/null && { py=$p; break; }; done
 mkdir -p "$out"
-for volume in particle sampled; do
+for volume in ${VOLUMES:-particle sampled}; do
   for d in "${spacings[@]}"; do
     s=$($py -c "print($d / 2)")
     run="$out/run"
