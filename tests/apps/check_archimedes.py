@@ -1,0 +1,48 @@
+"""Checks of the Archimedes scenes' runs (ctest -L validation: validation.archimedes).
+
+usage: /usr/bin/python3 check_archimedes.py FLOATING_RUN SINKING_RUN
+Floating cube (density ratio 0.5, 1 cm fluid, solid_volume: particle):
+- it floats: the submerged volume fraction over the last 0.5 s (scripts/archimedes.py) lies
+  within 12 % of Archimedes' 0.515. At this spacing the check converges from below at first
+  order (docs/validation.md: -9.5 % at 1 cm, -4.3 % at 2.7 mm on a GPU); 12 % guards that
+  figure, it is not the issue's 3 % goal;
+- it leaves the flat attitude, which is unstable for density ratios between 0.21 and 0.79
+  (metacentric height below zero): its particles span more than 9 cm vertically (8 cm flat).
+Sinking cube (ratio 1.5): it goes down to the floor: its lowest particle ends within two
+fluid spacings of the floor (it rests on the last layer of fluid under its face) and its
+centre below half the water's depth.
+"""
+import os
+import re
+import subprocess
+import sys
+
+import h5py
+
+floating, sinking = sys.argv[1], sys.argv[2]
+here = os.path.dirname(os.path.abspath(__file__))
+script = os.path.join(here, "..", "..", "scripts", "archimedes.py")
+out = subprocess.run([sys.executable, script, floating, "0.08", "0.01"], check=True,
+                     capture_output=True, text=True).stdout
+print(out, end="")
+fraction = float(re.search(r"last 0.5 s: ([0-9.]+)", out).group(1))
+height = float(re.findall(r"body height ([0-9.]+)", out)[-1])
+failures = []
+if abs(fraction / 0.515 - 1) > 0.12:
+    failures.append(f"floating: submerged fraction {fraction:.3f}, more than 12 % from 0.515")
+if height <= 0.09:
+    failures.append(f"floating: body height {height:.4f} m, still flat (unstable at ratio 0.5)")
+with h5py.File(f"{sinking}/particles.h5", "r") as f:
+    last = f[sorted(k for k in f if k.startswith("step_"))[-1]]
+    x, phase = last["position"][()], last["phase"][()]
+    solid = x[phase == 2]
+    lowest, centre = float(solid[:, 1].min()), float(solid[:, 1].mean())
+    time = float(last.attrs["time"])
+print(f"sinking: lowest particle {lowest:.4f} m, centre {centre:.4f} m at t = {time:.2f} s")
+if lowest > 0.02:
+    failures.append(f"sinking: lowest particle {lowest:.4f} m above the floor (> 2 spacings)")
+if centre > 0.075:
+    failures.append(f"sinking: centre at {centre:.4f} m, not below half the depth")
+for line in failures:
+    print("FAIL:", line)
+sys.exit(1 if failures else 0)
