@@ -35,11 +35,8 @@ if [ "$mode" = physics ]; then
   python3 -m pip install -q --no-index --no-deps --no-compile --no-cache-dir --target /tmp/site \
     .whl/*.whl && export PYTHONPATH=/tmp/site
   s=.device/bin/solvo
-  hydro="--set time.end=2 --set time.output_interval=0.004 --set fluid.kernel=cubic_spline"
-  $s run data/scenes/hydrostatic.yaml --backend cuda --quiet --out "$out/run" $hydro \
-    --set fluid.wall_pressure=hydrostatic \
-    --set 'writers=[{plugin: hdf5, fields: "phase, pressure, velocity, mass, boundary_force"}]'
-  echo "== hydrostatic tank, cuda, cubic spline, wall_pressure hydrostatic"
+  $s run data/scenes/hydrostatic.yaml --backend cuda --quiet --out "$out/run"
+  echo "== hydrostatic tank, cuda (the scene as the check runs it)"
   python3 tests/apps/check_hydrostatic.py "$out/run" | tee -a "$out/physics.txt"
   rm -rf "$out/run"
   bash scripts/archimedes-study.sh $s cuda "$out/archimedes" | tee -a "$out/physics.txt"

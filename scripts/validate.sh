@@ -7,12 +7,8 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 solvo=${1:-$root/build/cpu/apps/solvo/solvo}
 work=${2:-$root/out/validation}
 mkdir -p "$work"
-# Outputs every 4 ms, a tenth of the tank's acoustic period (about 4 H / c = 0.04 s): the
-# pressure rings, and outputs far apart sample the ringing, not its mean (at 0.1 s they
-# read 70 % high). Only the columns the plots need.
-"$solvo" run "$root/data/scenes/hydrostatic.yaml" --out "$work/hydrostatic" --quiet \
-  --set time.end=2 --set time.output_interval=0.004 \
-  --set 'writers=[{plugin: hdf5, fields: "phase, pressure, velocity, mass, boundary_force"}]'
+# The scene is set up as the check runs it (2 s, outputs every 4 ms; see its header).
+"$solvo" run "$root/data/scenes/hydrostatic.yaml" --out "$work/hydrostatic" --quiet
 "$solvo" run "$root/data/scenes/martin_moyce.yaml" --out "$work/mm10" --quiet
 "$solvo" run "$root/data/scenes/martin_moyce.yaml" --out "$work/mm16" --quiet --set fluid.spacing=0.003572
 for run in mm10 mm16; do

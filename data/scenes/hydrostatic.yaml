@@ -3,10 +3,14 @@
 # the walls' pressure extrapolated hydrostatically from each fluid particle: every 2 cm layer
 # within 1 % of rho0 g H (docs/validation.md); the paper's Müller kernels with Akinci's wall
 # term leave the floor layer 37 % high.
+# Set up as the check runs it (tests/apps/check_hydrostatic.py, scripts/validate.sh): 2 s,
+# outputs every 4 ms, a tenth of the tank's acoustic period (about 4 H / c = 0.04 s): the
+# pressure rings, and outputs far apart sample the ringing, not its mean (at 0.1 s they read
+# 70 % high). Only the columns the check needs.
 time:
-  end: 1.0
+  end: 2.0
   dt_max: 1.0e-3
-  output_interval: 0.05
+  output_interval: 0.004
 fluid:
   plugin: wcsph
   spacing: 0.01
@@ -21,3 +25,4 @@ boundary:
   box_max: [0.2, 0.3, 0.2]
 writers:
   - plugin: hdf5
+    fields: "phase, pressure, velocity, mass, boundary_force"

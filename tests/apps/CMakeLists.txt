@@ -48,7 +48,7 @@ set_tests_properties(validation.sphere_pour_resolution PROPERTIES LABELS "valida
 # wall pressure): no escape, the walls carry the weight, every layer within the 2 % goal, the
 # kinetic energy decays from its peak (tests/apps/check_hydrostatic.py).
 add_test(NAME app.hydrostatic_tank COMMAND sh -c
-  "set -e; \"$1\" run \"$2/hydrostatic.yaml\" --quiet --out \"$3\" --set time.end=2 --set time.output_interval=0.004 --set 'writers=[{plugin: hdf5, fields: \"phase, pressure, velocity, mass, boundary_force\"}]'; /usr/bin/python3 \"$4\" \"$3\""
+  "set -e; \"$1\" run \"$2/hydrostatic.yaml\" --quiet --out \"$3\"; /usr/bin/python3 \"$4\" \"$3\""
   sh $<TARGET_FILE:solvo> ${scenes} ${CMAKE_CURRENT_BINARY_DIR}/hydrostatic
   ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py)
 set_tests_properties(app.hydrostatic_tank PROPERTIES TIMEOUT 900)
