@@ -8,10 +8,10 @@ half the fluid spacing. The submerged fraction is Archimedes' own quantity, the 
 volume below that level over its whole volume: every solid particle stands for a cube of
 edge s = EDGE / N^(1/3) (the sampling spacing of a cube tiled by N particles), of which
 the part below the level counts. This holds whatever the body's attitude: a cube of
-density ratio 0.5 cannot float flat (its metacentre lies below its centre of buoyancy for
-density ratios between 0.21 and 0.79) and rolls onto an edge, so its centre's height says
-nothing about its draught. The body's height (top to bottom of its particles' cubes, EDGE
-when flat, EDGE sqrt 2 on an edge) shows its attitude. Prints the fraction at some outputs
+density ratio 0.5 cannot float flat (its metacentre lies below its centre of gravity for
+density ratios between 0.21 and 0.79) and rolls, in our runs onto a corner, so its centre's
+height says nothing about its draught. The body's height (top to bottom of its particles'
+cubes: EDGE when flat, about EDGE sqrt 3 corner up) shows its attitude. Prints the fraction at some outputs
 and its mean over the last 0.5 s.
 """
 import sys
