@@ -3,6 +3,7 @@ cmake_minimum_required(VERSION 3.25)
 # CUDA 13 dropped the architecture CMake 3.25 probes with by default, so the architectures
 # must be known before CUDA is enabled.
 option(SOLVO_WITH_CUDA "Build the CUDA backend" OFF)
+option(SOLVO_CUDA_FAST_MATH "CUDA kernels with --use_fast_math (cmake/SolvoCompilerSettings.cmake)" ON)
 if(SOLVO_WITH_CUDA AND NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
   set(CMAKE_CUDA_ARCHITECTURES 90 CACHE STRING "CUDA architectures")
 endif()

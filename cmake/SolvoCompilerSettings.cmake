@@ -1,10 +1,21 @@
 # Warnings and sanitizers for every solvo target (apply with solvo_target_settings).
 set(SOLVO_SANITIZE "" CACHE STRING "Sanitizers, e.g. address;undefined")
 
+# CUDA kernels use the GPU's fast float division and square root (--use_fast_math: about 2
+# ulp instead of IEEE rounding, denormals flushed to zero, the hardware's exp and pow). The
+# SPH sums divide and take a root for every neighbour; on an H100 this runs the dam break
+# at 100k particles 28 % faster (4 100 -> 5 260 steps/s, bench/results/session7_h100/).
+# isfinite() stays exact, so the divergence guard is unaffected; the OpenMP backend keeps
+# IEEE arithmetic and stays the reference the CUDA results are tested against. The option
+# SOLVO_CUDA_FAST_MATH (CMakeLists.txt) turns it off.
+
 function(solvo_target_settings target)
   target_compile_options(${target} PRIVATE
     $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow -Wno-unknown-pragmas>
     $<$<COMPILE_LANGUAGE:CUDA>:--extended-lambda --expt-relaxed-constexpr -Xcompiler=-Wall>)
+  if(SOLVO_CUDA_FAST_MATH)
+    target_compile_options(${target} PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--use_fast_math>)
+  endif()
   if(SOLVO_WARNINGS_AS_ERRORS)
     target_compile_options(${target} PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-Werror>)
   endif()
