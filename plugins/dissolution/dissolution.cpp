@@ -33,10 +33,12 @@
 
 #include "dissolution_kernels.hpp"
 #include "dissolution_log.hpp"
+#include "dissolution_step.hpp"
 #include "dissolution_views.hpp"
 #include "solvo/atomic_file.hpp"
 #include "solvo/buffer.hpp"
 #include "solvo/geometry/solids.hpp"
+#include "solvo/neighbour_grid.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
@@ -123,8 +125,13 @@ class Dissolution final : public Plugin {
             ? ""
             : (std::filesystem::path(sim.run_info().output_folder) / log_name_).string(),
         names);
-    sim.schedule(Stage::output, "dissolution",
-                 [this](Simulation& s) { log_.record(s.particles(), s.time()); });
+    sim.schedule(Stage::output, "dissolution", [this](Simulation& s) {
+      // phi_s of every solid particle for the exported column (the steps compute it only
+      // where the exposure rule asks).
+      SOLVO_RUN_KERNEL(s.backend(), dissolution_exposure, s.grid().view(), views_of(s.particles()),
+                       settings_, true);
+      log_.record(s.particles(), s.time());
+    });
   }
 
  private:
@@ -140,7 +147,7 @@ class Dissolution final : public Plugin {
         motion = {omega_.data(), centre_.data(), int(m->omega.size())};
       }
     }
-    SOLVO_RUN_KERNEL(sim.backend(), dissolution_excite, sim.grid().view(), v, settings_, motion);
+    excite(sim.backend(), sim.grid(), v, settings_, motion, fluid_cells_);
     const auto* changed = sim.shared<geometry::SolidsChanged>();
     SOLVO_RUN_KERNEL(sim.backend(), dissolution_detach, v, settings_, sim.time(),
                      changed ? changed->flag : nullptr);
@@ -152,6 +159,7 @@ class Dissolution final : public Plugin {
   std::string log_name_;
   DissolutionLog log_{"", {}};
   Buffer<Vec3> omega_, centre_;
+  Buffer<std::uint8_t> fluid_cells_;  ///< per grid cell: does it hold fluid (excitation pass)
 };
 
 }  // namespace solvo::dissolution

@@ -6,7 +6,20 @@
 
 SOLVO_KERNELS_BEGIN
 
-void dissolution_excite(Backend& b, GridView grid, dissolution::Views v, dissolution::Settings s,
+void dissolution_fluid_cells(Backend& b, GridView grid, dissolution::Views v,
+                             std::uint8_t* fluid_cells) {
+  const std::int32_t* phase = v.phase;
+  const Index* start = grid.cell_start;
+  parallel_for(
+      b, Index(grid.nx) * grid.ny * grid.nz, SOLVO_LAMBDA(Index c) {
+        std::uint8_t any = 0;
+        for (Index j = start[c]; j < start[c + 1] && !any; ++j) any = phase[j] == phase::fluid;
+        fluid_cells[c] = any;
+      });
+}
+
+void dissolution_excite(Backend& b, GridView grid, const std::uint8_t* fluid_cells,
+                        dissolution::Views v, dissolution::Settings s,
                         dissolution::BodyMotion motion) {
   parallel_for(
       b, v.n, SOLVO_LAMBDA(Index i) {
@@ -20,15 +33,10 @@ void dissolution_excite(Backend& b, GridView grid, dissolution::Views v, dissolu
           const Vec3 w = cross(motion.omega[body], xs - motion.centre[body]);
           vw = sqrt(dot(w, w));
         }
-        Real sum = 0, phi = 0;
+        Real sum = 0;
         const dissolution::Views vv = v;
-        const Real inv_rho0 = Real(1) / s.rest_density;
-        for_each_neighbour(grid, vv.x, xs, [&](Index f, Vec3 r, Real r2) {
-          // Every solid (this body or another) and wall: the room left for new fluid.
-          if (vv.phase[f] == phase::solid || vv.phase[f] == phase::boundary) {
-            phi += vv.mass[f] * inv_rho0 * W.W(r2);  // Psi_b / rho0 = V_b (Akinci 2012)
-            return;
-          }
+        // Only cells that hold fluid: a buried particle scans none.
+        for_each_neighbour_in(grid, fluid_cells, vv.x, xs, [&](Index f, Vec3 r, Real r2) {
           if (vv.phase[f] != phase::fluid) return;
           // Eq. 3: the relative velocity along x_s - x_f, only when approaching.
           Real vl = dot(vv.v[f] - vs, r);
@@ -37,8 +45,24 @@ void dissolution_excite(Backend& b, GridView grid, dissolution::Views v, dissolu
           const Real speed = vl + vw + s.epsilon;
           sum += vv.mass[f] / vv.density[f] * speed * speed * W.W(r2);
         });
-        const Real e = v.excitation[i] + Real(0.5) * v.volume_mass[i] * sum;
-        v.excitation[i] = e;
+        v.excitation[i] += Real(0.5) * v.volume_mass[i] * sum;
+      });
+}
+
+void dissolution_exposure(Backend& b, GridView grid, dissolution::Views v, dissolution::Settings s,
+                          bool all) {
+  parallel_for(
+      b, v.n, SOLVO_LAMBDA(Index i) {
+        if (v.phase[i] != phase::solid || !(all || v.excitation[i] > v.activation[i])) return;
+        const sph::Poly6 W(s.h);
+        const dissolution::Views vv = v;
+        const Real inv_rho0 = Real(1) / s.rest_density;
+        Real phi = 0;
+        for_each_neighbour(grid, vv.x, vv.x[i], [&](Index f, Vec3, Real r2) {
+          // Every solid (this body or another) and wall: the room left for new fluid.
+          if (vv.phase[f] == phase::solid || vv.phase[f] == phase::boundary)
+            phi += vv.mass[f] * inv_rho0 * W.W(r2);  // Psi_b / rho0 = V_b (Akinci 2012)
+        });
         v.solid_fraction[i] = phi;
       });
 }

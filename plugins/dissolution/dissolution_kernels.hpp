@@ -39,12 +39,23 @@ struct BodyMotion {
 
 }  // namespace solvo::dissolution
 
+/// fluid_cells[c] = 1 where cell c of the grid holds a fluid particle, else 0 (one entry per
+/// cell, nx ny nz).
+SOLVO_DECLARE_KERNEL(void, dissolution_fluid_cells,
+                     (Backend & b, GridView grid, dissolution::Views v, std::uint8_t* fluid_cells))
 /// Eq. 2: E_s += 1/2 m_vs sum_f (m_f / rho_f) (|v_l| + |v_w| + eps)^2 W_poly6(x_s - x_f, h)
-/// for every solid particle, and its solid fraction phi_s (nothing comes back to the host:
-/// dissolution_detach runs every step and finds the particles past E0 itself).
+/// for every solid particle, scanning only the cells that hold fluid (nothing comes back to
+/// the host: dissolution_detach runs every step and finds the particles past E0 itself).
 SOLVO_DECLARE_KERNEL(void, dissolution_excite,
-                     (Backend & b, GridView grid, dissolution::Views v, dissolution::Settings s,
+                     (Backend & b, GridView grid, const std::uint8_t* fluid_cells,
+                      dissolution::Views v, dissolution::Settings s,
                       dissolution::BodyMotion motion))
+/// The solid fraction phi_s = sum over solids and walls of (Psi_b / rho0) W_sb of the solid
+/// particles past E0 (the exposure rule needs it only there), or of all with `all` (for
+/// the exported column at outputs).
+SOLVO_DECLARE_KERNEL(void, dissolution_exposure,
+                     (Backend & b, GridView grid, dissolution::Views v, dissolution::Settings s,
+                      bool all))
 /// Exposed solid particles past E0 become fluid: phase, body -1, mass m_s, dissolved_at;
 /// each sets *solids_changed = 1 when given (geometry::SolidsChanged).
 SOLVO_DECLARE_KERNEL(void, dissolution_detach,

@@ -6,6 +6,7 @@
 
 #include "backend_fixture.hpp"
 #include "dissolution_kernels.hpp"
+#include "dissolution_step.hpp"
 #include "dissolution_views.hpp"
 #include "solvo/buffer.hpp"
 #include "solvo/particle_set.hpp"
@@ -48,8 +49,9 @@ double excite(Backend& b, Scene& s, bool unit,
               dissolution::BodyMotion motion = {nullptr, nullptr, 0}) {
   NeighbourGrid grid(b, {-2, -2, -2}, {2, 2, 2}, 1);
   grid.build(s.ps);
-  SOLVO_RUN_KERNEL(b, dissolution_excite, grid.view(), s.views(),
-                   dissolution::Settings{1, Real(1e-5), unit, 1000, Real(0.75)}, motion);
+  Buffer<std::uint8_t> cells;
+  dissolution::excite(b, grid, s.views(),
+                      dissolution::Settings{1, Real(1e-5), unit, 1000, Real(0.75)}, motion, cells);
   const auto phase = s.ps.download<std::int32_t>("phase");
   const auto e = s.ps.download<Real>("excitation");
   for (std::size_t i = 0; i < e.size(); ++i)
@@ -93,8 +95,9 @@ TEST_CASE("past E0 a solid particle becomes fluid with its own mass") {
   NeighbourGrid grid(b, {-2, -2, -2}, {2, 2, 2}, 1);
   grid.build(s.ps);
   const dissolution::Settings settings{1, Real(1e-5), true, 1000, Real(0.75)};
-  SOLVO_RUN_KERNEL(b, dissolution_excite, grid.view(), s.views(), settings,
-                   dissolution::BodyMotion{nullptr, nullptr, 0});
+  Buffer<std::uint8_t> cells;
+  dissolution::excite(b, grid, s.views(), settings, dissolution::BodyMotion{nullptr, nullptr, 0},
+                      cells);
   // 2.64e-3 J > 2e-3 J, and alone in its body: phi_s = Psi W(0) / rho0
   {
     const auto phi = s.ps.download<Real>("solid_fraction");
@@ -135,8 +138,9 @@ TEST_CASE("a solid particle against a wall stays solid past E0 (no room for flui
   NeighbourGrid grid(b, {-2, -2, -2}, {2, 2, 2}, 1);
   grid.build(s.ps);
   const dissolution::Settings settings{1, Real(1e-5), true, 1000, Real(0.75)};
-  SOLVO_RUN_KERNEL(b, dissolution_excite, grid.view(), s.views(), settings,
-                   dissolution::BodyMotion{nullptr, nullptr, 0});
+  Buffer<std::uint8_t> cells;
+  dissolution::excite(b, grid, s.views(), settings, dissolution::BodyMotion{nullptr, nullptr, 0},
+                      cells);
   Buffer<Index> changed(b, std::vector<Index>{0});
   SOLVO_RUN_KERNEL(b, dissolution_detach, s.views(), settings, 0.25, changed.data());
   CHECK(changed.at(0) == 0);  // nothing detached: the solids' Psi stays
@@ -150,4 +154,91 @@ TEST_CASE("a solid particle against a wall stays solid past E0 (no room for flui
       CHECK(phi[i] == Approx((0.1 * poly6(0, 1) + 1200 * poly6(0.25, 1)) / 1000).epsilon(1e-4));
       CHECK(phase[i] == phase::solid);  // ... but walled in
     }
+}
+
+TEST_CASE("Eq. 2 over the cells that hold fluid equals the sum over every particle") {
+  // A block of 8^3 solid particles (spacing h/3, so that the inner ones are buried deeper
+  // than h) in a cloud of fluid with random velocities, some of it inside the block's
+  // stencil cells; a grid of cells h/2. Every solid particle's excitation and, at outputs,
+  // its phi_s against brute force over all particles in double.
+  Backend& b = test::backend();
+  const double h = 1;
+  std::vector<Vec3> x, v;
+  std::vector<std::int32_t> phase;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j)
+      for (int k = 0; k < 8; ++k) {
+        x.push_back(Vec3{float(i), float(j), float(k)} * float(h / 3));
+        v.push_back(Vec3{0, 0, 0});
+        phase.push_back(phase::solid);
+      }
+  std::uint32_t seed = 12345;
+  auto u = [&] {
+    seed = seed * 1664525u + 1013904223u;
+    return float(seed >> 8) / float(1 << 24);
+  };
+  for (int n = 0; n < 3000; ++n) {
+    const Vec3 p{u() * 6 - 2.5f, u() * 6 - 2.5f, u() * 6 - 2.5f};
+    if (p.x > -0.1f && p.x < 2.45f && p.y > -0.1f && p.y < 2.45f && p.z > -0.1f && p.z < 2.45f)
+      continue;  // not inside the block
+    x.push_back(p);
+    v.push_back(Vec3{u() * 2 - 1, u() * 2 - 1, u() * 2 - 1});
+    phase.push_back(n % 50 == 0 ? phase::boundary : phase::fluid);
+  }
+  const std::size_t n = x.size();
+  ParticleSet ps(b);
+  ps.append(Index(n));
+  ps.upload("position", x);
+  ps.upload("velocity", v);
+  ps.upload("phase", phase);
+  ps.upload("body", std::vector<std::int32_t>(n, 0));
+  for (const char* f : {"mass", "density", "volume_mass", "solid_mass", "activation_energy",
+                        "excitation", "dissolved_at", "solid_fraction"})
+    ps.add_field<Real>(f, "", false);
+  std::vector<Real> mass(n), density(n, 1000);
+  for (std::size_t i = 0; i < n; ++i) mass[i] = phase[i] == phase::solid ? 0.05f : 1 + u();
+  ps.upload("mass", mass);
+  ps.upload("density", density);
+  ps.upload("volume_mass", std::vector<Real>(n, 2));
+  ps.upload("activation_energy", std::vector<Real>(n, 1e30f));
+  ps.upload("excitation", std::vector<Real>(n, 0));
+  NeighbourGrid grid(b, {-3, -3, -3}, {4, 4, 4}, Real(h), 2);
+  grid.build(ps);
+  const dissolution::Settings settings{Real(h), Real(1e-5), true, 1000, Real(0.75)};
+  Buffer<std::uint8_t> cells;
+  dissolution::excite(b, grid, dissolution::views_of(ps), settings,
+                      dissolution::BodyMotion{nullptr, nullptr, 0}, cells);
+  SOLVO_RUN_KERNEL(b, dissolution_exposure, grid.view(), dissolution::views_of(ps), settings, true);
+  const auto xs = ps.download<Vec3>("position"), vs = ps.download<Vec3>("velocity");
+  const auto ph = ps.download<std::int32_t>("phase");
+  const auto m = ps.download<Real>("mass");
+  const auto e = ps.download<Real>("excitation"), phi = ps.download<Real>("solid_fraction");
+  int buried = 0, excited = 0;
+  for (std::size_t s = 0; s < n; ++s) {
+    if (ph[s] != phase::solid) continue;
+    double sum = 0, fraction = 0;
+    for (std::size_t f = 0; f < n; ++f) {
+      const double rx = xs[s].x - xs[f].x, ry = xs[s].y - xs[f].y, rz = xs[s].z - xs[f].z;
+      const double r2 = rx * rx + ry * ry + rz * rz;
+      if (r2 >= h * h) continue;
+      if (ph[f] != phase::fluid) {
+        fraction += m[f] / 1000.0 * poly6(r2, h);
+        continue;
+      }
+      const double r = std::sqrt(r2);
+      double vl =
+          r > 0
+              ? ((vs[f].x - vs[s].x) * rx + (vs[f].y - vs[s].y) * ry + (vs[f].z - vs[s].z) * rz) / r
+              : 0;
+      vl = std::max(vl, 0.0) + 1e-5;
+      sum += m[f] / 1000.0 * vl * vl * poly6(r2, h);
+    }
+    const double expected = 0.5 * 2 * sum;
+    if (expected == 0) ++buried;
+    if (expected > 1e-6) ++excited;
+    CHECK(double(e[s]) == Approx(expected).epsilon(1e-4).margin(1e-12));
+    CHECK(double(phi[s]) == Approx(fraction).epsilon(1e-4));
+  }
+  CHECK(buried > 0);    // the case has buried particles ...
+  CHECK(excited > 50);  // ... and exposed ones
 }

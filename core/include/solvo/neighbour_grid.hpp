@@ -78,6 +78,42 @@ SOLVO_HD SOLVO_INLINE void for_each_neighbour(const GridView& g, const Vec3* x, 
   }
 }
 
+/// for_each_neighbour restricted to marked cells: each row of cells is cut to the span from
+/// its first to its last cell with mask[cell] != 0, and rows with none are skipped. With a
+/// mask of the cells that hold some particle of a kind, a pass that only wants neighbours of
+/// that kind meets them all, in the same order as for_each_neighbour, and skips the rest of
+/// the stencil (the excitation pass: buried solid particles scan no particles at all).
+template <class F>
+SOLVO_HD SOLVO_INLINE void for_each_neighbour_in(const GridView& g, const std::uint8_t* mask,
+                                                 const Vec3* x, Vec3 xi, F&& f) {
+  const int cx = GridView::axis_cell(xi.x, g.origin.x, g.inv_cell, g.nx);
+  const int cy = GridView::axis_cell(xi.y, g.origin.y, g.inv_cell, g.ny);
+  const int cz = GridView::axis_cell(xi.z, g.origin.z, g.inv_cell, g.nz);
+  const int R = g.reach;
+  const int x0 = cx > R ? cx - R : 0;
+  const int x1 = cx + R < g.nx ? cx + R : g.nx - 1;
+  const int z0 = cz > R ? cz - R : 0;
+  const int z1 = cz + R < g.nz ? cz + R : g.nz - 1;
+  const int y0 = cy > R ? cy - R : 0;
+  const int y1 = cy + R < g.ny ? cy + R : g.ny - 1;
+  for (int z = z0; z <= z1; ++z) {
+    for (int y = y0; y <= y1; ++y) {
+      const std::uint32_t row =
+          (std::uint32_t(z) * std::uint32_t(g.ny) + std::uint32_t(y)) * std::uint32_t(g.nx);
+      int a = x0, b = x1;
+      while (a <= b && !mask[row + std::uint32_t(a)]) ++a;
+      while (b > a && !mask[row + std::uint32_t(b)]) --b;
+      if (a > b) continue;
+      const Index end = g.cell_start[row + std::uint32_t(b) + 1];
+      for (Index j = g.cell_start[row + std::uint32_t(a)]; j < end; ++j) {
+        const Vec3 r = xi - x[j];
+        const Real r2 = dot(r, r);
+        if (r2 < g.radius2) f(j, r, r2);
+      }
+    }
+  }
+}
+
 class NeighbourGrid {
  public:
   /// Largest number of cells a grid may have.
