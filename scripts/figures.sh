@@ -4,6 +4,11 @@
 #   bash scripts/figures.sh run SOLVO BACKEND FOLDER   each scene into FOLDER/LABEL (no
 #                                                      writers: dissolution.csv and a log)
 #   bash scripts/figures.sh plot FOLDER [FIGURES]      the curves into FIGURES (docs/figures)
+#   bash scripts/figures.sh ensemble SOLVO BACKEND FOLDER [REPS]
+#                                                      both sphere-pour pairs REPS times (5)
+#   bash scripts/figures.sh ensemble-plot FOLDER [FIGURES]
+#                                                      their scatter and mean curves
+#                                                      (scripts/resolution-ensemble.py)
 # The runs take minutes each on a GPU (scripts/device-run.sh scenes does `run` there) and
 # hours on a laptop CPU; `plot` needs /usr/bin/python3 with h5py and matplotlib.
 set -uo pipefail
@@ -33,7 +38,30 @@ if [ "$mode" = run ]; then
   scene antacid_pills antacid_pills
   exit 0
 fi
+if [ "$mode" = ensemble ]; then
+  # GPU runs differ from run to run (atomics order the sums): the resolution difference
+  # is measured over repeated runs.
+  solvo=$2 backend=$3 out=$4 reps=${5:-5}
+  mkdir -p "$out"
+  for rep in $(seq 1 "$reps"); do
+    for name in sphere_pour sphere_pour_fine sphere_pour_small_coarse sphere_pour_small_fine; do
+      timeout 600 "$solvo" run "$root/data/scenes/$name.yaml" --backend "$backend" --quiet \
+        --set 'writers=[]' --out "$out/$name-$rep" >"$out/$name-$rep.log" 2>&1
+      echo "$name $rep rc $? $(grep -E 'steps to t' "$out/$name-$rep.log" | sed 's/.*summary: //')"
+    done
+  done
+  exit 0
+fi
 in=${2:?FOLDER} figures=${3:-$root/docs/figures}
+if [ "$mode" = ensemble-plot ]; then
+  runs() { ls -d "$in/$1"-[0-9]* | grep -v '\.log$' | paste -sd,; }
+  for pair in "sphere_pour sphere_pour_fine" "sphere_pour_small_coarse sphere_pour_small_fine"; do
+    set -- $pair
+    /usr/bin/python3 "$root/scripts/resolution-ensemble.py" "$figures/${1%_coarse}_ensemble.png" \
+      "$(runs "$1")" "$(runs "$2")"
+  done
+  exit 0
+fi
 curves() { /usr/bin/python3 "$root/scripts/dissolution-curves.py" "$figures/$1.png" "${@:2}"; }
 curves sphere_pour "8538 particles=$in/sphere_pour" "22274 particles=$in/sphere_pour_fine"
 curves sphere_pour_small_gpu "2000 particles=$in/sphere_pour_small_coarse" \
