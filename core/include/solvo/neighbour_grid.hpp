@@ -48,44 +48,13 @@ struct GridView {
   }
 };
 
-/// Calls f(j, xi - x[j], |xi - x[j]|^2) for every particle j with |xi - x[j]| < h,
-/// including the particle at xi itself. `x` holds the positions in grid order. With cells of
-/// size h it scans the 27 cells around xi; with cells of h / 2 (reach 2) the 125 cells of a
-/// (2.5 h)^3 block, 42 % less volume for more, shorter ranges.
-template <class F>
-SOLVO_HD SOLVO_INLINE void for_each_neighbour(const GridView& g, const Vec3* x, Vec3 xi, F&& f) {
-  const int cx = GridView::axis_cell(xi.x, g.origin.x, g.inv_cell, g.nx);
-  const int cy = GridView::axis_cell(xi.y, g.origin.y, g.inv_cell, g.ny);
-  const int cz = GridView::axis_cell(xi.z, g.origin.z, g.inv_cell, g.nz);
-  const int R = g.reach;
-  const int x0 = cx > R ? cx - R : 0;
-  const int x1 = cx + R < g.nx ? cx + R : g.nx - 1;
-  const int z0 = cz > R ? cz - R : 0;
-  const int z1 = cz + R < g.nz ? cz + R : g.nz - 1;
-  const int y0 = cy > R ? cy - R : 0;
-  const int y1 = cy + R < g.ny ? cy + R : g.ny - 1;
-  for (int z = z0; z <= z1; ++z) {
-    for (int y = y0; y <= y1; ++y) {
-      const std::uint32_t row =
-          (std::uint32_t(z) * std::uint32_t(g.ny) + std::uint32_t(y)) * std::uint32_t(g.nx);
-      const Index end = g.cell_start[row + x1 + 1];
-      for (Index j = g.cell_start[row + x0]; j < end; ++j) {
-        const Vec3 r = xi - x[j];
-        const Real r2 = dot(r, r);
-        if (r2 < g.radius2) f(j, r, r2);
-      }
-    }
-  }
-}
-
-/// for_each_neighbour restricted to marked cells: each row of cells is cut to the span from
-/// its first to its last cell with mask[cell] != 0, and rows with none are skipped. With a
-/// mask of the cells that hold some particle of a kind, a pass that only wants neighbours of
-/// that kind meets them all, in the same order as for_each_neighbour, and skips the rest of
-/// the stencil (the excitation pass: buried solid particles scan no particles at all).
-template <class F>
-SOLVO_HD SOLVO_INLINE void for_each_neighbour_in(const GridView& g, const std::uint8_t* mask,
-                                                 const Vec3* x, Vec3 xi, F&& f) {
+namespace detail {
+/// The stencil's rows of cells around xi, (2 reach + 1)^2 of them, each 2 reach + 1 cells
+/// along x: cut(row, a, b) may narrow a row's cells [a, b] (and returns false to skip it),
+/// then f(j, xi - x[j], |xi - x[j]|^2) runs for the particles j of what is left within h.
+template <class Cut, class F>
+SOLVO_HD SOLVO_INLINE void scan_stencil(const GridView& g, const Vec3* x, Vec3 xi, Cut&& cut,
+                                        F&& f) {
   const int cx = GridView::axis_cell(xi.x, g.origin.x, g.inv_cell, g.nx);
   const int cy = GridView::axis_cell(xi.y, g.origin.y, g.inv_cell, g.ny);
   const int cz = GridView::axis_cell(xi.z, g.origin.z, g.inv_cell, g.nz);
@@ -101,9 +70,7 @@ SOLVO_HD SOLVO_INLINE void for_each_neighbour_in(const GridView& g, const std::u
       const std::uint32_t row =
           (std::uint32_t(z) * std::uint32_t(g.ny) + std::uint32_t(y)) * std::uint32_t(g.nx);
       int a = x0, b = x1;
-      while (a <= b && !mask[row + std::uint32_t(a)]) ++a;
-      while (b > a && !mask[row + std::uint32_t(b)]) --b;
-      if (a > b) continue;
+      if (!cut(row, a, b)) continue;
       const Index end = g.cell_start[row + std::uint32_t(b) + 1];
       for (Index j = g.cell_start[row + std::uint32_t(a)]; j < end; ++j) {
         const Vec3 r = xi - x[j];
@@ -112,6 +79,37 @@ SOLVO_HD SOLVO_INLINE void for_each_neighbour_in(const GridView& g, const std::u
       }
     }
   }
+}
+}  // namespace detail
+
+/// Calls f(j, xi - x[j], |xi - x[j]|^2) for every particle j with |xi - x[j]| < h,
+/// including the particle at xi itself. `x` holds the positions in grid order. With cells of
+/// size h it scans the 27 cells around xi; with cells of h / 2 (reach 2) the 125 cells of a
+/// (2.5 h)^3 block, 42 % less volume for more, shorter ranges. (Cutting each row to the
+/// sphere of radius h, a third fewer candidates for a square root per row, was measured
+/// slower: 5 % on an H100, 50 % on a 2-core CPU; docs/validation.md.)
+template <class F>
+SOLVO_HD SOLVO_INLINE void for_each_neighbour(const GridView& g, const Vec3* x, Vec3 xi, F&& f) {
+  detail::scan_stencil(
+      g, x, xi, [](std::uint32_t, int&, int&) { return true; }, f);
+}
+
+/// for_each_neighbour restricted to marked cells: each row of cells is cut to the span from
+/// its first to its last cell with mask[cell] != 0, and rows with none are skipped. With a
+/// mask of the cells that hold some particle of a kind, a pass that only wants neighbours of
+/// that kind meets them all, in the same order as for_each_neighbour, and skips the rest of
+/// the stencil (the excitation pass: buried solid particles scan no particles at all).
+template <class F>
+SOLVO_HD SOLVO_INLINE void for_each_neighbour_in(const GridView& g, const std::uint8_t* mask,
+                                                 const Vec3* x, Vec3 xi, F&& f) {
+  detail::scan_stencil(
+      g, x, xi,
+      [mask](std::uint32_t row, int& a, int& b) {
+        while (a <= b && !mask[row + std::uint32_t(a)]) ++a;
+        while (b > a && !mask[row + std::uint32_t(b)]) --b;
+        return a <= b;
+      },
+      f);
 }
 
 class NeighbourGrid {
