@@ -3,6 +3,8 @@
 # (wcsph + akinci2012, no output) at about 100k and 1M fluid particles, with the time
 # split by stage, as JSON. The water column of data/scenes/dam_break.yaml is refined:
 # spacing 0.0108 m gives 101 611 fluid particles, 0.00504 m about 1.0M.
+# The tank stays open as in sessions 1-7's figures (the scene has a lid since session 7; the
+# benchmark's steps end before the front reaches the far wall).
 # SIZES="0.0108" runs one size; EXTRA="--set fluid.grid_cells_per_radius=1" adds options.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -15,7 +17,8 @@ logs=()
 sizes=${SIZES:-0.0108 0.00504}
 for d in $sizes; do
   "$solvo" run "$here/../data/scenes/dam_break.yaml" --backend "$backend" --quiet --out "$work/out" \
-    --set "fluid.spacing=$d" --set "time.max_steps=$steps" --set 'writers=[]' ${EXTRA:-} \
+    --set "fluid.spacing=$d" --set "time.max_steps=$steps" --set 'writers=[]' \
+    --set boundary.open_top=true ${EXTRA:-} \
     >"$work/dam_break_$d.log" 2>&1 ||
     { cat "$work/dam_break_$d.log"; exit 1; }
   logs+=("$work/dam_break_$d.log")

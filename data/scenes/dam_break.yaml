@@ -1,5 +1,6 @@
-# Dam break: a 0.4 x 0.8 x 0.4 m water column collapses in a 1.6 x 1 x 0.4 m tank.
-# 20 x 40 x 20 = 16 000 fluid particles at 2 cm (wcsph + akinci2012 walls).
+# Dam break: a 0.4 x 0.8 x 0.4 m water column collapses in a closed 1.6 x 1 x 0.4 m tank.
+# 20 x 40 x 20 = 16 000 fluid particles at 2 cm (wcsph + akinci2012 walls). The default
+# scene of scripts/demo.sh: 1.5 s, about 2.5 minutes on a 2-core CPU.
 time:
   end: 1.5
   dt_max: 1.0e-3
@@ -13,6 +14,10 @@ boundary:
   plugin: akinci2012
   box_min: [0, 0, 0]
   box_max: [1.6, 1.0, 0.4]
+  # A lid: where the front hits the far wall (t = 0.44 s) particles in its corners reach
+  # 9-10 m/s, 2.5 times sqrt(2 g H), and run up the corner edges out of an open tank (the
+  # divergence guard stopped the run at t = 0.65 s; docs/validation.md, "Dam break").
+  open_top: false
 writers:
   - plugin: hdf5
   - plugin: vtk

@@ -80,6 +80,12 @@ foreach(scene sphere_pour sphere_pour_fine sphere_samplers bunny_resolutions
     ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
 endforeach()
 
+# The demo's scene (scripts/demo.sh) to its end, as a user runs it, opened in ParaView: a run
+# that diverges (the open tank did, at t = 0.65 s) fails here. About 2.5 minutes.
+add_test(NAME app.demo_dam_break_full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene_opens.sh
+  $<TARGET_FILE:solvo> ${scenes}/dam_break.yaml ${CMAKE_CURRENT_BINARY_DIR}/scenes/dam_break full)
+set_tests_properties(app.demo_dam_break_full PROPERTIES TIMEOUT 1200)
+
 # Writers' `fields`: only the columns asked for (and position); an unknown one is bad input.
 add_test(NAME app.writer_fields COMMAND sh -c
   "\"$1\" run \"$2\" --quiet --out \"$3\" --set 'writers=[{plugin: hdf5, fields: \"phase\"}]' && /usr/bin/python3 -c \"import h5py,sys; k=sorted(h5py.File('$3/particles.h5')['step_000000']); print(k); sys.exit(0 if k == ['phase', 'position'] else 1)\""

@@ -1,8 +1,8 @@
 """Opens every .xdmf and .pvd a run wrote in ParaView (pvpython), as a user would.
 
-usage: scripts/pvpython open_scene_output.py FOLDER PARTICLES
+usage: scripts/pvpython open_scene_output.py FOLDER PARTICLES [SOLIDS]
 Each must load, have at least two time steps (t = 0 and the last), PARTICLES points at the
-last one, and solid particles (phase 2) in its phase array.
+last one, and, unless SOLIDS is 0, solid particles (phase 2) in its phase array.
 """
 import glob
 import sys
@@ -12,6 +12,7 @@ from paraview.simple import OpenDataFile, UpdatePipeline
 from vtkmodules.numpy_interface import dataset_adapter as dsa
 
 folder, particles = sys.argv[1], int(sys.argv[2])
+expect_solids = len(sys.argv) < 4 or sys.argv[3] != "0"
 files = sorted(glob.glob(f"{folder}/*.xdmf") + glob.glob(f"{folder}/*.pvd"))
 failures = [] if files else [f"{folder}: no .xdmf or .pvd written"]
 for path in files:
@@ -30,7 +31,7 @@ for path in files:
         failures.append(f"{path}: {n} points at t = {times[-1]}, expected {particles}")
     phase = data.PointData["phase"]
     solid = int((phase == 2).sum()) if phase is not None else 0
-    if solid == 0:
+    if expect_solids and solid == 0:
         failures.append(f"{path}: no solid particles (phase 2) in the last step")
     print(f"{path}: {len(times)} steps, {n} points, {solid} solid")
 if failures:
