@@ -8,18 +8,37 @@ std::string where(const std::string& file, const YAML::Node& node) {
   return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
 }
 
+namespace {
+/// Where a key given or replaced by --set comes from: the override of the key itself or of
+/// the longest enclosing one (--set writers=[...] gives writers.0.fields), with the key.
+/// Empty when no override covers it (the node's marks then point into the scene file;
+/// marks of an override's value would point nowhere).
+std::string override_location(const std::map<std::string, std::string>& overridden,
+                              const std::string& full) {
+  for (std::string p = full;;) {
+    if (auto o = overridden.find(p); o != overridden.end())
+      return p == full ? o->second : o->second + " (" + full + ")";
+    const auto dot = p.rfind('.');
+    if (dot == std::string::npos) return {};
+    p.resize(dot);
+  }
+}
+}  // namespace
+
 YamlSource::YamlSource(const YAML::Node& block, const std::string& file, const std::string& path,
                        const std::map<std::string, std::string>& overridden,
                        std::set<std::string> skip)
     : location_(where(file, block)) {
+  if (!path.empty())
+    if (std::string o = override_location(overridden, path); !o.empty()) location_ = o;
   for (auto it = block.begin(); it != block.end(); ++it) {
     const std::string key = it->first.Scalar();
     if (skip.count(key)) continue;
     const YAML::Node value = it->second;  // a copy: the iterator yields a temporary pair
     SourceValue v;
     const std::string full = path.empty() ? key : path + "." + key;
-    auto o = overridden.find(full);
-    v.location = o != overridden.end() ? o->second : where(file, it->first);
+    const std::string o = override_location(overridden, full);
+    v.location = !o.empty() ? o : where(file, it->first);
     if (value.IsSequence()) {
       v.is_list = true;
       for (const auto& item : value)
