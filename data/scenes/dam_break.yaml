@@ -14,9 +14,9 @@ boundary:
   plugin: akinci2012
   box_min: [0, 0, 0]
   box_max: [1.6, 1.0, 0.4]
-  # A lid: where the front hits the far wall (t = 0.44 s) particles in its corners reach
-  # 9-10 m/s, 2.5 times sqrt(2 g H), and run up the corner edges out of an open tank (the
-  # divergence guard stopped the run at t = 0.65 s; docs/validation.md, "Dam break").
+  # A lid: where the front hits the far wall (t = 0.44 s) the water runs up it at 9-10 m/s,
+  # over the 1 m wall of an open tank (the divergence guard stopped the run at t = 0.65 s;
+  # docs/validation.md, "Dam break: the demo scene").
   open_top: false
 writers:
   - plugin: hdf5
