@@ -8,41 +8,16 @@ plugin's log, written even without writers) is read when present, else particles
 first solid of the scene is plotted (LABEL=FOLDER:NAME picks the solid NAME).
 Prints one line per run and writes OUT.json beside the plot.
 """
-import csv
-import os
 import json
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-SOLID = 2
-
-
-def curve(folder):
-    folder, _, name = folder.partition(":")
-    log = f"{folder}/dissolution.csv"
-    if os.path.exists(log):
-        with open(log) as f:
-            rows = list(csv.DictReader(f))
-        key = f"{name}_fraction" if name else next(k for k in rows[0] if k.endswith("_fraction"))
-        return (np.array([float(r["time_s"]) for r in rows]),
-                np.array([float(r[key]) for r in rows]))
-    times, left = [], []
-    with h5py.File(f"{folder}/particles.h5", "r") as f:
-        steps = sorted(k for k in f if k.startswith("step_"))
-        first = None
-        for name in steps:
-            g = f[name]
-            n = int(np.count_nonzero(g["phase"][()] == SOLID))
-            first = n if first is None else first
-            times.append(float(g.attrs["time"]))
-            left.append(n / first if first else 0.0)
-    return np.array(times), np.array(left)
+from dissolution_curve import curve
 
 
 out, runs = sys.argv[1], [a.split("=", 1) for a in sys.argv[2:]]

@@ -3,7 +3,8 @@ fine sampling, each run several times, and how far apart they are against how fa
 one sampling scatter.
 
 usage: /usr/bin/python3 scripts/resolution-ensemble.py OUT.png COARSE_RUN,... FINE_RUN,...
-Each RUN is a run folder with the dissolution plugin's dissolution.csv (its first solid).
+Each RUN is a run folder, read by scripts/dissolution_curve.py (its dissolution.csv, or
+particles.h5; FOLDER:NAME picks the solid NAME).
 GPU runs are not repeatable: atomics order the particles within a grid cell differently in
 every run, the sums round differently, and the splash that dissolves the solid is chaotic.
 So one pair of runs measures the resolution difference plus that scatter. Prints, in % of
@@ -11,7 +12,6 @@ the solid's volume: the largest difference of every coarse-fine pair, the scatte
 each sampling (largest spread between its runs at one time), and the largest difference
 between the two samplings' mean curves; writes OUT.png and OUT.json.
 """
-import csv
 import json
 import sys
 
@@ -21,12 +21,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-
-def curve(folder):
-    with open(f"{folder}/dissolution.csv") as f:
-        rows = list(csv.reader(f))
-    data = np.array([[float(v) for v in r[:3]] for r in rows[1:]])
-    return data[:, 0], data[:, 2]
+from dissolution_curve import curve
 
 
 out = sys.argv[1]
