@@ -19,6 +19,7 @@
 // | direction         | choice | unit    |      | Eq. 3 with the unit direction or as printed |
 // | spin              | bool   | true    |      | include v_w = omega x r (Eq. 2)        |
 // | exposure          | real   | 0.9     | 1    | detach only where phi_s <= this (surface) |
+// | exposure_support  | real   | 0       | 1    | phi_s's kernel in solid spacings; 0: fluid h |
 // | log               | string | dissolution | | NAME.csv: solid left per output; empty: none |
 //
 // Only exposed particles detach: phi_s = sum over the solids and walls around of V_b W_sb
@@ -27,6 +28,7 @@
 // 0.87 to 0.95. Particles deeper than the surface still gather energy from fluid within h, but
 // turn fluid only once the layer above them has gone; converted inside the solid, a fluid
 // particle would be crushed by the boundary pressure and shot out.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -70,6 +72,12 @@ class Dissolution final : public Plugin {
            "dissolution proceeds from "
            "the surface in, not inside the solid where the new fluid would be crushed")
         .range(0.05, 1.5);
+    s.real("exposure_support", 0.0, "1",
+           "support of phi_s's kernel in units of each solid's sampling spacing (V / N)^(1/3), "
+           "with volumes normalised over the solids at that support, so that the exposure "
+           "rule meets the same share of a solid's layers at any resolution (at most the "
+           "fluid's h, the neighbour grid's reach); 0: the fluid's h and the Akinci volumes")
+        .range(0, 4);
     s.string("log", "dissolution",
              "file name (no folder) of the remaining-solid log: NAME.csv in the output folder, "
              "one row per output time with each solid's particles and volume fraction left; "
@@ -78,8 +86,9 @@ class Dissolution final : public Plugin {
   explicit Dissolution(const Parameters& p)
       : activation_(p.real("activation_energy")),
         specific_(p.real("specific_activation_energy")),
-        settings_{0, Real(p.real("epsilon")), p.string("direction") == "unit", 0,
-                  Real(p.real("exposure"))},
+        settings_{0, Real(p.real("epsilon")),  p.string("direction") == "unit",
+                  0, Real(p.real("exposure")), p.real("exposure_support") > 0},
+        exposure_support_(p.real("exposure_support")),
         spin_(p.boolean("spin")),
         log_name_(p.string("log").empty() ? "" : plain_file_name(p, "log") + ".csv") {
     if ((activation_ > 0) == (specific_ > 0))
@@ -87,6 +96,11 @@ class Dissolution final : public Plugin {
           "dissolution: give exactly one of activation_energy (J per particle) and "
           "specific_activation_energy (J/kg) (" +
           p.location("activation_energy") + ")");
+    if (exposure_support_ > 0 && exposure_support_ < 1)
+      throw Error(
+          "dissolution: exposure_support must be 0 (the fluid's h) or at least 1 solid "
+          "spacing, a kernel that reaches the particle's neighbours (" +
+          p.location("exposure_support") + ")");
   }
 
   void setup(Simulation& sim) override {
@@ -103,6 +117,8 @@ class Dissolution final : public Plugin {
     ps.add_field<Real>("dissolved_at", "s", true, "time a particle dissolved; -1: never");
     ps.add_field<Real>("solid_fraction", "1", true,
                        "phi_s: how much of a solid particle's kernel solids and walls fill");
+    ps.add_field<Real>("exposure_support", "m", false, "h_e of the exposure rule's kernel");
+    ps.add_field<Real>("exposure_volume", "m^3", false, "V_e of the exposure rule");
     const auto body = ps.download<std::int32_t>("body");
     const auto volume_mass = ps.download<Real>("volume_mass");
     const auto phase = ps.download<std::int32_t>("phase");
@@ -116,6 +132,18 @@ class Dissolution final : public Plugin {
                                            : activation_);
     }
     ps.upload("activation_energy", e0);
+    if (settings_.solid_support) {
+      const auto origin = ps.download<std::int32_t>("origin");
+      std::vector<Real> support(body.size(), 0);
+      for (std::size_t i = 0; i < body.size(); ++i) {
+        const int k = origin[i] - 1;
+        if (phase[i] != phase::solid || k < 0 || k >= int(solids->solids.size())) continue;
+        support[i] = Real(std::min(exposure_support_ * solids->solids[std::size_t(k)].spacing,
+                                   double(settings_.h)));
+      }
+      ps.upload("exposure_support", support);
+      exposure_stale_.upload(sim.backend(), std::vector<Index>{1});
+    }
     ps.upload("dissolved_at", when);
     sim.schedule(Stage::phenomena, "dissolution", [this](Simulation& s) { step(s); });
     std::vector<std::string> names;
@@ -128,8 +156,10 @@ class Dissolution final : public Plugin {
     sim.schedule(Stage::output, "dissolution", [this](Simulation& s) {
       // phi_s of every solid particle for the exported column (the steps compute it only
       // where the exposure rule asks).
-      SOLVO_RUN_KERNEL(s.backend(), dissolution_exposure, s.grid().view(), views_of(s.particles()),
-                       settings_, true);
+      const Views v = views_of(s.particles());
+      SOLVO_RUN_KERNEL(s.backend(), dissolution_exposure_volumes, s.grid().view(), v, settings_,
+                       stale());
+      SOLVO_RUN_KERNEL(s.backend(), dissolution_exposure, s.grid().view(), v, settings_, true);
       log_.record(s.particles(), s.time());
     });
   }
@@ -147,19 +177,23 @@ class Dissolution final : public Plugin {
         motion = {omega_.data(), centre_.data(), int(m->omega.size())};
       }
     }
-    excite(sim.backend(), sim.grid(), v, settings_, motion, fluid_cells_);
+    excite(sim.backend(), sim.grid(), v, settings_, motion, fluid_cells_, stale());
     const auto* changed = sim.shared<geometry::SolidsChanged>();
     SOLVO_RUN_KERNEL(sim.backend(), dissolution_detach, v, settings_, sim.time(),
-                     changed ? changed->flag : nullptr);
+                     changed ? changed->flag : nullptr, stale());
   }
+  /// Set when particles detach, so that the exposure volumes are recomputed (solid support).
+  Index* stale() { return settings_.solid_support ? exposure_stale_.data() : nullptr; }
 
   double activation_, specific_;
   Settings settings_;
+  double exposure_support_;
   bool spin_;
   std::string log_name_;
   DissolutionLog log_{"", {}};
   Buffer<Vec3> omega_, centre_;
   Buffer<std::uint8_t> fluid_cells_;  ///< per grid cell: does it hold fluid (excitation pass)
+  Buffer<Index> exposure_stale_;      ///< non-zero: the solids changed since V_e was computed
 };
 
 }  // namespace solvo::dissolution

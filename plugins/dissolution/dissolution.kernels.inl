@@ -49,26 +49,56 @@ void dissolution_excite(Backend& b, GridView grid, const std::uint8_t* fluid_cel
       });
 }
 
+void dissolution_exposure_volumes(Backend& b, GridView grid, dissolution::Views v,
+                                  dissolution::Settings s, Index* stale) {
+  if (!s.solid_support) return;
+  parallel_for(
+      b, v.n, SOLVO_LAMBDA(Index i) {
+        if (v.phase[i] != phase::solid || (stale && *stale == 0)) return;
+        const sph::Poly6 W(v.exposure_support[i]);
+        const dissolution::Views vv = v;
+        Real sum = 0;  // the particle itself included (r = 0)
+        for_each_neighbour(grid, vv.x, vv.x[i], [&](Index k, Vec3, Real r2) {
+          if (vv.phase[k] == phase::solid) sum += W.W(r2);
+        });
+        v.exposure_volume[i] = Real(1) / sum;
+      });
+  if (stale)  // on the device: no wait for the host
+    parallel_for(
+        b, 1, SOLVO_LAMBDA(Index) { *stale = 0; });
+}
+
 void dissolution_exposure(Backend& b, GridView grid, dissolution::Views v, dissolution::Settings s,
                           bool all) {
   parallel_for(
       b, v.n, SOLVO_LAMBDA(Index i) {
         if (v.phase[i] != phase::solid || !(all || v.excitation[i] > v.activation[i])) return;
-        const sph::Poly6 W(s.h);
         const dissolution::Views vv = v;
         const Real inv_rho0 = Real(1) / s.rest_density;
         Real phi = 0;
-        for_each_neighbour(grid, vv.x, vv.x[i], [&](Index f, Vec3, Real r2) {
-          // Every solid (this body or another) and wall: the room left for new fluid.
-          if (vv.phase[f] == phase::solid || vv.phase[f] == phase::boundary)
-            phi += vv.mass[f] * inv_rho0 * W.W(r2);  // Psi_b / rho0 = V_b (Akinci 2012)
-        });
+        if (s.solid_support) {
+          // The solid's own scale: the same share of its layers at any sampling resolution.
+          const sph::Poly6 W(vv.exposure_support[i]);
+          for_each_neighbour(grid, vv.x, vv.x[i], [&](Index f, Vec3, Real r2) {
+            if (vv.phase[f] == phase::solid)
+              phi += vv.exposure_volume[f] * W.W(r2);
+            else if (vv.phase[f] == phase::boundary)
+              phi += vv.mass[f] * inv_rho0 * W.W(r2);
+          });
+        } else {
+          const sph::Poly6 W(s.h);
+          for_each_neighbour(grid, vv.x, vv.x[i], [&](Index f, Vec3, Real r2) {
+            // Every solid (this body or another) and wall: the room left for new fluid.
+            if (vv.phase[f] == phase::solid || vv.phase[f] == phase::boundary)
+              phi += vv.mass[f] * inv_rho0 * W.W(r2);  // Psi_b / rho0 = V_b (Akinci 2012)
+          });
+        }
         v.solid_fraction[i] = phi;
       });
 }
 
 void dissolution_detach(Backend& b, dissolution::Views v, dissolution::Settings s, double time,
-                        Index* solids_changed) {
+                        Index* solids_changed, Index* exposure_stale) {
   parallel_for(
       b, v.n, SOLVO_LAMBDA(Index i) {
         if (v.phase[i] != phase::solid || !(v.excitation[i] > v.activation[i]) ||
@@ -79,6 +109,7 @@ void dissolution_detach(Backend& b, dissolution::Views v, dissolution::Settings 
         v.mass[i] = v.solid_mass[i];  // mass is conserved; rho_s / rho0 sets the volume change
         v.dissolved_at[i] = Real(time);
         if (solids_changed) atomic_cas(solids_changed, 0, 1);
+        if (exposure_stale) atomic_cas(exposure_stale, 0, 1);
       });
 }
 

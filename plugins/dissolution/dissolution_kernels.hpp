@@ -17,7 +17,9 @@ struct Views {
   const Real* activation;   ///< E0 per particle
   Real* excitation;         ///< E_s
   Real* dissolved_at;       ///< time of the phase change, -1 before
-  Real* solid_fraction;     ///< phi_s = sum over the own body of (Psi_b / rho0) W_sb
+  Real* solid_fraction;     ///< phi_s: how much of its kernel solids and walls fill
+  const Real* exposure_support;  ///< h_e of the exposure rule's kernel (solid support only)
+  Real* exposure_volume;         ///< V_e = 1 / sum over solids of W(x_s - x_k, h_e) (solid support)
   Index n;
 };
 
@@ -27,6 +29,9 @@ struct Settings {
   bool unit_direction;  ///< Eq. 3 with the unit vector (x_s - x_f) / |x_s - x_f|
   Real rest_density;
   Real exposure;  ///< a particle may detach only where phi_s <= exposure (at the surface)
+  /// phi_s over a kernel of the solid's own scale (exposure_support, volumes V_e) instead
+  /// of the fluid's h with the Akinci volumes Psi_b / rho0.
+  bool solid_support = false;
 };
 
 /// Per-body rigid motion for v_w = omega x r (Eq. 2): body b spins with omega[b] about
@@ -50,14 +55,21 @@ SOLVO_DECLARE_KERNEL(void, dissolution_excite,
                      (Backend & b, GridView grid, const std::uint8_t* fluid_cells,
                       dissolution::Views v, dissolution::Settings s,
                       dissolution::BodyMotion motion))
-/// The solid fraction phi_s = sum over solids and walls of (Psi_b / rho0) W_sb of the solid
-/// particles past E0 (the exposure rule needs it only there), or of all with `all` (for
-/// the exported column at outputs).
+/// With Settings::solid_support, the exposure volumes V_e = 1 / sum_k W(x_s - x_k, h_e) of
+/// every solid particle over the solid particles k within its h_e (itself included), where
+/// *stale is non-zero (nullptr: always); then clears *stale on the device. Nothing otherwise.
+SOLVO_DECLARE_KERNEL(void, dissolution_exposure_volumes,
+                     (Backend & b, GridView grid, dissolution::Views v, dissolution::Settings s,
+                      Index* stale))
+/// The solid fraction phi_s of the solid particles past E0 (the exposure rule needs it only
+/// there), or of all with `all` (for the exported column at outputs): the sum over solids and
+/// walls of (Psi_b / rho0) W(x_s - x_b, h), or with Settings::solid_support of V_b W(x_s - x_b,
+/// h_e) with V_b the exposure volume of a solid particle and Psi_b / rho0 of a wall.
 SOLVO_DECLARE_KERNEL(void, dissolution_exposure,
                      (Backend & b, GridView grid, dissolution::Views v, dissolution::Settings s,
                       bool all))
 /// Exposed solid particles past E0 become fluid: phase, body -1, mass m_s, dissolved_at;
-/// each sets *solids_changed = 1 when given (geometry::SolidsChanged).
+/// each sets *solids_changed = 1 (geometry::SolidsChanged) and *exposure_stale = 1 when given.
 SOLVO_DECLARE_KERNEL(void, dissolution_detach,
                      (Backend & b, dissolution::Views v, dissolution::Settings s, double time,
-                      Index* solids_changed))
+                      Index* solids_changed, Index* exposure_stale))

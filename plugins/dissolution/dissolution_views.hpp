@@ -18,6 +18,8 @@ inline Views views_of(ParticleSet& ps) {
           ps.field<Real>("excitation").data,
           ps.field<Real>("dissolved_at").data,
           ps.field<Real>("solid_fraction").data,
+          ps.field<Real>("exposure_support").data,
+          ps.field<Real>("exposure_volume").data,
           ps.size()};
 }
 

@@ -32,8 +32,9 @@ struct Scene {
     ps.upload("phase",
               std::vector<std::int32_t>{phase::solid, phase::fluid, phase::fluid, phase::fluid});
     ps.upload("body", std::vector<std::int32_t>{0, -1, -1, -1});
-    for (const char* f : {"mass", "density", "volume_mass", "solid_mass", "activation_energy",
-                          "excitation", "dissolved_at", "solid_fraction"})
+    for (const char* f :
+         {"mass", "density", "volume_mass", "solid_mass", "activation_energy", "excitation",
+          "dissolved_at", "solid_fraction", "exposure_support", "exposure_volume"})
       ps.add_field<Real>(f, "", false);
     ps.upload("mass", std::vector<Real>{0.1f, 1, 1, 1});  // the solid's: its Akinci Psi
     ps.upload("density", std::vector<Real>{0, 1000, 1000, 1000});
@@ -106,8 +107,10 @@ TEST_CASE("past E0 a solid particle becomes fluid with its own mass") {
       if (ids[i] == 0) CHECK(phi[i] == Approx(0.1 / 1000 * poly6(0, 1)).epsilon(1e-5));
   }
   Buffer<Index> changed(b, std::vector<Index>{0});
-  SOLVO_RUN_KERNEL(b, dissolution_detach, s.views(), settings, 0.25, changed.data());
+  Buffer<Index> stale(b, std::vector<Index>{0});
+  SOLVO_RUN_KERNEL(b, dissolution_detach, s.views(), settings, 0.25, changed.data(), stale.data());
   CHECK(changed.at(0) == 1);  // the boundary plugin recomputes the solids' Psi
+  CHECK(stale.at(0) == 1);    // and the exposure volumes are recomputed
   const auto phase = s.ps.download<std::int32_t>("phase");
   const auto body = s.ps.download<std::int32_t>("body");
   const auto mass = s.ps.download<Real>("mass");
@@ -142,7 +145,7 @@ TEST_CASE("a solid particle against a wall stays solid past E0 (no room for flui
   dissolution::excite(b, grid, s.views(), settings, dissolution::BodyMotion{nullptr, nullptr, 0},
                       cells);
   Buffer<Index> changed(b, std::vector<Index>{0});
-  SOLVO_RUN_KERNEL(b, dissolution_detach, s.views(), settings, 0.25, changed.data());
+  SOLVO_RUN_KERNEL(b, dissolution_detach, s.views(), settings, 0.25, changed.data(), nullptr);
   CHECK(changed.at(0) == 0);  // nothing detached: the solids' Psi stays
   const auto phase = s.ps.download<std::int32_t>("phase");
   const auto id = s.ps.download<std::int32_t>("id");
@@ -192,8 +195,9 @@ TEST_CASE("Eq. 2 over the cells that hold fluid equals the sum over every partic
   ps.upload("velocity", v);
   ps.upload("phase", phase);
   ps.upload("body", std::vector<std::int32_t>(n, 0));
-  for (const char* f : {"mass", "density", "volume_mass", "solid_mass", "activation_energy",
-                        "excitation", "dissolved_at", "solid_fraction"})
+  for (const char* f :
+       {"mass", "density", "volume_mass", "solid_mass", "activation_energy", "excitation",
+        "dissolved_at", "solid_fraction", "exposure_support", "exposure_volume"})
     ps.add_field<Real>(f, "", false);
   std::vector<Real> mass(n), density(n, 1000);
   for (std::size_t i = 0; i < n; ++i) mass[i] = phase[i] == phase::solid ? 0.05f : 1 + u();
@@ -241,4 +245,115 @@ TEST_CASE("Eq. 2 over the cells that hold fluid equals the sum over every partic
   }
   CHECK(buried > 0);    // the case has buried particles ...
   CHECK(excited > 50);  // ... and exposed ones
+
+  // phi_s at the solid's own scale: h_e = 2.6 solid spacings, V_e = 1 / sum_k W(x_s - x_k, h_e)
+  // over the solid particles (itself included), walls with their Psi / rho0.
+  const double he = 2.6 * h / 3;
+  std::vector<Real> support(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (ph[i] == phase::solid) support[i] = Real(he);
+  ps.upload("exposure_support", support);
+  dissolution::Settings own = settings;
+  own.solid_support = true;
+  SOLVO_RUN_KERNEL(b, dissolution_exposure_volumes, grid.view(), dissolution::views_of(ps), own,
+                   nullptr);
+  SOLVO_RUN_KERNEL(b, dissolution_exposure, grid.view(), dissolution::views_of(ps), own, true);
+  const auto phi_own = ps.download<Real>("solid_fraction");
+  auto dist2 = [&](std::size_t i, std::size_t j) {
+    const double rx = xs[i].x - xs[j].x, ry = xs[i].y - xs[j].y, rz = xs[i].z - xs[j].z;
+    return rx * rx + ry * ry + rz * rz;
+  };
+  std::vector<double> ve(n, 0);
+  for (std::size_t s = 0; s < n; ++s) {
+    if (ph[s] != phase::solid) continue;
+    double sum = 0;
+    for (std::size_t k = 0; k < n; ++k)
+      if (ph[k] == phase::solid && dist2(s, k) < he * he) sum += poly6(dist2(s, k), he);
+    ve[s] = 1 / sum;
+  }
+  for (std::size_t s = 0; s < n; ++s) {
+    if (ph[s] != phase::solid) continue;
+    double fraction = 0;
+    for (std::size_t b2 = 0; b2 < n; ++b2) {
+      const double r2 = dist2(s, b2);
+      if (r2 >= he * he || ph[b2] == phase::fluid) continue;
+      fraction += (ph[b2] == phase::solid ? ve[b2] : m[b2] / 1000.0) * poly6(r2, he);
+    }
+    CHECK(double(phi_own[s]) == Approx(fraction).epsilon(1e-4));
+  }
+}
+
+namespace {
+
+/// phi_s of a lattice cube of side 6 at spacing d, in the middle of a face and one layer in.
+std::pair<double, double> face_and_second_layer(Backend& b, double d, bool solid_support) {
+  const int n = int(std::lround(6 / d));
+  std::vector<Vec3> x;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k)
+        x.push_back(Vec3{float((i + 0.5) * d), float((j + 0.5) * d), float((k + 0.5) * d)});
+  ParticleSet ps(b);
+  ps.append(Index(x.size()));
+  ps.upload("position", x);
+  ps.upload("phase", std::vector<std::int32_t>(x.size(), phase::solid));
+  ps.upload("body", std::vector<std::int32_t>(x.size(), 0));
+  for (const char* f :
+       {"mass", "density", "volume_mass", "solid_mass", "activation_energy", "excitation",
+        "dissolved_at", "solid_fraction", "exposure_support", "exposure_volume"})
+    ps.add_field<Real>(f, "", false);
+  const double h = 2;  // the fluid's support: 4 and 8 spacings
+  // The Akinci volumes over a lattice are those of its bulk only inside; at the faces they
+  // are larger, as akinci2012 computes them (1 / sum W): here from the same lattice sum.
+  std::vector<Real> psi(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    double sum = 0;
+    for (const Vec3& y : x) {
+      const double r2 = double(dot(x[i] - y, x[i] - y));
+      if (r2 < h * h) sum += poly6(r2, h);
+    }
+    psi[i] = Real(1000 / sum);
+  }
+  ps.upload("mass", psi);
+  ps.upload("exposure_support", std::vector<Real>(x.size(), Real(2.6 * d)));
+  NeighbourGrid grid(b, {-1, -1, -1}, {7, 7, 7}, Real(h));
+  grid.build(ps);
+  dissolution::Settings s{Real(h), Real(1e-5), true, 1000, Real(0.98)};
+  s.solid_support = solid_support;
+  const dissolution::Views v = dissolution::views_of(ps);
+  SOLVO_RUN_KERNEL(b, dissolution_exposure_volumes, grid.view(), v, s, nullptr);
+  SOLVO_RUN_KERNEL(b, dissolution_exposure, grid.view(), v, s, true);
+  const auto phi = ps.download<Real>("solid_fraction");
+  const auto pos = ps.download<Vec3>("position");
+  double face = -1, second = -1;
+  const float c = float((n / 2 + 0.5) * d);
+  for (std::size_t i = 0; i < pos.size(); ++i) {
+    if (pos[i].y != c || pos[i].z != c) continue;
+    if (pos[i].x == float(0.5 * d)) face = phi[i];
+    if (pos[i].x == float(1.5 * d)) second = phi[i];
+  }
+  return {face, second};
+}
+
+}  // namespace
+
+TEST_CASE("at the solid's own scale the exposure rule sees the same layers at any spacing") {
+  // With the fluid's h the second layer of a finer solid lies deeper inside the kernel's
+  // reach of the surface, and its phi_s falls towards the outermost layer's: which layers
+  // a threshold exposes depends on the sampling (the sphere pour's knife edge). With
+  // h_e = 2.6 solid spacings and self-normalised volumes the sums are those of one lattice
+  // in units of its spacing: equal at d = 0.5 and 0.25 (rounding), the face below 0.98,
+  // the layer under it above 1.
+  Backend& b = test::backend();
+  const auto coarse = face_and_second_layer(b, 0.5, true),
+             fine = face_and_second_layer(b, 0.25, true);
+  CHECK(coarse.first > 0.85);  // 0.926 (found, not the -1 of a particle missed)
+  CHECK(coarse.first == Approx(fine.first).epsilon(1e-4));
+  CHECK(coarse.second == Approx(fine.second).epsilon(1e-4));
+  CHECK(coarse.first < 0.98);
+  CHECK(coarse.second > 1.0);
+  const auto coarse_h = face_and_second_layer(b, 0.5, false),
+             fine_h = face_and_second_layer(b, 0.25, false);
+  CHECK(fine_h.second > 0.85);
+  CHECK(coarse_h.second - fine_h.second > 0.1);  // 1.054 and 0.927 with the fluid's h
 }

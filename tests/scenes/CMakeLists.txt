@@ -63,3 +63,6 @@ scene_error(solid_mesh_missing solid_mesh_missing.yaml
   "solid_mesh_missing.yaml:4:25: shape 'mesh': 'file': no such file .*no_such_bunny.off")
 scene_error(dissolution_two_energies dissolution_two_energies.yaml
   "dissolution_two_energies.yaml:5:13: dissolution: give exactly one of activation_energy")
+scene_error(dissolution_exposure_support dissolution_two_energies.yaml
+  "dissolution: exposure_support must be 0 .* \\(--set phenomena.0.exposure_support\\)"
+  --set phenomena.0.specific_activation_energy=0 --set phenomena.0.exposure_support=0.5)
