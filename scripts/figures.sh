@@ -6,6 +6,10 @@
 #   bash scripts/figures.sh plot FOLDER [FIGURES]      the curves into FIGURES (docs/figures)
 #   bash scripts/figures.sh ensemble SOLVO BACKEND FOLDER [REPS]
 #                                                      both sphere-pour pairs REPS times (5)
+#   bash scripts/figures.sh counts SOLVO BACKEND FOLDER
+#                                                      the sphere pour to 0.36 s at eight counts
+#   bash scripts/figures.sh counts-plot FOLDER [FIGURES]
+#                                                      what is left at 0.3 s against the count
 #   bash scripts/figures.sh ensemble-plot FOLDER [FIGURES]
 #                                                      their scatter and mean curves
 #                                                      (scripts/resolution-ensemble.py)
@@ -52,7 +56,24 @@ if [ "$mode" = ensemble ]; then
   done
   exit 0
 fi
+if [ "$mode" = counts ]; then
+  # The sphere pour's sphere at eight particle counts, to just after the first impact.
+  solvo=$2 backend=$3 out=$4
+  mkdir -p "$out"
+  for n in 5000 6500 8538 11000 14000 18000 22274 28000; do
+    timeout 300 "$solvo" run "$root/data/scenes/sphere_pour.yaml" --backend "$backend" --quiet \
+      --set 'writers=[]' --set time.end=0.36 --set solids.0.count=$n --out "$out/n$n" \
+      >"$out/n$n.log" 2>&1
+    echo "n$n rc $?"
+  done
+  exit 0
+fi
 in=${2:?FOLDER} figures=${3:-$root/docs/figures}
+if [ "$mode" = counts-plot ]; then
+  /usr/bin/python3 "$root/scripts/pour-counts.py" "$figures/sphere_pour_counts.png" 0.3 \
+    $(ls -d "$in"/n[0-9]*/ | sed 's|/$||')
+  exit 0
+fi
 if [ "$mode" = ensemble-plot ]; then
   runs() { ls -d "$in/$1"-[0-9]* | grep -v '\.log$' | paste -sd,; }
   for pair in "sphere_pour sphere_pour_fine" "sphere_pour_small_coarse sphere_pour_small_fine"; do
