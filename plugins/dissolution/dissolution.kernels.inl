@@ -75,24 +75,18 @@ void dissolution_exposure(Backend& b, GridView grid, dissolution::Views v, disso
         if (v.phase[i] != phase::solid || !(all || v.excitation[i] > v.activation[i])) return;
         const dissolution::Views vv = v;
         const Real inv_rho0 = Real(1) / s.rest_density;
+        // With solid support the solid's own scale (the same share of its layers at any
+        // sampling resolution) and its volumes V_e; else the fluid's h and Psi_b / rho0 = V_b
+        // (Akinci 2012). Every solid (this body or another) and wall: the room left for fluid.
+        const sph::Poly6 W(s.solid_support ? vv.exposure_support[i] : s.h);
         Real phi = 0;
-        if (s.solid_support) {
-          // The solid's own scale: the same share of its layers at any sampling resolution.
-          const sph::Poly6 W(vv.exposure_support[i]);
-          for_each_neighbour(grid, vv.x, vv.x[i], [&](Index f, Vec3, Real r2) {
-            if (vv.phase[f] == phase::solid)
-              phi += vv.exposure_volume[f] * W.W(r2);
-            else if (vv.phase[f] == phase::boundary)
-              phi += vv.mass[f] * inv_rho0 * W.W(r2);
-          });
-        } else {
-          const sph::Poly6 W(s.h);
-          for_each_neighbour(grid, vv.x, vv.x[i], [&](Index f, Vec3, Real r2) {
-            // Every solid (this body or another) and wall: the room left for new fluid.
-            if (vv.phase[f] == phase::solid || vv.phase[f] == phase::boundary)
-              phi += vv.mass[f] * inv_rho0 * W.W(r2);  // Psi_b / rho0 = V_b (Akinci 2012)
-          });
-        }
+        for_each_neighbour(grid, vv.x, vv.x[i], [&](Index f, Vec3, Real r2) {
+          const std::int32_t p = vv.phase[f];
+          if (p != phase::solid && p != phase::boundary) return;
+          const Real V =
+              s.solid_support && p == phase::solid ? vv.exposure_volume[f] : vv.mass[f] * inv_rho0;
+          phi += V * W.W(r2);
+        });
         v.solid_fraction[i] = phi;
       });
 }

@@ -11,7 +11,6 @@ for n in (8538,22274):
     f=h5py.File(f"{sys.argv[1]}/n{n}/particles.h5","r"); k=sorted(x for x in f if x.startswith("step_"))[-1]; s=f[k]
     x=s["position"][()]; ph=s["phase"][()]; m=s["mass"][()]; rho=s["density"][()]
     ds=(4/3*np.pi*R**3/n)**(1/3)
-    sol=np.where(ph==2)[0] if (ph==2).any() else None
     phases=np.unique(ph); 
     fl=np.where(ph==0)[0]
     solid=np.where(ph==np.max(phases))[0]
