@@ -28,20 +28,20 @@ ComponentsResult connected_components(Backend& b, const GridView& grid, View<con
   const Real link2 = link_radius * link_radius;
   ComponentsResult r;
   if (algorithm == ComponentAlgorithm::union_find) {
-    SOLVO_RUN_KERNEL(b, components_union_find, grid, x, group, link2, labels);
-  } else {
-    Buffer<Index> other(b, x.size);
-    SOLVO_RUN_KERNEL(b, components_init, group, labels);
-    View<Index> in = labels, out = other.view();
-    for (;;) {
-      ++r.sweeps;
-      const Index changed = SOLVO_RUN_KERNEL(b, components_propagate, grid, x, group, link2,
-                                             View<const Index>(in), out);
-      std::swap(in, out);
-      if (changed == 0) break;
-    }
-    if (in.data != labels.data) b.copy(labels.data, in.data, std::size_t(x.size) * sizeof(Index));
+    r.components = SOLVO_RUN_KERNEL(b, components_union_find, grid, x, group, link2, labels);
+    return r;
   }
+  Buffer<Index> other(b, x.size);
+  SOLVO_RUN_KERNEL(b, components_init, group, labels);
+  View<Index> in = labels, out = other.view();
+  for (;;) {
+    ++r.sweeps;
+    const Index changed = SOLVO_RUN_KERNEL(b, components_propagate, grid, x, group, link2,
+                                           View<const Index>(in), out);
+    std::swap(in, out);
+    if (changed == 0) break;
+  }
+  if (in.data != labels.data) b.copy(labels.data, in.data, std::size_t(x.size) * sizeof(Index));
   r.components = SOLVO_RUN_KERNEL(b, components_count, View<const Index>(labels));
   return r;
 }
@@ -76,16 +76,17 @@ ComponentsResult connected_components(Backend& b, const LinkGraph& graph,
                                       View<Index> labels) {
   if (id.size != group.size || labels.size != group.size)
     throw Error("connected components: groups, ids and labels differ in length");
-  const Index unknown = SOLVO_RUN_KERNEL(
+  const unsigned long long counts = SOLVO_RUN_KERNEL(
       b, links_union_find, View<const Index>(graph.slot_of_id_.view()),
       View<const Index>(graph.row_start_.view()), View<const Index>(graph.links_.view()), group, id,
       graph.slot_group_.view(), graph.parent_.view(), graph.index_of_.view(),
       graph.smallest_.view(), labels);
+  const auto unknown = counts >> 32;
   if (unknown > 0)
     throw Error("connected components: " + std::to_string(unknown) +
                 " members joined after the link graph was built; build it again");
   ComponentsResult r;
-  r.components = SOLVO_RUN_KERNEL(b, components_count, View<const Index>(labels));
+  r.components = Index(counts & 0xffffffffull);
   return r;
 }
 

@@ -50,13 +50,16 @@ SOLVO_HD SOLVO_INLINE Real cell_gap(Real c, Real lo, Real w, int k, int n) {
 }
 
 /// Calls f(j) for the particles j < i closer to particle i than sqrt(link2) (at most the
-/// grid's radius). The grid sorts particles by cell, rows of cells in z-major, y, x order,
-/// so every particle of a later row has a larger index: rows past i's own are skipped, half
-/// the stencil. Rows of cells farther than the link radius are skipped too, and each row is
-/// cut to the x range the link sphere crosses: with the link radius 1.5 spacings in a grid of
-/// 2 spacings, that visits about half the cells of the full stencil.
+/// grid's radius), until f returns false; returns whether it went through all of them. The grid
+/// sorts particles by cell, rows of cells in z-major, y, x order, so every particle of a later row
+/// has a larger index: rows past i's own are skipped, half the stencil. Rows of cells farther than
+/// the link radius are skipped too, and each row is cut to the x range the link sphere crosses:
+/// with the link radius 1.5 spacings in a grid of 2 spacings, that visits about half the cells of
+/// the full stencil. The slab of cells just below i's comes first, then those further down, then
+/// i's own: union-find's sampling takes the first links, and links down a body join its layers into
+/// one component.
 template <class F>
-SOLVO_HD SOLVO_INLINE void for_each_lower_link(const GridView& g, const Vec3* x, Index i,
+SOLVO_HD SOLVO_INLINE bool for_each_lower_link(const GridView& g, const Vec3* x, Index i,
                                                Real link2, F&& f) {
   const Vec3 xi = x[i];
   const Real cell = Real(1) / g.inv_cell;
@@ -65,7 +68,8 @@ SOLVO_HD SOLVO_INLINE void for_each_lower_link(const GridView& g, const Vec3* x,
   const int R = g.reach;
   const int y0 = cy > R ? cy - R : 0, y1 = cy + R < g.ny ? cy + R : g.ny - 1;
   const int z0 = cz > R ? cz - R : 0;
-  for (int z = z0; z <= cz; ++z) {
+  for (int k = 0; k <= cz - z0; ++k) {
+    const int z = k < cz - z0 ? cz - 1 - k : cz;
     const Real dz = cell_gap(xi.z, g.origin.z, cell, z, g.nz);
     if (dz * dz >= link2) continue;
     const int ylast = z == cz ? cy : y1;
@@ -82,11 +86,17 @@ SOLVO_HD SOLVO_INLINE void for_each_lower_link(const GridView& g, const Vec3* x,
       if (end > i) end = i;
       for (Index j = g.cell_start[row + x0]; j < end; ++j) {
         const Vec3 r = xi - x[j];
-        if (dot(r, r) < link2) f(j);
+        if (dot(r, r) < link2 && !f(j)) return false;
       }
     }
   }
+  return true;
 }
+
+/// Afforest's sampling: links each member makes before the rest (Sutton et al. 2018 take 2).
+constexpr int union_find_sampled_links = 2;
+/// Every this many-th member votes for its component's root.
+constexpr Index union_find_vote_stride = 64;
 
 }  // namespace
 
@@ -122,27 +132,82 @@ Index components_propagate(Backend& b, GridView grid, View<const Vec3> x,
       Plus{});
 }
 
-void components_union_find(Backend& b, GridView grid, View<const Vec3> x,
-                           View<const std::int32_t> group, Real link2, View<Index> parent) {
+Index components_union_find(Backend& b, GridView grid, View<const Vec3> x,
+                            View<const std::int32_t> group, Real link2, View<Index> parent) {
   const Vec3* pos = x.data;
   const std::int32_t* g = group.data;
   Index* p = parent.data;
+  const Index n = x.size;
+  if (n == 0) return 0;
+  // Votes for each group's largest component: per root a count, per group the largest
+  // key votes << 32 | root (0: none).
+  const std::size_t key_bytes = std::size_t(n) * sizeof(unsigned long long);
+  auto* scratch =
+      static_cast<unsigned char*>(b.scratch(key_bytes + std::size_t(n) * sizeof(Index)));
+  auto* largest = reinterpret_cast<unsigned long long*>(scratch);
+  Index* votes = reinterpret_cast<Index*>(scratch + key_bytes);
   parallel_for(
-      b, x.size, SOLVO_LAMBDA(Index i) { p[i] = g[i] >= 0 ? i : Index(-1); });
+      b, n, SOLVO_LAMBDA(Index i) {
+        p[i] = g[i] >= 0 ? i : Index(-1);
+        votes[i] = 0;
+        largest[i] = 0;
+      });
+  // Afforest's sampling (Sutton et al. 2018): each member's first links make most of a
+  // body one component, at a fraction of the cost of all its links.
   parallel_for(
-      b, x.size, SOLVO_LAMBDA(Index i) {
+      b, n, SOLVO_LAMBDA(Index i) {
         const std::int32_t gi = g[i];
         if (gi < 0) return;
-        // Each link once: from the larger index to the smaller.
         Index ri = i;
+        int linked = 0;
         for_each_lower_link(grid, pos, i, link2, [&](Index j) {
-          if (g[j] == gi) ri = unite(p, ri, j);
+          if (g[j] != gi) return true;
+          ri = unite(p, ri, j);
+          return ++linked < union_find_sampled_links;
         });
       });
   parallel_for(
-      b, x.size, SOLVO_LAMBDA(Index i) {
-        if (g[i] >= 0) p[i] = find_root(p, i);
+      b, n, SOLVO_LAMBDA(Index i) {
+        if (g[i] >= 0) atomic_store(p + i, find_root(p, i));
       });
+  // Every union_find_vote_stride-th member votes; a root's last voter has its full count.
+  parallel_for(
+      b, (n + union_find_vote_stride - 1) / union_find_vote_stride, SOLVO_LAMBDA(Index k) {
+        const Index i = k * union_find_vote_stride;
+        const std::int32_t gi = g[i];
+        if (gi < 0 || gi >= n) return;
+        const Index r = p[i];
+        const Index count = atomic_add(votes + r, 1) + 1;
+        atomic_max(largest + gi, (static_cast<unsigned long long>(count) << 32) |
+                                     static_cast<unsigned long long>(r));
+      });
+  // Every member outside its group's largest component links all its links, both ways.
+  // The members inside skip theirs: a link between two of them joins nothing new, and a
+  // link from one to a member outside is linked by that member. "Inside" is tested against
+  // the component as it is now (the root of the winner's root), which only grows.
+  parallel_for(
+      b, n, SOLVO_LAMBDA(Index i) {
+        const std::int32_t gi = g[i];
+        if (gi < 0) return;
+        Index ri = find_root(p, i);
+        if (gi < n) {
+          const unsigned long long key = largest[gi];
+          if ((key >> 32) != 0 && ri == find_root(p, Index(key & 0xffffffffull))) return;
+        }
+        for_each_neighbour(grid, pos, pos[i], [&](Index j, Vec3, Real r2) {
+          if (r2 < link2 && j != i && g[j] == gi) ri = unite(p, ri, j);
+        });
+      });
+  // Every member pointed at its root; the roots counted.
+  return transform_reduce(
+      b, n, Index(0),
+      SOLVO_LAMBDA(Index i)->Index {
+        if (g[i] < 0) return 0;
+        const Index r = find_root(p, i);
+        atomic_store(p + i, r);
+        return r == i ? 1 : 0;
+      },
+      Plus{});
 }
 
 Index components_count(Backend& b, View<const Index> labels) {
@@ -163,7 +228,9 @@ void links_count(Backend& b, GridView grid, View<const Vec3> x, View<const std::
         const std::int32_t gi = i < n ? g[i] : -1;
         Index links = 0;
         if (gi >= 0)
-          for_each_lower_link(grid, pos, i, link2, [&](Index j) { links += g[j] == gi ? 1 : 0; });
+          for_each_neighbour(grid, pos, pos[i], [&](Index j, Vec3, Real r2) {
+            links += r2 < link2 && j != i && g[j] == gi ? 1 : 0;
+          });
         off[i] = links;
         sl[i] = gi >= 0 ? 1 : 0;
       });
@@ -196,17 +263,23 @@ void links_fill(Backend& b, GridView grid, View<const Vec3> x, View<const std::i
         rows[s] = off[i];
         of_id[ids[i]] = s;
         Index k = off[i];
+        // The links down the build's order first (union-find samples the first of a row).
         for_each_lower_link(grid, pos, i, link2, [&](Index j) {
           if (g[j] == gi) l[k++] = sl[j];
+          return true;
+        });
+        for_each_neighbour(grid, pos, pos[i], [&](Index j, Vec3, Real r2) {
+          if (r2 < link2 && j > i && g[j] == gi) l[k++] = sl[j];
         });
       });
 }
 
-Index links_union_find(Backend& b, View<const Index> slot_of_id, View<const Index> row_start,
-                       View<const Index> links, View<const std::int32_t> group,
-                       View<const std::int32_t> id, View<std::int32_t> slot_group,
-                       View<Index> parent, View<Index> index_of, View<Index> smallest,
-                       View<Index> labels) {
+unsigned long long links_union_find(Backend& b, View<const Index> slot_of_id,
+                                    View<const Index> row_start, View<const Index> links,
+                                    View<const std::int32_t> group, View<const std::int32_t> id,
+                                    View<std::int32_t> slot_group, View<Index> parent,
+                                    View<Index> index_of, View<Index> smallest,
+                                    View<Index> labels) {
   const Index* of_id = slot_of_id.data;
   const Index ids_known = slot_of_id.size;
   const Index* rows = row_start.data;
@@ -219,49 +292,88 @@ Index links_union_find(Backend& b, View<const Index> slot_of_id, View<const Inde
   Index* low = smallest.data;
   Index* out = labels.data;
   const Index members = slot_group.size, n = group.size;
+  if (n == 0) return 0;
+  // Votes for each group's largest component, as in components_union_find.
+  const std::size_t key_bytes = std::size_t(members) * sizeof(unsigned long long);
+  auto* scratch =
+      static_cast<unsigned char*>(b.scratch(key_bytes + std::size_t(members) * sizeof(Index) + 8));
+  auto* largest = reinterpret_cast<unsigned long long*>(scratch);
+  Index* votes = reinterpret_cast<Index*>(scratch + key_bytes);
   parallel_for(
       b, members, SOLVO_LAMBDA(Index s) {
         sg[s] = -1;
+        p[s] = -1;
         low[s] = Index(0x7fffffff);
+        votes[s] = 0;
+        largest[s] = 0;
       });
   // The members present now, by slot: their group and where they sit in the particle set.
-  const Index unknown = transform_reduce(
-      b, n, Index(0),
-      SOLVO_LAMBDA(Index i)->Index {
-        const std::int32_t k = ids[i];
-        const Index s = k >= 0 && k < ids_known ? of_id[k] : Index(-1);
-        if (s >= 0) {
-          sg[s] = g[i];
-          at[s] = i;
-          return 0;
-        }
-        return g[i] >= 0 ? 1 : 0;
-      },
-      Plus{});
-  if (unknown > 0) return unknown;
   parallel_for(
-      b, members, SOLVO_LAMBDA(Index s) { p[s] = sg[s] >= 0 ? s : Index(-1); });
+      b, n, SOLVO_LAMBDA(Index i) {
+        const std::int32_t k = ids[i];
+        const Index s = g[i] >= 0 && k >= 0 && k < ids_known ? of_id[k] : Index(-1);
+        if (s < 0) return;
+        sg[s] = g[i];
+        at[s] = i;
+        p[s] = s;
+      });
+  // Afforest: each member's first two links, then every link of the members outside their
+  // group's largest component (components_union_find says why that is enough).
   parallel_for(
       b, members, SOLVO_LAMBDA(Index s) {
         const std::int32_t gs = sg[s];
         if (gs < 0) return;
         Index rs = s;
+        const Index end = rows[s + 1] < rows[s] + union_find_sampled_links
+                              ? rows[s + 1]
+                              : rows[s] + union_find_sampled_links;
+        for (Index e = rows[s]; e < end; ++e)
+          if (sg[l[e]] == gs) rs = unite(p, rs, l[e]);
+      });
+  parallel_for(
+      b, members, SOLVO_LAMBDA(Index s) {
+        if (sg[s] >= 0) atomic_store(p + s, find_root(p, s));
+      });
+  parallel_for(
+      b, (members + union_find_vote_stride - 1) / union_find_vote_stride, SOLVO_LAMBDA(Index k) {
+        const Index s = k * union_find_vote_stride;
+        const std::int32_t gs = sg[s];
+        if (gs < 0 || gs >= members) return;
+        const Index r = p[s];
+        const Index count = atomic_add(votes + r, 1) + 1;
+        atomic_max(largest + gs, (static_cast<unsigned long long>(count) << 32) |
+                                     static_cast<unsigned long long>(r));
+      });
+  parallel_for(
+      b, members, SOLVO_LAMBDA(Index s) {
+        const std::int32_t gs = sg[s];
+        if (gs < 0) return;
+        Index rs = find_root(p, s);
+        if (gs < members) {
+          const unsigned long long key = largest[gs];
+          if ((key >> 32) != 0 && rs == find_root(p, Index(key & 0xffffffffull))) return;
+        }
         for (Index e = rows[s]; e < rows[s + 1]; ++e)
           if (sg[l[e]] == gs) rs = unite(p, rs, l[e]);
       });
-  // Roots, and each component's smallest particle index at its root.
+  // Each component's smallest particle index at its root.
   parallel_for(
       b, members, SOLVO_LAMBDA(Index s) {
         if (sg[s] < 0) return;
         atomic_min(low + find_root(p, s), at[s]);
       });
-  parallel_for(
-      b, n, SOLVO_LAMBDA(Index i) {
+  // Labels, and in one sum: members the graph lacks << 32 | components (a label's own index).
+  return transform_reduce(
+      b, n, 0ull,
+      SOLVO_LAMBDA(Index i)->unsigned long long {
         const std::int32_t k = ids[i];
-        const Index s = g[i] >= 0 && k >= 0 && k < ids_known ? of_id[k] : Index(-1);
+        const bool member = g[i] >= 0;
+        const Index s = member && k >= 0 && k < ids_known ? of_id[k] : Index(-1);
         out[i] = s >= 0 ? low[find_root(p, s)] : Index(-1);
-      });
-  return 0;
+        if (s >= 0) return out[i] == i ? 1ull : 0ull;
+        return member ? 1ull << 32 : 0ull;
+      },
+      Plus{});
 }
 
 std::int32_t links_max_id(Backend& b, View<const std::int32_t> id) {

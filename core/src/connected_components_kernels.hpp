@@ -11,14 +11,16 @@ SOLVO_DECLARE_KERNEL(Index, components_propagate,
                      (Backend & b, GridView grid, View<const Vec3> x,
                       View<const std::int32_t> group, Real link2, View<const Index> in,
                       View<Index> out))
-/// Union-find hooking of every link, then every member pointed at its root.
-SOLVO_DECLARE_KERNEL(void, components_union_find,
+/// Union-find: the links sampled, then those of the members outside each group's largest
+/// component (Afforest); every member pointed at its root. Returns the number of components.
+/// Uses the backend's scratch memory.
+SOLVO_DECLARE_KERNEL(Index, components_union_find,
                      (Backend & b, GridView grid, View<const Vec3> x,
                       View<const std::int32_t> group, Real link2, View<Index> parent))
 /// Members whose label is their own index: one per component.
 SOLVO_DECLARE_KERNEL(Index, components_count, (Backend & b, View<const Index> labels))
 
-/// For a LinkGraph: offset = exclusive scan of each particle's lower links, slot = of the
+/// For a LinkGraph: offset = exclusive scan of each particle's links, slot = of the
 /// member flags (group >= 0); both n + 1 long, ending with the totals.
 SOLVO_DECLARE_KERNEL(void, links_count,
                      (Backend & b, GridView grid, View<const Vec3> x,
@@ -30,8 +32,9 @@ SOLVO_DECLARE_KERNEL(void, links_fill,
                       View<const std::int32_t> group, View<const std::int32_t> id, Real link2,
                       View<const Index> slot, View<const Index> offset, View<Index> slot_of_id,
                       View<Index> row_start, View<Index> links))
-/// Union-find over a LinkGraph; writes labels and returns how many members the graph lacks.
-SOLVO_DECLARE_KERNEL(Index, links_union_find,
+/// Union-find over a LinkGraph (Afforest, as components_union_find); writes labels and
+/// returns (members the graph lacks) << 32 | (components). Uses the backend's scratch memory.
+SOLVO_DECLARE_KERNEL(unsigned long long, links_union_find,
                      (Backend & b, View<const Index> slot_of_id, View<const Index> row_start,
                       View<const Index> links, View<const std::int32_t> group,
                       View<const std::int32_t> id, View<std::int32_t> slot_group,

@@ -1,8 +1,9 @@
 #pragma once
 // The atomic operations kernels may use, the same on every backend: a compare-and-swap, a
-// minimum and a load of an Index, relaxed (no ordering beyond the location itself). Under nvcc's
-// device pass they are CUDA's atomicCAS and a volatile load; on the host GCC's __atomic
-// builtins, so that concurrent OpenMP threads have no data race.
+// minimum, an addition, a load and a store of an Index, and a maximum of a 64-bit key, relaxed (no
+// ordering beyond the location itself). Under nvcc's device pass they are CUDA's atomicCAS and a
+// volatile load; on the host GCC's __atomic builtins, so that concurrent OpenMP threads have no
+// data race.
 #include "solvo/config.hpp"
 
 namespace solvo {
@@ -31,11 +32,40 @@ SOLVO_HD SOLVO_INLINE Index atomic_min(Index* address, Index value) {
 #endif
 }
 
+/// *address += value; returns the value found before.
+SOLVO_HD SOLVO_INLINE Index atomic_add(Index* address, Index value) {
+#if defined(__CUDA_ARCH__)
+  return atomicAdd(address, value);
+#else
+  return __atomic_fetch_add(address, value, __ATOMIC_RELAXED);
+#endif
+}
+
+/// *address = max(*address, value) for a 64-bit key.
+SOLVO_HD SOLVO_INLINE void atomic_max(unsigned long long* address, unsigned long long value) {
+#if defined(__CUDA_ARCH__)
+  atomicMax(address, value);
+#else
+  unsigned long long seen = __atomic_load_n(address, __ATOMIC_RELAXED);
+  while (value > seen && !__atomic_compare_exchange_n(address, &seen, value, true, __ATOMIC_RELAXED,
+                                                      __ATOMIC_RELAXED)) {
+  }
+#endif
+}
+
 SOLVO_HD SOLVO_INLINE Index atomic_load(const Index* address) {
 #if defined(__CUDA_ARCH__)
   return *static_cast<const volatile Index*>(address);
 #else
   return __atomic_load_n(address, __ATOMIC_RELAXED);
+#endif
+}
+
+SOLVO_HD SOLVO_INLINE void atomic_store(Index* address, Index value) {
+#if defined(__CUDA_ARCH__)
+  *static_cast<volatile Index*>(address) = value;
+#else
+  __atomic_store_n(address, value, __ATOMIC_RELAXED);
 #endif
 }
 

@@ -9,15 +9,20 @@
 //   label among its linked neighbours and itself, until no label changes (Jacobi sweeps,
 //   double-buffered); sweeps grow with the component's diameter in particles.
 // - union_find, the fast path: ECL-CC style (Jaiganesh & Burtscher 2018) hooking of the
-//   larger root under the smaller with compare-and-swap, finds with path halving, then one
-//   pass that points every particle at its root. Near-linear work, three kernel launches.
+//   larger root under the smaller with compare-and-swap, finds with path halving, and
+//   Afforest's sampling (Sutton et al. 2018): each member first links only its first two
+//   links (down the grid's order), which makes nearly every body one component; a vote of
+//   every 64th member finds each group's largest component, and only the members outside
+//   it go through all their links (a link from a member inside to one outside is linked by
+//   the one outside). A last pass points every member at its root and counts the roots.
+//   On the paper's test bodies no member is left outside, so the work is two links a member.
 //
-// Most of union_find's time is the neighbour search. A LinkGraph does that search once and
-// keeps the links by stable particle id; labelling on it then reads each link once, in
-// order (ECL-CC on a compressed graph). That is right for rigid bodies, whose particles
-// keep their distances: while members only leave (dissolve) or split off into new groups,
-// the links among the members of a group stay exactly the grid's. The paper's region
-// growing likewise reuses "the same neighbouring information" (section 6.1).
+// A LinkGraph does the neighbour search once and keeps the links by stable particle id
+// (both directions, for the sampling's second phase); labelling on it then reads the links
+// only, the same way. That is right for rigid bodies, whose particles keep their
+// distances: while members only leave (dissolve) or split off into new groups, the links
+// among the members of a group stay exactly the grid's. The paper's region growing likewise
+// reuses "the same neighbouring information" (section 6.1).
 #include "solvo/backend.hpp"
 #include "solvo/buffer.hpp"
 #include "solvo/neighbour_grid.hpp"
@@ -41,8 +46,8 @@ ComponentsResult connected_components(Backend& backend, const GridView& grid, Vi
                                       View<Index> labels, ComponentAlgorithm algorithm);
 
 /// The links between members (group >= 0) of equal group within a link radius, found once
-/// with the grid and kept by the particles' stable ids: for every member, the members
-/// before it in the build's order that it links to (a compressed row each).
+/// with the grid and kept by the particles' stable ids: for every member, the members it
+/// links to, those before it in the build's order first (a compressed row each).
 class LinkGraph {
  public:
   /// `id` is the particle set's "id" column (unique, non-negative); `grid` must be built
@@ -60,7 +65,7 @@ class LinkGraph {
   Real link_radius_ = 0;
   Buffer<Index> slot_of_id_;  ///< member slot of each id, -1 for non-members
   Buffer<Index> row_start_;   ///< members + 1 offsets into links_
-  Buffer<Index> links_;       ///< per member slot, the lower slots it links to
+  Buffer<Index> links_;       ///< per member slot, the slots it links to (lower ones first)
   // Labelling's work space, by slot.
   mutable Buffer<std::int32_t> slot_group_;
   mutable Buffer<Index> parent_, index_of_, smallest_;
