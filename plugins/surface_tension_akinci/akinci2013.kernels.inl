@@ -1,3 +1,5 @@
+#include <cmath>
+
 #include "akinci2013_kernels.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/sph/kernels.hpp"
@@ -6,22 +8,33 @@ SOLVO_KERNELS_BEGIN
 
 namespace {
 
-/// Cohesion spline (Akinci 2013, eq. 2), support h.
-SOLVO_HD SOLVO_INLINE Real cohesion(Real r, Real h) {
-  if (r > h || r <= Real(0)) return 0;
-  const Real h3 = h * h * h;
-  const Real factor = Real(32) / (sph::pi * h3 * h3 * h3);
-  const Real d = (h - r) * (h - r) * (h - r) * r * r * r;
-  if (Real(2) * r > h) return factor * d;
-  return factor * (Real(2) * d - h3 * h3 / Real(64));
-}
+/// Cohesion spline (Akinci 2013, eq. 2), support h; its constants computed once a pass.
+struct Cohesion {
+  Real h, factor, offset;  ///< factor 32 / (pi h^9), offset h^6 / 64
+  explicit Cohesion(Real support)
+      : h(support),
+        factor(Real(32) / (sph::pi * support * support * support * support * support * support *
+                           support * support * support)),
+        offset(support * support * support * support * support * support / Real(64)) {}
+  SOLVO_HD Real operator()(Real r) const {
+    if (r > h || r <= Real(0)) return 0;
+    const Real d = (h - r) * (h - r) * (h - r) * r * r * r;
+    return factor * (Real(2) * r > h ? d : Real(2) * d - offset);
+  }
+};
 
-/// Adhesion kernel (Akinci 2013, eq. 8), support h.
-SOLVO_HD SOLVO_INLINE Real adhesion(Real r, Real h) {
-  if (r > h || Real(2) * r <= h) return 0;
-  return Real(0.007) / pow(h, Real(3.25)) *
-         pow(-Real(4) * r * r / h + Real(6) * r - Real(2) * h, Real(0.25));
-}
+/// Adhesion kernel (Akinci 2013, eq. 8), support h: 0.007 / h^3.25 (-4 r^2 / h + 6 r - 2 h)^1/4
+/// for h / 2 < r <= h; the fourth root as two square roots.
+struct Adhesion {
+  Real h, factor;
+  explicit Adhesion(Real support)
+      : h(support), factor(Real(0.007) / Real(std::pow(double(support), 3.25))) {}
+  SOLVO_HD Real operator()(Real r) const {
+    if (r > h || Real(2) * r <= h) return 0;
+    const Real q = -Real(4) * r * r / h + Real(6) * r - Real(2) * h;
+    return q > Real(0) ? factor * sqrt(sqrt(q)) : Real(0);
+  }
+};
 
 template <class Gradient>
 struct Normals {
@@ -46,29 +59,32 @@ struct Forces {
   GridView grid;
   akinci2013::Views v;
   akinci2013::Coefficients c;
+  Cohesion C;
+  Adhesion A;
+  /// The acceleration -gamma sum_j K_ij (m_j C(r) x_ij / r + n_i - n_j) - beta sum_b Psi_b
+  /// A(r) x_ib / r: eq. 1, 4, 6 and 7 divided by m_i.
   SOLVO_HD void operator()(Index i) const {
     if (v.phase[i] != phase::fluid) return;
     const akinci2013::Views w = v;
-    const akinci2013::Coefficients k = c;
-    const Real mi = w.mass[i], rhoi = w.density[i];
+    const Cohesion cohesion = C;
+    const Adhesion adhesion = A;
+    const Real two_rho0 = Real(2) * c.rest_density, rhoi = w.density[i];
     const Vec3 ni = w.normal[i];
-    Vec3 f{0, 0, 0};
+    const bool adhere = c.beta > Real(0);
+    Vec3 tension{0, 0, 0}, adhesive{0, 0, 0};
     for_each_neighbour(grid, w.x, w.x[i], [&](Index j, Vec3 xij, Real r2) {
       if (j == i) return;
       const Real r = sqrt(r2);
       if (r <= Real(0)) return;
-      const Vec3 dir = (Real(1) / r) * xij;
       if (w.phase[j] == phase::fluid) {
         // K_ij amplifies the forces at the surface, where densities are low (eq. 6).
-        const Real K = Real(2) * k.rest_density / (rhoi + w.density[j]);
-        const Vec3 coh = (-k.gamma * mi * w.mass[j] * cohesion(r, k.h)) * dir;
-        const Vec3 curv = (-k.gamma * mi) * (ni - w.normal[j]);
-        f += K * (coh + curv);
-      } else if (k.beta > Real(0)) {
-        f += (-k.beta * mi * w.mass[j] * adhesion(r, k.h)) * dir;
+        const Real K = two_rho0 / (rhoi + w.density[j]);
+        tension += K * ((w.mass[j] * cohesion(r) / r) * xij + (ni - w.normal[j]));
+      } else if (adhere) {
+        adhesive += (w.mass[j] * adhesion(r) / r) * xij;
       }
     });
-    v.a[i] += (Real(1) / mi) * f;
+    v.a[i] += (-c.gamma) * tension + (-c.beta) * adhesive;
   }
 };
 
@@ -83,7 +99,7 @@ void akinci2013_normals(Backend& b, GridView grid, akinci2013::Views v,
 }
 
 void akinci2013_forces(Backend& b, GridView grid, akinci2013::Views v, akinci2013::Coefficients c) {
-  parallel_for(b, v.n, Forces{grid, v, c});
+  parallel_for(b, v.n, Forces{grid, v, c, Cohesion(c.h), Adhesion(c.h)});
 }
 
 SOLVO_KERNELS_END
