@@ -28,20 +28,20 @@ ComponentsResult connected_components(Backend& b, const GridView& grid, View<con
   const Real link2 = link_radius * link_radius;
   ComponentsResult r;
   if (algorithm == ComponentAlgorithm::union_find) {
-    r.components = SOLVO_RUN_KERNEL(b, components_union_find, grid, x, group, link2, labels);
-    return r;
+    SOLVO_RUN_KERNEL(b, components_union_find, grid, x, group, link2, labels);
+  } else {
+    Buffer<Index> other(b, x.size);
+    SOLVO_RUN_KERNEL(b, components_init, group, labels);
+    View<Index> in = labels, out = other.view();
+    for (;;) {
+      ++r.sweeps;
+      const Index changed = SOLVO_RUN_KERNEL(b, components_propagate, grid, x, group, link2,
+                                             View<const Index>(in), out);
+      std::swap(in, out);
+      if (changed == 0) break;
+    }
+    if (in.data != labels.data) b.copy(labels.data, in.data, std::size_t(x.size) * sizeof(Index));
   }
-  Buffer<Index> other(b, x.size);
-  SOLVO_RUN_KERNEL(b, components_init, group, labels);
-  View<Index> in = labels, out = other.view();
-  for (;;) {
-    ++r.sweeps;
-    const Index changed = SOLVO_RUN_KERNEL(b, components_propagate, grid, x, group, link2,
-                                           View<const Index>(in), out);
-    std::swap(in, out);
-    if (changed == 0) break;
-  }
-  if (in.data != labels.data) b.copy(labels.data, in.data, std::size_t(x.size) * sizeof(Index));
   r.components = SOLVO_RUN_KERNEL(b, components_count, View<const Index>(labels));
   return r;
 }

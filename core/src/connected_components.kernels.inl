@@ -98,7 +98,34 @@ constexpr int union_find_sampled_links = 2;
 /// Every this many-th member votes for its component's root.
 constexpr Index union_find_vote_stride = 64;
 
+/// Whether root r of a member of group gv (of `count` groups counted) lies in the group's
+/// largest component by the vote, as that component is now (the root of the winner's root).
+SOLVO_HD SOLVO_INLINE bool in_largest(const unsigned long long* largest, std::int32_t gv,
+                                      Index count, Index* parent, Index r) {
+  if (gv >= count) return false;
+  const unsigned long long key = largest[gv];
+  return (key >> 32) != 0 && r == find_root(parent, Index(key & 0xffffffffull));
+}
+
 }  // namespace
+
+/// Afforest's vote for each group's largest component: every union_find_vote_stride-th
+/// member v of `count` (group[v] >= 0, parent[v] its root) votes for its root; largest[g]
+/// ends as votes << 32 | root of group g's most voted root (a root's last voter has its
+/// full count), 0 for a group without votes. Groups from `count` on are not counted.
+void vote_for_largest(Backend& b, Index count, const std::int32_t* group, const Index* parent,
+                      Index* votes, unsigned long long* largest) {
+  parallel_for(
+      b, (count + union_find_vote_stride - 1) / union_find_vote_stride, SOLVO_LAMBDA(Index k) {
+        const Index v = k * union_find_vote_stride;
+        const std::int32_t gv = group[v];
+        if (gv < 0 || gv >= count) return;
+        const Index r = parent[v];
+        const Index votes_now = atomic_add(votes + r, 1) + 1;
+        atomic_max(largest + gv, (static_cast<unsigned long long>(votes_now) << 32) |
+                                     static_cast<unsigned long long>(r));
+      });
+}
 
 void components_init(Backend& b, View<const std::int32_t> group, View<Index> labels) {
   const std::int32_t* g = group.data;
@@ -132,13 +159,13 @@ Index components_propagate(Backend& b, GridView grid, View<const Vec3> x,
       Plus{});
 }
 
-Index components_union_find(Backend& b, GridView grid, View<const Vec3> x,
-                            View<const std::int32_t> group, Real link2, View<Index> parent) {
+void components_union_find(Backend& b, GridView grid, View<const Vec3> x,
+                           View<const std::int32_t> group, Real link2, View<Index> parent) {
   const Vec3* pos = x.data;
   const std::int32_t* g = group.data;
   Index* p = parent.data;
   const Index n = x.size;
-  if (n == 0) return 0;
+  if (n == 0) return;
   // Votes for each group's largest component: per root a count, per group the largest
   // key votes << 32 | root (0: none).
   const std::size_t key_bytes = std::size_t(n) * sizeof(unsigned long long);
@@ -170,17 +197,7 @@ Index components_union_find(Backend& b, GridView grid, View<const Vec3> x,
       b, n, SOLVO_LAMBDA(Index i) {
         if (g[i] >= 0) atomic_store(p + i, find_root(p, i));
       });
-  // Every union_find_vote_stride-th member votes; a root's last voter has its full count.
-  parallel_for(
-      b, (n + union_find_vote_stride - 1) / union_find_vote_stride, SOLVO_LAMBDA(Index k) {
-        const Index i = k * union_find_vote_stride;
-        const std::int32_t gi = g[i];
-        if (gi < 0 || gi >= n) return;
-        const Index r = p[i];
-        const Index count = atomic_add(votes + r, 1) + 1;
-        atomic_max(largest + gi, (static_cast<unsigned long long>(count) << 32) |
-                                     static_cast<unsigned long long>(r));
-      });
+  vote_for_largest(b, n, g, p, votes, largest);
   // Every member outside its group's largest component links all its links, both ways.
   // The members inside skip theirs: a link between two of them joins nothing new, and a
   // link from one to a member outside is linked by that member. "Inside" is tested against
@@ -190,24 +207,17 @@ Index components_union_find(Backend& b, GridView grid, View<const Vec3> x,
         const std::int32_t gi = g[i];
         if (gi < 0) return;
         Index ri = find_root(p, i);
-        if (gi < n) {
-          const unsigned long long key = largest[gi];
-          if ((key >> 32) != 0 && ri == find_root(p, Index(key & 0xffffffffull))) return;
-        }
+        if (in_largest(largest, gi, n, p, ri)) return;
         for_each_neighbour(grid, pos, pos[i], [&](Index j, Vec3, Real r2) {
           if (r2 < link2 && j != i && g[j] == gi) ri = unite(p, ri, j);
         });
       });
-  // Every member pointed at its root; the roots counted.
-  return transform_reduce(
-      b, n, Index(0),
-      SOLVO_LAMBDA(Index i)->Index {
-        if (g[i] < 0) return 0;
-        const Index r = find_root(p, i);
-        atomic_store(p + i, r);
-        return r == i ? 1 : 0;
-      },
-      Plus{});
+  // Every member pointed at its root (components_count counts the roots after: folded into
+  // this pass as one reduction, it measured slower on an H100).
+  parallel_for(
+      b, n, SOLVO_LAMBDA(Index i) {
+        if (g[i] >= 0) atomic_store(p + i, find_root(p, i));
+      });
 }
 
 Index components_count(Backend& b, View<const Index> labels) {
@@ -334,25 +344,13 @@ unsigned long long links_union_find(Backend& b, View<const Index> slot_of_id,
       b, members, SOLVO_LAMBDA(Index s) {
         if (sg[s] >= 0) atomic_store(p + s, find_root(p, s));
       });
-  parallel_for(
-      b, (members + union_find_vote_stride - 1) / union_find_vote_stride, SOLVO_LAMBDA(Index k) {
-        const Index s = k * union_find_vote_stride;
-        const std::int32_t gs = sg[s];
-        if (gs < 0 || gs >= members) return;
-        const Index r = p[s];
-        const Index count = atomic_add(votes + r, 1) + 1;
-        atomic_max(largest + gs, (static_cast<unsigned long long>(count) << 32) |
-                                     static_cast<unsigned long long>(r));
-      });
+  vote_for_largest(b, members, sg, p, votes, largest);
   parallel_for(
       b, members, SOLVO_LAMBDA(Index s) {
         const std::int32_t gs = sg[s];
         if (gs < 0) return;
         Index rs = find_root(p, s);
-        if (gs < members) {
-          const unsigned long long key = largest[gs];
-          if ((key >> 32) != 0 && rs == find_root(p, Index(key & 0xffffffffull))) return;
-        }
+        if (in_largest(largest, gs, members, p, rs)) return;
         for (Index e = rows[s]; e < rows[s + 1]; ++e)
           if (sg[l[e]] == gs) rs = unite(p, rs, l[e]);
       });

@@ -12,11 +12,14 @@ SOLVO_DECLARE_KERNEL(Index, components_propagate,
                       View<const std::int32_t> group, Real link2, View<const Index> in,
                       View<Index> out))
 /// Union-find: the links sampled, then those of the members outside each group's largest
-/// component (Afforest); every member pointed at its root. Returns the number of components.
-/// Uses the backend's scratch memory.
-SOLVO_DECLARE_KERNEL(Index, components_union_find,
+/// component (Afforest); every member pointed at its root. Uses the backend's scratch memory.
+SOLVO_DECLARE_KERNEL(void, components_union_find,
                      (Backend & b, GridView grid, View<const Vec3> x,
                       View<const std::int32_t> group, Real link2, View<Index> parent))
+/// Afforest's vote for each group's largest component (both union-finds): see the .inl.
+SOLVO_DECLARE_KERNEL(void, vote_for_largest,
+                     (Backend & b, Index count, const std::int32_t* group, const Index* parent,
+                      Index* votes, unsigned long long* largest))
 /// Members whose label is their own index: one per component.
 SOLVO_DECLARE_KERNEL(Index, components_count, (Backend & b, View<const Index> labels))
 

@@ -10,12 +10,15 @@
 //   double-buffered); sweeps grow with the component's diameter in particles.
 // - union_find, the fast path: ECL-CC style (Jaiganesh & Burtscher 2018) hooking of the
 //   larger root under the smaller with compare-and-swap, finds with path halving, and
-//   Afforest's sampling (Sutton et al. 2018): each member first links only its first two
+//   Afforest's sampling (Sutton et al. 2018): each member first hooks only its first two
 //   links (down the grid's order), which makes nearly every body one component; a vote of
 //   every 64th member finds each group's largest component, and only the members outside
 //   it go through all their links (a link from a member inside to one outside is linked by
-//   the one outside). A last pass points every member at its root and counts the roots.
-//   On the paper's test bodies no member is left outside, so the work is two links a member.
+//   the one outside). A last pass points every member at its root. On the paper's test
+//   bodies (bench_components; counted on the CPU) no member is left outside, so the work is
+//   two links a member:
+//   0.12 / 0.14 ms on an H100 for 2 x 70 000 / 4 x 35 000 particles, half the time of
+//   hooking every link.
 //
 // A LinkGraph does the neighbour search once and keeps the links by stable particle id
 // (both directions, for the sampling's second phase); labelling on it then reads the links
