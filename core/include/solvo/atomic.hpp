@@ -1,12 +1,25 @@
 #pragma once
 // The atomic operations kernels may use, the same on every backend: a compare-and-swap, a
-// minimum, an addition, a load and a store of an Index, and a maximum of a 64-bit key, relaxed (no
-// ordering beyond the location itself). Under nvcc's device pass they are CUDA's atomicCAS and a
-// volatile load; on the host GCC's __atomic builtins, so that concurrent OpenMP threads have no
-// data race.
+// minimum, an addition, a load and a store of an Index, and a maximum of a 64-bit key, relaxed
+// (no ordering beyond the location itself). Under nvcc's device pass they are CUDA's atomics
+// and volatile accesses; on the host GCC's __atomic builtins, so that concurrent OpenMP
+// threads have no data race.
 #include "solvo/config.hpp"
 
 namespace solvo {
+
+namespace detail {
+/// Host: stores `value` while it comes before *address in the order `before` (a CAS loop);
+/// returns the value found before.
+template <class T, class Before>
+inline T host_atomic_replace_while(T* address, T value, Before before) {
+  T seen = __atomic_load_n(address, __ATOMIC_RELAXED);
+  while (before(value, seen) && !__atomic_compare_exchange_n(address, &seen, value, true,
+                                                             __ATOMIC_RELAXED, __ATOMIC_RELAXED)) {
+  }
+  return seen;
+}
+}  // namespace detail
 
 /// If *address == expected, stores desired; returns the value found either way.
 SOLVO_HD SOLVO_INLINE Index atomic_cas(Index* address, Index expected, Index desired) {
@@ -24,11 +37,7 @@ SOLVO_HD SOLVO_INLINE Index atomic_min(Index* address, Index value) {
 #if defined(__CUDA_ARCH__)
   return atomicMin(address, value);
 #else
-  Index seen = __atomic_load_n(address, __ATOMIC_RELAXED);
-  while (value < seen && !__atomic_compare_exchange_n(address, &seen, value, true, __ATOMIC_RELAXED,
-                                                      __ATOMIC_RELAXED)) {
-  }
-  return seen;
+  return detail::host_atomic_replace_while(address, value, [](Index a, Index b) { return a < b; });
 #endif
 }
 
@@ -46,10 +55,8 @@ SOLVO_HD SOLVO_INLINE void atomic_max(unsigned long long* address, unsigned long
 #if defined(__CUDA_ARCH__)
   atomicMax(address, value);
 #else
-  unsigned long long seen = __atomic_load_n(address, __ATOMIC_RELAXED);
-  while (value > seen && !__atomic_compare_exchange_n(address, &seen, value, true, __ATOMIC_RELAXED,
-                                                      __ATOMIC_RELAXED)) {
-  }
+  detail::host_atomic_replace_while(
+      address, value, [](unsigned long long a, unsigned long long b) { return a > b; });
 #endif
 }
 
