@@ -1,0 +1,118 @@
+"""Where a solid's excitation comes from: Eq. 2's sums recomputed from a run's particles.h5.
+
+usage: python3 scripts/excitation-budget.py RUN [RUN ...] [--h H] [--e0 E0] [--json OUT]
+
+Each RUN is an output folder written with the hdf5 writer and at least the fields id, phase,
+velocity, volume_mass, mass, density and excitation (position is always written). For every
+output after the first, over the solid particles (a fixed solid: v_s = 0, no spin):
+
+  A = sum_s V_s sum_f (m_f / rho_f) W(x_s - x_f)          the fluid the solid's kernels see
+  B = sum_s V_s 1/2 sum_f (m_f / rho_f) (|v_l| + eps)^2 W  Eq. 2 / m_vs, times V_s
+  B / A                                                   the squared speed Eq. 2 weighs
+  P = sum_s V_s (E_s(t) - E_s(t_prev)) / (e0 m_vs) / dt    progress towards E0 per second
+    = sum_s (E_s(t) - E_s(t_prev)) / (e0 rho_s) / dt      (from the excitation column)
+
+with V_s = m_vs / rho_s (rho_s the scene's solid density, 1200 kg/m^3 here), W the
+poly6 kernel of support H (the fluid's h) and |v_l| Eq. 3 with the unit direction. A and B
+are per step; P is what the run accumulated between outputs over the particles solid at
+the last output (until they detach). Volumes are in cm^3.
+"""
+import json
+import math
+import sys
+
+import h5py
+import numpy as np
+
+SOLID, FLUID = 2, 0
+EPS = 1e-5
+
+
+def poly6(r2, h):
+    return np.where(r2 < h * h, 315.0 / (64.0 * math.pi * h**9) * (h * h - r2) ** 3, 0.0)
+
+
+def budget(folder, h, e0, rho_s):
+    rows = []
+    with h5py.File(f"{folder}/particles.h5", "r") as f:
+        steps = sorted((k for k in f if k.startswith("step_")), key=lambda k: f[k].attrs["time"])
+        prev = None
+        for name in steps:
+            g = f[name]
+            t = float(g.attrs["time"])
+            phase = g["phase"][()]
+            ids = g["id"][()]
+            x = g["position"][()].astype(np.float64)
+            v = g["velocity"][()].astype(np.float64)
+            solid = phase == SOLID
+            # Every particle's excitation (a detached one keeps the E_s it had): what the
+            # particles solid at the last output gained since, until they detached too.
+            exc_all = dict(zip(ids.tolist(), g["excitation"][()].tolist()))
+            exc = {k: exc_all[k] for k in ids[solid].tolist()}
+            mvs = g["volume_mass"][()][solid].astype(np.float64)
+            row = {"time": t, "solid": int(solid.sum())}
+            if prev is not None and solid.any():
+                xs = x[solid]
+                centre = xs.mean(axis=0)
+                reach = np.sqrt(((xs - centre) ** 2).sum(axis=1)).max() + h
+                # Fluid within reach; a particle that turned fluid in the output's step has no
+                # SPH density yet (its first density pass is the next step's): left out.
+                rho = g["density"][()]
+                fluid = ((phase == FLUID) & (rho > 0) &
+                         (((x - centre) ** 2).sum(axis=1) < reach * reach))
+                xf, vf = x[fluid], v[fluid]
+                vol_f = (g["mass"][()][fluid] / rho[fluid]).astype(np.float64)
+                a = np.zeros(len(xs))
+                b = np.zeros(len(xs))
+                for lo in range(0, len(xs), 128):
+                    r = xs[lo : lo + 128, None, :] - xf[None, :, :]  # x_s - x_f
+                    r2 = (r * r).sum(axis=2)
+                    w = poly6(r2, h) * vol_f[None, :]
+                    vl = np.maximum(-(vf[None, :, :] * r).sum(axis=2) / np.sqrt(np.maximum(r2, 1e-30)), 0)
+                    a[lo : lo + 128] = w.sum(axis=1)
+                    b[lo : lo + 128] = 0.5 * (w * (vl + EPS) ** 2).sum(axis=1)
+                vs = mvs / rho_s
+                gained = sum(exc_all[k] - e for k, e in prev[1].items() if k in exc_all)
+                progress = gained / (e0 * rho_s) / (t - prev[0])
+                row.update(
+                    seen=int((a > 1e-3).sum()),
+                    A_cm3=float((vs * a).sum() * 1e6),
+                    B_cm3_m2s2=float((vs * b).sum() * 1e6),
+                    speed2=float((vs * b).sum() / max((vs * a).sum(), 1e-30)),
+                    P_cm3_per_s=float(progress * 1e6),
+                )
+            prev = (t, exc)
+            rows.append(row)
+    return rows
+
+
+def main(argv):
+    h, e0, out, runs = 0.0072, 30.0, None, []
+    it = iter(argv)
+    for a in it:
+        if a == "--h":
+            h = float(next(it))
+        elif a == "--e0":
+            e0 = float(next(it))
+        elif a == "--json":
+            out = next(it)
+        else:
+            runs.append(a)
+    rho_s = 1200.0
+    result = {}
+    for run in runs:
+        rows = budget(run, h, e0, rho_s)
+        result[run] = rows
+        print(f"== {run}")
+        print("  t (s)  solid  seen   A (cm^3)   B/A (m^2/s^2)  P (cm^3/s)")
+        for r in rows:
+            if "A_cm3" in r:
+                print(f"  {r['time']:.3f} {r['solid']:6d} {r['seen']:5d} {r['A_cm3']:10.3f} "
+                      f"{r['speed2']:14.3f} {r['P_cm3_per_s']:11.2f}")
+    if out:
+        with open(out, "w") as f:
+            json.dump(result, f, indent=1)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
