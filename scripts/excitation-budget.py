@@ -3,7 +3,8 @@
 usage: python3 scripts/excitation-budget.py RUN [RUN ...] [--h H] [--e0 E0] [--json OUT]
 
 Each RUN is an output folder written with the hdf5 writer and at least the fields id, phase,
-velocity, volume_mass, mass, density and excitation (position is always written). For every
+velocity, volume_mass, mass, density and excitation (position is always written); with
+origin too, the share of B that comes from fluid that was solid is printed as well. For every
 output after the first, over the solid particles (a fixed solid: v_s = 0, no spin):
 
   A = sum_s V_s sum_f (m_f / rho_f) W(x_s - x_f)          the fluid the solid's kernels see
@@ -61,9 +62,12 @@ def budget(folder, h, e0, rho_s):
                 fluid = ((phase == FLUID) & (rho > 0) &
                          (((x - centre) ** 2).sum(axis=1) < reach * reach))
                 xf, vf = x[fluid], v[fluid]
+                # Fluid that was solid (origin > 0, when the run wrote the column) apart.
+                dissolved = g["origin"][()][fluid] > 0 if "origin" in g else np.zeros(len(xf), bool)
                 vol_f = (g["mass"][()][fluid] / rho[fluid]).astype(np.float64)
                 a = np.zeros(len(xs))
                 b = np.zeros(len(xs))
+                b_dissolved = np.zeros(len(xs))
                 for lo in range(0, len(xs), 128):
                     r = xs[lo : lo + 128, None, :] - xf[None, :, :]  # x_s - x_f
                     r2 = (r * r).sum(axis=2)
@@ -71,6 +75,7 @@ def budget(folder, h, e0, rho_s):
                     vl = np.maximum(-(vf[None, :, :] * r).sum(axis=2) / np.sqrt(np.maximum(r2, 1e-30)), 0)
                     a[lo : lo + 128] = w.sum(axis=1)
                     b[lo : lo + 128] = 0.5 * (w * (vl + EPS) ** 2).sum(axis=1)
+                    b_dissolved[lo : lo + 128] = 0.5 * (w * (vl + EPS) ** 2)[:, dissolved].sum(axis=1)
                 vs = mvs / rho_s
                 gained = sum(exc_all[k] - e for k, e in prev[1].items() if k in exc_all)
                 progress = gained / (e0 * rho_s) / (t - prev[0])
@@ -79,6 +84,7 @@ def budget(folder, h, e0, rho_s):
                     A_cm3=float((vs * a).sum() * 1e6),
                     B_cm3_m2s2=float((vs * b).sum() * 1e6),
                     speed2=float((vs * b).sum() / max((vs * a).sum(), 1e-30)),
+                    B_dissolved_share=float((vs * b_dissolved).sum() / max((vs * b).sum(), 1e-30)),
                     P_cm3_per_s=float(progress * 1e6),
                 )
             prev = (t, exc)
@@ -104,11 +110,11 @@ def main(argv):
         rows = budget(run, h, e0, rho_s)
         result[run] = rows
         print(f"== {run}")
-        print("  t (s)  solid  seen   A (cm^3)   B/A (m^2/s^2)  P (cm^3/s)")
+        print("  t (s)  solid  seen   A (cm^3)   B/A (m^2/s^2)  P (cm^3/s)  B from dissolved")
         for r in rows:
             if "A_cm3" in r:
                 print(f"  {r['time']:.3f} {r['solid']:6d} {r['seen']:5d} {r['A_cm3']:10.3f} "
-                      f"{r['speed2']:14.3f} {r['P_cm3_per_s']:11.2f}")
+                      f"{r['speed2']:14.3f} {r['P_cm3_per_s']:11.2f} {r['B_dissolved_share']:10.3f}")
     if out:
         with open(out, "w") as f:
             json.dump(result, f, indent=1)
