@@ -50,7 +50,7 @@ SOLVO_HD SOLVO_INLINE Real cell_gap(Real c, Real lo, Real w, int k, int n) {
 }
 
 /// Calls f(j) for the particles j < i closer to particle i than sqrt(link2) (at most the
-/// grid's radius), until f returns false; returns whether it went through all of them. The grid
+/// grid's radius), until f returns false. The grid
 /// sorts particles by cell, rows of cells in z-major, y, x order, so every particle of a later row
 /// has a larger index: rows past i's own are skipped, half the stencil. Rows of cells farther than
 /// the link radius are skipped too, and each row is cut to the x range the link sphere crosses:
@@ -59,7 +59,7 @@ SOLVO_HD SOLVO_INLINE Real cell_gap(Real c, Real lo, Real w, int k, int n) {
 /// i's own: union-find's sampling takes the first links, and links down a body join its layers into
 /// one component.
 template <class F>
-SOLVO_HD SOLVO_INLINE bool for_each_lower_link(const GridView& g, const Vec3* x, Index i,
+SOLVO_HD SOLVO_INLINE void for_each_lower_link(const GridView& g, const Vec3* x, Index i,
                                                Real link2, F&& f) {
   const Vec3 xi = x[i];
   const Real cell = Real(1) / g.inv_cell;
@@ -86,11 +86,10 @@ SOLVO_HD SOLVO_INLINE bool for_each_lower_link(const GridView& g, const Vec3* x,
       if (end > i) end = i;
       for (Index j = g.cell_start[row + x0]; j < end; ++j) {
         const Vec3 r = xi - x[j];
-        if (dot(r, r) < link2 && !f(j)) return false;
+        if (dot(r, r) < link2 && !f(j)) return;
       }
     }
   }
-  return true;
 }
 
 /// Afforest's sampling: links each member makes before the rest (Sutton et al. 2018 take 2).
@@ -106,6 +105,21 @@ SOLVO_HD SOLVO_INLINE bool in_largest(const unsigned long long* largest, std::in
   const unsigned long long key = largest[gv];
   return (key >> 32) != 0 && r == find_root(parent, Index(key & 0xffffffffull));
 }
+
+/// Afforest's vote tallies in the backend's scratch memory, for `count` members: per root
+/// a count, per group the largest key votes << 32 | root (0: none). Cleared by the caller's
+/// first pass.
+struct VoteTallies {
+  unsigned long long* largest;
+  Index* votes;
+  VoteTallies(Backend& b, Index count) {
+    const std::size_t key_bytes = std::size_t(count) * sizeof(unsigned long long);
+    auto* scratch =
+        static_cast<unsigned char*>(b.scratch(key_bytes + std::size_t(count) * sizeof(Index)));
+    largest = reinterpret_cast<unsigned long long*>(scratch);
+    votes = reinterpret_cast<Index*>(scratch + key_bytes);
+  }
+};
 
 }  // namespace
 
@@ -124,6 +138,14 @@ void vote_for_largest(Backend& b, Index count, const std::int32_t* group, const 
         const Index votes_now = atomic_add(votes + r, 1) + 1;
         atomic_max(largest + gv, (static_cast<unsigned long long>(votes_now) << 32) |
                                      static_cast<unsigned long long>(r));
+      });
+}
+
+/// Every member v of `count` (group[v] >= 0) pointed straight at its root.
+void point_at_roots(Backend& b, Index count, const std::int32_t* group, Index* parent) {
+  parallel_for(
+      b, count, SOLVO_LAMBDA(Index v) {
+        if (group[v] >= 0) atomic_store(parent + v, find_root(parent, v));
       });
 }
 
@@ -166,13 +188,9 @@ void components_union_find(Backend& b, GridView grid, View<const Vec3> x,
   Index* p = parent.data;
   const Index n = x.size;
   if (n == 0) return;
-  // Votes for each group's largest component: per root a count, per group the largest
-  // key votes << 32 | root (0: none).
-  const std::size_t key_bytes = std::size_t(n) * sizeof(unsigned long long);
-  auto* scratch =
-      static_cast<unsigned char*>(b.scratch(key_bytes + std::size_t(n) * sizeof(Index)));
-  auto* largest = reinterpret_cast<unsigned long long*>(scratch);
-  Index* votes = reinterpret_cast<Index*>(scratch + key_bytes);
+  const VoteTallies tallies(b, n);
+  unsigned long long* largest = tallies.largest;
+  Index* votes = tallies.votes;
   parallel_for(
       b, n, SOLVO_LAMBDA(Index i) {
         p[i] = g[i] >= 0 ? i : Index(-1);
@@ -193,10 +211,7 @@ void components_union_find(Backend& b, GridView grid, View<const Vec3> x,
           return ++linked < union_find_sampled_links;
         });
       });
-  parallel_for(
-      b, n, SOLVO_LAMBDA(Index i) {
-        if (g[i] >= 0) atomic_store(p + i, find_root(p, i));
-      });
+  point_at_roots(b, n, g, p);
   vote_for_largest(b, n, g, p, votes, largest);
   // Every member outside its group's largest component links all its links, both ways.
   // The members inside skip theirs: a link between two of them joins nothing new, and a
@@ -212,12 +227,9 @@ void components_union_find(Backend& b, GridView grid, View<const Vec3> x,
           if (r2 < link2 && j != i && g[j] == gi) ri = unite(p, ri, j);
         });
       });
-  // Every member pointed at its root (components_count counts the roots after: folded into
-  // this pass as one reduction, it measured slower on an H100).
-  parallel_for(
-      b, n, SOLVO_LAMBDA(Index i) {
-        if (g[i] >= 0) atomic_store(p + i, find_root(p, i));
-      });
+  // components_count counts the roots after (folded into this pass as one reduction, it
+  // measured slower on an H100).
+  point_at_roots(b, n, g, p);
 }
 
 Index components_count(Backend& b, View<const Index> labels) {
@@ -303,12 +315,9 @@ unsigned long long links_union_find(Backend& b, View<const Index> slot_of_id,
   Index* out = labels.data;
   const Index members = slot_group.size, n = group.size;
   if (n == 0) return 0;
-  // Votes for each group's largest component, as in components_union_find.
-  const std::size_t key_bytes = std::size_t(members) * sizeof(unsigned long long);
-  auto* scratch =
-      static_cast<unsigned char*>(b.scratch(key_bytes + std::size_t(members) * sizeof(Index) + 8));
-  auto* largest = reinterpret_cast<unsigned long long*>(scratch);
-  Index* votes = reinterpret_cast<Index*>(scratch + key_bytes);
+  const VoteTallies tallies(b, members);
+  unsigned long long* largest = tallies.largest;
+  Index* votes = tallies.votes;
   parallel_for(
       b, members, SOLVO_LAMBDA(Index s) {
         sg[s] = -1;
@@ -340,10 +349,7 @@ unsigned long long links_union_find(Backend& b, View<const Index> slot_of_id,
         for (Index e = rows[s]; e < end; ++e)
           if (sg[l[e]] == gs) rs = unite(p, rs, l[e]);
       });
-  parallel_for(
-      b, members, SOLVO_LAMBDA(Index s) {
-        if (sg[s] >= 0) atomic_store(p + s, find_root(p, s));
-      });
+  point_at_roots(b, members, sg, p);
   vote_for_largest(b, members, sg, p, votes, largest);
   parallel_for(
       b, members, SOLVO_LAMBDA(Index s) {

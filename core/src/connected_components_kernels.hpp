@@ -16,10 +16,13 @@ SOLVO_DECLARE_KERNEL(Index, components_propagate,
 SOLVO_DECLARE_KERNEL(void, components_union_find,
                      (Backend & b, GridView grid, View<const Vec3> x,
                       View<const std::int32_t> group, Real link2, View<Index> parent))
-/// Afforest's vote for each group's largest component (both union-finds): see the .inl.
+/// Both union-finds' shared passes (see the .inl): Afforest's vote for each group's largest
+/// component, and every member pointed at its root.
 SOLVO_DECLARE_KERNEL(void, vote_for_largest,
                      (Backend & b, Index count, const std::int32_t* group, const Index* parent,
                       Index* votes, unsigned long long* largest))
+SOLVO_DECLARE_KERNEL(void, point_at_roots,
+                     (Backend & b, Index count, const std::int32_t* group, Index* parent))
 /// Members whose label is their own index: one per component.
 SOLVO_DECLARE_KERNEL(Index, components_count, (Backend & b, View<const Index> labels))
 

@@ -16,9 +16,8 @@
 //   it go through all their links (a link from a member inside to one outside is linked by
 //   the one outside). A last pass points every member at its root. On the paper's test
 //   bodies (bench_components; counted on the CPU) no member is left outside, so the work is
-//   two links a member:
-//   0.12 / 0.14 ms on an H100 for 2 x 70 000 / 4 x 35 000 particles, half the time of
-//   hooking every link.
+//   two links a member: 0.12 / 0.14 ms on an H100 for 2 x 70 000 / 4 x 35 000 particles,
+//   half the time of hooking every link.
 //
 // A LinkGraph does the neighbour search once and keeps the links by stable particle id
 // (both directions, for the sampling's second phase); labelling on it then reads the links
