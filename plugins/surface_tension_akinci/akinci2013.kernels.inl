@@ -11,11 +11,11 @@ namespace {
 /// Cohesion spline (Akinci 2013, eq. 2), support h; its constants computed once a pass.
 struct Cohesion {
   Real h, factor, offset;  ///< factor 32 / (pi h^9), offset h^6 / 64
-  explicit Cohesion(Real support)
-      : h(support),
-        factor(Real(32) / (sph::pi * support * support * support * support * support * support *
-                           support * support * support)),
-        offset(support * support * support * support * support * support / Real(64)) {}
+  explicit Cohesion(Real support) : h(support) {
+    const Real h3 = support * support * support;
+    factor = Real(32) / (sph::pi * h3 * h3 * h3);
+    offset = h3 * h3 / Real(64);
+  }
   SOLVO_HD Real operator()(Real r) const {
     if (r > h || r <= Real(0)) return 0;
     const Real d = (h - r) * (h - r) * (h - r) * r * r * r;
