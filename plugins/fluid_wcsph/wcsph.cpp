@@ -21,6 +21,7 @@
 #include "solvo/sph/kernels.hpp"
 #include "solvo/sph/lattice.hpp"
 #include "solvo/sph/settings.hpp"
+#include "solvo/sph/surface_normal.hpp"
 #include "wcsph_kernels.hpp"
 
 namespace solvo::wcsph {
@@ -59,6 +60,11 @@ class Wcsph final : public Plugin {
               "neighbour grid cells per support radius: 2 (cells of h/2, about 30 % faster "
               "SPH sums on the CPU) or 1 (cells of h, a cheaper grid build)")
         .range(1, 2);
+    s.integer("neighbour_list", 96,
+              "capacity of the per-step neighbour list: the density pass records each fluid "
+              "particle's neighbours (up to this many; beyond, the grid is scanned again) for "
+              "the force pass and surface tension; 0: every pass scans the grid")
+        .range(0, 1024);
     s.vec3("block_min", std::nullopt, "m", "lower corner of the initial block of fluid");
     s.vec3("block_max", std::nullopt, "m", "upper corner of the initial block of fluid");
   }
@@ -69,7 +75,8 @@ class Wcsph final : public Plugin {
         block_max_(p.vec3("block_max")),
         cfl_(p.real("cfl")),
         cells_per_radius_(int(p.integer("grid_cells_per_radius"))),
-        hydrostatic_start_(p.boolean("hydrostatic_start")) {
+        hydrostatic_start_(p.boolean("hydrostatic_start")),
+        list_capacity_(int(p.integer("neighbour_list"))) {
     for (int a = 0; a < 3; ++a)
       if (!(at(block_min_, a) < at(block_max_, a)))
         throw Error("wcsph: block_min must lie below block_max on every axis (" +
@@ -156,13 +163,27 @@ class Wcsph final : public Plugin {
     sim.set_particle_spacing(spacing_);
     sim.share(sph::Settings{params_.h, params_.rest_density, params_.sound_speed, params_.kernel,
                             params_.wall_pressure});
+    sim.share(sph::SurfaceNormalRequest{});  // the force pass can sum Akinci 2013's normals
     sim.request_neighbours(params_.h, cells_per_radius_);
 
+    // The neighbour list of this step: recorded by the density pass, read by the force pass
+    // and by surface tension (sph::FluidNeighbours).
+    sim.share(sph::FluidNeighbours{&list_view_});
     sim.schedule(Stage::density, "wcsph", [this](Simulation& s) {
-      SOLVO_RUN_KERNEL(s.backend(), wcsph_density, s.grid().view(), views(s), params_);
+      list_view_ = list_capacity_ > 0
+                       ? list_.prepare(s.backend(), s.particles().size(), list_capacity_)
+                       : NeighbourListView{};
+      FluidViews f = views(s);
+      f.neighbours = list_view_;
+      SOLVO_RUN_KERNEL(s.backend(), wcsph_density, s.grid().view(), f, params_);
     });
     sim.schedule(Stage::forces, "wcsph", [this](Simulation& s) {
-      SOLVO_RUN_KERNEL(s.backend(), wcsph_forces, s.grid().view(), views(s), params_);
+      FluidViews f = views(s);
+      f.neighbours = list_view_;
+      const auto* normals = s.shared<sph::SurfaceNormalRequest>();
+      if (normals && !normals->column.empty())
+        f.surface_normal = s.particles().field<Vec3>(normals->column).data;
+      SOLVO_RUN_KERNEL(s.backend(), wcsph_forces, s.grid().view(), f, params_);
     });
     sim.schedule(Stage::integrate, "wcsph", [this](Simulation& s) {
       SOLVO_RUN_KERNEL(s.backend(), wcsph_integrate, views(s), Real(s.dt()));
@@ -192,6 +213,8 @@ class Wcsph final : public Plugin {
                       ps.field<Real>("density").data,
                       ps.field<Real>("pressure").data,
                       ps.field<Real>("boundary_viscosity").data,
+                      nullptr,
+                      NeighbourListView{},
                       ps.size()};
   }
 
@@ -259,6 +282,9 @@ class Wcsph final : public Plugin {
   double cfl_;
   int cells_per_radius_;
   bool hydrostatic_start_;
+  int list_capacity_;
+  NeighbourList list_;
+  NeighbourListView list_view_{};  ///< this step's, from the density stage on
   double mass_ = 0;
   FluidParameters params_{};
   Buffer<StepCheck> checks_;                 ///< two slots, alternating by step

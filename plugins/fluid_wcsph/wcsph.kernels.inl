@@ -1,6 +1,7 @@
 // The weakly compressible SPH passes, written once for every backend.
 #include "solvo/phase.hpp"
 #include "solvo/sph/kernels.hpp"
+#include "solvo/sph/surface_normal.hpp"
 #include "wcsph_kernels.hpp"
 
 SOLVO_KERNELS_BEGIN
@@ -20,9 +21,9 @@ SOLVO_HD SOLVO_INLINE Real tait(Real rho, const FluidParameters& p) {
   return pressure > Real(0) ? pressure : Real(0);
 }
 
-template <class Kernel>
+template <class Kernel, class Neighbours>
 struct Density {
-  GridView grid;
+  Neighbours neighbours;
   FluidViews f;
   FluidParameters p;
   Kernel W;
@@ -31,16 +32,17 @@ struct Density {
     Real rho = 0;
     const Real* mass = f.mass;
     const Kernel w = W;
-    for_each_neighbour(grid, f.x, f.x[i],
-                       [&](Index j, Vec3, Real r2) { rho += mass[j] * w.W(r2); });
+    neighbours(f.x, i, f.x[i], [&](Index j, Vec3, Real r2) { rho += mass[j] * w.W(r2); });
     f.density[i] = rho;
     f.pressure[i] = tait(rho, p);
   }
 };
 
-template <class Gradient>
+/// With SurfaceNormals, the pass also sums Akinci 2013's surface normals (eq. 5) from the
+/// same gradients, so that surface tension needs no neighbour pass of its own for them.
+template <class Gradient, bool SurfaceNormals, class Neighbours>
 struct Forces {
-  GridView grid;
+  Neighbours neighbours;
   FluidViews f;
   FluidParameters p;
   Gradient G;
@@ -56,7 +58,8 @@ struct Forces {
     const sph::ViscosityLaplacian lap = L;
     const FluidParameters pp = p;
     const sph::WallPressureModel::ForParticle wall = p.wall_pressure.at(p_i, rhoi);
-    for_each_neighbour(grid, fv.x, xi, [&](Index j, Vec3 xij, Real r2) {
+    sph::SurfaceNormalSum normal;
+    neighbours(fv.x, i, xi, [&](Index j, Vec3 xij, Real r2) {
       if (j == i) return;
       const Real r = sqrt(r2);
       const Vec3 grad = g.grad(xij, r);
@@ -65,6 +68,7 @@ struct Forces {
       if (fv.phase[j] == phase::fluid) {
         const Real rhoj = fv.density[j];
         const Real mj = fv.mass[j];
+        if constexpr (SurfaceNormals) normal.add(mj, rhoj, grad);
         // Symmetric pressure term (momentum conserving).
         a -= (mj * (pi_rho2 + fv.pressure[j] / (rhoj * rhoj))) * grad;
         if (pp.viscosity == wcsph::ViscosityKind::artificial) {
@@ -95,24 +99,55 @@ struct Forces {
       }
     });
     f.a[i] = a;
+    if constexpr (SurfaceNormals) f.surface_normal[i] = normal.normal(h);
   }
 };
 
 }  // namespace
 
 void wcsph_density(Backend& b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p) {
+  // Recording the neighbours for the force passes when there is a list.
+  const auto run = [&](auto W) {
+    using Kernel = decltype(W);
+    if (f.neighbours.count)
+      parallel_for(b, f.n, Density<Kernel, RecordedNeighbours>{{grid, f.neighbours}, f, p, W});
+    else
+      parallel_for(b, f.n, Density<Kernel, GridNeighbours>{{grid}, f, p, W});
+  };
   if (p.kernel == wcsph::KernelKind::muller)
-    parallel_for(b, f.n, Density<sph::Poly6>{grid, f, p, sph::Poly6(p.h)});
+    run(sph::Poly6(p.h));
   else
-    parallel_for(b, f.n, Density<sph::CubicSpline>{grid, f, p, sph::CubicSpline(p.h)});
+    run(sph::CubicSpline(p.h));
 }
 
-void wcsph_forces(Backend& b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p) {
+namespace {
+template <class Gradient, bool SurfaceNormals>
+void run_forces_with(Backend& b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p,
+                     Gradient g) {
   const sph::ViscosityLaplacian lap(p.h);
-  if (p.kernel == wcsph::KernelKind::muller)
-    parallel_for(b, f.n, Forces<sph::SpikyGradient>{grid, f, p, sph::SpikyGradient(p.h), lap});
+  if (f.neighbours.count)
+    parallel_for(
+        b, f.n,
+        Forces<Gradient, SurfaceNormals, ListedNeighbours>{{grid, f.neighbours}, f, p, g, lap});
   else
-    parallel_for(b, f.n, Forces<sph::CubicSpline>{grid, f, p, sph::CubicSpline(p.h), lap});
+    parallel_for(b, f.n, Forces<Gradient, SurfaceNormals, GridNeighbours>{{grid}, f, p, g, lap});
+}
+
+template <class Gradient>
+void run_forces(Backend& b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p,
+                Gradient g) {
+  if (f.surface_normal)
+    run_forces_with<Gradient, true>(b, grid, f, p, g);
+  else
+    run_forces_with<Gradient, false>(b, grid, f, p, g);
+}
+}  // namespace
+
+void wcsph_forces(Backend& b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p) {
+  if (p.kernel == wcsph::KernelKind::muller)
+    run_forces(b, grid, f, p, sph::SpikyGradient(p.h));
+  else
+    run_forces(b, grid, f, p, sph::CubicSpline(p.h));
 }
 
 void wcsph_integrate(Backend& b, wcsph::FluidViews f, Real dt) {

@@ -4,6 +4,7 @@
 
 #include "solvo/kernel.hpp"
 #include "solvo/neighbour_grid.hpp"
+#include "solvo/neighbour_list.hpp"
 #include "solvo/sph/settings.hpp"
 
 namespace solvo::wcsph {
@@ -18,6 +19,10 @@ struct FluidViews {
   Real* density;
   Real* pressure;
   const Real* boundary_viscosity;  ///< Akinci 2012 friction coefficient of boundary particles
+  Vec3* surface_normal;  ///< Akinci 2013 eq. 5, summed by the force pass; null: not wanted
+  /// Recorded by the density pass for fluid particles, read by the force pass; count null:
+  /// no list, both scan the grid.
+  NeighbourListView neighbours;
   Index n;
 };
 
@@ -51,7 +56,7 @@ SOLVO_DECLARE_KERNEL(void, wcsph_density,
                      (Backend & b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p))
 /// Accelerations: gravity, symmetric pressure forces (Müller 2003 eq. 10, in the
 /// symmetric form of Monaghan 1992), viscosity, and Akinci 2012 boundary pressure (eq. 10)
-/// and friction (eq. 11).
+/// and friction (eq. 11); with f.surface_normal, Akinci 2013's surface normals (eq. 5) too.
 SOLVO_DECLARE_KERNEL(void, wcsph_forces,
                      (Backend & b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p))
 /// Symplectic Euler: v += a dt, x += v dt, fluid particles only.

@@ -3,10 +3,13 @@
 // paper's spline (eq. 1-2), a curvature term from surface normals (eq. 4-5) that minimises
 // the surface, both symmetrised with K_ij = 2 rho0 / (rho_i + rho_j) (eq. 6), and adhesion
 // of fluid to boundary particles (eq. 7-8). It runs in the forces stage after the fluid
-// solver and adds to the fluid's accelerations; the normals are exported.
+// solver and adds to the fluid's accelerations; the normals are exported. A fluid solver that
+// publishes sph::SurfaceNormalRequest (wcsph) sums the normals in its own force pass, from
+// the gradients it computes anyway; for any other, this plugin sums them in a pass of its own.
 #include "akinci2013_kernels.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
+#include "solvo/sph/surface_normal.hpp"
 
 namespace solvo::akinci2013 {
 
@@ -32,6 +35,9 @@ class Akinci2013 final : public Plugin {
     coefficients_ = {sph->support_radius, sph->rest_density, gamma_, beta_, sph->kernel};
     sim.particles().add_field<Vec3>("surface_normal", "1", true,
                                     "Akinci 2013 surface normal h sum m/rho grad W");
+    fluid_sums_normals_ = sim.shared<sph::SurfaceNormalRequest>() != nullptr;
+    if (const auto* shared = sim.shared<sph::FluidNeighbours>()) fluid_neighbours_ = shared->list;
+    if (fluid_sums_normals_) sim.share(sph::SurfaceNormalRequest{"surface_normal"});
     sim.schedule(Stage::forces, "akinci2013", [this](Simulation& s) {
       ParticleSet& ps = s.particles();
       const Views v{ps.field<Vec3>("position").data,
@@ -41,14 +47,18 @@ class Akinci2013 final : public Plugin {
                     ps.field<Real>("density").data,
                     ps.field<Vec3>("surface_normal").data,
                     ps.size()};
-      SOLVO_RUN_KERNEL(s.backend(), akinci2013_normals, s.grid().view(), v, coefficients_);
-      SOLVO_RUN_KERNEL(s.backend(), akinci2013_forces, s.grid().view(), v, coefficients_);
+      if (!fluid_sums_normals_)
+        SOLVO_RUN_KERNEL(s.backend(), akinci2013_normals, s.grid().view(), v, coefficients_);
+      const NeighbourListView list = fluid_neighbours_ ? *fluid_neighbours_ : NeighbourListView{};
+      SOLVO_RUN_KERNEL(s.backend(), akinci2013_forces, s.grid().view(), list, v, coefficients_);
     });
   }
 
  private:
   Real gamma_, beta_;
   Coefficients coefficients_{};
+  bool fluid_sums_normals_ = false;  ///< the fluid's force pass fills surface_normal
+  const NeighbourListView* fluid_neighbours_ = nullptr;  ///< the fluid's, if it keeps one
 };
 
 }  // namespace solvo::akinci2013

@@ -3,6 +3,7 @@
 #include "akinci2013_kernels.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/sph/kernels.hpp"
+#include "solvo/sph/surface_normal.hpp"
 
 SOLVO_KERNELS_BEGIN
 
@@ -46,17 +47,18 @@ struct Normals {
     if (v.phase[i] != phase::fluid) return;
     const akinci2013::Views w = v;
     const Gradient g = G;
-    Vec3 n{0, 0, 0};
+    sph::SurfaceNormalSum n;
     for_each_neighbour(grid, w.x, w.x[i], [&](Index j, Vec3 xij, Real r2) {
       if (j == i || w.phase[j] != phase::fluid) return;
-      n += (w.mass[j] / w.density[j]) * g.grad(xij, sqrt(r2));
+      n.add(w.mass[j], w.density[j], g.grad(xij, sqrt(r2)));
     });
-    v.normal[i] = c.h * n;
+    v.normal[i] = n.normal(c.h);
   }
 };
 
+template <class Neighbours>
 struct Forces {
-  GridView grid;
+  Neighbours neighbours;
   akinci2013::Views v;
   akinci2013::Coefficients c;
   Cohesion C;
@@ -72,7 +74,7 @@ struct Forces {
     const Vec3 ni = w.normal[i];
     const bool adhere = c.beta > Real(0);
     Vec3 tension{0, 0, 0}, adhesive{0, 0, 0};
-    for_each_neighbour(grid, w.x, w.x[i], [&](Index j, Vec3 xij, Real r2) {
+    neighbours(w.x, i, w.x[i], [&](Index j, Vec3 xij, Real r2) {
       if (j == i) return;
       const Real r = sqrt(r2);
       if (r <= Real(0)) return;
@@ -98,8 +100,13 @@ void akinci2013_normals(Backend& b, GridView grid, akinci2013::Views v,
     parallel_for(b, v.n, Normals<sph::CubicSpline>{grid, v, c, sph::CubicSpline(c.h)});
 }
 
-void akinci2013_forces(Backend& b, GridView grid, akinci2013::Views v, akinci2013::Coefficients c) {
-  parallel_for(b, v.n, Forces{grid, v, c, Cohesion(c.h), Adhesion(c.h)});
+void akinci2013_forces(Backend& b, GridView grid, NeighbourListView list, akinci2013::Views v,
+                       akinci2013::Coefficients c) {
+  if (list.count)
+    parallel_for(b, v.n,
+                 Forces<ListedNeighbours>{{grid, list}, v, c, Cohesion(c.h), Adhesion(c.h)});
+  else
+    parallel_for(b, v.n, Forces<GridNeighbours>{{grid}, v, c, Cohesion(c.h), Adhesion(c.h)});
 }
 
 SOLVO_KERNELS_END

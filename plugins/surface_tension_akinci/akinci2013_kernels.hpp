@@ -5,6 +5,7 @@
 
 #include "solvo/kernel.hpp"
 #include "solvo/neighbour_grid.hpp"
+#include "solvo/neighbour_list.hpp"
 #include "solvo/sph/settings.hpp"
 
 namespace solvo::akinci2013 {
@@ -29,6 +30,8 @@ struct Coefficients {
 SOLVO_DECLARE_KERNEL(void, akinci2013_normals,
                      (Backend & b, GridView grid, akinci2013::Views v, akinci2013::Coefficients c))
 /// Adds cohesion (eq. 1), curvature (eq. 4), symmetrised by K_ij (eq. 6), and adhesion to
-/// boundary particles (eq. 7) to the fluid particles' accelerations.
+/// boundary particles (eq. 7) to the fluid particles' accelerations; from the fluid's
+/// neighbour list of this step where list.count is set, else from the grid.
 SOLVO_DECLARE_KERNEL(void, akinci2013_forces,
-                     (Backend & b, GridView grid, akinci2013::Views v, akinci2013::Coefficients c))
+                     (Backend & b, GridView grid, NeighbourListView list, akinci2013::Views v,
+                      akinci2013::Coefficients c))

@@ -4,12 +4,15 @@
 #include <cmath>
 #include <limits>
 
+#include "akinci2013_kernels.hpp"
 #include "backend_fixture.hpp"
 #include "plugin_fixture.hpp"
 #include "solvo/builtin_plugins.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
+#include "solvo/sph/kernels.hpp"
+#include "solvo/sph/settings.hpp"
 
 using namespace solvo;
 
@@ -211,6 +214,115 @@ TEST_CASE("surface tension pulls a cube of fluid towards a ball", "[akinci2013]"
   REQUIRE(without == Approx(cube).epsilon(0.01));
   // With it, at least three quarters of the way to a ball (measured: 1.23).
   REQUIRE(with < cube - 0.75 * (cube - ball));
+}
+
+TEST_CASE("Akinci 2013 surface normals (eq. 5) from the fluid's force pass and akinci2013's own",
+          "[akinci2013]") {
+  // A dam break with surface tension, 30 steps in (the lattice broken up): at the next
+  // forces stage, the normals wcsph summed in its force pass, and those of akinci2013's own
+  // pass (for fluids that do not sum them), against h sum_j m_j / rho_j grad W_ij over the
+  // fluid neighbours, summed directly in double precision.
+  auto sim = std::make_unique<Simulation>(test::backend(), TimeSettings{});
+  sim->add_plugin("wcsph", test::create_plugin(PluginKind::fluid, "wcsph",
+                                               {{"spacing", "0.01"},
+                                                {"block_min", "[0, 0, 0]"},
+                                                {"block_max", "[0.08, 0.16, 0.04]"}}));
+  sim->add_plugin("akinci2012",
+                  test::create_plugin(PluginKind::boundary, "akinci2012",
+                                      {{"box_min", "[0, 0, 0]"}, {"box_max", "[0.3, 0.2, 0.04]"}}));
+  sim->add_plugin("akinci2013", test::create_plugin(PluginKind::phenomenon, "akinci2013", {}));
+  sim->particles().add_field<Vec3>("own_pass_normal", "1", false);
+  sim->initialise();
+  for (int k = 0; k < 30; ++k) sim->advance();
+  const Real h = sim->shared<sph::Settings>()->support_radius;
+  std::vector<Vec3> x, fused, own;
+  std::vector<Real> m, rho;
+  std::vector<std::int32_t> phase;
+  sim->schedule(Stage::forces, "probe", [&](Simulation& s) {
+    ParticleSet& ps = s.particles();
+    const akinci2013::Views v{ps.field<Vec3>("position").data,
+                              ps.field<Vec3>("acceleration").data,
+                              ps.field<std::int32_t>("phase").data,
+                              ps.field<Real>("mass").data,
+                              ps.field<Real>("density").data,
+                              ps.field<Vec3>("own_pass_normal").data,
+                              ps.size()};
+    SOLVO_RUN_KERNEL(s.backend(), akinci2013_normals, s.grid().view(), v,
+                     akinci2013::Coefficients{h, 1000, 1, 0, sph::Kernel::muller});
+    x = ps.download<Vec3>("position");
+    fused = ps.download<Vec3>("surface_normal");
+    own = ps.download<Vec3>("own_pass_normal");
+    m = ps.download<Real>("mass");
+    rho = ps.download<Real>("density");
+    phase = ps.download<std::int32_t>("phase");
+  });
+  sim->advance();
+  const sph::SpikyGradient grad(h);
+  double largest = 0, fused_error = 0, own_error = 0;
+  int fluid = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (phase[i] != phase::fluid) continue;
+    ++fluid;
+    double n[3] = {0, 0, 0};
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      if (j == i || phase[j] != phase::fluid) continue;
+      const Vec3 xij = x[i] - x[j];
+      const Real r = std::sqrt(dot(xij, xij));
+      if (!(r < h)) continue;
+      const Vec3 g = grad.grad(xij, r);
+      for (int k = 0; k < 3; ++k) n[k] += double(m[j]) / double(rho[j]) * double(at(g, k));
+    }
+    double e_fused = 0, e_own = 0, len = 0;
+    for (int k = 0; k < 3; ++k) {
+      n[k] *= double(h);
+      len += n[k] * n[k];
+      e_fused = std::max(e_fused, std::fabs(double(at(fused[i], k)) - n[k]));
+      e_own = std::max(e_own, std::fabs(double(at(own[i], k)) - n[k]));
+    }
+    largest = std::max(largest, std::sqrt(len));
+    fused_error = std::max(fused_error, e_fused);
+    own_error = std::max(own_error, e_own);
+  }
+  INFO(fluid << " fluid particles; largest |n| " << largest << "; largest error: force pass "
+             << fused_error << ", akinci2013's pass " << own_error);
+  REQUIRE(fluid == 8 * 16 * 4);
+  REQUIRE(largest > 0.3);  // the free surface is there: normals of order one
+  // Single precision over some 30 neighbours: 1e-5 of normals of order one.
+  CHECK(fused_error < 1e-5);
+  CHECK(own_error < 1e-5);
+}
+
+TEST_CASE("the per-step neighbour list gives the grid's sums", "[wcsph][akinci2013]") {
+  // The dam break with surface tension, its fluid passes reading the neighbours the density
+  // pass recorded (capacity 96, the default), scanning the grid (0), and both (20: the
+  // particles with more neighbours, most of them, scan the grid again).
+  const auto run = [](const std::string& capacity) {
+    auto sim = std::make_unique<Simulation>(test::backend(), TimeSettings{0.05, 1e-3});
+    sim->add_plugin("wcsph", test::create_plugin(PluginKind::fluid, "wcsph",
+                                                 {{"spacing", "0.01"},
+                                                  {"neighbour_list", capacity},
+                                                  {"block_min", "[0, 0, 0]"},
+                                                  {"block_max", "[0.08, 0.16, 0.04]"}}));
+    sim->add_plugin("akinci2012", test::create_plugin(
+                                      PluginKind::boundary, "akinci2012",
+                                      {{"box_min", "[0, 0, 0]"}, {"box_max", "[0.3, 0.2, 0.04]"}}));
+    sim->add_plugin("akinci2013", test::create_plugin(PluginKind::phenomenon, "akinci2013", {}));
+    sim->run();
+    return by_id<Vec3>(sim->particles(), "position");
+  };
+  const auto grid = run("0");
+  for (const char* capacity : {"96", "20"}) {
+    const auto listed = run(capacity);
+    REQUIRE(listed.size() == grid.size());
+    double worst = 0;
+    for (std::size_t i = 0; i < grid.size(); ++i)
+      worst = std::max(worst, double(norm(listed[i] - grid[i])));
+    INFO("capacity " << capacity << ": largest position difference " << worst << " m");
+    if (test::backend().kind() == BackendKind::openmp)
+      REQUIRE(worst == 0);  // the same neighbours in the same order: bit for bit
+    else
+      REQUIRE(worst < 1e-4);  // cells ordered by atomics, as in the reference test above
+  }
 }
 
 TEST_CASE("the walls' reaction is opposite to their force on the fluid", "[wcsph]") {

@@ -3,6 +3,7 @@
 // the same kernel and support: boundaries, dissolution, surface tension.
 #include <cmath>
 
+#include "solvo/neighbour_list.hpp"
 #include "solvo/vec3.hpp"
 
 namespace solvo::sph {
@@ -46,6 +47,13 @@ struct WallPressureModel {
     const Real k = mode == WallPressure::hydrostatic ? -rho_i * inv : Real(0);
     return {c, k * gravity};
   }
+};
+
+/// What a fluid solver publishes when it records its fluid particles' neighbours in its
+/// density pass: the list of the current step, valid from the density stage to the end of
+/// the forces stage (positions unchanged); count null when there is none.
+struct FluidNeighbours {
+  const NeighbourListView* list;
 };
 
 struct Settings {

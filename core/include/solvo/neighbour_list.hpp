@@ -1,0 +1,104 @@
+#pragma once
+// A per-step neighbour list: the neighbours that one pass over the grid found for each
+// particle, kept for the passes after it while positions stay put (the fluid's density pass
+// records them, its force pass and surface tension read them: one scan of the grid's
+// stencil instead of three). With cells of h / 2 the stencil holds about 3.7 candidates per
+// neighbour; the list holds the neighbours alone, in the order the scan met them, so a pass
+// over the list makes the same sums as one over the grid.
+//
+// Slot-major: particle i's k-th neighbour is index[k * n + i], so that the threads of
+// neighbouring particles read adjacent words. A particle with more neighbours than the
+// capacity keeps its count (above the capacity) and the passes scan the grid for it.
+#include <cstdint>
+
+#include "solvo/buffer.hpp"
+#include "solvo/neighbour_grid.hpp"
+
+namespace solvo {
+
+struct NeighbourListView {
+  Index* count;  ///< neighbours of each particle (itself included); above capacity: overflow
+  Index* index;  ///< capacity slots per particle, slot-major
+  Index n;       ///< particles (the slots' stride)
+  int capacity;
+};
+
+/// for_each_neighbour for particle i at xi, recording its neighbours into `list` as it goes.
+template <class F>
+SOLVO_HD SOLVO_INLINE void for_each_neighbour_recorded(const GridView& g,
+                                                       const NeighbourListView& list, const Vec3* x,
+                                                       Index i, Vec3 xi, F&& f) {
+  Index count = 0;
+  const Index cap = Index(list.capacity);
+  Index* slot = list.index + i;
+  for_each_neighbour(g, x, xi, [&](Index j, Vec3 r, Real r2) {
+    if (count < cap) *slot = j, slot += list.n;
+    ++count;
+    f(j, r, r2);
+  });
+  list.count[i] = count;
+}
+
+/// for_each_neighbour for particle i at xi from the list recorded this step (positions as
+/// they were then), or from the grid where the list overflowed.
+template <class F>
+SOLVO_HD SOLVO_INLINE void for_each_listed_neighbour(const GridView& g,
+                                                     const NeighbourListView& list, const Vec3* x,
+                                                     Index i, Vec3 xi, F&& f) {
+  const Index count = list.count[i];
+  if (count > Index(list.capacity)) {
+    for_each_neighbour(g, x, xi, f);
+    return;
+  }
+  const Index* slot = list.index + i;
+  for (Index k = 0; k < count; ++k, slot += list.n) {
+    const Index j = *slot;
+    const Vec3 r = xi - x[j];
+    f(j, r, dot(r, r));
+  }
+}
+
+/// How a pass meets particle i's neighbours, as a type, so that one pass compiles for each:
+/// from the grid; from the grid, recording them; from the list recorded this step.
+struct GridNeighbours {
+  GridView grid;
+  template <class F>
+  SOLVO_HD void operator()(const Vec3* x, Index, Vec3 xi, F&& f) const {
+    for_each_neighbour(grid, x, xi, f);
+  }
+};
+struct RecordedNeighbours {
+  GridView grid;
+  NeighbourListView list;
+  template <class F>
+  SOLVO_HD void operator()(const Vec3* x, Index i, Vec3 xi, F&& f) const {
+    for_each_neighbour_recorded(grid, list, x, i, xi, f);
+  }
+};
+struct ListedNeighbours {
+  GridView grid;
+  NeighbourListView list;
+  template <class F>
+  SOLVO_HD void operator()(const Vec3* x, Index i, Vec3 xi, F&& f) const {
+    for_each_listed_neighbour(grid, list, x, i, xi, f);
+  }
+};
+
+/// The storage behind a NeighbourListView.
+class NeighbourList {
+ public:
+  /// Room for `capacity` neighbours of each of n particles (contents undefined). Where
+  /// n x capacity slots would not fit an Index, a capacity of 0: every pass scans the grid.
+  NeighbourListView prepare(Backend& backend, Index n, int capacity) {
+    if (std::int64_t(n) * capacity > std::int64_t(max_slots)) capacity = 0;
+    count_.resize(backend, n);
+    index_.resize(backend, n * Index(capacity));
+    return {count_.data(), index_.data(), n, capacity};
+  }
+  static constexpr Index max_slots = 0x7fffffff;
+
+ private:
+  Buffer<Index> count_, index_;
+};
+
+}  // namespace solvo
