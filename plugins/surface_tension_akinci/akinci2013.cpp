@@ -7,6 +7,7 @@
 // publishes sph::SurfaceNormalRequest (wcsph) sums the normals in its own force pass, from
 // the gradients it computes anyway; for any other, this plugin sums them in a pass of its own.
 #include "akinci2013_kernels.hpp"
+#include "akinci2013_views.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
 #include "solvo/sph/surface_normal.hpp"
@@ -39,14 +40,7 @@ class Akinci2013 final : public Plugin {
     if (const auto* shared = sim.shared<sph::FluidNeighbours>()) fluid_neighbours_ = shared->list;
     if (fluid_sums_normals_) sim.share(sph::SurfaceNormalRequest{"surface_normal"});
     sim.schedule(Stage::forces, "akinci2013", [this](Simulation& s) {
-      ParticleSet& ps = s.particles();
-      const Views v{ps.field<Vec3>("position").data,
-                    ps.field<Vec3>("acceleration").data,
-                    ps.field<std::int32_t>("phase").data,
-                    ps.field<Real>("mass").data,
-                    ps.field<Real>("density").data,
-                    ps.field<Vec3>("surface_normal").data,
-                    ps.size()};
+      const Views v = views_of(s.particles());
       if (!fluid_sums_normals_)
         SOLVO_RUN_KERNEL(s.backend(), akinci2013_normals, s.grid().view(), v, coefficients_);
       const NeighbourListView list = fluid_neighbours_ ? *fluid_neighbours_ : NeighbourListView{};

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "akinci2013_kernels.hpp"
+#include "akinci2013_views.hpp"
 #include "backend_fixture.hpp"
 #include "plugin_fixture.hpp"
 #include "solvo/builtin_plugins.hpp"
@@ -240,13 +240,7 @@ TEST_CASE("Akinci 2013 surface normals (eq. 5) from the fluid's force pass and a
   std::vector<std::int32_t> phase;
   sim->schedule(Stage::forces, "probe", [&](Simulation& s) {
     ParticleSet& ps = s.particles();
-    const akinci2013::Views v{ps.field<Vec3>("position").data,
-                              ps.field<Vec3>("acceleration").data,
-                              ps.field<std::int32_t>("phase").data,
-                              ps.field<Real>("mass").data,
-                              ps.field<Real>("density").data,
-                              ps.field<Vec3>("own_pass_normal").data,
-                              ps.size()};
+    const akinci2013::Views v = akinci2013::views_of(ps, "own_pass_normal");
     SOLVO_RUN_KERNEL(s.backend(), akinci2013_normals, s.grid().view(), v,
                      akinci2013::Coefficients{h, 1000, 1, 0, sph::Kernel::muller});
     x = ps.download<Vec3>("position");

@@ -1,0 +1,21 @@
+#pragma once
+// The columns the akinci2013 kernels read and write, taken from a particle set (host).
+#include <string>
+
+#include "akinci2013_kernels.hpp"
+#include "solvo/particle_set.hpp"
+
+namespace solvo::akinci2013 {
+
+/// With the normals in column `normal` (the plugin's: surface_normal).
+inline Views views_of(ParticleSet& ps, const std::string& normal = "surface_normal") {
+  return {ps.field<Vec3>("position").data,
+          ps.field<Vec3>("acceleration").data,
+          ps.field<std::int32_t>("phase").data,
+          ps.field<Real>("mass").data,
+          ps.field<Real>("density").data,
+          ps.field<Vec3>(normal).data,
+          ps.size()};
+}
+
+}  // namespace solvo::akinci2013
