@@ -6,9 +6,11 @@
 // neighbour; the list holds the neighbours alone, in the order the scan met them, so a pass
 // over the list makes the same sums as one over the grid.
 //
-// Slot-major: particle i's k-th neighbour is index[k * n + i], so that the threads of
-// neighbouring particles read adjacent words. A particle with more neighbours than the
-// capacity keeps its count (above the capacity) and the passes scan the grid for it.
+// On a GPU slot-major: particle i's k-th neighbour is index[k * n + i], so that the threads of
+// neighbouring particles read adjacent words. On a CPU particle-major, index[i * capacity + k],
+// so that each thread writes and reads its particles' neighbours in sequence. A particle with
+// more neighbours than the capacity keeps its count (above the capacity) and the passes scan
+// the grid for it.
 #include <cstdint>
 
 #include "solvo/buffer.hpp"
@@ -18,8 +20,8 @@ namespace solvo {
 
 struct NeighbourListView {
   Index* count;  ///< neighbours of each particle (itself included); above capacity: overflow
-  Index* index;  ///< capacity slots per particle, slot-major
-  Index n;       ///< particles (the slots' stride)
+  Index* index;  ///< capacity slots per particle: particle i's k-th is index[i ps + k ss]
+  Index particle_stride, slot_stride;  ///< ps, ss: 1 and n (GPU) or capacity and 1 (CPU)
   int capacity;
 };
 
@@ -30,9 +32,9 @@ SOLVO_HD SOLVO_INLINE void for_each_neighbour_recorded(const GridView& g,
                                                        Index i, Vec3 xi, F&& f) {
   Index count = 0;
   const Index cap = Index(list.capacity);
-  Index* slot = list.index + i;
+  Index* slot = list.index + i * list.particle_stride;
   for_each_neighbour(g, x, xi, [&](Index j, Vec3 r, Real r2) {
-    if (count < cap) *slot = j, slot += list.n;
+    if (count < cap) *slot = j, slot += list.slot_stride;
     ++count;
     f(j, r, r2);
   });
@@ -50,8 +52,8 @@ SOLVO_HD SOLVO_INLINE void for_each_listed_neighbour(const GridView& g,
     for_each_neighbour(g, x, xi, f);
     return;
   }
-  const Index* slot = list.index + i;
-  for (Index k = 0; k < count; ++k, slot += list.n) {
+  const Index* slot = list.index + i * list.particle_stride;
+  for (Index k = 0; k < count; ++k, slot += list.slot_stride) {
     const Index j = *slot;
     const Vec3 r = xi - x[j];
     f(j, r, dot(r, r));
@@ -93,7 +95,8 @@ class NeighbourList {
     if (std::int64_t(n) * capacity > std::int64_t(max_slots)) capacity = 0;
     count_.resize(backend, n);
     index_.resize(backend, n * Index(capacity));
-    return {count_.data(), index_.data(), n, capacity};
+    const bool gpu = backend.kind() == BackendKind::cuda;
+    return {count_.data(), index_.data(), gpu ? 1 : Index(capacity), gpu ? n : 1, capacity};
   }
   static constexpr Index max_slots = 0x7fffffff;
 
