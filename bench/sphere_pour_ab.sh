@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# sphere_pour_ab.sh BASE NEW [BACKEND] [STEPS] [OUT]: the sphere pour benchmark
+# (bench/sphere_pour.sh) with two solvo builds, interleaved so that both meet the same machine:
+# BASE, NEW, NEW without the neighbour list (fluid.neighbour_list=0), twice, then NEW with
+# --profile. One line per run in OUT/ab.txt and one JSON each (default OUT: ./sphere_pour_ab).
+# BASE may be a wrapper script that sets LD_LIBRARY_PATH for its own libsolvo.so.
+set -uo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+base=$1 new=$2 backend=${3:-cuda} steps=${4:-2000} out=${5:-sphere_pour_ab}
+mkdir -p "$out"
+run() {
+  local solvo=$1 tag=$2
+  shift 2
+  EXTRA="$*" bash "$here/sphere_pour.sh" "$solvo" "$backend" "$steps" "$out/$tag.json" 2>&1 |
+    grep -v '^wrote' | sed "s/^/$tag: /" | tee -a "$out/ab.txt"
+}
+for r in 1 2; do
+  run "$base" base_$r
+  run "$new" new_$r
+  run "$new" new_nolist_$r --set fluid.neighbour_list=0
+done
+run "$new" new_profile --profile
