@@ -1,0 +1,112 @@
+"""How the fluid meets a fixed solid: distance, approach speed and pressure near its surface.
+
+usage: python3 scripts/approach-profile.py RUN [RUN ...] [--h H] [--shell D] [--json OUT]
+
+Each RUN is an output folder written with the hdf5 writer and at least the fields phase,
+velocity, density, pressure and origin (position is always written). For every output, each
+fluid particle within H of the solid gets its nearest solid particle s (brute force) at
+distance d, and its approach speed u = max(v_f . (x_s - x_f) / d, 0) towards it (the solid
+fixed: Eq. 3's |v_l| towards the nearest particle). Printed per output, for the poured fluid
+(origin 0) and for the fluid that was solid (origin > 0) apart:
+
+  n      particles within H of the solid;
+  d      their mean distance to the nearest solid particle (mm);
+  shell  particles within D (default: the fluid spacing 3.6 mm), and of those
+  u, u2  the mean approach speed (m/s) and mean squared approach speed (m^2/s^2);
+  p      the mean pressure (Pa).
+
+It asks whether the fluid comes closer to one sampling of the solid, faster, or under more
+pressure (docs/validation.md, sphere pour).
+"""
+import argparse
+import json
+
+import h5py
+import numpy as np
+
+SOLID, FLUID = 2, 0
+
+
+def nearest(xf, xs, block=64):
+    """Distance to and index of each fluid particle's nearest solid particle."""
+    d2 = np.empty(len(xf))
+    k = np.empty(len(xf), dtype=np.int64)
+    for lo in range(0, len(xf), block):
+        r = xf[lo : lo + block, None, :] - xs[None, :, :]
+        q = (r * r).sum(axis=2)
+        k[lo : lo + block] = q.argmin(axis=1)
+        d2[lo : lo + block] = q[np.arange(len(q)), k[lo : lo + block]]
+    return np.sqrt(d2), k
+
+
+def profile(folder, h, shell):
+    rows = []
+    with h5py.File(f"{folder}/particles.h5", "r") as f:
+        steps = sorted((k for k in f if k.startswith("step_")), key=lambda k: f[k].attrs["time"])
+        for name in steps:
+            g = f[name]
+            phase = g["phase"][()]
+            solid = phase == SOLID
+            if not solid.any():
+                continue
+            x = g["position"][()].astype(np.float64)
+            xs = x[solid]
+            centre = xs.mean(axis=0)
+            reach = np.sqrt(((xs - centre) ** 2).sum(axis=1)).max() + h
+            rho = g["density"][()]
+            # A particle that turned fluid in the output's step has no density yet: left out.
+            near = (phase == FLUID) & (rho > 0) & (((x - centre) ** 2).sum(axis=1) < reach**2)
+            xf = x[near]
+            d, k = nearest(xf, xs)
+            within = d < h
+            v = g["velocity"][()].astype(np.float64)[near]
+            towards = (xs[k] - xf) / np.maximum(d, 1e-12)[:, None]
+            u = np.maximum((v * towards).sum(axis=1), 0.0)
+            p = g["pressure"][()].astype(np.float64)[near]
+            dissolved = g["origin"][()][near] > 0
+            row = {"time": float(g.attrs["time"]), "solid": int(solid.sum())}
+            for label, part in (("poured", ~dissolved), ("dissolved", dissolved)):
+                m = part & within
+                s = part & (d < shell)
+                row[label] = {
+                    "n": int(m.sum()),
+                    "d_mm": float(1e3 * d[m].mean()) if m.any() else None,
+                    "shell": int(s.sum()),
+                    "u": float(u[s].mean()) if s.any() else None,
+                    "u2": float((u[s] ** 2).mean()) if s.any() else None,
+                    "p": float(p[s].mean()) if s.any() else None,
+                }
+            rows.append(row)
+    return rows
+
+
+def show(value, fmt):
+    return "-" if value is None else format(value, fmt)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("runs", nargs="+")
+    ap.add_argument("--h", type=float, default=0.0072, help="the fluid's support radius (m)")
+    ap.add_argument("--shell", type=float, default=0.0036, help="shell width D (m)")
+    ap.add_argument("--json")
+    a = ap.parse_args()
+    out = {}
+    for run in a.runs:
+        rows = profile(run, a.h, a.shell)
+        out[run] = rows
+        print(f"== {run}")
+        print("   t (s)  solid | poured: n  d(mm) shell  u(m/s) u2     p(Pa) | dissolved: n  d(mm) shell  u2     p(Pa)")
+        for r in rows:
+            P, D = r["poured"], r["dissolved"]
+            print(f"  {r['time']:6.3f} {r['solid']:6d} | {P['n']:6d} {show(P['d_mm'], '5.2f')} "
+                  f"{P['shell']:5d} {show(P['u'], '6.3f')} {show(P['u2'], '6.4f')} "
+                  f"{show(P['p'], '7.0f')} | {D['n']:6d} {show(D['d_mm'], '5.2f')} {D['shell']:5d} "
+                  f"{show(D['u2'], '6.4f')} {show(D['p'], '7.0f')}")
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump(out, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
