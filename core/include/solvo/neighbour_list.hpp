@@ -25,43 +25,10 @@ struct NeighbourListView {
   int capacity;
 };
 
-/// for_each_neighbour for particle i at xi, recording its neighbours into `list` as it goes.
-template <class F>
-SOLVO_HD SOLVO_INLINE void for_each_neighbour_recorded(const GridView& g,
-                                                       const NeighbourListView& list, const Vec3* x,
-                                                       Index i, Vec3 xi, F&& f) {
-  Index count = 0;
-  const Index cap = Index(list.capacity);
-  Index* slot = list.index + i * list.particle_stride;
-  for_each_neighbour(g, x, xi, [&](Index j, Vec3 r, Real r2) {
-    if (count < cap) *slot = j, slot += list.slot_stride;
-    ++count;
-    f(j, r, r2);
-  });
-  list.count[i] = count;
-}
-
-/// for_each_neighbour for particle i at xi from the list recorded this step (positions as
-/// they were then), or from the grid where the list overflowed.
-template <class F>
-SOLVO_HD SOLVO_INLINE void for_each_listed_neighbour(const GridView& g,
-                                                     const NeighbourListView& list, const Vec3* x,
-                                                     Index i, Vec3 xi, F&& f) {
-  const Index count = list.count[i];
-  if (count > Index(list.capacity)) {
-    for_each_neighbour(g, x, xi, f);
-    return;
-  }
-  const Index* slot = list.index + i * list.particle_stride;
-  for (Index k = 0; k < count; ++k, slot += list.slot_stride) {
-    const Index j = *slot;
-    const Vec3 r = xi - x[j];
-    f(j, r, dot(r, r));
-  }
-}
-
 /// How a pass meets particle i's neighbours, as a type, so that one pass compiles for each:
-/// from the grid; from the grid, recording them; from the list recorded this step.
+/// nb(x, i, xi, f) calls f(j, xi - x[j], |xi - x[j]|^2) as for_each_neighbour does.
+
+/// From the grid.
 struct GridNeighbours {
   GridView grid;
   template <class F>
@@ -69,20 +36,43 @@ struct GridNeighbours {
     for_each_neighbour(grid, x, xi, f);
   }
 };
+
+/// From the grid, recording them into the list as it goes.
 struct RecordedNeighbours {
   GridView grid;
   NeighbourListView list;
   template <class F>
   SOLVO_HD void operator()(const Vec3* x, Index i, Vec3 xi, F&& f) const {
-    for_each_neighbour_recorded(grid, list, x, i, xi, f);
+    Index count = 0;
+    const Index cap = Index(list.capacity);
+    Index* slot = list.index + i * list.particle_stride;
+    for_each_neighbour(grid, x, xi, [&](Index j, Vec3 r, Real r2) {
+      if (count < cap) *slot = j, slot += list.slot_stride;
+      ++count;
+      f(j, r, r2);
+    });
+    list.count[i] = count;
   }
 };
+
+/// From the list recorded this step (positions as they were then), or from the grid where
+/// the list overflowed.
 struct ListedNeighbours {
   GridView grid;
   NeighbourListView list;
   template <class F>
   SOLVO_HD void operator()(const Vec3* x, Index i, Vec3 xi, F&& f) const {
-    for_each_listed_neighbour(grid, list, x, i, xi, f);
+    const Index count = list.count[i];
+    if (count > Index(list.capacity)) {
+      for_each_neighbour(grid, x, xi, f);
+      return;
+    }
+    const Index* slot = list.index + i * list.particle_stride;
+    for (Index k = 0; k < count; ++k, slot += list.slot_stride) {
+      const Index j = *slot;
+      const Vec3 r = xi - x[j];
+      f(j, r, dot(r, r));
+    }
   }
 };
 
