@@ -2,7 +2,7 @@
 
 usage: python3 scripts/approach-profile.py RUN [RUN ...] [--h H] [--shell D] [--json OUT]
 
-Each RUN is an output folder written with the hdf5 writer and at least the fields phase,
+Each RUN is an output folder written with the hdf5 writer and at least the fields id, phase,
 velocity, density, pressure and origin (position is always written). For every output, each
 fluid particle within H of the solid gets its nearest solid particle s (brute force) at
 distance d, and its approach speed u = max(v_f . (x_s - x_f) / d, 0) towards it (the solid
@@ -14,6 +14,12 @@ fixed: Eq. 3's |v_l| towards the nearest particle). Printed per output, for the 
   shell  particles within D (default: the fluid spacing 3.6 mm), and of those
   u, u2  the mean approach speed (m/s) and mean squared approach speed (m^2/s^2);
   p      the mean pressure (Pa).
+
+and, for the poured fluid in the shell from the second output on, split by whether a solid
+particle that was there at the previous output and is gone now lay within D of it:
+
+  by     particles next to such a recession, and their mean squared approach speed;
+  else   the others, and theirs.
 
 It asks whether the fluid comes closer to one sampling of the solid, faster, or under more
 pressure (docs/validation.md, sphere pour).
@@ -43,6 +49,7 @@ def profile(folder, h, shell):
     rows = []
     with h5py.File(f"{folder}/particles.h5", "r") as f:
         steps = sorted((k for k in f if k.startswith("step_")), key=lambda k: f[k].attrs["time"])
+        before = None  # the solid at the previous output: ids and positions
         for name in steps:
             g = f[name]
             phase = g["phase"][()]
@@ -51,6 +58,7 @@ def profile(folder, h, shell):
                 continue
             x = g["position"][()].astype(np.float64)
             xs = x[solid]
+            ids = g["id"][()][solid]
             centre = xs.mean(axis=0)
             reach = np.sqrt(((xs - centre) ** 2).sum(axis=1)).max() + h
             rho = g["density"][()]
@@ -76,7 +84,16 @@ def profile(folder, h, shell):
                     "u2": float((u[s] ** 2).mean()) if s.any() else None,
                     "p": float(p[s].mean()) if s.any() else None,
                 }
+            poured = ~dissolved & (d < shell)
+            gone = before[1][~np.isin(before[0], ids)] if before is not None else xs[:0]
+            by = np.zeros(len(xf), dtype=bool)
+            if len(gone):
+                by[poured] = nearest(xf[poured], gone)[0] < shell
+            for label, m in (("by_recession", by), ("elsewhere", poured & ~by)):
+                row[label] = {"shell": int(m.sum()),
+                              "u2": float((u[m] ** 2).mean()) if m.any() else None}
             rows.append(row)
+            before = (ids, xs)
     return rows
 
 
@@ -96,13 +113,15 @@ def main():
         rows = profile(run, a.h, a.shell)
         out[run] = rows
         print(f"== {run}")
-        print("   t (s)  solid | poured: n  d(mm) shell  u(m/s) u2     p(Pa) | dissolved: n  d(mm) shell  u2     p(Pa)")
+        print("   t (s)  solid | poured: n  d(mm) shell  u(m/s) u2     p(Pa) | dissolved: n  d(mm) shell  u2     p(Pa) | by: n  u2  | else: n  u2")
         for r in rows:
             P, D = r["poured"], r["dissolved"]
             print(f"  {r['time']:6.3f} {r['solid']:6d} | {P['n']:6d} {show(P['d_mm'], '5.2f')} "
                   f"{P['shell']:5d} {show(P['u'], '6.3f')} {show(P['u2'], '6.4f')} "
                   f"{show(P['p'], '7.0f')} | {D['n']:6d} {show(D['d_mm'], '5.2f')} {D['shell']:5d} "
-                  f"{show(D['u2'], '6.4f')} {show(D['p'], '7.0f')}")
+                  f"{show(D['u2'], '6.4f')} {show(D['p'], '7.0f')} | "
+                  f"{r['by_recession']['shell']:5d} {show(r['by_recession']['u2'], '6.4f')} | "
+                  f"{r['elsewhere']['shell']:5d} {show(r['elsewhere']['u2'], '6.4f')}")
     if a.json:
         with open(a.json, "w") as f:
             json.dump(out, f, indent=1)
