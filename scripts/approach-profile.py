@@ -27,10 +27,8 @@ pressure (docs/validation.md, sphere pour).
 import argparse
 import json
 
-import h5py
 import numpy as np
-
-SOLID, FLUID = 2, 0
+from particles_h5 import SOLID, fluid_near, outputs
 
 
 def nearest(xf, xs, block=64):
@@ -47,53 +45,46 @@ def nearest(xf, xs, block=64):
 
 def profile(folder, h, shell):
     rows = []
-    with h5py.File(f"{folder}/particles.h5", "r") as f:
-        steps = sorted((k for k in f if k.startswith("step_")), key=lambda k: f[k].attrs["time"])
-        before = None  # the solid at the previous output: ids and positions
-        for name in steps:
-            g = f[name]
-            phase = g["phase"][()]
-            solid = phase == SOLID
-            if not solid.any():
-                continue
-            x = g["position"][()].astype(np.float64)
-            xs = x[solid]
-            ids = g["id"][()][solid]
-            centre = xs.mean(axis=0)
-            reach = np.sqrt(((xs - centre) ** 2).sum(axis=1)).max() + h
-            rho = g["density"][()]
-            # A particle that turned fluid in the output's step has no density yet: left out.
-            near = (phase == FLUID) & (rho > 0) & (((x - centre) ** 2).sum(axis=1) < reach**2)
-            xf = x[near]
-            d, k = nearest(xf, xs)
-            within = d < h
-            v = g["velocity"][()].astype(np.float64)[near]
-            towards = (xs[k] - xf) / np.maximum(d, 1e-12)[:, None]
-            u = np.maximum((v * towards).sum(axis=1), 0.0)
-            p = g["pressure"][()].astype(np.float64)[near]
-            dissolved = g["origin"][()][near] > 0
-            row = {"time": float(g.attrs["time"]), "solid": int(solid.sum())}
-            for label, part in (("poured", ~dissolved), ("dissolved", dissolved)):
-                m = part & within
-                s = part & (d < shell)
-                row[label] = {
-                    "n": int(m.sum()),
-                    "d_mm": float(1e3 * d[m].mean()) if m.any() else None,
-                    "shell": int(s.sum()),
-                    "u": float(u[s].mean()) if s.any() else None,
-                    "u2": float((u[s] ** 2).mean()) if s.any() else None,
-                    "p": float(p[s].mean()) if s.any() else None,
-                }
-            poured = ~dissolved & (d < shell)
-            gone = before[1][~np.isin(before[0], ids)] if before is not None else xs[:0]
-            by = np.zeros(len(xf), dtype=bool)
-            if len(gone):
-                by[poured] = nearest(xf[poured], gone)[0] < shell
-            for label, m in (("by_recession", by), ("elsewhere", poured & ~by)):
-                row[label] = {"shell": int(m.sum()),
-                              "u2": float((u[m] ** 2).mean()) if m.any() else None}
-            rows.append(row)
-            before = (ids, xs)
+    before = None  # the solid at the previous output: ids and positions
+    for g in outputs(folder):
+        phase = g["phase"][()]
+        solid = phase == SOLID
+        if not solid.any():
+            continue
+        x = g["position"][()].astype(np.float64)
+        xs = x[solid]
+        ids = g["id"][()][solid]
+        near = fluid_near(g, x, phase, xs, h)
+        xf = x[near]
+        d, k = nearest(xf, xs)
+        within, in_shell = d < h, d < shell
+        v = g["velocity"][()].astype(np.float64)[near]
+        towards = (xs[k] - xf) / np.maximum(d, 1e-12)[:, None]
+        u = np.maximum((v * towards).sum(axis=1), 0.0)
+        p = g["pressure"][()].astype(np.float64)[near]
+        dissolved = g["origin"][()][near] > 0
+        row = {"time": float(g.attrs["time"]), "solid": int(solid.sum())}
+        for label, part in (("poured", ~dissolved), ("dissolved", dissolved)):
+            m = part & within
+            s = part & in_shell
+            row[label] = {
+                "n": int(m.sum()),
+                "d_mm": float(1e3 * d[m].mean()) if m.any() else None,
+                "shell": int(s.sum()),
+                "u": float(u[s].mean()) if s.any() else None,
+                "u2": float((u[s] ** 2).mean()) if s.any() else None,
+                "p": float(p[s].mean()) if s.any() else None,
+            }
+        poured = ~dissolved & in_shell
+        gone = before[1][~np.isin(before[0], ids)] if before is not None else xs[:0]
+        by = np.zeros(len(xf), dtype=bool)
+        if len(gone):
+            by[poured] = nearest(xf[poured], gone)[0] < shell
+        for label, m in (("by_recession", by), ("elsewhere", poured & ~by)):
+            row[label] = {"shell": int(m.sum()),
+                          "u2": float((u[m] ** 2).mean()) if m.any() else None}
+        rows.append(row)
+        before = (ids, xs)
     return rows
 
 

@@ -16,26 +16,24 @@ and its mean over the last 0.5 s.
 """
 import sys
 
-import h5py
 import numpy as np
+from particles_h5 import FLUID, SOLID, outputs
 
 folder, edge = sys.argv[1], float(sys.argv[2])
 spacing = float(sys.argv[3]) if len(sys.argv) > 3 else 0.01
 rows = []
-with h5py.File(f"{folder}/particles.h5", "r") as f:
-    for name in sorted(k for k in f if k.startswith("step_")):
-        g = f[name]
-        x, phase = g["position"][()], g["phase"][()]
-        solid, fluid = x[phase == 2], x[phase == 0]
-        s = edge / np.cbrt(len(solid))
-        centre = solid.mean(axis=0)
-        far = fluid[np.hypot(fluid[:, 0] - centre[0], fluid[:, 2] - centre[2]) > 1.5 * edge]
-        # The free surface: the top of the columns of fluid away from the body.
-        level = np.percentile(far[:, 1], 99) + 0.5 * spacing
-        below = np.clip((level - (solid[:, 1] - 0.5 * s)) / s, 0.0, 1.0)
-        height = solid[:, 1].max() - solid[:, 1].min() + s
-        rows.append((float(g.attrs["time"]), float(centre[1]), float(level), float(height),
-                     float(below.mean())))
+for g in outputs(folder):
+    x, phase = g["position"][()], g["phase"][()]
+    solid, fluid = x[phase == SOLID], x[phase == FLUID]
+    s = edge / np.cbrt(len(solid))
+    centre = solid.mean(axis=0)
+    far = fluid[np.hypot(fluid[:, 0] - centre[0], fluid[:, 2] - centre[2]) > 1.5 * edge]
+    # The free surface: the top of the columns of fluid away from the body.
+    level = np.percentile(far[:, 1], 99) + 0.5 * spacing
+    below = np.clip((level - (solid[:, 1] - 0.5 * s)) / s, 0.0, 1.0)
+    height = solid[:, 1].max() - solid[:, 1].min() + s
+    rows.append((float(g.attrs["time"]), float(centre[1]), float(level), float(height),
+                 float(below.mean())))
 step = max(1, len(rows) // 10)
 for t, c, l, hgt, fr in rows[::step]:
     print(f"t = {t:.2f} s  centre {c:.4f} m  water level {l:.4f} m  body height {hgt:.4f} m"

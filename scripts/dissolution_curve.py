@@ -9,10 +9,8 @@ read when present, else particles.h5; the first solid of the scene, or the solid
 import csv
 import os
 
-import h5py
 import numpy as np
-
-SOLID = 2
+from particles_h5 import SOLID, outputs
 
 
 def curve(folder):
@@ -25,13 +23,10 @@ def curve(folder):
         return (np.array([float(r["time_s"]) for r in rows]),
                 np.array([float(r[key]) for r in rows]))
     times, left = [], []
-    with h5py.File(f"{folder}/particles.h5", "r") as f:
-        steps = sorted(k for k in f if k.startswith("step_"))
-        first = None
-        for name in steps:
-            g = f[name]
-            n = int(np.count_nonzero(g["phase"][()] == SOLID))
-            first = n if first is None else first
-            times.append(float(g.attrs["time"]))
-            left.append(n / first if first else 0.0)
+    first = None
+    for g in outputs(folder):
+        n = int(np.count_nonzero(g["phase"][()] == SOLID))
+        first = n if first is None else first
+        times.append(float(g.attrs["time"]))
+        left.append(n / first if first else 0.0)
     return np.array(times), np.array(left)

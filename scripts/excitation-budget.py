@@ -22,10 +22,9 @@ import json
 import math
 import sys
 
-import h5py
 import numpy as np
+from particles_h5 import SOLID, fluid_near, outputs
 
-SOLID, FLUID = 2, 0
 EPS = 1e-5
 
 
@@ -35,60 +34,52 @@ def poly6(r2, h):
 
 def budget(folder, h, e0, rho_s):
     rows = []
-    with h5py.File(f"{folder}/particles.h5", "r") as f:
-        steps = sorted((k for k in f if k.startswith("step_")), key=lambda k: f[k].attrs["time"])
-        prev = None
-        for name in steps:
-            g = f[name]
-            t = float(g.attrs["time"])
-            phase = g["phase"][()]
-            ids = g["id"][()]
-            x = g["position"][()].astype(np.float64)
-            v = g["velocity"][()].astype(np.float64)
-            solid = phase == SOLID
-            # Every particle's excitation (a detached one keeps the E_s it had): what the
-            # particles solid at the last output gained since, until they detached too.
-            exc_all = dict(zip(ids.tolist(), g["excitation"][()].tolist()))
-            exc = {k: exc_all[k] for k in ids[solid].tolist()}
-            mvs = g["volume_mass"][()][solid].astype(np.float64)
-            row = {"time": t, "solid": int(solid.sum())}
-            if prev is not None and solid.any():
-                xs = x[solid]
-                centre = xs.mean(axis=0)
-                reach = np.sqrt(((xs - centre) ** 2).sum(axis=1)).max() + h
-                # Fluid within reach; a particle that turned fluid in the output's step has no
-                # SPH density yet (its first density pass is the next step's): left out.
-                rho = g["density"][()]
-                fluid = ((phase == FLUID) & (rho > 0) &
-                         (((x - centre) ** 2).sum(axis=1) < reach * reach))
-                xf, vf = x[fluid], v[fluid]
-                # Fluid that was solid (origin > 0, when the run wrote the column) apart.
-                dissolved = g["origin"][()][fluid] > 0 if "origin" in g else np.zeros(len(xf), bool)
-                vol_f = (g["mass"][()][fluid] / rho[fluid]).astype(np.float64)
-                a = np.zeros(len(xs))
-                b = np.zeros(len(xs))
-                b_dissolved = np.zeros(len(xs))
-                for lo in range(0, len(xs), 128):
-                    r = xs[lo : lo + 128, None, :] - xf[None, :, :]  # x_s - x_f
-                    r2 = (r * r).sum(axis=2)
-                    w = poly6(r2, h) * vol_f[None, :]
-                    vl = np.maximum(-(vf[None, :, :] * r).sum(axis=2) / np.sqrt(np.maximum(r2, 1e-30)), 0)
-                    a[lo : lo + 128] = w.sum(axis=1)
-                    b[lo : lo + 128] = 0.5 * (w * (vl + EPS) ** 2).sum(axis=1)
-                    b_dissolved[lo : lo + 128] = 0.5 * (w * (vl + EPS) ** 2)[:, dissolved].sum(axis=1)
-                vs = mvs / rho_s
-                gained = sum(exc_all[k] - e for k, e in prev[1].items() if k in exc_all)
-                progress = gained / (e0 * rho_s) / (t - prev[0])
-                row.update(
-                    seen=int((a > 1e-3).sum()),
-                    A_cm3=float((vs * a).sum() * 1e6),
-                    B_cm3_m2s2=float((vs * b).sum() * 1e6),
-                    speed2=float((vs * b).sum() / max((vs * a).sum(), 1e-30)),
-                    B_dissolved_share=float((vs * b_dissolved).sum() / max((vs * b).sum(), 1e-30)),
-                    P_cm3_per_s=float(progress * 1e6),
-                )
-            prev = (t, exc)
-            rows.append(row)
+    prev = None
+    for g in outputs(folder):
+        t = float(g.attrs["time"])
+        phase = g["phase"][()]
+        ids = g["id"][()]
+        x = g["position"][()].astype(np.float64)
+        v = g["velocity"][()].astype(np.float64)
+        solid = phase == SOLID
+        # Every particle's excitation (a detached one keeps the E_s it had): what the
+        # particles solid at the last output gained since, until they detached too.
+        exc_all = dict(zip(ids.tolist(), g["excitation"][()].tolist()))
+        exc = {k: exc_all[k] for k in ids[solid].tolist()}
+        mvs = g["volume_mass"][()][solid].astype(np.float64)
+        row = {"time": t, "solid": int(solid.sum())}
+        if prev is not None and solid.any():
+            xs = x[solid]
+            fluid = fluid_near(g, x, phase, xs, h)
+            rho = g["density"][()]
+            xf, vf = x[fluid], v[fluid]
+            # Fluid that was solid (origin > 0, when the run wrote the column) apart.
+            dissolved = g["origin"][()][fluid] > 0 if "origin" in g else np.zeros(len(xf), bool)
+            vol_f = (g["mass"][()][fluid] / rho[fluid]).astype(np.float64)
+            a = np.zeros(len(xs))
+            b = np.zeros(len(xs))
+            b_dissolved = np.zeros(len(xs))
+            for lo in range(0, len(xs), 128):
+                r = xs[lo : lo + 128, None, :] - xf[None, :, :]  # x_s - x_f
+                r2 = (r * r).sum(axis=2)
+                w = poly6(r2, h) * vol_f[None, :]
+                vl = np.maximum(-(vf[None, :, :] * r).sum(axis=2) / np.sqrt(np.maximum(r2, 1e-30)), 0)
+                a[lo : lo + 128] = w.sum(axis=1)
+                b[lo : lo + 128] = 0.5 * (w * (vl + EPS) ** 2).sum(axis=1)
+                b_dissolved[lo : lo + 128] = 0.5 * (w * (vl + EPS) ** 2)[:, dissolved].sum(axis=1)
+            vs = mvs / rho_s
+            gained = sum(exc_all[k] - e for k, e in prev[1].items() if k in exc_all)
+            progress = gained / (e0 * rho_s) / (t - prev[0])
+            row.update(
+                seen=int((a > 1e-3).sum()),
+                A_cm3=float((vs * a).sum() * 1e6),
+                B_cm3_m2s2=float((vs * b).sum() * 1e6),
+                speed2=float((vs * b).sum() / max((vs * a).sum(), 1e-30)),
+                B_dissolved_share=float((vs * b_dissolved).sum() / max((vs * b).sum(), 1e-30)),
+                P_cm3_per_s=float(progress * 1e6),
+            )
+        prev = (t, exc)
+        rows.append(row)
     return rows
 
 

@@ -1,7 +1,7 @@
 """How deep Eq. 2's excitation reaches into a solid that never dissolves.
 
 usage: python3 scripts/excitation-depth.py RUN [RUN ...] [--e0 E0] [--radius R]
-       [--centre X Y Z] [--bin B] [--json OUT]
+       [--centre X Y Z] [--bin B] [--bins K] [--json OUT]
 
 Each RUN is an output folder of a sphere pour whose sphere cannot dissolve (say
 `--set phenomena.1.specific_activation_energy=1e12`), written with the hdf5 writer and at
@@ -11,8 +11,8 @@ that the scenes use (e0 = 30 J/kg). Printed per output:
 
   past    the share of the sphere's particles with q_s >= 1 (%): what would have passed E0
           by then if no particle had to wait until it is exposed;
-  q(z)    the mean q_s of the particles at depth z below the sphere's surface, in bins of
-          B (default 1 mm).
+  q(z)    the mean q_s of the particles at depth z below the sphere's surface, in K bins
+          (default 8) of B each (default 1 mm); the last holds everything deeper.
 
 With the solid's geometry the same for every sampling, two samplings of one sphere should
 give the same q(z), if the sampling itself does not change what the fluid gives the solid.
@@ -20,27 +20,22 @@ give the same q(z), if the sampling itself does not change what the fluid gives 
 import argparse
 import json
 
-import h5py
 import numpy as np
-
-SOLID = 2
+from particles_h5 import SOLID, outputs
 
 
 def depth_profile(folder, e0, radius, centre, width, bins):
     rows = []
-    with h5py.File(f"{folder}/particles.h5", "r") as f:
-        steps = sorted((k for k in f if k.startswith("step_")), key=lambda k: f[k].attrs["time"])
-        for name in steps:
-            g = f[name]
-            solid = g["phase"][()] == SOLID
-            x = g["position"][()].astype(np.float64)[solid]
-            q = g["excitation"][()].astype(np.float64)[solid] / (
-                e0 * g["volume_mass"][()].astype(np.float64)[solid])
-            z = radius - np.sqrt(((x - centre) ** 2).sum(axis=1))
-            k = np.minimum((np.maximum(z, 0) / width).astype(int), bins - 1)
-            mean = [float(q[k == b].mean()) if (k == b).any() else None for b in range(bins)]
-            rows.append({"time": float(g.attrs["time"]), "n": int(solid.sum()),
-                         "past": float(100 * (q >= 1).mean()), "q": mean})
+    for g in outputs(folder):
+        solid = g["phase"][()] == SOLID
+        x = g["position"][()].astype(np.float64)[solid]
+        q = g["excitation"][()].astype(np.float64)[solid] / (
+            e0 * g["volume_mass"][()].astype(np.float64)[solid])
+        z = radius - np.sqrt(((x - centre) ** 2).sum(axis=1))
+        k = np.minimum((np.maximum(z, 0) / width).astype(int), bins - 1)
+        mean = [float(q[k == b].mean()) if (k == b).any() else None for b in range(bins)]
+        rows.append({"time": float(g.attrs["time"]), "n": int(solid.sum()),
+                     "past": float(100 * (q >= 1).mean()), "q": mean})
     return rows
 
 
