@@ -22,6 +22,7 @@
 #include "solvo/sph/lattice.hpp"
 #include "solvo/sph/settings.hpp"
 #include "solvo/sph/surface_normal.hpp"
+#include "solvo/sph/surface_tension.hpp"
 #include "wcsph_kernels.hpp"
 
 namespace solvo::wcsph {
@@ -163,7 +164,8 @@ class Wcsph final : public Plugin {
     sim.set_particle_spacing(spacing_);
     sim.share(sph::Settings{params_.h, params_.rest_density, params_.sound_speed, params_.kernel,
                             params_.wall_pressure});
-    sim.share(sph::SurfaceNormalRequest{});  // the force pass can sum Akinci 2013's normals
+    sim.share(sph::SurfaceNormalRequest{});   // the force pass can sum Akinci 2013's normals
+    sim.share(sph::SurfaceTensionRequest{});  // ... and add its forces
     sim.request_neighbours(params_.h, cells_per_radius_);
 
     // The neighbour list of this step: recorded by the density pass, read by the force pass
@@ -183,7 +185,15 @@ class Wcsph final : public Plugin {
       const auto* normals = s.shared<sph::SurfaceNormalRequest>();
       if (normals && !normals->column.empty())
         f.surface_normal = s.particles().field<Vec3>(normals->column).data;
-      SOLVO_RUN_KERNEL(s.backend(), wcsph_forces, s.grid().view(), f, params_);
+      FluidParameters p = params_;
+      const auto* tension = s.shared<sph::SurfaceTensionRequest>();
+      if (tension && !tension->previous_normal.empty()) {
+        f.surface_normal = s.particles().field<Vec3>(tension->normal).data;
+        f.previous_normal = s.particles().field<Vec3>(tension->previous_normal).data;
+        p.surface_tension = tension->gamma;
+        p.adhesion = tension->beta;
+      }
+      SOLVO_RUN_KERNEL(s.backend(), wcsph_forces, s.grid().view(), f, p);
     });
     sim.schedule(Stage::integrate, "wcsph", [this](Simulation& s) {
       SOLVO_RUN_KERNEL(s.backend(), wcsph_integrate, views(s), Real(s.dt()));
@@ -213,6 +223,7 @@ class Wcsph final : public Plugin {
                       ps.field<Real>("density").data,
                       ps.field<Real>("pressure").data,
                       ps.field<Real>("boundary_viscosity").data,
+                      nullptr,
                       nullptr,
                       NeighbourListView{},
                       ps.size()};

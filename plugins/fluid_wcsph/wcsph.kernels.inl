@@ -2,6 +2,7 @@
 #include "solvo/phase.hpp"
 #include "solvo/sph/kernels.hpp"
 #include "solvo/sph/surface_normal.hpp"
+#include "solvo/sph/surface_tension.hpp"
 #include "wcsph_kernels.hpp"
 
 SOLVO_KERNELS_BEGIN
@@ -39,14 +40,17 @@ struct Density {
 };
 
 /// With SurfaceNormals, the pass also sums Akinci 2013's surface normals (eq. 5) from the
-/// same gradients, so that surface tension needs no neighbour pass of its own for them.
-template <class Gradient, bool SurfaceNormals, class Neighbours>
+/// same gradients, so that surface tension needs no neighbour pass of its own for them. With
+/// SurfaceTension (and SurfaceNormals) it adds Akinci 2013's forces too, from the normals of
+/// the previous step: surface tension then needs no neighbour pass at all.
+template <class Gradient, bool SurfaceNormals, bool SurfaceTension, class Neighbours>
 struct Forces {
   Neighbours neighbours;
   FluidViews f;
   FluidParameters p;
   Gradient G;
   sph::ViscosityLaplacian L;
+  sph::SurfaceTension S;
   SOLVO_HD void operator()(Index i) const {
     if (f.phase[i] != phase::fluid) return;
     const Vec3 xi = f.x[i], vi = f.v[i];
@@ -59,6 +63,10 @@ struct Forces {
     const FluidParameters pp = p;
     const sph::WallPressureModel::ForParticle wall = p.wall_pressure.at(p_i, rhoi);
     sph::SurfaceNormalSum normal;
+    const sph::SurfaceTension st = S;
+    sph::SurfaceTensionSum tension;
+    Vec3 ni{0, 0, 0};
+    if constexpr (SurfaceTension) ni = fv.previous_normal[i];
     neighbours(fv.x, i, xi, [&](Index j, Vec3 xij, Real r2) {
       if (j == i) return;
       const Real r = sqrt(r2);
@@ -69,6 +77,8 @@ struct Forces {
         const Real rhoj = fv.density[j];
         const Real mj = fv.mass[j];
         if constexpr (SurfaceNormals) normal.add(mj, rhoj, grad);
+        if constexpr (SurfaceTension)
+          if (r > Real(0)) tension.add_fluid(st, rhoi, rhoj, mj, xij, r, ni, fv.previous_normal[j]);
         // Symmetric pressure term (momentum conserving).
         a -= (mj * (pi_rho2 + fv.pressure[j] / (rhoj * rhoj))) * grad;
         if (pp.viscosity == wcsph::ViscosityKind::artificial) {
@@ -89,6 +99,8 @@ struct Forces {
         // measured in docs/validation.md).
         const Real psi = fv.mass[j];
         a -= (psi * (pi_rho2 + wall.term(xij))) * grad;
+        if constexpr (SurfaceTension)
+          if (st.beta > Real(0) && r > Real(0)) tension.add_boundary(st, psi, xij, r);
         // ... and friction (eq. 11) with the boundary particle's coefficient sigma.
         const Real sigma = fv.boundary_viscosity[j];
         if (sigma > Real(0) && vx < 0) {
@@ -98,6 +110,7 @@ struct Forces {
         }
       }
     });
+    if constexpr (SurfaceTension) a += tension.acceleration(st);
     f.a[i] = a;
     if constexpr (SurfaceNormals) f.surface_normal[i] = normal.normal(h);
   }
@@ -121,25 +134,30 @@ void wcsph_density(Backend& b, GridView grid, wcsph::FluidViews f, wcsph::FluidP
 }
 
 namespace {
-template <class Gradient, bool SurfaceNormals>
+template <class Gradient, bool SurfaceNormals, bool SurfaceTension>
 void run_forces_with(Backend& b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p,
                      Gradient g) {
   const sph::ViscosityLaplacian lap(p.h);
+  const sph::SurfaceTension st(p.h, p.rest_density, p.surface_tension, p.adhesion);
   if (f.neighbours.count)
+    parallel_for(b, f.n,
+                 Forces<Gradient, SurfaceNormals, SurfaceTension, ListedNeighbours>{
+                     {grid, f.neighbours}, f, p, g, lap, st});
+  else
     parallel_for(
         b, f.n,
-        Forces<Gradient, SurfaceNormals, ListedNeighbours>{{grid, f.neighbours}, f, p, g, lap});
-  else
-    parallel_for(b, f.n, Forces<Gradient, SurfaceNormals, GridNeighbours>{{grid}, f, p, g, lap});
+        Forces<Gradient, SurfaceNormals, SurfaceTension, GridNeighbours>{{grid}, f, p, g, lap, st});
 }
 
 template <class Gradient>
 void run_forces(Backend& b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p,
                 Gradient g) {
-  if (f.surface_normal)
-    run_forces_with<Gradient, true>(b, grid, f, p, g);
+  if (f.surface_normal && f.previous_normal)
+    run_forces_with<Gradient, true, true>(b, grid, f, p, g);
+  else if (f.surface_normal)
+    run_forces_with<Gradient, true, false>(b, grid, f, p, g);
   else
-    run_forces_with<Gradient, false>(b, grid, f, p, g);
+    run_forces_with<Gradient, false, false>(b, grid, f, p, g);
 }
 }  // namespace
 

@@ -20,6 +20,9 @@ struct FluidViews {
   Real* pressure;
   const Real* boundary_viscosity;  ///< Akinci 2012 friction coefficient of boundary particles
   Vec3* surface_normal;  ///< Akinci 2013 eq. 5, summed by the force pass; null: not wanted
+  /// Akinci 2013 surface tension and adhesion added by the force pass, with the normals of
+  /// the previous step (sph::SurfaceTensionRequest); null: not wanted (needs surface_normal).
+  const Vec3* previous_normal;
   /// Recorded by the density pass for fluid particles, read by the force pass; count null:
   /// no list, both scan the grid.
   NeighbourListView neighbours;
@@ -41,6 +44,8 @@ struct FluidParameters {
   KernelKind kernel;
   ViscosityKind viscosity;
   sph::WallPressureModel wall_pressure;  ///< p_b of boundary neighbours
+  Real surface_tension = 0;              ///< Akinci 2013 gamma, with FluidViews::previous_normal
+  Real adhesion = 0;                     ///< Akinci 2013 beta, with FluidViews::previous_normal
 };
 
 struct StepCheck {
@@ -56,7 +61,8 @@ SOLVO_DECLARE_KERNEL(void, wcsph_density,
                      (Backend & b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p))
 /// Accelerations: gravity, symmetric pressure forces (Müller 2003 eq. 10, in the
 /// symmetric form of Monaghan 1992), viscosity, and Akinci 2012 boundary pressure (eq. 10)
-/// and friction (eq. 11); with f.surface_normal, Akinci 2013's surface normals (eq. 5) too.
+/// and friction (eq. 11); with f.surface_normal, Akinci 2013's surface normals (eq. 5) too;
+/// with f.previous_normal, Akinci 2013's surface tension and adhesion (eq. 1-8) as well.
 SOLVO_DECLARE_KERNEL(void, wcsph_forces,
                      (Backend & b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p))
 /// Symplectic Euler: v += a dt, x += v dt, fluid particles only.

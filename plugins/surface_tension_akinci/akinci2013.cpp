@@ -11,6 +11,7 @@
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
 #include "solvo/sph/surface_normal.hpp"
+#include "solvo/sph/surface_tension.hpp"
 
 namespace solvo::akinci2013 {
 
@@ -24,10 +25,16 @@ class Akinci2013 final : public Plugin {
         .at_least(0);
     s.real("adhesion", 0.0, "1", "beta: attraction of fluid to boundary particles (eq. 7)")
         .at_least(0);
+    s.boolean("in_fluid_pass", true,
+              "add the forces in the fluid solver's force pass where it can (wcsph), from the "
+              "surface normals of the previous step: one neighbour pass fewer per step; "
+              "false: a pass of their own after the fluid's, with this step's normals");
   }
 
   explicit Akinci2013(const Parameters& p)
-      : gamma_(Real(p.real("surface_tension"))), beta_(Real(p.real("adhesion"))) {}
+      : gamma_(Real(p.real("surface_tension"))),
+        beta_(Real(p.real("adhesion"))),
+        in_fluid_pass_(p.boolean("in_fluid_pass")) {}
 
   void setup(Simulation& sim) override {
     const sph::Settings* sph = sim.shared<sph::Settings>();
@@ -36,6 +43,20 @@ class Akinci2013 final : public Plugin {
     coefficients_ = {sph->support_radius, sph->rest_density, gamma_, beta_, sph->kernel};
     sim.particles().add_field<Vec3>("surface_normal", "1", true,
                                     "Akinci 2013 surface normal h sum m/rho grad W");
+    if (in_fluid_pass_ && sim.shared<sph::SurfaceTensionRequest>()) {
+      // The fluid's force pass reads the previous step's normals and writes this step's;
+      // they are kept here for the next step (zero before the first: no curvature term).
+      sim.particles().add_field<Vec3>("surface_normal_previous", "1", false,
+                                      "surface normal of the previous step");
+      sim.share(
+          sph::SurfaceTensionRequest{"surface_normal", "surface_normal_previous", gamma_, beta_});
+      sim.schedule(Stage::forces, "akinci2013", [](Simulation& s) {
+        ParticleSet& ps = s.particles();
+        s.backend().copy(ps.field<Vec3>("surface_normal_previous").data,
+                         ps.field<Vec3>("surface_normal").data, sizeof(Vec3) * ps.size());
+      });
+      return;
+    }
     fluid_sums_normals_ = sim.shared<sph::SurfaceNormalRequest>() != nullptr;
     if (const auto* shared = sim.shared<sph::FluidNeighbours>()) fluid_neighbours_ = shared->list;
     if (fluid_sums_normals_) sim.share(sph::SurfaceNormalRequest{"surface_normal"});
@@ -50,6 +71,7 @@ class Akinci2013 final : public Plugin {
 
  private:
   Real gamma_, beta_;
+  bool in_fluid_pass_;
   Coefficients coefficients_{};
   bool fluid_sums_normals_ = false;  ///< the fluid's force pass fills surface_normal
   const NeighbourListView* fluid_neighbours_ = nullptr;  ///< the fluid's, if it keeps one

@@ -13,6 +13,7 @@
 #include "solvo/simulation.hpp"
 #include "solvo/sph/kernels.hpp"
 #include "solvo/sph/settings.hpp"
+#include "wcsph_kernels.hpp"
 
 using namespace solvo;
 
@@ -182,7 +183,7 @@ double roundness(const ParticleSet& ps) {
   return std::sqrt(max / (sum / n));
 }
 
-double cube_in_zero_gravity(double gamma) {
+double cube_in_zero_gravity(double gamma, bool in_fluid_pass = true) {
   TimeSettings t;
   t.end_time = 0.1;
   t.dt_max = 1e-3;
@@ -198,8 +199,10 @@ double cube_in_zero_gravity(double gamma) {
                                                    {{"box_min", "[0, 0, 0]"},
                                                     {"box_max", "[0.3, 0.3, 0.3]"},
                                                     {"open_top", "false"}}));
-  sim.add_plugin("akinci2013", test::create_plugin(PluginKind::phenomenon, "akinci2013",
-                                                   {{"surface_tension", std::to_string(gamma)}}));
+  sim.add_plugin("akinci2013",
+                 test::create_plugin(PluginKind::phenomenon, "akinci2013",
+                                     {{"surface_tension", std::to_string(gamma)},
+                                      {"in_fluid_pass", in_fluid_pass ? "true" : "false"}}));
   sim.run();
   return roundness(sim.particles());
 }
@@ -207,13 +210,18 @@ double cube_in_zero_gravity(double gamma) {
 
 TEST_CASE("surface tension pulls a cube of fluid towards a ball", "[akinci2013]") {
   const double cube = 1.567, ball = 1.291;
-  const double with = cube_in_zero_gravity(1.0), without = cube_in_zero_gravity(0.0);
-  INFO("max/rms radius after 0.1 s: " << with << " with surface tension, " << without
-                                      << " without");
+  // In the fluid's force pass (previous step's normals) and in akinci2013's own (this step's).
+  const double with = cube_in_zero_gravity(1.0), own = cube_in_zero_gravity(1.0, false);
+  const double without = cube_in_zero_gravity(0.0);
+  INFO("max/rms radius after 0.1 s: " << with << " with surface tension (" << own
+                                      << " in its own pass), " << without << " without");
   // Without surface tension nothing acts on the cube: it keeps its shape within 1 %.
   REQUIRE(without == Approx(cube).epsilon(0.01));
-  // With it, at least three quarters of the way to a ball (measured: 1.23).
+  // With it, at least three quarters of the way to a ball (measured: 1.23 either way).
   REQUIRE(with < cube - 0.75 * (cube - ball));
+  REQUIRE(own < cube - 0.75 * (cube - ball));
+  // The normals one step late change the shape by far less than the way to the ball.
+  REQUIRE(std::fabs(with - own) < 0.05 * (cube - ball));
 }
 
 TEST_CASE("Akinci 2013 surface normals (eq. 5) from the fluid's force pass and akinci2013's own",
@@ -284,6 +292,81 @@ TEST_CASE("Akinci 2013 surface normals (eq. 5) from the fluid's force pass and a
   // Single precision over some 30 neighbours: 1e-5 of normals of order one.
   CHECK(fused_error < 1e-5);
   CHECK(own_error < 1e-5);
+}
+
+TEST_CASE("surface tension in the fluid's force pass adds what akinci2013's own pass adds",
+          "[akinci2013]") {
+  // The dam break with surface tension and adhesion, 30 steps in. At the next forces stage,
+  // on the same state and with the same normals: wcsph's force pass followed by akinci2013's
+  // own pass, against wcsph's force pass that adds surface tension itself (given this step's
+  // normals as its "previous" ones). Only where the sums happen differs.
+  auto sim = std::make_unique<Simulation>(test::backend(), TimeSettings{});
+  sim->add_plugin("wcsph", test::create_plugin(PluginKind::fluid, "wcsph",
+                                               {{"spacing", "0.01"},
+                                                {"block_min", "[0, 0, 0]"},
+                                                {"block_max", "[0.08, 0.16, 0.04]"}}));
+  sim->add_plugin("akinci2012",
+                  test::create_plugin(PluginKind::boundary, "akinci2012",
+                                      {{"box_min", "[0, 0, 0]"}, {"box_max", "[0.3, 0.2, 0.04]"}}));
+  sim->add_plugin("akinci2013", test::create_plugin(PluginKind::phenomenon, "akinci2013",
+                                                    {{"surface_tension", "2"}, {"adhesion", "1"}}));
+  sim->particles().add_field<Vec3>("test_previous", "1", false);
+  sim->initialise();
+  for (int k = 0; k < 30; ++k) sim->advance();
+  const Real h = sim->shared<sph::Settings>()->support_radius;
+  wcsph::FluidParameters p{};
+  p.h = h;
+  p.rest_density = 1000;
+  p.stiffness = 1000 * 100 / 7.0f;
+  p.gamma = 7;
+  p.sound_speed = 10;
+  p.alpha = 0.02f;
+  p.gravity = Vec3{0, -9.81f, 0};
+  p.kernel = sph::Kernel::muller;
+  p.viscosity = wcsph::ViscosityKind::artificial;
+  std::vector<Vec3> fluid_only, separate, fused;
+  std::vector<std::int32_t> phase;
+  sim->schedule(Stage::forces, "probe", [&](Simulation& s) {
+    ParticleSet& ps = s.particles();
+    wcsph::FluidViews f{ps.field<Vec3>("position").data,
+                        ps.field<Vec3>("velocity").data,
+                        ps.field<Vec3>("acceleration").data,
+                        ps.field<std::int32_t>("phase").data,
+                        ps.field<Real>("mass").data,
+                        ps.field<Real>("density").data,
+                        ps.field<Real>("pressure").data,
+                        ps.field<Real>("boundary_viscosity").data,
+                        ps.field<Vec3>("surface_normal").data,
+                        nullptr,
+                        NeighbourListView{},
+                        ps.size()};
+    SOLVO_RUN_KERNEL(s.backend(), wcsph_forces, s.grid().view(), f, p);
+    fluid_only = ps.download<Vec3>("acceleration");
+    SOLVO_RUN_KERNEL(s.backend(), akinci2013_forces, s.grid().view(), NeighbourListView{},
+                     akinci2013::views_of(ps),
+                     akinci2013::Coefficients{h, 1000, 2, 1, sph::Kernel::muller});
+    separate = ps.download<Vec3>("acceleration");
+    ps.upload("test_previous", ps.download<Vec3>("surface_normal"));
+    f.previous_normal = ps.field<Vec3>("test_previous").data;
+    p.surface_tension = 2;
+    p.adhesion = 1;
+    SOLVO_RUN_KERNEL(s.backend(), wcsph_forces, s.grid().view(), f, p);
+    fused = ps.download<Vec3>("acceleration");
+    phase = ps.download<std::int32_t>("phase");
+  });
+  sim->advance();
+  double largest = 0, tension = 0, error = 0;
+  for (std::size_t i = 0; i < phase.size(); ++i) {
+    if (phase[i] != phase::fluid) continue;
+    largest = std::max(largest, double(norm(separate[i])));
+    tension = std::max(tension, double(norm(separate[i] - fluid_only[i])));
+    error = std::max(error, double(norm(fused[i] - separate[i])));
+  }
+  INFO("largest |a| " << largest << " m/s^2, largest surface tension and adhesion " << tension
+                      << ", largest difference " << error);
+  REQUIRE(tension > 1.0);  // surface tension and adhesion act, at a tenth of g or more
+  // Single precision, the same terms summed in another order: 1e-5 of the largest |a|.
+  REQUIRE(error < 1e-5 * largest);
 }
 
 TEST_CASE("the per-step neighbour list gives the grid's sums", "[wcsph][akinci2013]") {
