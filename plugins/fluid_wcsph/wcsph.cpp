@@ -24,6 +24,7 @@
 #include "solvo/sph/surface_normal.hpp"
 #include "solvo/sph/surface_tension.hpp"
 #include "wcsph_kernels.hpp"
+#include "wcsph_views.hpp"
 
 namespace solvo::wcsph {
 
@@ -213,21 +214,7 @@ class Wcsph final : public Plugin {
     return sph::lattice_cells(extent, spacing_);
   }
 
-  FluidViews views(Simulation& s) const {
-    ParticleSet& ps = s.particles();
-    return FluidViews{ps.field<Vec3>("position").data,
-                      ps.field<Vec3>("velocity").data,
-                      ps.field<Vec3>("acceleration").data,
-                      ps.field<std::int32_t>("phase").data,
-                      ps.field<Real>("mass").data,
-                      ps.field<Real>("density").data,
-                      ps.field<Real>("pressure").data,
-                      ps.field<Real>("boundary_viscosity").data,
-                      nullptr,
-                      nullptr,
-                      NeighbourListView{},
-                      ps.size()};
-  }
+  FluidViews views(Simulation& s) const { return views_of(s.particles()); }
 
   /// CFL and force conditions (Monaghan 1992; Becker & Teschner 2007 sec. 4), on the
   /// particle spacing d: with Müller kernels the support h is twice the smoothing length

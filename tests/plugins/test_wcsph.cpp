@@ -13,7 +13,7 @@
 #include "solvo/simulation.hpp"
 #include "solvo/sph/kernels.hpp"
 #include "solvo/sph/settings.hpp"
-#include "wcsph_kernels.hpp"
+#include "wcsph_views.hpp"
 
 using namespace solvo;
 
@@ -224,12 +224,11 @@ TEST_CASE("surface tension pulls a cube of fluid towards a ball", "[akinci2013]"
   REQUIRE(std::fabs(with - own) < 0.05 * (cube - ball));
 }
 
-TEST_CASE("Akinci 2013 surface normals (eq. 5) from the fluid's force pass and akinci2013's own",
-          "[akinci2013]") {
-  // A dam break with surface tension, 30 steps in (the lattice broken up): at the next
-  // forces stage, the normals wcsph summed in its force pass, and those of akinci2013's own
-  // pass (for fluids that do not sum them), against h sum_j m_j / rho_j grad W_ij over the
-  // fluid neighbours, summed directly in double precision.
+namespace {
+/// The dam break with akinci2013 (keys `tension`) and an extra Vec3 column, 30 steps in: the
+/// lattice broken up, a free surface with normals of order one.
+std::unique_ptr<Simulation> dam_break_with_surface_tension(const Keys& tension,
+                                                           const std::string& column) {
   auto sim = std::make_unique<Simulation>(test::backend(), TimeSettings{});
   sim->add_plugin("wcsph", test::create_plugin(PluginKind::fluid, "wcsph",
                                                {{"spacing", "0.01"},
@@ -238,10 +237,21 @@ TEST_CASE("Akinci 2013 surface normals (eq. 5) from the fluid's force pass and a
   sim->add_plugin("akinci2012",
                   test::create_plugin(PluginKind::boundary, "akinci2012",
                                       {{"box_min", "[0, 0, 0]"}, {"box_max", "[0.3, 0.2, 0.04]"}}));
-  sim->add_plugin("akinci2013", test::create_plugin(PluginKind::phenomenon, "akinci2013", {}));
-  sim->particles().add_field<Vec3>("own_pass_normal", "1", false);
+  sim->add_plugin("akinci2013", test::create_plugin(PluginKind::phenomenon, "akinci2013", tension));
+  sim->particles().add_field<Vec3>(column, "1", false);
   sim->initialise();
   for (int k = 0; k < 30; ++k) sim->advance();
+  return sim;
+}
+}  // namespace
+
+TEST_CASE("Akinci 2013 surface normals (eq. 5) from the fluid's force pass and akinci2013's own",
+          "[akinci2013]") {
+  // A dam break with surface tension, 30 steps in (the lattice broken up): at the next
+  // forces stage, the normals wcsph summed in its force pass, and those of akinci2013's own
+  // pass (for fluids that do not sum them), against h sum_j m_j / rho_j grad W_ij over the
+  // fluid neighbours, summed directly in double precision.
+  auto sim = dam_break_with_surface_tension({}, "own_pass_normal");
   const Real h = sim->shared<sph::Settings>()->support_radius;
   std::vector<Vec3> x, fused, own;
   std::vector<Real> m, rho;
@@ -300,19 +310,8 @@ TEST_CASE("surface tension in the fluid's force pass adds what akinci2013's own 
   // on the same state and with the same normals: wcsph's force pass followed by akinci2013's
   // own pass, against wcsph's force pass that adds surface tension itself (given this step's
   // normals as its "previous" ones). Only where the sums happen differs.
-  auto sim = std::make_unique<Simulation>(test::backend(), TimeSettings{});
-  sim->add_plugin("wcsph", test::create_plugin(PluginKind::fluid, "wcsph",
-                                               {{"spacing", "0.01"},
-                                                {"block_min", "[0, 0, 0]"},
-                                                {"block_max", "[0.08, 0.16, 0.04]"}}));
-  sim->add_plugin("akinci2012",
-                  test::create_plugin(PluginKind::boundary, "akinci2012",
-                                      {{"box_min", "[0, 0, 0]"}, {"box_max", "[0.3, 0.2, 0.04]"}}));
-  sim->add_plugin("akinci2013", test::create_plugin(PluginKind::phenomenon, "akinci2013",
-                                                    {{"surface_tension", "2"}, {"adhesion", "1"}}));
-  sim->particles().add_field<Vec3>("test_previous", "1", false);
-  sim->initialise();
-  for (int k = 0; k < 30; ++k) sim->advance();
+  auto sim = dam_break_with_surface_tension({{"surface_tension", "2"}, {"adhesion", "1"}},
+                                            "test_previous");
   const Real h = sim->shared<sph::Settings>()->support_radius;
   wcsph::FluidParameters p{};
   p.h = h;
@@ -328,18 +327,8 @@ TEST_CASE("surface tension in the fluid's force pass adds what akinci2013's own 
   std::vector<std::int32_t> phase;
   sim->schedule(Stage::forces, "probe", [&](Simulation& s) {
     ParticleSet& ps = s.particles();
-    wcsph::FluidViews f{ps.field<Vec3>("position").data,
-                        ps.field<Vec3>("velocity").data,
-                        ps.field<Vec3>("acceleration").data,
-                        ps.field<std::int32_t>("phase").data,
-                        ps.field<Real>("mass").data,
-                        ps.field<Real>("density").data,
-                        ps.field<Real>("pressure").data,
-                        ps.field<Real>("boundary_viscosity").data,
-                        ps.field<Vec3>("surface_normal").data,
-                        nullptr,
-                        NeighbourListView{},
-                        ps.size()};
+    wcsph::FluidViews f = wcsph::views_of(ps);
+    f.surface_normal = ps.field<Vec3>("surface_normal").data;
     SOLVO_RUN_KERNEL(s.backend(), wcsph_forces, s.grid().view(), f, p);
     fluid_only = ps.download<Vec3>("acceleration");
     SOLVO_RUN_KERNEL(s.backend(), akinci2013_forces, s.grid().view(), NeighbourListView{},
