@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # sphere_pour_ab.sh BASE NEW [BACKEND] [STEPS] [OUT]: the sphere pour benchmark
 # (bench/sphere_pour.sh) with two solvo builds, interleaved so that both meet the same machine:
-# BASE, NEW, NEW without the neighbour list (fluid.neighbour_list=0), twice, then NEW with
-# --profile. One line per run in OUT/ab.txt and one JSON each (default OUT: ./sphere_pour_ab).
+# BASE, NEW, NEW with surface tension in akinci2013's own pass (in_fluid_pass=false), NEW
+# without the neighbour list (fluid.neighbour_list=0), twice, then NEW with --profile. One line per run in OUT/ab.txt and one JSON each (default OUT: ./sphere_pour_ab).
 # BASE may be a wrapper script that sets LD_LIBRARY_PATH for its own libsolvo.so.
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -17,6 +17,7 @@ run() {
 for r in 1 2; do
   run "$base" base_$r
   run "$new" new_$r
+  run "$new" new_own_pass_$r --set phenomena.0.in_fluid_pass=false
   run "$new" new_nolist_$r --set fluid.neighbour_list=0
 done
 run "$new" new_profile --profile
