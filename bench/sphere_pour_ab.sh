@@ -2,7 +2,8 @@
 # sphere_pour_ab.sh BASE NEW [BACKEND] [STEPS] [OUT]: the sphere pour benchmark
 # (bench/sphere_pour.sh) with two solvo builds, interleaved so that both meet the same machine:
 # BASE, NEW, NEW with surface tension in akinci2013's own pass (in_fluid_pass=false), NEW
-# without the neighbour list (fluid.neighbour_list=0), twice, then NEW with --profile. One line per run in OUT/ab.txt and one JSON each (default OUT: ./sphere_pour_ab).
+# without the neighbour list (fluid.neighbour_list=0), twice, then NEW with --profile. One
+# line per run in OUT/ab.txt and one JSON each (default OUT: ./sphere_pour_ab).
 # BASE may be a wrapper script that sets LD_LIBRARY_PATH for its own libsolvo.so.
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
