@@ -2,9 +2,11 @@
 # sphere_pour_ab.sh BASE NEW [BACKEND] [STEPS] [OUT]: the sphere pour benchmark
 # (bench/sphere_pour.sh) with two solvo builds, interleaved so that both meet the same machine:
 # BASE, NEW, NEW with surface tension in akinci2013's own pass (in_fluid_pass=false), NEW
-# without the neighbour list (fluid.neighbour_list=0), twice, then NEW with --profile. One
-# line per run in OUT/ab.txt and one JSON each (default OUT: ./sphere_pour_ab).
-# BASE may be a wrapper script that sets LD_LIBRARY_PATH for its own libsolvo.so.
+# without the neighbour list (fluid.neighbour_list=0), NEW with neither, twice, then NEW with
+# --profile. One line per run in OUT/ab.txt and one JSON each (default OUT: ./sphere_pour_ab).
+# BASE may be a wrapper script that sets LD_LIBRARY_PATH for its own libsolvo.so, or `-` for
+# none: NEW with neither then comes nearest to an older build (the normals that session 10
+# moved into the fluid's force pass stay there).
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 base=$1 new=$2 backend=${3:-cuda} steps=${4:-2000} out=${5:-sphere_pour_ab}
@@ -16,9 +18,10 @@ run() {
     grep -v '^wrote' | sed "s/^/$tag: /" | tee -a "$out/ab.txt"
 }
 for r in 1 2; do
-  run "$base" base_$r
+  [ "$base" != - ] && run "$base" base_$r
   run "$new" new_$r
   run "$new" new_own_pass_$r --set phenomena.0.in_fluid_pass=false
   run "$new" new_nolist_$r --set fluid.neighbour_list=0
+  run "$new" new_neither_$r --set fluid.neighbour_list=0 --set phenomena.0.in_fluid_pass=false
 done
 run "$new" new_profile --profile
