@@ -2,8 +2,10 @@
 # sphere_pour_ab.sh BASE NEW [BACKEND] [STEPS] [OUT]: the sphere pour benchmark
 # (bench/sphere_pour.sh) with two solvo builds, interleaved so that both meet the same machine:
 # BASE, NEW, NEW with surface tension in akinci2013's own pass (in_fluid_pass=false), NEW
-# without the neighbour list (fluid.neighbour_list=0), NEW with neither, twice, then NEW with
-# --profile. One line per run in OUT/ab.txt and one JSON each (default OUT: ./sphere_pour_ab).
+# without the neighbour list (fluid.neighbour_list=0), NEW with neither, NEW with Eq. 2 in the
+# fluid's force pass too (dissolution in_fluid_pass=true), twice, then NEW and NEW with Eq. 2
+# in the force pass with --profile. One line per run in OUT/ab.txt and one JSON each (default
+# OUT: ./sphere_pour_ab).
 # BASE may be a wrapper script that sets LD_LIBRARY_PATH for its own libsolvo.so, or `-` for
 # none: NEW with neither then comes nearest to an older build (the normals that session 10
 # moved into the fluid's force pass stay there).
@@ -23,5 +25,7 @@ for r in 1 2; do
   run "$new" new_own_pass_$r --set phenomena.0.in_fluid_pass=false
   run "$new" new_nolist_$r --set fluid.neighbour_list=0
   run "$new" new_neither_$r --set fluid.neighbour_list=0 --set phenomena.0.in_fluid_pass=false
+  run "$new" new_excitation_$r --set phenomena.1.in_fluid_pass=true
 done
 run "$new" new_profile --profile
+run "$new" new_excitation_profile --profile --set phenomena.1.in_fluid_pass=true

@@ -21,6 +21,7 @@
 // | exposure          | real   | 0.9     | 1    | detach only where phi_s <= this (surface) |
 // | exposure_support  | real   | 0       | 1    | phi_s's kernel in solid spacings; 0: fluid h |
 // | log               | string | dissolution | | NAME.csv: solid left per output; empty: none |
+// | in_fluid_pass     | bool   | false   |      | Eq. 2 summed in the fluid's force pass |
 //
 // Only exposed particles detach: phi_s = sum over the solids and walls around of V_b W_sb
 // (V_b = Psi_b / rho0 from the Akinci volumes) is about 1 inside a solid; the outermost
@@ -44,6 +45,7 @@
 #include "solvo/phase.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
+#include "solvo/sph/excitation.hpp"
 #include "solvo/sph/settings.hpp"
 
 namespace solvo::dissolution {
@@ -82,6 +84,11 @@ class Dissolution final : public Plugin {
              "file name (no folder) of the remaining-solid log: NAME.csv in the output folder, "
              "one row per output time with each solid's particles and volume fraction left; "
              "empty: no log");
+    s.boolean("in_fluid_pass", false,
+              "sum Eq. 2 in the fluid solver's force pass where it can (wcsph), which visits "
+              "the same fluid-solid pairs from the fluid's side: no neighbour pass of the "
+              "dissolution's own, with the step's state before integration; false: a pass "
+              "over the solid after the step's integration");
   }
   explicit Dissolution(const Parameters& p)
       : activation_(p.real("activation_energy")),
@@ -90,6 +97,7 @@ class Dissolution final : public Plugin {
                   0, Real(p.real("exposure")), p.real("exposure_support") > 0},
         exposure_support_(p.real("exposure_support")),
         spin_(p.boolean("spin")),
+        in_fluid_pass_(p.boolean("in_fluid_pass")),
         log_name_(p.string("log").empty() ? "" : plain_file_name(p, "log") + ".csv") {
     if ((activation_ > 0) == (specific_ > 0))
       throw Error(
@@ -145,6 +153,13 @@ class Dissolution final : public Plugin {
       exposure_stale_.upload(sim.backend(), std::vector<Index>{1});
     }
     ps.upload("dissolved_at", when);
+    if (in_fluid_pass_ && sim.shared<sph::ExcitationRequest>()) {
+      ps.add_field<Real>("excitation_sum", "J/kg", false,
+                         "Eq. 2's sum over the fluid of this step, from the fluid's force pass");
+      sim.share(sph::ExcitationRequest{"excitation_sum", settings_.epsilon,
+                                       settings_.unit_direction, &motion_});
+      fluid_sums_ = true;
+    }
     sim.schedule(Stage::phenomena, "dissolution", [this](Simulation& s) { step(s); });
     std::vector<std::string> names;
     for (const auto& s : solids->solids) names.push_back(s.name);
@@ -168,19 +183,27 @@ class Dissolution final : public Plugin {
   void step(Simulation& sim) {
     ParticleSet& ps = sim.particles();
     const Views v = views_of(ps);
-    // Spinning bodies publish omega and centre; fixed ones have none.
-    BodyMotion motion{nullptr, nullptr, 0};
-    if (spin_) {
-      if (const auto* m = sim.shared<geometry::BodyMotionSet>(); m && !m->omega.empty()) {
-        omega_.upload(sim.backend(), m->omega);  // no allocation once large enough
-        centre_.upload(sim.backend(), m->centre);
-        motion = {omega_.data(), centre_.data(), int(m->omega.size())};
-      }
-    }
-    excite(sim.backend(), sim.grid(), v, settings_, motion, fluid_cells_, stale());
+    update_motion(sim);
+    if (fluid_sums_)
+      excite_from_sums(sim.backend(), sim.grid(), v, settings_,
+                       ps.field<Real>("excitation_sum").data, stale());
+    else
+      excite(sim.backend(), sim.grid(), v, settings_, motion_, fluid_cells_, stale());
     const auto* changed = sim.shared<geometry::SolidsChanged>();
     SOLVO_RUN_KERNEL(sim.backend(), dissolution_detach, v, settings_, sim.time(),
                      changed ? changed->flag : nullptr, stale());
+  }
+  /// The bodies' spin after this step's integration: for this step's own pass, or for the
+  /// next step's force pass, which sees the state this step's integration left. Spinning
+  /// bodies publish omega and centre; fixed ones have none.
+  void update_motion(Simulation& sim) {
+    motion_ = {nullptr, nullptr, 0};
+    if (!spin_) return;
+    if (const auto* m = sim.shared<geometry::BodyMotionSet>(); m && !m->omega.empty()) {
+      omega_.upload(sim.backend(), m->omega);  // no allocation once large enough
+      centre_.upload(sim.backend(), m->centre);
+      motion_ = {omega_.data(), centre_.data(), int(m->omega.size())};
+    }
   }
   /// Set when particles detach, so that the exposure volumes are recomputed (solid support).
   Index* stale() { return settings_.solid_support ? exposure_stale_.data() : nullptr; }
@@ -189,6 +212,9 @@ class Dissolution final : public Plugin {
   Settings settings_;
   double exposure_support_;
   bool spin_;
+  bool in_fluid_pass_;
+  bool fluid_sums_ = false;  ///< the fluid's force pass sums Eq. 2 (sph::ExcitationRequest)
+  BodyMotion motion_{nullptr, nullptr, 0};
   std::string log_name_;
   DissolutionLog log_{"", {}};
   Buffer<Vec3> omega_, centre_;

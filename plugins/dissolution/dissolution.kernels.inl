@@ -21,31 +21,29 @@ void dissolution_fluid_cells(Backend& b, GridView grid, dissolution::Views v,
 void dissolution_excite(Backend& b, GridView grid, const std::uint8_t* fluid_cells,
                         dissolution::Views v, dissolution::Settings s,
                         dissolution::BodyMotion motion) {
+  const sph::Excitation excitation{sph::Poly6(s.h), s.epsilon, s.unit_direction};
   parallel_for(
       b, v.n, SOLVO_LAMBDA(Index i) {
         if (v.phase[i] != phase::solid) return;
-        const sph::Poly6 W(s.h);
         const Vec3 xs = v.x[i], vs = v.v[i];
-        // v_w = omega x r, r from the body's centre to the particle (Eq. 2).
-        Real vw = 0;
-        const std::int32_t body = v.body[i];
-        if (body >= 0 && body < motion.bodies) {
-          const Vec3 w = cross(motion.omega[body], xs - motion.centre[body]);
-          vw = sqrt(dot(w, w));
-        }
+        const Real vw = motion.speed(v.body[i], xs);  // v_w = omega x r (Eq. 2)
         Real sum = 0;
         const dissolution::Views vv = v;
         // Only cells that hold fluid: a buried particle scans none.
         for_each_neighbour_in(grid, fluid_cells, vv.x, xs, [&](Index f, Vec3 r, Real r2) {
           if (vv.phase[f] != phase::fluid) return;
-          // Eq. 3: the relative velocity along x_s - x_f, only when approaching.
-          Real vl = dot(vv.v[f] - vs, r);
-          if (s.unit_direction) vl = r2 > Real(0) ? vl / sqrt(r2) : Real(0);
-          vl = vl > Real(0) ? vl : Real(0);
-          const Real speed = vl + vw + s.epsilon;
-          sum += vv.mass[f] / vv.density[f] * speed * speed * W.W(r2);
+          sum += excitation.term(r, r2, vv.v[f] - vs, vw, vv.mass[f] / vv.density[f]);
         });
         v.excitation[i] += Real(0.5) * v.volume_mass[i] * sum;
+      });
+}
+
+void dissolution_fold_sums(Backend& b, dissolution::Views v, Real* sums) {
+  parallel_for(
+      b, v.n, SOLVO_LAMBDA(Index i) {
+        if (v.phase[i] != phase::solid) return;
+        v.excitation[i] += Real(0.5) * v.volume_mass[i] * sums[i];
+        sums[i] = 0;
       });
 }
 

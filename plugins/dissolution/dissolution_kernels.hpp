@@ -2,6 +2,7 @@
 // Entry points of dissolution.kernels.inl (paper, section 3: Eq. 2 and 3).
 #include "solvo/kernel.hpp"
 #include "solvo/neighbour_grid.hpp"
+#include "solvo/sph/excitation.hpp"
 
 namespace solvo::dissolution {
 
@@ -34,13 +35,8 @@ struct Settings {
   bool solid_support = false;
 };
 
-/// Per-body rigid motion for v_w = omega x r (Eq. 2): body b spins with omega[b] about
-/// centre[b]; `bodies` entries (0: no rotation term).
-struct BodyMotion {
-  const Vec3* omega;
-  const Vec3* centre;
-  int bodies;
-};
+/// Per-body rigid motion for v_w = omega x r (Eq. 2).
+using BodyMotion = sph::BodySpin;
 
 }  // namespace solvo::dissolution
 
@@ -55,6 +51,9 @@ SOLVO_DECLARE_KERNEL(void, dissolution_excite,
                      (Backend & b, GridView grid, const std::uint8_t* fluid_cells,
                       dissolution::Views v, dissolution::Settings s,
                       dissolution::BodyMotion motion))
+/// With the fluid's force pass summing Eq. 2 (sph::ExcitationRequest): E_s += 1/2 m_vs
+/// sums[s] for every solid particle, and sums[s] = 0 for the next step.
+SOLVO_DECLARE_KERNEL(void, dissolution_fold_sums, (Backend & b, dissolution::Views v, Real* sums))
 /// With Settings::solid_support, the exposure volumes V_e = 1 / sum_k W(x_s - x_k, h_e) of
 /// every solid particle over the solid particles k within its h_e (itself included), where
 /// *stale is non-zero (nullptr: always); then clears *stale on the device. Nothing otherwise.

@@ -167,6 +167,7 @@ class Wcsph final : public Plugin {
                             params_.wall_pressure});
     sim.share(sph::SurfaceNormalRequest{});   // the force pass can sum Akinci 2013's normals
     sim.share(sph::SurfaceTensionRequest{});  // ... and add its forces
+    sim.share(sph::ExcitationRequest{});      // ... and sum Eq. 2 for the solid neighbours
     sim.request_neighbours(params_.h, cells_per_radius_);
 
     // The neighbour list of this step: recorded by the density pass, read by the force pass
@@ -193,6 +194,14 @@ class Wcsph final : public Plugin {
         f.previous_normal = s.particles().field<Vec3>(tension->previous_normal).data;
         p.surface_tension = tension->gamma;
         p.adhesion = tension->beta;
+      }
+      const auto* excitation = s.shared<sph::ExcitationRequest>();
+      if (excitation && !excitation->sums.empty()) {
+        f.excitation_sums = s.particles().field<Real>(excitation->sums).data;
+        f.body = s.particles().field<std::int32_t>("body").data;
+        p.excitation_epsilon = excitation->epsilon;
+        p.excitation_unit_direction = excitation->unit_direction;
+        if (excitation->spin) p.spin = *excitation->spin;
       }
       SOLVO_RUN_KERNEL(s.backend(), wcsph_forces, s.grid().view(), f, p);
     });

@@ -1,5 +1,7 @@
 // The weakly compressible SPH passes, written once for every backend.
+#include "solvo/atomic.hpp"
 #include "solvo/phase.hpp"
+#include "solvo/sph/excitation.hpp"
 #include "solvo/sph/kernels.hpp"
 #include "solvo/sph/surface_normal.hpp"
 #include "solvo/sph/surface_tension.hpp"
@@ -42,7 +44,9 @@ struct Density {
 /// With SurfaceNormals, the pass also sums Akinci 2013's surface normals (eq. 5) from the
 /// same gradients, so that surface tension needs no neighbour pass of its own for them. With
 /// SurfaceTension (and SurfaceNormals) it adds Akinci 2013's forces too, from the normals of
-/// the previous step: surface tension then needs no neighbour pass at all.
+/// the previous step: surface tension then needs no neighbour pass at all. With
+/// f.excitation_sums it adds Eq. 2's term of each solid neighbour to that neighbour's sum, so
+/// that dissolution needs no neighbour pass of its own either.
 template <class Gradient, bool SurfaceNormals, bool SurfaceTension, class Neighbours>
 struct Forces {
   Neighbours neighbours;
@@ -51,6 +55,7 @@ struct Forces {
   Gradient G;
   sph::ViscosityLaplacian L;
   sph::SurfaceTension S;
+  sph::Excitation E;
   SOLVO_HD void operator()(Index i) const {
     if (f.phase[i] != phase::fluid) return;
     const Vec3 xi = f.x[i], vi = f.v[i];
@@ -67,6 +72,8 @@ struct Forces {
     sph::SurfaceTensionSum tension;
     Vec3 ni{0, 0, 0};
     if constexpr (SurfaceTension) ni = fv.previous_normal[i];
+    const sph::Excitation excitation = E;
+    const Real mi_rhoi = fv.mass[i] / rhoi;
     neighbours(fv.x, i, xi, [&](Index j, Vec3 xij, Real r2) {
       if (j == i) return;
       const Real r = sqrt(r2);
@@ -101,6 +108,10 @@ struct Forces {
         a -= (psi * (pi_rho2 + wall.term(xij))) * grad;
         if constexpr (SurfaceTension)
           if (st.beta > Real(0) && r > Real(0)) tension.add_boundary(st, psi, xij, r);
+        // Eq. 2 for solid j from fluid i: x_s - x_f = -x_ij, v_f - v_s = v_ij.
+        if (fv.excitation_sums && fv.phase[j] == phase::solid)
+          atomic_add(fv.excitation_sums + j,
+                     excitation.term(-xij, r2, vij, pp.spin.speed(fv.body[j], fv.x[j]), mi_rhoi));
         // ... and friction (eq. 11) with the boundary particle's coefficient sigma.
         const Real sigma = fv.boundary_viscosity[j];
         if (sigma > Real(0) && vx < 0) {
@@ -139,14 +150,15 @@ void run_forces_with(Backend& b, GridView grid, wcsph::FluidViews f, wcsph::Flui
                      Gradient g) {
   const sph::ViscosityLaplacian lap(p.h);
   const sph::SurfaceTension st(p.h, p.rest_density, p.surface_tension, p.adhesion);
+  const sph::Excitation ex{sph::Poly6(p.h), p.excitation_epsilon, p.excitation_unit_direction};
   if (f.neighbours.count)
     parallel_for(b, f.n,
                  Forces<Gradient, SurfaceNormals, SurfaceTension, ListedNeighbours>{
-                     {grid, f.neighbours}, f, p, g, lap, st});
+                     {grid, f.neighbours}, f, p, g, lap, st, ex});
   else
-    parallel_for(
-        b, f.n,
-        Forces<Gradient, SurfaceNormals, SurfaceTension, GridNeighbours>{{grid}, f, p, g, lap, st});
+    parallel_for(b, f.n,
+                 Forces<Gradient, SurfaceNormals, SurfaceTension, GridNeighbours>{
+                     {grid}, f, p, g, lap, st, ex});
 }
 
 template <class Gradient>

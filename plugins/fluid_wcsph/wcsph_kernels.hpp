@@ -5,6 +5,7 @@
 #include "solvo/kernel.hpp"
 #include "solvo/neighbour_grid.hpp"
 #include "solvo/neighbour_list.hpp"
+#include "solvo/sph/excitation.hpp"
 #include "solvo/sph/settings.hpp"
 
 namespace solvo::wcsph {
@@ -26,6 +27,10 @@ struct FluidViews {
   /// Recorded by the density pass for fluid particles, read by the force pass; count null:
   /// no list, both scan the grid.
   NeighbourListView neighbours;
+  /// Eq. 2's sums of the dissolution plugin (sph::ExcitationRequest): the force pass adds
+  /// each fluid neighbour's term to a solid particle's entry; null: not wanted.
+  Real* excitation_sums;
+  const std::int32_t* body;  ///< rigid body of each particle (with excitation_sums)
   Index n;
 };
 
@@ -43,9 +48,12 @@ struct FluidParameters {
   Vec3 gravity;
   KernelKind kernel;
   ViscosityKind viscosity;
-  sph::WallPressureModel wall_pressure;  ///< p_b of boundary neighbours
-  Real surface_tension = 0;              ///< Akinci 2013 gamma, with FluidViews::previous_normal
-  Real adhesion = 0;                     ///< Akinci 2013 beta, with FluidViews::previous_normal
+  sph::WallPressureModel wall_pressure;     ///< p_b of boundary neighbours
+  Real surface_tension = 0;                 ///< Akinci 2013 gamma, with FluidViews::previous_normal
+  Real adhesion = 0;                        ///< Akinci 2013 beta, with FluidViews::previous_normal
+  Real excitation_epsilon = 0;              ///< Eq. 2's eps, with FluidViews::excitation_sums
+  bool excitation_unit_direction = true;    ///< Eq. 3 with the unit vector
+  sph::BodySpin spin{nullptr, nullptr, 0};  ///< v_w of Eq. 2 per body
 };
 
 struct StepCheck {
@@ -62,7 +70,8 @@ SOLVO_DECLARE_KERNEL(void, wcsph_density,
 /// Accelerations: gravity, symmetric pressure forces (Müller 2003 eq. 10, in the
 /// symmetric form of Monaghan 1992), viscosity, and Akinci 2012 boundary pressure (eq. 10)
 /// and friction (eq. 11); with f.surface_normal, Akinci 2013's surface normals (eq. 5) too;
-/// with f.previous_normal, Akinci 2013's surface tension and adhesion (eq. 1-8) as well.
+/// with f.previous_normal, Akinci 2013's surface tension and adhesion (eq. 1-8) as well; with
+/// f.excitation_sums, Eq. 2's terms of the solid neighbours (Jiang et al. 2018).
 SOLVO_DECLARE_KERNEL(void, wcsph_forces,
                      (Backend & b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p))
 /// Symplectic Euler: v += a dt, x += v dt, fluid particles only.

@@ -5,7 +5,8 @@
 
 namespace solvo::wcsph {
 
-/// No surface normals, surface tension or neighbour list: the caller sets those it wants.
+/// No surface normals, surface tension, neighbour list or excitation: the caller sets those it
+/// wants.
 inline FluidViews views_of(ParticleSet& ps) {
   return FluidViews{ps.field<Vec3>("position").data,
                     ps.field<Vec3>("velocity").data,
@@ -18,6 +19,8 @@ inline FluidViews views_of(ParticleSet& ps) {
                     nullptr,
                     nullptr,
                     NeighbourListView{},
+                    nullptr,
+                    nullptr,
                     ps.size()};
 }
 

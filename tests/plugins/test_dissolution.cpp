@@ -3,14 +3,18 @@
 // Eq. 3 as printed, and the phase change past E0 conserving mass.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <memory>
 
 #include "backend_fixture.hpp"
 #include "dissolution_kernels.hpp"
 #include "dissolution_step.hpp"
 #include "dissolution_views.hpp"
 #include "solvo/buffer.hpp"
+#include "solvo/neighbour_list.hpp"
 #include "solvo/particle_set.hpp"
 #include "solvo/phase.hpp"
+#include "wcsph_kernels.hpp"
+#include "wcsph_views.hpp"
 
 using namespace solvo;
 
@@ -58,6 +62,55 @@ double excite(Backend& b, Scene& s, bool unit,
   for (std::size_t i = 0; i < e.size(); ++i)
     if (phase[i] == phase::solid) return double(e[i]);
   return -1;
+}
+
+/// A block of 8^3 solid particles of body 0 (spacing 1/3 of the support h = 1, so that the
+/// inner ones are buried deeper than h) in a cloud of fluid (and a few wall particles) with
+/// random velocities, some of it inside the block's stencil cells.
+std::unique_ptr<ParticleSet> block_in_fluid_cloud(Backend& b) {
+  const double h = 1;
+  std::vector<Vec3> x, v;
+  std::vector<std::int32_t> phase;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j)
+      for (int k = 0; k < 8; ++k) {
+        x.push_back(Vec3{float(i), float(j), float(k)} * float(h / 3));
+        v.push_back(Vec3{0, 0, 0});
+        phase.push_back(phase::solid);
+      }
+  std::uint32_t seed = 12345;
+  auto u = [&] {
+    seed = seed * 1664525u + 1013904223u;
+    return float(seed >> 8) / float(1 << 24);
+  };
+  for (int n = 0; n < 3000; ++n) {
+    const Vec3 p{u() * 6 - 2.5f, u() * 6 - 2.5f, u() * 6 - 2.5f};
+    if (p.x > -0.1f && p.x < 2.45f && p.y > -0.1f && p.y < 2.45f && p.z > -0.1f && p.z < 2.45f)
+      continue;  // not inside the block
+    x.push_back(p);
+    v.push_back(Vec3{u() * 2 - 1, u() * 2 - 1, u() * 2 - 1});
+    phase.push_back(n % 50 == 0 ? phase::boundary : phase::fluid);
+  }
+  const std::size_t n = x.size();
+  auto set = std::make_unique<ParticleSet>(b);
+  ParticleSet& ps = *set;
+  ps.append(Index(n));
+  ps.upload("position", x);
+  ps.upload("velocity", v);
+  ps.upload("phase", phase);
+  ps.upload("body", std::vector<std::int32_t>(n, 0));
+  for (const char* f :
+       {"mass", "density", "volume_mass", "solid_mass", "activation_energy", "excitation",
+        "dissolved_at", "solid_fraction", "exposure_support", "exposure_volume"})
+    ps.add_field<Real>(f, "", false);
+  std::vector<Real> mass(n), density(n, 1000);
+  for (std::size_t i = 0; i < n; ++i) mass[i] = phase[i] == phase::solid ? 0.05f : 1 + u();
+  ps.upload("mass", mass);
+  ps.upload("density", density);
+  ps.upload("volume_mass", std::vector<Real>(n, 2));
+  ps.upload("activation_energy", std::vector<Real>(n, 1e30f));
+  ps.upload("excitation", std::vector<Real>(n, 0));
+  return set;
 }
 
 }  // namespace
@@ -166,46 +219,9 @@ TEST_CASE("Eq. 2 over the cells that hold fluid equals the sum over every partic
   // its phi_s against brute force over all particles in double.
   Backend& b = test::backend();
   const double h = 1;
-  std::vector<Vec3> x, v;
-  std::vector<std::int32_t> phase;
-  for (int i = 0; i < 8; ++i)
-    for (int j = 0; j < 8; ++j)
-      for (int k = 0; k < 8; ++k) {
-        x.push_back(Vec3{float(i), float(j), float(k)} * float(h / 3));
-        v.push_back(Vec3{0, 0, 0});
-        phase.push_back(phase::solid);
-      }
-  std::uint32_t seed = 12345;
-  auto u = [&] {
-    seed = seed * 1664525u + 1013904223u;
-    return float(seed >> 8) / float(1 << 24);
-  };
-  for (int n = 0; n < 3000; ++n) {
-    const Vec3 p{u() * 6 - 2.5f, u() * 6 - 2.5f, u() * 6 - 2.5f};
-    if (p.x > -0.1f && p.x < 2.45f && p.y > -0.1f && p.y < 2.45f && p.z > -0.1f && p.z < 2.45f)
-      continue;  // not inside the block
-    x.push_back(p);
-    v.push_back(Vec3{u() * 2 - 1, u() * 2 - 1, u() * 2 - 1});
-    phase.push_back(n % 50 == 0 ? phase::boundary : phase::fluid);
-  }
-  const std::size_t n = x.size();
-  ParticleSet ps(b);
-  ps.append(Index(n));
-  ps.upload("position", x);
-  ps.upload("velocity", v);
-  ps.upload("phase", phase);
-  ps.upload("body", std::vector<std::int32_t>(n, 0));
-  for (const char* f :
-       {"mass", "density", "volume_mass", "solid_mass", "activation_energy", "excitation",
-        "dissolved_at", "solid_fraction", "exposure_support", "exposure_volume"})
-    ps.add_field<Real>(f, "", false);
-  std::vector<Real> mass(n), density(n, 1000);
-  for (std::size_t i = 0; i < n; ++i) mass[i] = phase[i] == phase::solid ? 0.05f : 1 + u();
-  ps.upload("mass", mass);
-  ps.upload("density", density);
-  ps.upload("volume_mass", std::vector<Real>(n, 2));
-  ps.upload("activation_energy", std::vector<Real>(n, 1e30f));
-  ps.upload("excitation", std::vector<Real>(n, 0));
+  const auto set = block_in_fluid_cloud(b);
+  ParticleSet& ps = *set;
+  const std::size_t n = std::size_t(ps.size());
   NeighbourGrid grid(b, {-3, -3, -3}, {4, 4, 4}, Real(h), 2);
   grid.build(ps);
   const dissolution::Settings settings{Real(h), Real(1e-5), true, 1000, Real(0.75)};
@@ -336,6 +352,72 @@ std::pair<double, double> face_and_second_layer(Backend& b, double d, bool solid
 }
 
 }  // namespace
+
+TEST_CASE("Eq. 2 summed in the fluid's force pass equals the dissolution's own pass") {
+  // The block in its fluid cloud, spinning about z through (1, 1, 1) at 3 rad/s (v_w): E_s
+  // from the dissolution's own pass against E_s from wcsph's force pass, which adds each
+  // fluid particle's term to its solid neighbours' sums (sph::ExcitationRequest), folded in
+  // by excite_from_sums; with the grid and with the fluid's neighbour list. Only where the
+  // sums happen differs.
+  Backend& b = test::backend();
+  const auto set = block_in_fluid_cloud(b);
+  ParticleSet& ps = *set;
+  const std::size_t n = std::size_t(ps.size());
+  for (const char* f : {"pressure", "boundary_viscosity", "excitation_sum"})
+    ps.add_field<Real>(f, "", false);
+  ps.add_field<Vec3>("acceleration", "", false);
+  NeighbourGrid grid(b, {-3, -3, -3}, {4, 4, 4}, 1, 2);
+  grid.build(ps);
+  const dissolution::Settings settings{1, Real(1e-5), true, 1000, Real(0.75)};
+  Buffer<Vec3> omega(b, std::vector<Vec3>{{0, 0, 3}}), centre(b, std::vector<Vec3>{{1, 1, 1}});
+  const dissolution::BodyMotion spin{omega.data(), centre.data(), 1};
+  Buffer<std::uint8_t> cells;
+  dissolution::excite(b, grid, dissolution::views_of(ps), settings, spin, cells);
+  const auto own = ps.download<Real>("excitation");
+  const auto phase = ps.download<std::int32_t>("phase");
+  const auto density = ps.download<Real>("density");
+  wcsph::FluidParameters p{};
+  p.h = 1;
+  p.rest_density = 1000;
+  p.stiffness = 1;
+  p.gamma = 7;
+  p.sound_speed = 10;
+  p.alpha = Real(0.02);
+  p.kernel = sph::Kernel::muller;
+  p.viscosity = wcsph::ViscosityKind::artificial;
+  p.excitation_epsilon = settings.epsilon;
+  p.excitation_unit_direction = true;
+  p.spin = spin;
+  for (const bool listed : {false, true}) {
+    ps.upload("excitation", std::vector<Real>(n, 0));
+    wcsph::FluidViews f = wcsph::views_of(ps);
+    f.excitation_sums = ps.field<Real>("excitation_sum").data;
+    f.body = ps.field<std::int32_t>("body").data;
+    NeighbourList list;
+    if (listed) {  // the density pass records the list; the own pass saw rho_f = 1000
+      f.neighbours = list.prepare(b, ps.size(), 96);
+      SOLVO_RUN_KERNEL(b, wcsph_density, grid.view(), f, p);
+      ps.upload("density", density);
+    }
+    SOLVO_RUN_KERNEL(b, wcsph_forces, grid.view(), f, p);
+    dissolution::excite_from_sums(b, grid, dissolution::views_of(ps), settings, f.excitation_sums);
+    const auto fused = ps.download<Real>("excitation");
+    const auto sums = ps.download<Real>("excitation_sum");
+    double largest = 0, error = 0, left = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      left = std::max(left, std::abs(double(sums[i])));
+      if (phase[i] != phase::solid) continue;
+      largest = std::max(largest, double(own[i]));
+      error = std::max(error, std::abs(double(fused[i]) - double(own[i])));
+    }
+    INFO((listed ? "with the list" : "with the grid")
+         << ": largest E_s " << largest << ", largest difference " << error);
+    REQUIRE(largest > 0.1);  // the spin and the cloud excite the block
+    // Single precision, the same terms summed in another order: 1e-5 of the largest E_s.
+    CHECK(error < 1e-5 * largest);
+    CHECK(left == 0);  // the sums are cleared for the next step
+  }
+}
 
 TEST_CASE("at the solid's own scale the exposure rule sees the same layers at any spacing") {
   // With the fluid's h the second layer of a finer solid lies deeper inside the kernel's

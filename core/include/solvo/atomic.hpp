@@ -50,6 +50,20 @@ SOLVO_HD SOLVO_INLINE Index atomic_add(Index* address, Index value) {
 #endif
 }
 
+/// *address += value for a Real (float, or double with SOLVO_DOUBLE); the order in which
+/// concurrent additions round is not fixed.
+SOLVO_HD SOLVO_INLINE void atomic_add(Real* address, Real value) {
+#if defined(__CUDA_ARCH__)
+  atomicAdd(address, value);
+#else
+  Real seen;
+  __atomic_load(address, &seen, __ATOMIC_RELAXED);
+  Real sum = seen + value;
+  while (!__atomic_compare_exchange(address, &seen, &sum, true, __ATOMIC_RELAXED, __ATOMIC_RELAXED))
+    sum = seen + value;
+#endif
+}
+
 /// *address = max(*address, value) for a 64-bit key.
 SOLVO_HD SOLVO_INLINE void atomic_max(unsigned long long* address, unsigned long long value) {
 #if defined(__CUDA_ARCH__)
