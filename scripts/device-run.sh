@@ -13,6 +13,10 @@
 # analyses them there; h5py comes as a wheel in .whl (README's device notes).
 # `device-run.sh pour` runs the full sphere pour at both resolutions with each solid volume
 # model (dissolution.csv of each into pour.tgz, for scripts/dissolution-curves.py here).
+# `device-run.sh ab` runs the sphere pour's variants of the carried build (bench/sphere_pour_ab.sh
+# with no base: the neighbour list, fused surface tension and Eq. 2 in the force pass on and
+# off, with profiles), the CUDA tests of the plugins they touch, two full pours of each sphere
+# with Eq. 2 in its own pass and in the force pass (ens.tgz), and nsys' kernel table.
 set -uo pipefail
 out=${OUT:-device-out}
 mode=${1:-tests}
@@ -54,6 +58,40 @@ if [ "$mode" = pour ]; then
     done
   done
   tar -C "$out" -czf "$out/pour.tgz" pour && rm -rf "$out/pour"
+  exit 0
+fi
+if [ "$mode" = ab ]; then
+  export SOLVO_CACHE_DIR="$PWD/device-cache"
+  b=.device/bin
+  bash bench/sphere_pour_ab.sh - $b/solvo cuda 2000 "$out/ab" 2>&1 | tail -40
+  for t in test_wcsph test_dissolution test_rigid_bodies; do
+    echo "== $t [cuda]" | tee -a "$out/tests.txt"
+    SOLVO_TEST_BACKEND=cuda timeout 100 $b/$t 2>&1 | tail -3 | tee -a "$out/tests.txt"
+  done
+  mkdir -p "$out/ens"
+  for rep in 1 2; do
+    for name in sphere_pour sphere_pour_fine; do
+      for v in false true; do
+        timeout 60 $b/solvo run data/scenes/$name.yaml --backend cuda --quiet --set 'writers=[]' \
+          --set phenomena.1.in_fluid_pass=$v --out "$out/ens/$name-$v-$rep" \
+          >"$out/ens/$name-$v-$rep.log" 2>&1
+        echo "$name in_fluid_pass=$v $rep rc $? $(grep -E 'steps to t' "$out/ens/$name-$v-$rep.log" |
+          sed 's/.*summary: //')"
+      done
+    done
+  done
+  tar -C "$out" -czf "$out/ens.tgz" ens && rm -rf "$out/ens"
+  nsys=$(command -v nsys || ls /usr/local/cuda/bin/nsys /opt/nvidia/nsight-systems/*/bin/nsys 2>/dev/null | head -1)
+  if [ -n "$nsys" ]; then
+    timeout 100 "$nsys" profile -o "$out/pour" --force-overwrite true $b/solvo run \
+      data/scenes/sphere_pour.yaml --backend cuda --quiet --out "$out/run" \
+      --set time.max_steps=2000 --set 'writers=[]' --set phenomena.1.in_fluid_pass=true \
+      >"$out/nsys.log" 2>&1
+    timeout 60 "$nsys" stats -r cuda_gpu_kern_sum,cuda_api_sum -f csv -o "$out/pour" \
+      "$out/pour.nsys-rep" >>"$out/nsys.log" 2>&1
+    rm -f "$out/pour.nsys-rep" "$out/pour.sqlite"
+    rm -rf "$out/run"
+  fi
   exit 0
 fi
 if [ "$mode" = profile ]; then
