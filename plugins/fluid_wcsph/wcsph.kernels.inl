@@ -73,7 +73,7 @@ struct Forces {
     Vec3 ni{0, 0, 0};
     if constexpr (SurfaceTension) ni = fv.previous_normal[i];
     const sph::Excitation excitation = E;
-    const Real mi_rhoi = fv.mass[i] / rhoi;
+    const Real mi_rhoi = fv.excitation_sums ? fv.mass[i] / rhoi : Real(0);  // Eq. 2's m_f / rho_f
     neighbours(fv.x, i, xi, [&](Index j, Vec3 xij, Real r2) {
       if (j == i) return;
       const Real r = sqrt(r2);
