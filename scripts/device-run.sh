@@ -25,6 +25,17 @@ nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv | tee "$out
 [ -f .device/pack.tar.xz ] && tar -C .device -xJf .device/pack.tar.xz
 export LD_LIBRARY_PATH="$PWD/.device/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 bin=.device/bin
+# Nsight Systems, when the machine has it: kernel_table NAME COMMAND... profiles COMMAND and
+# leaves its kernel and CUDA API tables in $out/NAME_*.csv (log: $out/nsys_NAME.log).
+nsys=$(command -v nsys || ls /usr/local/cuda/bin/nsys /opt/nvidia/nsight-systems/*/bin/nsys 2>/dev/null | head -1)
+kernel_table() {
+  local name=$1
+  shift
+  timeout 200 "$nsys" profile -o "$out/$name" --force-overwrite true "$@" >"$out/nsys_$name.log" 2>&1
+  timeout 100 "$nsys" stats -r cuda_gpu_kern_sum,cuda_api_sum -f csv -o "$out/$name" \
+    "$out/$name.nsys-rep" >>"$out/nsys_$name.log" 2>&1
+  rm -f "$out/$name.nsys-rep" "$out/$name.sqlite"
+}
 if [ "$mode" = scenes ]; then
   mkdir -p build/cpu/data/meshes && cp .device/meshes/bunny00.off build/cpu/data/meshes/
   export SOLVO_CACHE_DIR="$PWD/device-cache"
@@ -81,15 +92,10 @@ if [ "$mode" = ab ]; then
     done
   done
   tar -C "$out" -czf "$out/ens.tgz" ens && rm -rf "$out/ens"
-  nsys=$(command -v nsys || ls /usr/local/cuda/bin/nsys /opt/nvidia/nsight-systems/*/bin/nsys 2>/dev/null | head -1)
   if [ -n "$nsys" ]; then
-    timeout 100 "$nsys" profile -o "$out/pour" --force-overwrite true $b/solvo run \
-      data/scenes/sphere_pour.yaml --backend cuda --quiet --out "$out/run" \
-      --set time.max_steps=2000 --set 'writers=[]' --set phenomena.1.in_fluid_pass=true \
-      >"$out/nsys.log" 2>&1
-    timeout 60 "$nsys" stats -r cuda_gpu_kern_sum,cuda_api_sum -f csv -o "$out/pour" \
-      "$out/pour.nsys-rep" >>"$out/nsys.log" 2>&1
-    rm -f "$out/pour.nsys-rep" "$out/pour.sqlite"
+    kernel_table pour $b/solvo run data/scenes/sphere_pour.yaml --backend cuda --quiet \
+      --out "$out/run" --set time.max_steps=2000 --set 'writers=[]' \
+      --set phenomena.1.in_fluid_pass=true
     rm -rf "$out/run"
   fi
   exit 0
@@ -103,22 +109,13 @@ if [ "$mode" = profile ]; then
   for backend in cuda openmp; do
     "$bin/bench_components" --backend $backend --out "$out/bench_components_$backend.json" | tee -a "$out/bench.txt"
   done
-  nsys=$(command -v nsys || ls /usr/local/cuda/bin/nsys /opt/nvidia/nsight-systems/*/bin/nsys 2>/dev/null | head -1)
   if [ -n "$nsys" ]; then
     for scene in sphere_pour dam_break; do
-      "$nsys" profile -o "$out/$scene" --force-overwrite true $s run data/scenes/$scene.yaml \
-        --backend cuda --quiet --out "$out/run" --set time.max_steps=1000 --set 'writers=[]' \
-        >"$out/nsys_$scene.log" 2>&1
-      "$nsys" stats -r cuda_gpu_kern_sum,cuda_api_sum -f csv -o "$out/$scene" "$out/$scene.nsys-rep" \
-        >>"$out/nsys_$scene.log" 2>&1
-      rm -f "$out/$scene.nsys-rep" "$out/$scene.sqlite"
+      kernel_table $scene $s run data/scenes/$scene.yaml --backend cuda --quiet --out "$out/run" \
+        --set time.max_steps=1000 --set 'writers=[]'
     done
-    "$nsys" profile -o "$out/components" --force-overwrite true "$bin/bench_components" \
-      --backend cuda --algorithm union_find --out "$out/components_nsys.json" \
-      >"$out/nsys_components.log" 2>&1
-    "$nsys" stats -r cuda_gpu_kern_sum,cuda_api_sum -f csv -o "$out/components" \
-      "$out/components.nsys-rep" >>"$out/nsys_components.log" 2>&1
-    rm -f "$out/components.nsys-rep" "$out/components.sqlite"
+    kernel_table components "$bin/bench_components" --backend cuda --algorithm union_find \
+      --out "$out/components_nsys.json"
     rm -rf "$out/run"
   else
     echo "no nsys here" | tee -a "$out/bench.txt"
