@@ -93,8 +93,11 @@ class Dissolution final : public Plugin {
   explicit Dissolution(const Parameters& p)
       : activation_(p.real("activation_energy")),
         specific_(p.real("specific_activation_energy")),
-        settings_{0, Real(p.real("epsilon")),  p.string("direction") == "unit",
-                  0, Real(p.real("exposure")), p.real("exposure_support") > 0},
+        settings_{0,
+                  {Real(p.real("epsilon")), p.string("direction") == "unit"},
+                  0,
+                  Real(p.real("exposure")),
+                  p.real("exposure_support") > 0},
         exposure_support_(p.real("exposure_support")),
         spin_(p.boolean("spin")),
         in_fluid_pass_(p.boolean("in_fluid_pass")),
@@ -156,8 +159,7 @@ class Dissolution final : public Plugin {
     if (in_fluid_pass_ && sim.shared<sph::ExcitationRequest>()) {
       ps.add_field<Real>("excitation_sum", "J/kg", false,
                          "Eq. 2's sum over the fluid of this step, from the fluid's force pass");
-      sim.share(sph::ExcitationRequest{"excitation_sum", settings_.epsilon,
-                                       settings_.unit_direction, &motion_});
+      sim.share(sph::ExcitationRequest{"excitation_sum", settings_.excitation, &motion_});
       fluid_sums_ = true;
     }
     sim.schedule(Stage::phenomena, "dissolution", [this](Simulation& s) { step(s); });

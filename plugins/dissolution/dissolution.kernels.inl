@@ -21,7 +21,7 @@ void dissolution_fluid_cells(Backend& b, GridView grid, dissolution::Views v,
 void dissolution_excite(Backend& b, GridView grid, const std::uint8_t* fluid_cells,
                         dissolution::Views v, dissolution::Settings s,
                         dissolution::BodyMotion motion) {
-  const sph::Excitation excitation{sph::Poly6(s.h), s.epsilon, s.unit_direction};
+  const sph::Excitation excitation{sph::Poly6(s.h), s.excitation};
   parallel_for(
       b, v.n, SOLVO_LAMBDA(Index i) {
         if (v.phase[i] != phase::solid) return;

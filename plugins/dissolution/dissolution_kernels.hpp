@@ -25,9 +25,8 @@ struct Views {
 };
 
 struct Settings {
-  Real h;               ///< support of the poly6 kernel (the fluid's)
-  Real epsilon;         ///< thermal term of Eq. 2 (m/s)
-  bool unit_direction;  ///< Eq. 3 with the unit vector (x_s - x_f) / |x_s - x_f|
+  Real h;  ///< support of the poly6 kernel (the fluid's)
+  sph::ExcitationConstants excitation;
   Real rest_density;
   Real exposure;  ///< a particle may detach only where phi_s <= exposure (at the surface)
   /// phi_s over a kernel of the solid's own scale (exposure_support, volumes V_e) instead

@@ -199,8 +199,7 @@ class Wcsph final : public Plugin {
       if (excitation && !excitation->sums.empty()) {
         f.excitation_sums = s.particles().field<Real>(excitation->sums).data;
         f.body = s.particles().field<std::int32_t>("body").data;
-        p.excitation_epsilon = excitation->epsilon;
-        p.excitation_unit_direction = excitation->unit_direction;
+        p.excitation = excitation->constants;
         if (excitation->spin) p.spin = *excitation->spin;
       }
       SOLVO_RUN_KERNEL(s.backend(), wcsph_forces, s.grid().view(), f, p);

@@ -150,7 +150,7 @@ void run_forces_with(Backend& b, GridView grid, wcsph::FluidViews f, wcsph::Flui
                      Gradient g) {
   const sph::ViscosityLaplacian lap(p.h);
   const sph::SurfaceTension st(p.h, p.rest_density, p.surface_tension, p.adhesion);
-  const sph::Excitation ex{sph::Poly6(p.h), p.excitation_epsilon, p.excitation_unit_direction};
+  const sph::Excitation ex{sph::Poly6(p.h), p.excitation};
   if (f.neighbours.count)
     parallel_for(b, f.n,
                  Forces<Gradient, SurfaceNormals, SurfaceTension, ListedNeighbours>{

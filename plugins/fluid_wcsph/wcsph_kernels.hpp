@@ -51,8 +51,7 @@ struct FluidParameters {
   sph::WallPressureModel wall_pressure;     ///< p_b of boundary neighbours
   Real surface_tension = 0;                 ///< Akinci 2013 gamma, with FluidViews::previous_normal
   Real adhesion = 0;                        ///< Akinci 2013 beta, with FluidViews::previous_normal
-  Real excitation_epsilon = 0;              ///< Eq. 2's eps, with FluidViews::excitation_sums
-  bool excitation_unit_direction = true;    ///< Eq. 3 with the unit vector
+  sph::ExcitationConstants excitation;      ///< Eq. 2-3's, with FluidViews::excitation_sums
   sph::BodySpin spin{nullptr, nullptr, 0};  ///< v_w of Eq. 2 per body
 };
 

@@ -56,7 +56,8 @@ double excite(Backend& b, Scene& s, bool unit,
   grid.build(s.ps);
   Buffer<std::uint8_t> cells;
   dissolution::excite(b, grid, s.views(),
-                      dissolution::Settings{1, Real(1e-5), unit, 1000, Real(0.75)}, motion, cells);
+                      dissolution::Settings{1, {Real(1e-5), unit}, 1000, Real(0.75)}, motion,
+                      cells);
   const auto phase = s.ps.download<std::int32_t>("phase");
   const auto e = s.ps.download<Real>("excitation");
   for (std::size_t i = 0; i < e.size(); ++i)
@@ -148,7 +149,7 @@ TEST_CASE("past E0 a solid particle becomes fluid with its own mass") {
   s.ps.upload("activation_energy", std::vector<Real>{2e-3f, 0, 0, 0});
   NeighbourGrid grid(b, {-2, -2, -2}, {2, 2, 2}, 1);
   grid.build(s.ps);
-  const dissolution::Settings settings{1, Real(1e-5), true, 1000, Real(0.75)};
+  const dissolution::Settings settings{1, {Real(1e-5), true}, 1000, Real(0.75)};
   Buffer<std::uint8_t> cells;
   dissolution::excite(b, grid, s.views(), settings, dissolution::BodyMotion{nullptr, nullptr, 0},
                       cells);
@@ -193,7 +194,7 @@ TEST_CASE("a solid particle against a wall stays solid past E0 (no room for flui
   s.ps.upload("mass", std::vector<Real>{0.1f, 1, 1200, 1});
   NeighbourGrid grid(b, {-2, -2, -2}, {2, 2, 2}, 1);
   grid.build(s.ps);
-  const dissolution::Settings settings{1, Real(1e-5), true, 1000, Real(0.75)};
+  const dissolution::Settings settings{1, {Real(1e-5), true}, 1000, Real(0.75)};
   Buffer<std::uint8_t> cells;
   dissolution::excite(b, grid, s.views(), settings, dissolution::BodyMotion{nullptr, nullptr, 0},
                       cells);
@@ -224,7 +225,7 @@ TEST_CASE("Eq. 2 over the cells that hold fluid equals the sum over every partic
   const std::size_t n = std::size_t(ps.size());
   NeighbourGrid grid(b, {-3, -3, -3}, {4, 4, 4}, Real(h), 2);
   grid.build(ps);
-  const dissolution::Settings settings{Real(h), Real(1e-5), true, 1000, Real(0.75)};
+  const dissolution::Settings settings{Real(h), {Real(1e-5), true}, 1000, Real(0.75)};
   Buffer<std::uint8_t> cells;
   dissolution::excite(b, grid, dissolution::views_of(ps), settings,
                       dissolution::BodyMotion{nullptr, nullptr, 0}, cells);
@@ -334,7 +335,7 @@ std::pair<double, double> face_and_second_layer(Backend& b, double d, bool solid
   ps.upload("exposure_support", std::vector<Real>(x.size(), Real(2.6 * d)));
   NeighbourGrid grid(b, {-1, -1, -1}, {7, 7, 7}, Real(h));
   grid.build(ps);
-  dissolution::Settings s{Real(h), Real(1e-5), true, 1000, Real(0.98)};
+  dissolution::Settings s{Real(h), {Real(1e-5), true}, 1000, Real(0.98)};
   s.solid_support = solid_support;
   const dissolution::Views v = dissolution::views_of(ps);
   SOLVO_RUN_KERNEL(b, dissolution_exposure_volumes, grid.view(), v, s, nullptr);
@@ -368,7 +369,7 @@ TEST_CASE("Eq. 2 summed in the fluid's force pass equals the dissolution's own p
   ps.add_field<Vec3>("acceleration", "", false);
   NeighbourGrid grid(b, {-3, -3, -3}, {4, 4, 4}, 1, 2);
   grid.build(ps);
-  const dissolution::Settings settings{1, Real(1e-5), true, 1000, Real(0.75)};
+  const dissolution::Settings settings{1, {Real(1e-5), true}, 1000, Real(0.75)};
   Buffer<Vec3> omega(b, std::vector<Vec3>{{0, 0, 3}}), centre(b, std::vector<Vec3>{{1, 1, 1}});
   const dissolution::BodyMotion spin{omega.data(), centre.data(), 1};
   Buffer<std::uint8_t> cells;
@@ -385,8 +386,7 @@ TEST_CASE("Eq. 2 summed in the fluid's force pass equals the dissolution's own p
   p.alpha = Real(0.02);
   p.kernel = sph::Kernel::muller;
   p.viscosity = wcsph::ViscosityKind::artificial;
-  p.excitation_epsilon = settings.epsilon;
-  p.excitation_unit_direction = true;
+  p.excitation = settings.excitation;
   p.spin = spin;
   for (const bool listed : {false, true}) {
     ps.upload("excitation", std::vector<Real>(n, 0));

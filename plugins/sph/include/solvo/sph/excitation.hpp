@@ -26,17 +26,24 @@ struct BodySpin {
   }
 };
 
+/// Eq. 2-3's constants, the dissolution plugin's keys `epsilon` and `direction`: held once
+/// by each struct that carries them to a pass (dissolution::Settings, ExcitationRequest,
+/// wcsph::FluidParameters).
+struct ExcitationConstants {
+  Real epsilon = Real(1e-5);   ///< thermal term of Eq. 2 (m/s)
+  bool unit_direction = true;  ///< Eq. 3 with the unit vector (x_s - x_f) / |x_s - x_f|
+};
+
 struct Excitation {
-  Poly6 W;              ///< on the fluid's support h
-  Real epsilon;         ///< thermal term of Eq. 2 (m/s)
-  bool unit_direction;  ///< Eq. 3 with the unit vector (x_s - x_f) / |x_s - x_f|
+  Poly6 W;  ///< on the fluid's support h
+  ExcitationConstants c;
   /// The pair's term for r = x_s - x_f (|r|^2 = r2 < h^2), v_fs = v_f - v_s, the solid's spin
   /// speed v_w and the fluid's m_f / rho_f; Eq. 2's E_s grows by 1/2 m_vs times the sum.
   SOLVO_HD Real term(Vec3 r, Real r2, Vec3 v_fs, Real v_w, Real m_over_rho) const {
     Real v_l = dot(v_fs, r);  // only when approaching
-    if (unit_direction) v_l = r2 > Real(0) ? v_l / sqrt(r2) : Real(0);
+    if (c.unit_direction) v_l = r2 > Real(0) ? v_l / sqrt(r2) : Real(0);
     v_l = v_l > Real(0) ? v_l : Real(0);
-    const Real speed = v_l + v_w + epsilon;
+    const Real speed = v_l + v_w + c.epsilon;
     return m_over_rho * speed * speed * W.W(r2);
   }
 };
@@ -49,8 +56,7 @@ struct Excitation {
 /// integration; the plugin folds the sums into E_s afterwards and clears them.
 struct ExcitationRequest {
   std::string sums;
-  Real epsilon = 0;
-  bool unit_direction = true;
+  ExcitationConstants constants;
   const BodySpin* spin = nullptr;
 };
 
