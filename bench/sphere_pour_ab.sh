@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # sphere_pour_ab.sh BASE NEW [BACKEND] [STEPS] [OUT]: the sphere pour benchmark
 # (bench/sphere_pour.sh) with two solvo builds, interleaved so that both meet the same machine:
-# BASE, NEW, NEW with surface tension in akinci2013's own pass (in_fluid_pass=false), NEW
-# without the neighbour list (fluid.neighbour_list=0), NEW with neither, NEW with Eq. 2 in the
-# fluid's force pass too (dissolution in_fluid_pass=true), twice, then NEW and NEW with Eq. 2
-# in the force pass with --profile. One line per run in OUT/ab.txt and one JSON each (default
-# OUT: ./sphere_pour_ab).
+# BASE, NEW, NEW with Eq. 2 in the dissolution's own pass (excitation_pass=own; on CUDA the
+# default sums it in the fluid's force pass), NEW with surface tension in akinci2013's own pass
+# (in_fluid_pass=false), NEW without the neighbour list (fluid.neighbour_list=0), NEW with all
+# three, twice, then NEW and NEW with Eq. 2's own pass with --profile. One line per run in
+# OUT/ab.txt and one JSON each (default OUT: ./sphere_pour_ab).
 # BASE may be a wrapper script that sets LD_LIBRARY_PATH for its own libsolvo.so, or `-` for
-# none: NEW with neither then comes nearest to an older build (the normals that session 10
+# none: NEW with all three then comes nearest to an older build (the normals that session 10
 # moved into the fluid's force pass stay there).
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -22,10 +22,11 @@ run() {
 for r in 1 2; do
   [ "$base" != - ] && run "$base" base_$r
   run "$new" new_$r
+  run "$new" new_own_excitation_$r --set phenomena.1.excitation_pass=own
   run "$new" new_own_pass_$r --set phenomena.0.in_fluid_pass=false
   run "$new" new_nolist_$r --set fluid.neighbour_list=0
-  run "$new" new_neither_$r --set fluid.neighbour_list=0 --set phenomena.0.in_fluid_pass=false
-  run "$new" new_excitation_$r --set phenomena.1.in_fluid_pass=true
+  run "$new" new_all_three_$r --set fluid.neighbour_list=0 --set phenomena.0.in_fluid_pass=false \
+    --set phenomena.1.excitation_pass=own
 done
 run "$new" new_profile --profile
-run "$new" new_excitation_profile --profile --set phenomena.1.in_fluid_pass=true
+run "$new" new_own_excitation_profile --profile --set phenomena.1.excitation_pass=own

@@ -82,11 +82,11 @@ if [ "$mode" = ab ]; then
   mkdir -p "$out/ens"
   for rep in 1 2; do
     for name in sphere_pour sphere_pour_fine; do
-      for v in false true; do
+      for v in own fluid; do
         timeout 60 $b/solvo run data/scenes/$name.yaml --backend cuda --quiet --set 'writers=[]' \
-          --set phenomena.1.in_fluid_pass=$v --out "$out/ens/$name-$v-$rep" \
+          --set phenomena.1.excitation_pass=$v --out "$out/ens/$name-$v-$rep" \
           >"$out/ens/$name-$v-$rep.log" 2>&1
-        echo "$name in_fluid_pass=$v $rep rc $? $(grep -E 'steps to t' "$out/ens/$name-$v-$rep.log" |
+        echo "$name excitation_pass=$v $rep rc $? $(grep -E 'steps to t' "$out/ens/$name-$v-$rep.log" |
           sed 's/.*summary: //')"
       done
     done
@@ -94,8 +94,7 @@ if [ "$mode" = ab ]; then
   tar -C "$out" -czf "$out/ens.tgz" ens && rm -rf "$out/ens"
   if [ -n "$nsys" ]; then
     kernel_table pour $b/solvo run data/scenes/sphere_pour.yaml --backend cuda --quiet \
-      --out "$out/run" --set time.max_steps=2000 --set 'writers=[]' \
-      --set phenomena.1.in_fluid_pass=true
+      --out "$out/run" --set time.max_steps=2000 --set 'writers=[]'
     rm -rf "$out/run"
   fi
   exit 0

@@ -21,7 +21,8 @@
 // | exposure          | real   | 0.9     | 1    | detach only where phi_s <= this (surface) |
 // | exposure_support  | real   | 0       | 1    | phi_s's kernel in solid spacings; 0: fluid h |
 // | log               | string | dissolution | | NAME.csv: solid left per output; empty: none |
-// | in_fluid_pass     | bool   | false   |      | Eq. 2 summed in the fluid's force pass |
+// | excitation_pass   | choice | auto    |      | who sums Eq. 2: the fluid's force pass or our own
+// |
 //
 // Only exposed particles detach: phi_s = sum over the solids and walls around of V_b W_sb
 // (V_b = Psi_b / rho0 from the Akinci volumes) is about 1 inside a solid; the outermost
@@ -84,11 +85,13 @@ class Dissolution final : public Plugin {
              "file name (no folder) of the remaining-solid log: NAME.csv in the output folder, "
              "one row per output time with each solid's particles and volume fraction left; "
              "empty: no log");
-    s.boolean("in_fluid_pass", false,
-              "sum Eq. 2 in the fluid solver's force pass where it can (wcsph), which visits "
-              "the same fluid-solid pairs from the fluid's side: no neighbour pass of the "
-              "dissolution's own, with the step's state before integration; false: a pass "
-              "over the solid after the step's integration");
+    s.choice("excitation_pass", {"auto", "fluid", "own"}, "auto",
+             "who sums Eq. 2: fluid, the fluid solver's force pass where it can (wcsph), "
+             "which visits the same fluid-solid pairs from the fluid's side, on the state "
+             "before the step's integration, and adds them atomically (no neighbour pass of "
+             "the dissolution's own; the order of the additions varies from run to run); own, "
+             "a pass over the solid after the integration (the same bits every run on "
+             "OpenMP); auto, fluid on CUDA and own on OpenMP");
   }
   explicit Dissolution(const Parameters& p)
       : activation_(p.real("activation_energy")),
@@ -100,7 +103,7 @@ class Dissolution final : public Plugin {
                   p.real("exposure_support") > 0},
         exposure_support_(p.real("exposure_support")),
         spin_(p.boolean("spin")),
-        in_fluid_pass_(p.boolean("in_fluid_pass")),
+        excitation_pass_(p.string("excitation_pass")),
         log_name_(p.string("log").empty() ? "" : plain_file_name(p, "log") + ".csv") {
     if ((activation_ > 0) == (specific_ > 0))
       throw Error(
@@ -156,7 +159,9 @@ class Dissolution final : public Plugin {
       exposure_stale_.upload(sim.backend(), std::vector<Index>{1});
     }
     ps.upload("dissolved_at", when);
-    if (in_fluid_pass_ && sim.shared<sph::ExcitationRequest>()) {
+    const bool in_fluid = excitation_pass_ == "fluid" ||
+                          (excitation_pass_ == "auto" && sim.backend().kind() == BackendKind::cuda);
+    if (in_fluid && sim.shared<sph::ExcitationRequest>()) {
       ps.add_field<Real>("excitation_sum", "J/kg", false,
                          "Eq. 2's sum over the fluid of this step, from the fluid's force pass");
       sim.share(sph::ExcitationRequest{"excitation_sum", settings_.excitation, &motion_});
@@ -214,8 +219,8 @@ class Dissolution final : public Plugin {
   Settings settings_;
   double exposure_support_;
   bool spin_;
-  bool in_fluid_pass_;
-  bool fluid_sums_ = false;  ///< the fluid's force pass sums Eq. 2 (sph::ExcitationRequest)
+  std::string excitation_pass_;  ///< auto, fluid or own
+  bool fluid_sums_ = false;      ///< the fluid's force pass sums Eq. 2 (sph::ExcitationRequest)
   BodyMotion motion_{nullptr, nullptr, 0};
   std::string log_name_;
   DissolutionLog log_{"", {}};

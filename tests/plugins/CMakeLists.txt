@@ -3,7 +3,8 @@ solvo_add_backend_test(test_wcsph SOURCES test_wcsph.cpp LIBS solvo_plugins solv
 target_include_directories(test_wcsph PRIVATE ${CMAKE_SOURCE_DIR}/plugins/surface_tension_akinci
   ${CMAKE_SOURCE_DIR}/plugins/fluid_wcsph)
 solvo_add_test(test_sph_kernels SOURCES test_sph_kernels.cpp LIBS solvo_sph)
-solvo_add_backend_test(test_dissolution SOURCES test_dissolution.cpp LIBS solvo_plugins solvo_sph)
+solvo_add_backend_test(test_dissolution SOURCES test_dissolution.cpp
+  LIBS solvo_plugins solvo_sph solvo_geometry)
 target_include_directories(test_dissolution PRIVATE ${CMAKE_SOURCE_DIR}/plugins/dissolution
   ${CMAKE_SOURCE_DIR}/plugins/fluid_wcsph)
 if(TARGET rigid_bodies)

@@ -9,10 +9,14 @@
 #include "dissolution_kernels.hpp"
 #include "dissolution_step.hpp"
 #include "dissolution_views.hpp"
+#include "plugin_fixture.hpp"
 #include "solvo/buffer.hpp"
+#include "solvo/geometry/shape_catalog.hpp"
+#include "solvo/geometry/solids.hpp"
 #include "solvo/neighbour_list.hpp"
 #include "solvo/particle_set.hpp"
 #include "solvo/phase.hpp"
+#include "solvo/simulation.hpp"
 #include "wcsph_kernels.hpp"
 #include "wcsph_views.hpp"
 
@@ -438,4 +442,70 @@ TEST_CASE("at the solid's own scale the exposure rule sees the same layers at an
              fine_h = face_and_second_layer(b, 0.25, false);
   CHECK(fine_h.second > 0.85);
   CHECK(coarse_h.second - fine_h.second > 0.1);  // 1.054 and 0.927 with the fluid's h
+}
+
+namespace {
+/// A fixed cube of 6 cm (5 mm grid) under a block of water at 1 cm that starts to fall onto
+/// it, three steps with Eq. 2 summed by `pass` (no particle can reach E0): the solid's E_s
+/// (0 for the other particles).
+std::vector<Real> excitation_of_a_submerged_cube(const std::string& pass) {
+  TimeSettings t;
+  t.end_time = 1;
+  t.max_steps = 3;
+  Simulation sim(test::backend(), t);
+  sim.add_plugin("wcsph", test::create_plugin(PluginKind::fluid, "wcsph",
+                                              {{"spacing", "0.01"},
+                                               {"block_min", "[0.02, 0.02, 0.02]"},
+                                               {"block_max", "[0.18, 0.2, 0.18]"}}));
+  sim.add_plugin("akinci2012",
+                 test::create_plugin(PluginKind::boundary, "akinci2012",
+                                     {{"box_min", "[0, 0, 0]"}, {"box_max", "[0.2, 0.3, 0.2]"}}));
+  geometry::SolidSpec cube;
+  cube.name = "cube";
+  cube.location = "test";
+  cube.shape = geometry::make_transformed(geometry::make_box({0.06, 0.06, 0.06}),
+                                          {{0.1, 0.08, 0.1}, geometry::Mat3d::identity(), 1});
+  cube.sampler_name = "grid";
+  auto sampler = test::create_plugin(PluginKind::sampler, "grid", {});
+  cube.sampler.reset(dynamic_cast<geometry::Sampler*>(sampler.release()));
+  cube.spacing = 0.005;
+  cube.density = 1200;
+  cube.cache = false;
+  sim.add_plugin("solids", std::make_unique<geometry::Solids>(
+                               std::vector<geometry::SolidSpec>{std::move(cube)}));
+  sim.add_plugin("dissolution", test::create_plugin(PluginKind::phenomenon, "dissolution",
+                                                    {{"specific_activation_energy", "1e12"},
+                                                     {"excitation_pass", pass},
+                                                     {"log", ""}}));
+  sim.run();
+  auto e = sim.particles().download<Real>("excitation");
+  const auto phase = sim.particles().download<std::int32_t>("phase");
+  for (std::size_t i = 0; i < e.size(); ++i)
+    if (phase[i] != phase::solid) e[i] = 0;
+  return e;
+}
+}  // namespace
+
+TEST_CASE("excitation_pass: both passes excite a submerged solid, the own pass reproducibly") {
+  // Through the plugin in a run: with `fluid` the sums come from wcsph's force pass
+  // (sph::ExcitationRequest), with `own` from the dissolution's pass after the integration.
+  // The fluid falls from rest, so after three steps the force pass has seen its velocities
+  // after 0, 1 and 2 steps and the own pass after 1, 2 and 3: E_s grows as v^2, and the own
+  // pass finds about (1 + 4 + 9) / (0 + 1 + 4) = 2.8 times as much.
+  const auto own = excitation_of_a_submerged_cube("own");
+  const auto fluid = excitation_of_a_submerged_cube("fluid");
+  REQUIRE(own.size() == fluid.size());
+  double sum_own = 0, sum_fluid = 0;
+  for (std::size_t i = 0; i < own.size(); ++i) {
+    sum_own += double(own[i]);
+    sum_fluid += double(fluid[i]);
+  }
+  INFO("sum of E_s: own pass " << sum_own << " J, force pass " << sum_fluid << " J");
+  REQUIRE(sum_fluid > 0);
+  CHECK(sum_own / sum_fluid > 2.0);
+  CHECK(sum_own / sum_fluid < 3.5);
+  // On OpenMP the own pass gives the same bits every run (CUDA's grid orders a cell's
+  // particles by atomics, so its sums round differently from run to run).
+  if (test::backend().kind() == BackendKind::openmp)
+    CHECK(excitation_of_a_submerged_cube("own") == own);
 }
