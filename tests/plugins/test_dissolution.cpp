@@ -10,9 +10,8 @@
 #include "dissolution_step.hpp"
 #include "dissolution_views.hpp"
 #include "plugin_fixture.hpp"
+#include "solid_fixture.hpp"
 #include "solvo/buffer.hpp"
-#include "solvo/geometry/shape_catalog.hpp"
-#include "solvo/geometry/solids.hpp"
 #include "solvo/neighbour_list.hpp"
 #include "solvo/particle_set.hpp"
 #include "solvo/phase.hpp"
@@ -460,17 +459,8 @@ std::vector<Real> excitation_of_a_submerged_cube(const std::string& pass) {
   sim.add_plugin("akinci2012",
                  test::create_plugin(PluginKind::boundary, "akinci2012",
                                      {{"box_min", "[0, 0, 0]"}, {"box_max", "[0.2, 0.3, 0.2]"}}));
-  geometry::SolidSpec cube;
-  cube.name = "cube";
-  cube.location = "test";
-  cube.shape = geometry::make_transformed(geometry::make_box({0.06, 0.06, 0.06}),
-                                          {{0.1, 0.08, 0.1}, geometry::Mat3d::identity(), 1});
-  cube.sampler_name = "grid";
-  auto sampler = test::create_plugin(PluginKind::sampler, "grid", {});
-  cube.sampler.reset(dynamic_cast<geometry::Sampler*>(sampler.release()));
-  cube.spacing = 0.005;
+  geometry::SolidSpec cube = test::grid_solid("cube", test::cube_at({0.1, 0.08, 0.1}, 0.06), 0.005);
   cube.density = 1200;
-  cube.cache = false;
   sim.add_plugin("solids", std::make_unique<geometry::Solids>(
                                std::vector<geometry::SolidSpec>{std::move(cube)}));
   sim.add_plugin("dissolution", test::create_plugin(PluginKind::phenomenon, "dissolution",

@@ -8,8 +8,7 @@
 
 #include "backend_fixture.hpp"
 #include "plugin_fixture.hpp"
-#include "solvo/geometry/shape_catalog.hpp"
-#include "solvo/geometry/solids.hpp"
+#include "solid_fixture.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/simulation.hpp"
 
@@ -21,16 +20,8 @@ namespace {
 geometry::SolidSpec solid(const std::string& name, geometry::ShapePtr shape,
                           const std::string& motion, Vec3 velocity = {0, 0, 0},
                           Vec3 omega = {0, 0, 0}) {
-  geometry::SolidSpec spec;
-  spec.name = name;
-  spec.location = "test";
-  spec.shape = std::move(shape);
-  spec.sampler_name = "grid";
-  auto plugin = test::create_plugin(PluginKind::sampler, "grid", {});
-  spec.sampler.reset(dynamic_cast<geometry::Sampler*>(plugin.release()));
-  spec.spacing = 0.01;
+  geometry::SolidSpec spec = test::grid_solid(name, std::move(shape), 0.01);
   spec.density = 500;
-  spec.cache = false;
   spec.motion = motion;
   spec.velocity = velocity;
   spec.angular_velocity = omega;
@@ -52,9 +43,7 @@ std::unique_ptr<Simulation> bodies(Backend& b, std::vector<geometry::SolidSpec> 
 }
 
 geometry::ShapePtr cube_at(Vec3 centre, double edge = 0.1) {
-  return geometry::make_transformed(
-      geometry::make_box({edge, edge, edge}),
-      {{centre.x, centre.y, centre.z}, geometry::Mat3d::identity(), 1});
+  return test::cube_at(centre, edge);
 }
 
 /// A 10 cm cube centred at (0, 1, 0) (or `shape`) with the given motion.

@@ -9,8 +9,7 @@
 
 #include "backend_fixture.hpp"
 #include "plugin_fixture.hpp"
-#include "solvo/geometry/shape_catalog.hpp"
-#include "solvo/geometry/solids.hpp"
+#include "solid_fixture.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/simulation.hpp"
 
@@ -29,18 +28,9 @@ void cube_in_dam_break(Simulation& sim, std::map<std::string, std::string> bound
   boundary_keys["box_max"] = "[0.3, 0.2, 0.04]";
   sim.add_plugin("akinci2012",
                  test::create_plugin(PluginKind::boundary, "akinci2012", boundary_keys));
-  geometry::SolidSpec cube;
-  cube.name = "cube";
-  cube.location = "test";
-  cube.shape = geometry::make_transformed(geometry::make_box({0.03, 0.03, 0.03}),
-                                          {{0.17, 0.025, 0.02}, geometry::Mat3d::identity(), 1});
-  cube.sampler_name = "grid";
-  auto sampler = test::create_plugin(PluginKind::sampler, "grid", {});
-  cube.sampler.reset(dynamic_cast<geometry::Sampler*>(sampler.release()));
-  cube.spacing = 0.005;
-  cube.cache = false;
   sim.add_plugin("solids",
-                 std::make_unique<geometry::Solids>(std::vector<geometry::SolidSpec>{cube}));
+                 std::make_unique<geometry::Solids>(std::vector<geometry::SolidSpec>{
+                     test::grid_solid("cube", test::cube_at({0.17, 0.025, 0.02}, 0.03), 0.005)}));
   if (specific_activation_energy)
     sim.add_plugin(
         "dissolution",
