@@ -21,8 +21,7 @@
 // | exposure          | real   | 0.9     | 1    | detach only where phi_s <= this (surface) |
 // | exposure_support  | real   | 0       | 1    | phi_s's kernel in solid spacings; 0: fluid h |
 // | log               | string | dissolution | | NAME.csv: solid left per output; empty: none |
-// | excitation_pass   | choice | auto    |      | who sums Eq. 2: the fluid's force pass or our own
-// |
+// | excitation_pass   | choice | auto    |      | Eq. 2 by the fluid's force pass or our own |
 //
 // Only exposed particles detach: phi_s = sum over the solids and walls around of V_b W_sb
 // (V_b = Psi_b / rho0 from the Akinci volumes) is about 1 inside a solid; the outermost
