@@ -42,16 +42,13 @@ std::unique_ptr<Simulation> bodies(Backend& b, std::vector<geometry::SolidSpec> 
   return sim;
 }
 
-geometry::ShapePtr cube_at(Vec3 centre, double edge = 0.1) {
-  return test::cube_at(centre, edge);
-}
-
 /// A 10 cm cube centred at (0, 1, 0) (or `shape`) with the given motion.
 std::unique_ptr<Simulation> cube(Backend& b, const std::string& motion, Vec3 omega, double end,
                                  geometry::ShapePtr shape = nullptr,
                                  std::map<std::string, std::string> rigid = {}) {
-  return bodies(b, {solid("cube", shape ? shape : cube_at({0, 1, 0}), motion, {0, 0, 0}, omega)},
-                end, std::move(rigid));
+  return bodies(
+      b, {solid("cube", shape ? shape : test::cube_at({0, 1, 0}, 0.1), motion, {0, 0, 0}, omega)},
+      end, std::move(rigid));
 }
 
 Vec3 centre_of(const ParticleSet& ps) {
@@ -192,10 +189,11 @@ TEST_CASE("two bodies that collide head-on bounce apart, momentum conserved") {
   // Two 6 cm cubes 4 cm apart approach at 0.5 m/s each, without gravity or damping: an
   // elastic contact reverses the velocities, and the pair forces are equal and opposite.
   const double v0 = 0.5;
-  auto sim = bodies(test::backend(),
-                    {solid("left", cube_at({-0.05, 1, 0}, 0.06), "dynamic", {Real(v0), 0, 0}),
-                     solid("right", cube_at({0.05, 1, 0}, 0.06), "dynamic", {Real(-v0), 0, 0})},
-                    0.12, {{"gravity", "[0, 0, 0]"}, {"contact_damping", "0"}}, 1e-4);
+  auto sim =
+      bodies(test::backend(),
+             {solid("left", test::cube_at({-0.05, 1, 0}, 0.06), "dynamic", {Real(v0), 0, 0}),
+              solid("right", test::cube_at({0.05, 1, 0}, 0.06), "dynamic", {Real(-v0), 0, 0})},
+             0.12, {{"gravity", "[0, 0, 0]"}, {"contact_damping", "0"}}, 1e-4);
   sim->initialise();
   ParticleSet& ps = sim->particles();
   double closest = 1, worst_momentum = 0;
