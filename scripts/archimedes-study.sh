@@ -3,7 +3,8 @@
 # ratio 0.5) at fluid spacings d from 1 cm down to 2.7 mm, the cube sampled at d / 2 so that
 # its lattice tiles the 8 cm exactly (16 to 60 layers), for each solid volume model.
 # Prints one line per run: the submerged volume fraction averaged over the last 0.5 s of
-# 4 s (scripts/archimedes.py) against 0.515 (the body's volume mass over rho0 V).
+# 4 s (scripts/archimedes.py) against Archimedes' value, the body's mass (its volume masses)
+# over rho0 V, read from the same run.
 #   bash scripts/archimedes-study.sh SOLVO BACKEND OUT [SPACINGS...]
 # A run at 2.7 mm has a million particles: for the GPU (scripts/device-run.sh physics).
 set -uo pipefail
@@ -22,7 +23,7 @@ for volume in ${VOLUMES:-particle sampled}; do
     timeout 300 "$solvo" run "$root/data/scenes/archimedes_floating.yaml" --backend "$backend" \
       --quiet --out "$run" --set time.end=4 --set time.output_interval=0.1 \
       --set fluid.spacing="$d" --set solids.0.spacing="$s" --set boundary.solid_volume=$volume \
-      --set 'writers=[{plugin: hdf5, fields: "phase"}]' >"$out/log.txt" 2>&1
+      --set 'writers=[{plugin: hdf5, fields: "phase,volume_mass"}]' >"$out/log.txt" 2>&1
     rc=$?
     summary=$(grep -E "steps to t" "$out/log.txt" | sed 's/.*info: //')
     result=$($py "$root/scripts/archimedes.py" "$run" 0.08 "$d" | tail -2 | tr '\n' ' ')

@@ -1,9 +1,11 @@
 """The Archimedes check's convergence plot from scripts/archimedes-study.sh output.
 
-usage: /usr/bin/python3 scripts/plot-archimedes.py STUDY.txt OUT.png
+usage: /usr/bin/python3 scripts/plot-archimedes.py STUDY.txt OUT.png [ARCHIMEDES]
+ARCHIMEDES: the value to plot against, for a study written before scripts/archimedes.py
+printed it (session 6's: 0.500, the cube's volume masses over rho0 V).
 Plots the submerged volume fraction against the fluid spacing for each solid volume model,
-with a fit f0 - C d^p over all spacings (printed), and the body's Archimedes value 0.515
-(its volume masses over rho0 V).
+with a fit f0 - C d^p over all spacings (printed), and the body's Archimedes value (its
+volume masses over rho0 V, as scripts/archimedes.py prints it for each run).
 """
 import re
 import sys
@@ -14,11 +16,17 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-runs = {}
+runs, values = {}, set()
 for line in open(sys.argv[1]):
     m = re.match(r"solid_volume (\w+), d = ([0-9.e-]+) m .*last 0.5 s: ([0-9.]+)", line)
     if m:
         runs.setdefault(m.group(1), []).append((float(m.group(2)), float(m.group(3))))
+        v = re.search(r"over rho0 V\): ([0-9.]+)", line)
+        values.add(round(float(v.group(1)), 3) if v else None)
+if len(sys.argv) > 3:
+    values = {float(sys.argv[3])}
+if len(values) != 1 or None in values:
+    sys.exit(f"plot-archimedes.py: the runs' Archimedes values differ or are missing: {values}")
 
 
 def fit(d, f):
@@ -33,7 +41,7 @@ def fit(d, f):
     return best[1:]
 
 
-expected = 0.515
+expected = values.pop()
 fig, ax = plt.subplots(figsize=(6.4, 4.2))
 for volume, rows in sorted(runs.items()):
     rows.sort()
@@ -47,7 +55,7 @@ for volume, rows in sorted(runs.items()):
     dd = np.linspace(0, d.max(), 100)
     ax.plot(dd, f0 - C * dd ** p, "--", color=line.get_color(),
             label=f"fit {f0:.3f} - {C:.3f} d^{p:.2f}")
-ax.axhline(expected, color="k", lw=1, label="Archimedes: 0.515")
+ax.axhline(expected, color="k", lw=1, label=f"Archimedes: {expected:.3f}")
 ax.axhspan(expected * 0.97, expected * 1.03, color="k", alpha=0.08, label="goal: within 3 %")
 ax.set_xlabel("fluid spacing d (mm); the cube sampled at d / 2")
 ax.set_ylabel("submerged volume fraction")

@@ -61,10 +61,10 @@ add_test(NAME validation.spinning_bunny_spin_term COMMAND sh -c
 set_tests_properties(validation.spinning_bunny_spin_term PROPERTIES LABELS "validation"
   TIMEOUT 1800 ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
 # Archimedes (label validation, about 8 minutes; tests/apps/check_archimedes.py): the
-# floating cube, with the solid's particle volumes, floats within 12 % of 0.515 at 1 cm and
+# floating cube, with the solid's particle volumes, floats within 9 % of 0.500 at 1 cm and
 # rolls off its flat face (unstable at density ratio 0.5); the sinking cube reaches the floor.
 add_test(NAME validation.archimedes COMMAND sh -c
-  "set -e; \"$1\" run \"$2/archimedes_floating.yaml\" --quiet --out \"$3/floating\" --set time.end=3 --set boundary.solid_volume=particle --set 'writers=[{plugin: hdf5, fields: \"phase\"}]'; \"$1\" run \"$2/archimedes_sinking.yaml\" --quiet --out \"$3/sinking\" --set 'writers=[{plugin: hdf5, fields: \"phase\"}]'; /usr/bin/python3 \"$4\" \"$3/floating\" \"$3/sinking\""
+  "set -e; \"$1\" run \"$2/archimedes_floating.yaml\" --quiet --out \"$3/floating\" --set time.end=3 --set boundary.solid_volume=particle --set 'writers=[{plugin: hdf5, fields: \"phase,volume_mass\"}]'; \"$1\" run \"$2/archimedes_sinking.yaml\" --quiet --out \"$3/sinking\" --set 'writers=[{plugin: hdf5, fields: \"phase\"}]'; /usr/bin/python3 \"$4\" \"$3/floating\" \"$3/sinking\""
   sh $<TARGET_FILE:solvo> ${scenes} ${CMAKE_CURRENT_BINARY_DIR}/archimedes
   ${CMAKE_CURRENT_SOURCE_DIR}/check_archimedes.py)
 set_tests_properties(validation.archimedes PROPERTIES LABELS "validation" TIMEOUT 1800

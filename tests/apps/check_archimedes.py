@@ -3,9 +3,10 @@
 usage: /usr/bin/python3 check_archimedes.py FLOATING_RUN SINKING_RUN
 Floating cube (density ratio 0.5, 1 cm fluid, solid_volume: particle):
 - it floats: the submerged volume fraction over the last 0.5 s (scripts/archimedes.py) lies
-  within 12 % of Archimedes' 0.515. At this spacing the check converges from below at first
-  order (docs/validation.md: -9.5 % at 1 cm, -4.3 % at 2.7 mm on a GPU); 12 % guards that
-  figure, it is not the issue's 3 % goal;
+  within 9 % of Archimedes' value, the body's mass (its volume masses, written by the run)
+  over rho0 V, 0.500. The fraction converges from below at first order (docs/validation.md:
+  -6.8 % at this spacing, within the issue's 3 % from 4 mm on, on a GPU); 9 % guards the
+  1 cm figure, it is not the issue's goal, which needs the finer runs;
 - it leaves the flat attitude, which is unstable for density ratios between 0.21 and 0.79
   (metacentric height below zero): its particles span more than 9 cm vertically (8 cm flat).
 Sinking cube (ratio 1.5): it goes down to the floor: its lowest particle ends within two
@@ -26,10 +27,13 @@ out = subprocess.run([sys.executable, script, floating, "0.08", "0.01"], check=T
                      capture_output=True, text=True).stdout
 print(out, end="")
 fraction = float(re.search(r"last 0.5 s: ([0-9.]+)", out).group(1))
+expected = float(re.search(r"over rho0 V\): ([0-9.]+)", out).group(1))
 height = float(re.findall(r"body height ([0-9.]+)", out)[-1])
 failures = []
-if abs(fraction / 0.515 - 1) > 0.12:
-    failures.append(f"floating: submerged fraction {fraction:.3f}, more than 12 % from 0.515")
+if abs(expected - 0.5) > 0.005:
+    failures.append(f"floating: the body's mass is {expected:.4f} rho0 V, not the scene's 0.5")
+if abs(fraction / expected - 1) > 0.09:
+    failures.append(f"floating: submerged fraction {fraction:.3f}, more than 9 % from {expected:.3f}")
 if height <= 0.09:
     failures.append(f"floating: body height {height:.4f} m, still flat (unstable at ratio 0.5)")
 with h5py.File(f"{sinking}/particles.h5", "r") as f:
