@@ -15,6 +15,9 @@ boundary:
   plugin: akinci2012
   box_min: [0, 0, 0]
   box_max: [0.3, 0.3, 0.3]
+  # The solid's own volumes V / N for its particles' Psi: eq. 4's, the default, come out too
+  # large on its outer layer and lift the body (docs/validation.md, "Archimedes").
+  solid_volume: particle
 solids:
   - name: cube
     shape: {type: box, size: [0.08, 0.08, 0.08], translate: [0.15, 0.2, 0.15]}

@@ -1,6 +1,5 @@
-# Archimedes check (sinking): the cube of archimedes_floating.yaml at 1500 kg/m^3 (no
-# dissolution) dropped onto water settles floating half submerged; with density 1500
-# (archimedes_sinking.yaml) it sinks to the floor.
+# Archimedes check (sinking): the cube of archimedes_floating.yaml at 1500 kg/m^3 (density
+# ratio 1.5, no dissolution) dropped onto water sinks to the floor.
 time:
   end: 2.0
   dt_max: 1.0e-3
@@ -15,6 +14,9 @@ boundary:
   plugin: akinci2012
   box_min: [0, 0, 0]
   box_max: [0.3, 0.3, 0.3]
+  # The solid's own volumes V / N for its particles' Psi: eq. 4's, the default, come out too
+  # large on its outer layer and lift the body (docs/validation.md, "Archimedes").
+  solid_volume: particle
 solids:
   - name: cube
     shape: {type: box, size: [0.08, 0.08, 0.08], translate: [0.15, 0.2, 0.15]}
