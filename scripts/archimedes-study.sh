@@ -5,7 +5,7 @@
 # Prints one line per run: the submerged volume fraction averaged over the last 0.5 s of
 # 4 s (scripts/archimedes.py) against Archimedes' value, the body's mass (its volume masses)
 # over rho0 V, read from the same run.
-#   bash scripts/archimedes-study.sh SOLVO BACKEND OUT [SPACINGS...]
+#   [VOLUMES="particle sampled"] [RUN_TIMEOUT=300] bash scripts/archimedes-study.sh SOLVO BACKEND OUT [SPACINGS...]
 # A run at 2.7 mm has a million particles: for the GPU (scripts/device-run.sh physics).
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -20,7 +20,7 @@ for volume in ${VOLUMES:-particle sampled}; do
   for d in "${spacings[@]}"; do
     s=$($py -c "print($d / 2)")
     run="$out/run"
-    timeout 300 "$solvo" run "$root/data/scenes/archimedes_floating.yaml" --backend "$backend" \
+    timeout "${RUN_TIMEOUT:-300}" "$solvo" run "$root/data/scenes/archimedes_floating.yaml" --backend "$backend" \
       --quiet --out "$run" --set time.end=4 --set time.output_interval=0.1 \
       --set fluid.spacing="$d" --set solids.0.spacing="$s" --set boundary.solid_volume=$volume \
       --set 'writers=[{plugin: hdf5, fields: "phase,volume_mass"}]' >"$out/log.txt" 2>&1

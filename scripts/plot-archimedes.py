@@ -47,14 +47,15 @@ for volume, rows in sorted(runs.items()):
     rows.sort()
     d = np.array([r[0] for r in rows]) * 1000
     f = np.array([r[1] for r in rows])
-    p, f0, C = fit(d, f)
     print(f"{volume}: " + ", ".join(f"{a:.2f} mm {b:.3f} ({100 * (b / expected - 1):+.1f} %)"
-                                    for a, b in zip(d, f))
-          + f"; fit {f0:.3f} - {C:.4f} d^{p:.2f} (d in mm)")
+                                    for a, b in zip(d, f)))
     line, = ax.plot(d, f, "o", label=f"solid_volume: {volume}")
-    dd = np.linspace(0, d.max(), 100)
-    ax.plot(dd, f0 - C * dd ** p, "--", color=line.get_color(),
-            label=f"fit {f0:.3f} - {C:.3f} d^{p:.2f}")
+    if len(d) >= 3:  # three parameters
+        p, f0, C = fit(d, f)
+        print(f"  fit {f0:.3f} - {C:.4f} d^{p:.2f} (d in mm)")
+        dd = np.linspace(0, d.max(), 100)
+        ax.plot(dd, f0 - C * dd ** p, "--", color=line.get_color(),
+                label=f"fit {f0:.3f} - {C:.3f} d^{p:.2f}")
 ax.axhline(expected, color="k", lw=1, label=f"Archimedes: {expected:.3f}")
 ax.axhspan(expected * 0.97, expected * 1.03, color="k", alpha=0.08, label="goal: within 3 %")
 ax.set_xlabel("fluid spacing d (mm); the cube sampled at d / 2")
