@@ -60,7 +60,7 @@ add_test(NAME validation.spinning_bunny_spin_term COMMAND sh -c
   ${CMAKE_SOURCE_DIR}/scripts/dissolution-curves.py)
 set_tests_properties(validation.spinning_bunny_spin_term PROPERTIES LABELS "validation"
   TIMEOUT 1800 ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
-# Archimedes (label validation, about 8 minutes; tests/apps/check_archimedes.py): the
+# Archimedes (label validation, about 12 minutes; tests/apps/check_archimedes.py): the
 # floating cube, with the solid's particle volumes, floats within 9 % of 0.500 at 1 cm and
 # rolls off its flat face (unstable at density ratio 0.5); the sinking cube reaches the floor.
 add_test(NAME validation.archimedes COMMAND sh -c
