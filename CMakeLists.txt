@@ -33,6 +33,7 @@ include(SolvoCompilerSettings)
 include(SolvoDependencies)
 include(SolvoKernels)
 include(SolvoPlugin)
+include(SolvoBackend)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 solvo_header_only_dependency(nlohmann_json::nlohmann_json SOLVO_JSON_INCLUDE_DIR nlohmann/json.hpp
@@ -49,10 +50,21 @@ if(SOLVO_WITH_CUDA)
   find_package(CUDAToolkit REQUIRED)
 endif()
 
-add_subdirectory(core)
+# Layers, each depending only on those before it: backends (their exec headers come first
+# because core's own kernels are compiled against them) and core -> sph -> geometry ->
+# plugins -> apps. tests/layering checks the include graph against this order.
 add_subdirectory(backends)
+add_subdirectory(core)
+solvo_generate_builtin_backends()
 add_subdirectory(plugins)
 solvo_generate_builtin_plugins()
+
+# solvo::solvo, what an application or an out-of-tree plugin links: the core, the backends
+# (registered as the program starts), the SPH building blocks and the geometry.
+add_library(solvo_sdk INTERFACE)
+set_target_properties(solvo_sdk PROPERTIES EXPORT_NAME solvo)
+target_link_libraries(solvo_sdk INTERFACE solvo_core solvo_backends solvo_sph solvo_geometry)
+add_library(solvo::solvo ALIAS solvo_sdk)
 if(SOLVO_WITH_MESHES)
   add_subdirectory(data)
 endif()
@@ -72,11 +84,16 @@ endif()
 # package in the prefix, so that find_package(solvo) + solvo_add_plugin() build a plugin
 # out of tree (see examples/plugin_template and docs/plugins.md).
 include(CMakePackageConfigHelpers)
-install(TARGETS solvo_core solvo_geometry EXPORT solvoTargets
+set(sdk_targets solvo_core solvo_sph solvo_geometry solvo_backends solvo_backend_openmp
+  solvo_exec_openmp solvo_sdk)
+if(SOLVO_WITH_CUDA)
+  list(APPEND sdk_targets solvo_backend_cuda solvo_exec_cuda)
+endif()
+install(TARGETS ${sdk_targets} EXPORT solvoTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY core/include/ core/geometry/include/ backends/openmp/include/
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY core/include/ core/sph/include/ core/geometry/include/
+  backends/openmp/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(SOLVO_WITH_CUDA)
   install(DIRECTORY backends/cuda/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endif()
@@ -88,6 +105,6 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/solvoConfigVersion.
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/solvoConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/solvoConfigVersion.cmake
-  cmake/SolvoPlugin.cmake cmake/SolvoKernels.cmake cmake/SolvoCompilerSettings.cmake
+  cmake/SolvoPlugin.cmake cmake/SolvoKernels.cmake cmake/SolvoBackend.cmake cmake/SolvoCompilerSettings.cmake
   cmake/kernel_tu.in
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/solvo)

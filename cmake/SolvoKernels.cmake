@@ -8,6 +8,16 @@
 # SOLVO_RUN_KERNEL, which picks the backend at run time.
 set(_solvo_kernels_template_dir ${CMAKE_CURRENT_LIST_DIR})
 
+# The backend's exec header target: solvo_exec_<backend> in the tree, solvo::exec_<backend>
+# for a plugin built against an installed solvo.
+function(_solvo_link_exec target backend)
+  if(TARGET solvo_exec_${backend})
+    target_link_libraries(${target} PRIVATE solvo_exec_${backend})
+  else()
+    target_link_libraries(${target} PRIVATE solvo::exec_${backend})
+  endif()
+endfunction()
+
 function(solvo_add_kernels target)
   foreach(kernel_file IN LISTS ARGN)
     get_filename_component(abs ${kernel_file} ABSOLUTE)
@@ -18,6 +28,7 @@ function(solvo_add_kernels target)
     set(SOLVO_KERNEL_EXEC_HEADER "solvo/backends/openmp/exec.hpp")
     configure_file(${_solvo_kernels_template_dir}/kernel_tu.in ${out_dir}/${stem}.openmp.cpp @ONLY)
     target_sources(${target} PRIVATE ${out_dir}/${stem}.openmp.cpp)
+    _solvo_link_exec(${target} openmp)
     if(SOLVO_WITH_CUDA)
       get_property(languages GLOBAL PROPERTY ENABLED_LANGUAGES)
       if(NOT CUDA IN_LIST languages)
@@ -28,6 +39,7 @@ function(solvo_add_kernels target)
       set(SOLVO_KERNEL_EXEC_HEADER "solvo/backends/cuda/exec.cuh")
       configure_file(${_solvo_kernels_template_dir}/kernel_tu.in ${out_dir}/${stem}.cuda.cu @ONLY)
       target_sources(${target} PRIVATE ${out_dir}/${stem}.cuda.cu)
+      _solvo_link_exec(${target} cuda)
     endif()
   endforeach()
 endfunction()

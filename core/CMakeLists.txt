@@ -1,5 +1,6 @@
-# solvo_core: the particle set, registries, parameters, the simulation loop and the
-# neighbour grid, with the backends compiled in (backends/ adds their sources).
+# solvo_core: the particle set, registries, parameters, the simulation loop, the neighbour
+# grid and the backend interface. It knows no physics and no backend's implementation: the
+# backends are libraries of their own (backends/) that register themselves.
 add_library(solvo_core SHARED
   src/atomic_file.cpp
   src/backend.cpp
@@ -12,8 +13,7 @@ add_library(solvo_core SHARED
   src/simulation.cpp
   src/vec3.cpp
 )
-add_library(solvo::solvo ALIAS solvo_core)
-set_target_properties(solvo_core PROPERTIES OUTPUT_NAME solvo EXPORT_NAME solvo)
+set_target_properties(solvo_core PROPERTIES OUTPUT_NAME solvo EXPORT_NAME core)
 target_include_directories(solvo_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
@@ -41,4 +41,5 @@ set_source_files_properties(src/simulation.cpp PROPERTIES COMPILE_DEFINITIONS
 solvo_add_kernels(solvo_core src/particle_set.kernels.inl src/neighbour_grid.kernels.inl
   src/connected_components.kernels.inl)
 
+add_subdirectory(sph)
 add_subdirectory(geometry)

@@ -1,5 +1,4 @@
 # One folder per plugin; each calls solvo_add_plugin().
-add_subdirectory(sph)
 add_subdirectory(gravity_box)
 add_subdirectory(fluid_wcsph)
 add_subdirectory(boundary_akinci)

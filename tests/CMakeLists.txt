@@ -4,7 +4,7 @@
 solvo_header_only_dependency(Catch2::Catch2 SOLVO_CATCH2_INCLUDE_DIR catch2/catch.hpp Catch2 2)
 
 add_library(solvo_test_main OBJECT support/main.cpp)
-target_link_libraries(solvo_test_main PUBLIC solvo_core Catch2::Catch2)
+target_link_libraries(solvo_test_main PUBLIC solvo_sdk Catch2::Catch2)
 target_include_directories(solvo_test_main PUBLIC support)
 
 set(SOLVO_TEST_BACKENDS openmp1 openmp)

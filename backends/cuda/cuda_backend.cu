@@ -104,3 +104,13 @@ std::unique_ptr<ReadBack> CudaBackend::read_back(std::size_t bytes) {
 }
 
 }  // namespace solvo::cuda
+
+namespace {
+solvo::BackendEntry cuda_entry() {
+  return {solvo::BackendKind::cuda,
+          [](const solvo::BackendOptions& o) { return solvo::cuda::make_cuda_backend(o.device); },
+          [] { return solvo::cuda::cuda_unavailable_reason(); }};
+}
+}  // namespace
+
+SOLVO_REGISTER_BACKEND(cuda, cuda_entry)

@@ -68,3 +68,15 @@ std::unique_ptr<ReadBack> OpenMPBackend::read_back(std::size_t bytes) {
 }
 
 }  // namespace solvo::openmp
+
+namespace {
+solvo::BackendEntry openmp_entry() {
+  return {solvo::BackendKind::openmp,
+          [](const solvo::BackendOptions& o) -> std::unique_ptr<solvo::Backend> {
+            return std::make_unique<solvo::openmp::OpenMPBackend>(o.threads);
+          },
+          {}};
+}
+}  // namespace
+
+SOLVO_REGISTER_BACKEND(openmp, openmp_entry)

@@ -1,14 +1,12 @@
 #include "solvo/backend.hpp"
 
 #include <algorithm>
+#include <array>
+#include <mutex>
 #include <string>
 
-#include "solvo/backends/openmp/openmp_backend.hpp"
 #include "solvo/error.hpp"
 #include "solvo/kernel.hpp"
-#if defined(SOLVO_WITH_CUDA)
-#include "solvo/backends/cuda/cuda_backend.hpp"
-#endif
 
 namespace solvo {
 
@@ -34,43 +32,76 @@ void* Backend::scratch(std::size_t bytes) {
 }
 
 namespace {
-constexpr const char* cuda_not_compiled_reason =
-    "not compiled into this build (configure with the cuda preset, or -DSOLVO_WITH_CUDA=ON)";
+
+constexpr std::array<BackendKind, 2> all_kinds{BackendKind::openmp, BackendKind::cuda};
+
+/// The backends registered so far, by kind (slots empty until a backend library registers).
+struct BackendTable {
+  std::mutex mutex;
+  std::array<BackendEntry, all_kinds.size()> entries;
+  std::array<bool, all_kinds.size()> present{};
+};
+BackendTable& table() {
+  static BackendTable t;
+  return t;
+}
+
+std::string not_compiled(BackendKind kind) {
+  std::string text = std::string(to_string(kind)) + " backend: not compiled into this build";
+  if (kind == BackendKind::cuda)
+    text += " (configure with the cuda preset, or -DSOLVO_WITH_CUDA=ON)";
+  return text;
+}
+
+const BackendEntry* find_entry(BackendKind kind) {
+  auto& t = table();
+  std::lock_guard<std::mutex> lock(t.mutex);
+  return t.present[std::size_t(kind)] ? &t.entries[std::size_t(kind)] : nullptr;
+}
+
+}  // namespace
+
+void register_backend(BackendEntry entry) {
+  auto& t = table();
+  std::lock_guard<std::mutex> lock(t.mutex);
+  const auto k = std::size_t(entry.kind);
+  if (t.present[k]) return;
+  t.entries[k] = std::move(entry);
+  t.present[k] = true;
 }
 
 std::unique_ptr<Backend> make_backend(const std::string& name, const BackendOptions& options) {
-  if (name == "openmp") return std::make_unique<openmp::OpenMPBackend>(options.threads);
-  if (name == "cuda") {
-#if defined(SOLVO_WITH_CUDA)
-    return cuda::make_cuda_backend(options.device);
-#else
-    throw BackendUnavailable(std::string("cuda backend: ") + cuda_not_compiled_reason);
-#endif
+  for (BackendKind kind : all_kinds) {
+    if (name != to_string(kind)) continue;
+    const BackendEntry* entry = find_entry(kind);
+    if (!entry) throw BackendUnavailable(not_compiled(kind));
+    return entry->create(options);
   }
   throw Error("unknown backend '" + name + "'; backends are: openmp, cuda");
 }
 
 std::vector<BackendStatus> backend_status() {
   std::vector<BackendStatus> out;
-  out.push_back({"openmp", true, openmp::OpenMPBackend(0).description()});
-#if defined(SOLVO_WITH_CUDA)
-  const std::string reason = cuda::cuda_unavailable_reason();
-  if (reason.empty()) {
-    out.push_back({"cuda", true, cuda::make_cuda_backend(0)->description()});
-  } else {
-    out.push_back({"cuda", false, "compiled in, but " + reason});
+  for (BackendKind kind : all_kinds) {
+    const BackendEntry* entry = find_entry(kind);
+    if (!entry) {
+      out.push_back({to_string(kind), false, not_compiled(kind)});
+      continue;
+    }
+    const std::string reason = entry->unavailable_reason ? entry->unavailable_reason() : "";
+    if (reason.empty())
+      out.push_back({to_string(kind), true, entry->create(BackendOptions{})->description()});
+    else
+      out.push_back({to_string(kind), false, "compiled in, but " + reason});
   }
-#else
-  out.push_back({"cuda", false, cuda_not_compiled_reason});
-#endif
   return out;
 }
 
 namespace detail {
 void cuda_not_compiled(const char* kernel, const char* file, int line) {
-  throw BackendUnavailable(std::string("kernel '") + kernel +
-                           "' called on the cuda backend, which is " + cuda_not_compiled_reason +
-                           " (" + file + ":" + std::to_string(line) + ")");
+  throw BackendUnavailable(std::string("kernel '") + kernel + "' called on the " +
+                           not_compiled(BackendKind::cuda) + " (" + file + ":" +
+                           std::to_string(line) + ")");
 }
 }  // namespace detail
 

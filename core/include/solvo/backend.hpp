@@ -4,6 +4,7 @@
 // allocate() lives where the backend computes: host memory for OpenMP, device memory
 // for CUDA.
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -85,7 +86,31 @@ struct BackendStatus {
   std::string detail;  ///< description when usable, the reason when not
 };
 
-/// Every backend solvo knows, whether compiled in and usable here, with the reason when not.
+/// Every backend kind solvo can dispatch kernels to (BackendKind), whether compiled in and
+/// usable here, with the reason when not.
 std::vector<BackendStatus> backend_status();
 
+/// What a backend library registers (SOLVO_REGISTER_BACKEND): the core knows the kinds of
+/// backend that kernels are compiled for, never their implementations.
+struct BackendEntry {
+  BackendKind kind = BackendKind::openmp;
+  /// Creates the backend, or throws BackendUnavailable with the reason.
+  std::function<std::unique_ptr<Backend>(const BackendOptions&)> create;
+  /// Empty when the backend can be created here, otherwise why not (no device, no driver).
+  std::function<std::string()> unavailable_reason;
+};
+/// Adds a backend; registering the same kind again replaces nothing and is harmless.
+void register_backend(BackendEntry entry);
+
 }  // namespace solvo
+
+/// Registers backend KIND (openmp or cuda) with a function returning its BackendEntry. Used
+/// once per backend library, at file scope; the library's load runs it, and the generated
+/// register_builtin_backends() (solvo/builtin_backends.hpp) calls it too, so that a static
+/// link cannot drop it.
+#define SOLVO_REGISTER_BACKEND(KIND, ENTRY)                            \
+  void solvo_register_backend_##KIND() {                               \
+    ::solvo::register_backend(ENTRY());                                \
+  }                                                                    \
+  [[maybe_unused]] static const bool solvo_backend_registered_##KIND = \
+      (solvo_register_backend_##KIND(), true);
