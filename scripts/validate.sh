@@ -15,7 +15,7 @@ mkdir -p "$work"
 for run in mm10 mm16 mm24; do
   echo "== Martin & Moyce, $run"
   /usr/bin/python3 "$root/scripts/validate-martin-moyce.py" "$work/$run" 0.05715 \
-    "$root/../shared/validation/martin_moyce_1952_surge_front.csv"
+    "$root/data/validation/martin_moyce_1952_surge_front.csv"
 done
 /usr/bin/python3 "$root/scripts/validation-plots.py" "$work/hydrostatic" "$work/mm10,$work/mm16,$work/mm24" \
   "$root/docs/figures"

@@ -1,6 +1,6 @@
 # Martin & Moyce (1952) collapse of a water column: width a = 0.05715 m, height 2a, in a
 # tank 8a long (free-slip walls). Compare the surge front Z = x / a against
-# T = t sqrt(2 g / a) with ../shared/validation/martin_moyce_1952_surge_front.csv
+# T = t sqrt(2 g / a) with data/validation/martin_moyce_1952_surge_front.csv
 # (scripts/validate-martin-moyce.py). T = 3 is t = 0.162 s. Spacing a / 10: 10 x 20 x 4.
 time:
   end: 0.2
