@@ -3,8 +3,8 @@
 # (wcsph + akinci2012, no output) at about 100k and 1M fluid particles, with the time
 # split by stage, as JSON. The water column of data/scenes/dam_break.yaml is refined:
 # spacing 0.0108 m gives 101 611 fluid particles, 0.00504 m about 1.0M.
-# The tank stays open as in sessions 1-7's figures (the scene has a lid since session 7; the
-# benchmark's steps end before the front reaches the far wall).
+# The tank is left open (the scene itself has a lid), as in every figure in bench/results; the
+# benchmark's steps end before the front reaches the far wall.
 # SIZES="0.0108" runs one size; EXTRA="--set fluid.grid_cells_per_radius=1" adds options.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -23,5 +23,6 @@ for d in $sizes; do
     { cat "$work/dam_break_$d.log"; exit 1; }
   logs+=("$work/dam_break_$d.log")
 done
-python3 "$here/scene_rate.py" "$backend" "${logs[@]}" --out "$json"
+python3 "$here/scene_rate.py" "$backend" "${logs[@]}" --out "$json" \
+  --benchmark dam-break --command "EXTRA=\"${EXTRA:-}\" bash bench/dam_break.sh $*"
 rm -rf "$work"

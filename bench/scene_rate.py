@@ -5,16 +5,36 @@ Reads each log's particle counts, summary and "time by stage" lines (as printed 
 `solvo run`), and with `solvo run --profile` the time of each plugin's work, and writes one JSON record per log: steps/s, ms per step, the split by stage,
 simulated seconds per wall-clock second. The benchmark scripts (dam_break.sh,
 sphere_pour.sh) run the scenes; this turns their logs into figures.
+
+The JSON is one object stamped as bench/results/ wants it (scripts/bench-index.py): benchmark
+(--benchmark, default the first log's scene name), machine (--machine, else $SOLVO_MACHINE,
+else "unknown"), date (today, UTC), commit (--commit, else $SOLVO_COMMIT, else `git rev-parse
+--short HEAD` of this checkout, else "unknown"), command (--command, else this script's
+arguments), a one-line summary and the records under "runs".
 """
 import argparse
+import datetime
 import json
+import os
 import re
+import subprocess
+import sys
 
 ap = argparse.ArgumentParser()
 ap.add_argument("backend")
 ap.add_argument("logs", nargs="+")
 ap.add_argument("--out", required=True)
+ap.add_argument("--benchmark")
+ap.add_argument("--machine", default=os.environ.get("SOLVO_MACHINE", "unknown"))
+ap.add_argument("--commit", default=os.environ.get("SOLVO_COMMIT"))
+ap.add_argument("--command")
 a = ap.parse_args()
+if not a.commit:
+    try:
+        a.commit = subprocess.run(["git", "-C", os.path.dirname(os.path.abspath(__file__)), "rev-parse", "--short",
+                                   "HEAD"], capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        a.commit = "unknown"
 results = []
 for path in a.logs:
     log = open(path).read()
@@ -41,5 +61,12 @@ for path in a.logs:
     what = ", ".join(f"{n} {k}" for k, n in counts.items())
     print(f"{a.backend}: {what}: {r['steps_per_s']:8.1f} steps/s, {r['ms_per_step']:8.2f} ms/step "
           f"({stages} ms), {r['simulated_s_per_wall_s']:.4f} sim s per wall s")
-json.dump(results, open(a.out, "w"), indent=2)
+summary = "; ".join(f"{r['particles'].get('fluid', 0)} fluid: {r['steps_per_s']:.0f} steps/s ({r['ms_per_step']:.3g} ms/step)"
+                    for r in results)
+stamped = {"benchmark": a.benchmark or results[0]["log"].split(".")[0],
+           "machine": a.machine, "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d"),
+           "commit": a.commit, "command": a.command or " ".join(sys.argv), "summary": summary, "runs": results}
+with open(a.out, "w") as f:
+    json.dump(stamped, f, indent=1)
+    f.write("\n")
 print("wrote", a.out)

@@ -12,5 +12,6 @@ work=$(mktemp -d)
 "$solvo" run "$here/../data/scenes/sphere_pour.yaml" --backend "$backend" --quiet --out "$work/out" \
   --set "time.max_steps=$steps" --set 'writers=[]' ${EXTRA:-} >"$work/sphere_pour.log" 2>&1 ||
   { cat "$work/sphere_pour.log"; exit 1; }
-python3 "$here/scene_rate.py" "$backend" "$work/sphere_pour.log" --out "$json"
+python3 "$here/scene_rate.py" "$backend" "$work/sphere_pour.log" --out "$json" \
+  --benchmark sphere-pour --command "EXTRA=\"${EXTRA:-}\" bash bench/sphere_pour.sh $*"
 rm -rf "$work"

@@ -7,8 +7,8 @@
 # three, twice, then NEW and NEW with Eq. 2's own pass with --profile. One line per run in
 # OUT/ab.txt and one JSON each (default OUT: ./sphere_pour_ab).
 # BASE may be a wrapper script that sets LD_LIBRARY_PATH for its own libsolvo.so, or `-` for
-# none: NEW with all three then comes nearest to an older build (the normals that session 10
-# moved into the fluid's force pass stay there).
+# none: NEW with all three then comes nearest to an older build (the normals summed in the
+# fluid's force pass stay there).
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 base=$1 new=$2 backend=${3:-cuda} steps=${4:-2000} out=${5:-sphere_pour_ab}
