@@ -8,7 +8,7 @@
 # `device-run.sh profile` runs the sphere pour and the 100k/1M dam break plain and with
 # `solvo run --profile` (each plugin's work timed), Nsight Systems' kernel table when nsys is
 # there, and the region-growing benchmark.
-# `device-run.sh physics` runs validation scenes that take too long on a 2-core CPU (the
+# `device-run.sh physics` runs validation scenes that take too long on 2 CPU cores (the
 # hydrostatic tank, the Archimedes check's convergence, scripts/archimedes-study.sh) and
 # analyses them there; h5py comes as a wheel in .whl (README's device notes).
 # `device-run.sh pour` runs the full sphere pour at both resolutions with each solid volume

@@ -1,6 +1,6 @@
 # Dam break: a 0.4 x 0.8 x 0.4 m water column collapses in a closed 1.6 x 1 x 0.4 m tank.
 # 20 x 40 x 20 = 16 000 fluid particles at 2 cm (wcsph + akinci2012 walls). The default
-# scene of scripts/demo.sh: 1.5 s, about 2.5 minutes on a 2-core CPU.
+# scene of scripts/demo.sh: 1.5 s, about 2.5 minutes on 2 CPU cores.
 time:
   end: 1.5
   dt_max: 1.0e-3

@@ -5,13 +5,13 @@ Floating cube (density ratio 0.5, 1 cm fluid, solid_volume: particle):
 - it floats: the submerged volume fraction over the last 0.5 s (scripts/archimedes.py) lies
   within 9 % of Archimedes' value, the body's mass (its volume masses, written by the run)
   over rho0 V, 0.500. The fraction converges from below at first order (docs/validation.md:
-  -6.8 % at this spacing, within the issue's 3 % from 4 mm on, on a GPU); 9 % guards the
-  1 cm figure, it is not the issue's goal, which needs the finer runs;
+  -6.8 % at this spacing, within the 3 % goal from 4 mm on, on an H100); 9 % guards the
+  1 cm figure, it is not the 3 % goal, which needs the finer runs;
 - it leaves the flat attitude, which is unstable for density ratios between 0.21 and 0.79
   (metacentric height below zero): its particles span more than 9 cm vertically (8 cm flat).
 Sinking cube (ratio 1.5): it goes down to the floor: its lowest particle ends within two
-fluid spacings of the floor (it rests on the last layer of fluid under its face) and its
-centre below half the water's depth.
+fluid spacings of the floor (with particle volumes it rests on the floor, its lowest
+particles 0.2 mm past the floor's face at 2 s) and its centre below half the water's depth.
 """
 import os
 import re

@@ -6,7 +6,7 @@ tank's acoustic ringing, period about 4 H / c = 0.04 s). Checks, with the measur
 docs/validation.md:
 - no fluid particle leaves the tank, at any output;
 - the walls carry the fluid's weight: vertical reaction / M g within 1 % (measured 1.002);
-- every layer within 2 % of rho0 g H, the issue's goal (measured: within 0.9 %);
+- every layer within 2 % of rho0 g H, the goal (measured: within 0.5 % on 2 CPU cores);
 - the kinetic energy decays: its mean over the last 0.5 s at most 15 % of its peak (the
   lattice settling, 0.05-0.08 J at 0.1-0.2 s; measured 7 %). It levels off there, from 0.5 s
   on, at about 5e-3 J (rms speed 3.4 cm/s, 0.2 % of the speed of sound): the weakly
