@@ -23,6 +23,8 @@ cp /usr/include/catch2/catch.hpp .device/include/catch2/
 cp -r /usr/include/nlohmann/. .device/include/nlohmann/
 strip --strip-unneeded .device/bin/* .device/lib/* 2>/dev/null || true
 # The carry limit is 64 MiB: travel as one xz archive, which device-run.sh unpacks.
-tar -C .device -cJf .device.tar.xz bin lib include meshes
+# The build's commit, for the stamp of the benchmark JSONs device-run.sh writes.
+git -C "$(dirname "$0")/.." rev-parse --short HEAD >.device/commit 2>/dev/null || echo unknown >.device/commit
+tar -C .device -cJf .device.tar.xz bin lib include meshes commit
 rm -rf .device/* && mv .device.tar.xz .device/pack.tar.xz
 du -sh .device

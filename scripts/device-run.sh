@@ -25,6 +25,9 @@ nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv | tee "$out
 [ -f .device/pack.tar.xz ] && tar -C .device -xJf .device/pack.tar.xz
 export LD_LIBRARY_PATH="$PWD/.device/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 bin=.device/bin
+# Stamps of the benchmark JSONs (bench/scene_rate.py): the card and the packed build's commit.
+export SOLVO_MACHINE=${SOLVO_MACHINE:-"$(nvidia-smi --query-gpu=name --format=csv,noheader | head -1), CUDA"}
+export SOLVO_COMMIT=${SOLVO_COMMIT:-$(cat .device/commit 2>/dev/null || echo unknown)}
 # Nsight Systems, when the machine has it: kernel_table NAME COMMAND... profiles COMMAND and
 # leaves its kernel and CUDA API tables in $out/NAME_*.csv (log: $out/nsys_NAME.log).
 nsys=$(command -v nsys || ls /usr/local/cuda/bin/nsys /opt/nvidia/nsight-systems/*/bin/nsys 2>/dev/null | head -1)
