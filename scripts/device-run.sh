@@ -26,7 +26,7 @@ nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv | tee "$out
 export LD_LIBRARY_PATH="$PWD/.device/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 bin=.device/bin
 # Stamps of the benchmark JSONs (bench/scene_rate.py): the card and the packed build's commit.
-export SOLVO_MACHINE=${SOLVO_MACHINE:-"$(nvidia-smi --query-gpu=name --format=csv,noheader | head -1), CUDA"}
+export SOLVO_MACHINE=${SOLVO_MACHINE:-"the machine of one $(nvidia-smi --query-gpu=name --format=csv,noheader | head -1) (each run names its backend)"}
 export SOLVO_COMMIT=${SOLVO_COMMIT:-$(cat .device/commit 2>/dev/null || echo unknown)}
 # Nsight Systems, when the machine has it: kernel_table NAME COMMAND... profiles COMMAND and
 # leaves its kernel and CUDA API tables in $out/NAME_*.csv (log: $out/nsys_NAME.log).
