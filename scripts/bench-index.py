@@ -15,7 +15,7 @@ import os
 import sys
 
 STAMP = ("benchmark", "machine", "date", "commit", "command", "summary")
-root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "bench", "results")
+root = os.path.normpath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "bench", "results"))
 rows = []
 for name in sorted(os.listdir(root)):
     path = os.path.join(root, name)
