@@ -8,7 +8,7 @@
 # `device-run.sh profile` runs the sphere pour and the 100k/1M dam break plain and with
 # `solvo run --profile` (each plugin's work timed), Nsight Systems' kernel table when nsys is
 # there, and the region-growing benchmark.
-# `device-run.sh physics` runs validation scenes that take too long on a 2-core CPU (the
+# `device-run.sh physics` runs validation scenes that take too long on 2 CPU cores (the
 # hydrostatic tank, the Archimedes check's convergence, scripts/archimedes-study.sh) and
 # analyses them there; h5py comes as a wheel in .whl (README's device notes).
 # `device-run.sh pour` runs the full sphere pour at both resolutions with each solid volume
@@ -25,6 +25,9 @@ nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv | tee "$out
 [ -f .device/pack.tar.xz ] && tar -C .device -xJf .device/pack.tar.xz
 export LD_LIBRARY_PATH="$PWD/.device/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 bin=.device/bin
+# Stamps of the benchmark JSONs (bench/scene_rate.py): the card and the packed build's commit.
+export SOLVO_MACHINE=${SOLVO_MACHINE:-"the machine of one $(nvidia-smi --query-gpu=name --format=csv,noheader | head -1) (each run names its backend)"}
+export SOLVO_COMMIT=${SOLVO_COMMIT:-$(cat .device/commit 2>/dev/null || echo unknown)}
 # Nsight Systems, when the machine has it: kernel_table NAME COMMAND... profiles COMMAND and
 # leaves its kernel and CUDA API tables in $out/NAME_*.csv (log: $out/nsys_NAME.log).
 nsys=$(command -v nsys || ls /usr/local/cuda/bin/nsys /opt/nvidia/nsight-systems/*/bin/nsys 2>/dev/null | head -1)
