@@ -2,7 +2,7 @@
 
 #include "scene.hpp"
 #include "solvo/geometry/shape_catalog.hpp"
-#include "solvo/geometry/solids.hpp"
+#include "solvo/solids/solids.hpp"
 
 namespace solvo::app {
 
@@ -76,12 +76,12 @@ void print_reference_markdown(std::ostream& out) {
          "block `{type: NAME, ...}` with the keys of that type, see *Shapes*) and `sampler` (a "
          "sampler name, or a block `{plugin: NAME, ...}` with its keys, see *sampler plugins*; "
          "default `sph`). Fluid particles within half a fluid spacing of a solid are removed.\n\n";
-  table(out, geometry::solid_schema());
+  table(out, solids::solid_schema());
   out << "### `refine`\n\n"
          "Non-homogeneous sampling (paper Fig. 5): `refine: {shape: {...}, spacing: H}` samples "
          "the part of the solid inside that shape at spacing H and the rest at the solid's "
          "`spacing`; the volume mass (Eq. 4) is computed over the whole solid.\n\n";
-  table(out, geometry::refine_schema());
+  table(out, solids::refine_schema());
   out << "## Shapes\n\n"
          "Every shape also takes `translate`, `rotate` and `scale`. `union`, `difference` and "
          "`intersection` list their parts under `of`.\n\n";
@@ -97,6 +97,10 @@ void print_reference_markdown(std::ostream& out) {
       if (p->origin != "built-in") continue;
       out << "### `" << p->name << "`\n\n" << escape(p->doc) << ".\n\n";
       table(out, p->schema);
+      if (!p->solid_schema.specs().empty()) {
+        out << "Keys it adds to each entry of `solids:`:\n\n";
+        table(out, p->solid_schema);
+      }
     }
   }
 }

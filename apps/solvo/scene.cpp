@@ -12,8 +12,8 @@
 #include <spdlog/spdlog.h>
 
 #include "shape_yaml.hpp"
-#include "solvo/geometry/solids.hpp"
 #include "solvo/registry.hpp"
+#include "solvo/solids/solids.hpp"
 #include "yaml_source.hpp"
 
 namespace solvo::app {
@@ -152,6 +152,28 @@ std::string apply_override(YAML::Node& root, const std::string& text, Diagnostic
   return path;
 }
 
+/// The keys that plugins declare for solids (Plugin::declare_solid): those of the scene's
+/// plugins, and which registered plugin owns each key, for a clear error where a solid sets
+/// the key of a plugin the scene does not use.
+struct SolidMaterialKeys {
+  std::vector<std::pair<std::string, const Schema*>> used;  ///< plugin, its solid keys
+  std::set<std::string> keys;                               ///< every key in `used`
+  std::map<std::string, std::string> owner;                 ///< key -> a registered plugin
+};
+SolidMaterialKeys solid_material_keys(const Scene& scene) {
+  SolidMaterialKeys m;
+  for (const PluginInfo* info : Registry::instance().list())
+    for (const ParamSpec& spec : info->solid_schema.specs()) m.owner.emplace(spec.key, info->name);
+  std::set<std::string> seen;
+  for (const PluginInstance& instance : scene.plugins) {
+    const PluginInfo* info = Registry::instance().find(instance.name);
+    if (!info || info->solid_schema.specs().empty() || !seen.insert(info->name).second) continue;
+    m.used.emplace_back(info->name, &info->solid_schema);
+    for (const ParamSpec& spec : info->solid_schema.specs()) m.keys.insert(spec.key);
+  }
+  return m;
+}
+
 /// The `solids` section: one Solids plugin, run after the fluid and the boundary.
 void read_solids(const YAML::Node& root, const std::string& path, const fs::path& dir,
                  const std::map<std::string, std::string>& overridden, Scene& scene,
@@ -162,8 +184,9 @@ void read_solids(const YAML::Node& root, const std::string& path, const fs::path
     errors.error(where(path, node), "'solids' must be a list of solids, each {name, shape, ...}");
     return;
   }
-  std::vector<geometry::SolidSpec> specs;
+  std::vector<solids::SolidSpec> specs;
   std::set<std::string> names;
+  const SolidMaterialKeys material = solid_material_keys(scene);
   for (std::size_t i = 0; i < node.size(); ++i) {
     const YAML::Node block = node[i];
     const std::string dotted = "solids." + std::to_string(i);
@@ -172,14 +195,36 @@ void read_solids(const YAML::Node& root, const std::string& path, const fs::path
       continue;
     }
     const std::size_t before = errors.items().size();
-    geometry::SolidSpec spec;
+    solids::SolidSpec spec;
     spec.location = where(path, block);
-    const Parameters p = Parameters::bind(
-        "solid", geometry::solid_schema(),
-        YamlSource(block, path, dotted, overridden, {"shape", "sampler", "refine"}), errors);
+    std::set<std::string> not_solid_keys{"shape", "sampler", "refine"};
+    for (auto it = block.begin(); it != block.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      if (solids::solid_schema().find(key)) continue;
+      if (material.keys.count(key)) {
+        not_solid_keys.insert(key);
+      } else if (auto o = material.owner.find(key); o != material.owner.end()) {
+        errors.error(where(path, it->first), "solid: '" + key + "' is a key of plugin '" +
+                                                 o->second + "', which this scene does not use");
+        not_solid_keys.insert(key);
+      }
+    }
+    const Parameters p =
+        Parameters::bind("solid", solids::solid_schema(),
+                         YamlSource(block, path, dotted, overridden, not_solid_keys), errors);
+    // Each plugin's material keys (declare_solid), bound on their own.
+    for (const auto& [plugin, schema] : material.used) {
+      std::set<std::string> others;
+      for (auto it = block.begin(); it != block.end(); ++it)
+        if (!schema->find(it->first.Scalar())) others.insert(it->first.Scalar());
+      const ShapeContext shapes{path, dir.string(), &overridden};
+      spec.material[plugin] =
+          Parameters::bind("solid (plugin '" + plugin + "')", *schema,
+                           YamlSource(block, path, dotted, overridden, others, &shapes), errors);
+    }
     if (errors.items().size() == before) {
       try {
-        geometry::read_solid_keys(p, spec);
+        solids::read_solid_keys(p, spec);
       } catch (const Error& e) {
         errors.error(spec.location, e.what());
       }
@@ -201,7 +246,7 @@ void read_solids(const YAML::Node& root, const std::string& path, const fs::path
       } else {
         const std::size_t before_refine = errors.items().size();
         const Parameters rp = Parameters::bind(
-            "refine", geometry::refine_schema(),
+            "refine", solids::refine_schema(),
             YamlSource(refine, path, dotted + ".refine", overridden, {"shape"}), errors);
         if (errors.items().size() == before_refine) spec.refine_spacing = rp.real("spacing");
         if (!refine["shape"]) {
@@ -262,7 +307,7 @@ void read_solids(const YAML::Node& root, const std::string& path, const fs::path
     return p.section != "fluid" && p.section != "boundary";
   });
   scene.plugins.insert(at, PluginInstance{"solids", "solids", where(path, node),
-                                          std::make_unique<geometry::Solids>(
+                                          std::make_unique<solids::Solids>(
                                               std::move(specs), [](const std::string& line) {
                                                 spdlog::info("{}", line);
                                               })});

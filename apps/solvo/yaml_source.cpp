@@ -1,5 +1,7 @@
 #include "yaml_source.hpp"
 
+#include <spdlog/spdlog.h>
+
 namespace solvo::app {
 
 std::string where(const std::string& file, const YAML::Node& node) {
@@ -27,7 +29,7 @@ std::string override_location(const std::map<std::string, std::string>& overridd
 
 YamlSource::YamlSource(const YAML::Node& block, const std::string& file, const std::string& path,
                        const std::map<std::string, std::string>& overridden,
-                       std::set<std::string> skip)
+                       std::set<std::string> skip, const ShapeContext* shapes)
     : location_(where(file, block)) {
   if (!path.empty())
     if (std::string o = override_location(overridden, path); !o.empty()) location_ = o;
@@ -50,6 +52,15 @@ YamlSource::YamlSource(const YAML::Node& block, const std::string& file, const s
     } else if (value.IsNull()) {
       v.items.push_back("");
     }  // a mapping: no items, so every type check fails with a clear message
+    if (shapes)
+      v.read_block = [value, full, context = *shapes](ParamType type,
+                                                      Diagnostics& errors) -> std::any {
+        if (type != ParamType::shape) return {};
+        std::vector<std::string> notes;
+        geometry::ShapePtr shape = read_shape(value, full, context, errors, notes);
+        for (const auto& n : notes) spdlog::warn("{}", n);
+        return shape;
+      };
     keys_.push_back(key);
     values_[key] = std::move(v);
   }

@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 
+#include "shape_yaml.hpp"
 #include "solvo/parameters.hpp"
 
 namespace solvo::app {
@@ -18,9 +19,12 @@ std::string where(const std::string& file, const YAML::Node& node);
 class YamlSource final : public ParameterSource {
  public:
   /// `block` is a mapping; `path` its dotted path in the scene ("phenomena.0"), used to
-  /// find --set locations; keys in `skip` (such as "plugin") are not parameters.
+  /// find --set locations; keys in `skip` (such as "plugin") are not parameters. With
+  /// `shapes`, keys declared as shapes (ParamType::shape) are read by read_shape() in that
+  /// context; without, a shape key is an error.
   YamlSource(const YAML::Node& block, const std::string& file, const std::string& path,
-             const std::map<std::string, std::string>& overridden, std::set<std::string> skip);
+             const std::map<std::string, std::string>& overridden, std::set<std::string> skip,
+             const ShapeContext* shapes = nullptr);
   std::vector<std::string> keys() const override { return keys_; }
   const SourceValue* find(const std::string& key) const override;
   std::string location() const override { return location_; }

@@ -28,6 +28,8 @@ const char* to_string(ParamType type) {
       return "choice";
     case ParamType::path:
       return "path";
+    case ParamType::shape:
+      return "shape";
   }
   return "?";
 }
@@ -152,6 +154,12 @@ ParamSpec& Schema::path(const std::string& key, std::optional<std::string> def,
                         const std::string& doc) {
   ParamSpec s = spec(key, ParamType::path, "", doc);
   s.default_text = def;
+  return add(std::move(s));
+}
+
+ParamSpec& Schema::shape(const std::string& key, bool required, const std::string& doc) {
+  ParamSpec s = spec(key, ParamType::shape, "", doc);
+  if (!required) s.default_text = "";  // absent: no shape
   return add(std::move(s));
 }
 
@@ -324,6 +332,8 @@ std::variant<std::string, Parameters::Value> parse(const ParamSpec& spec, const 
       }
       return msg;
     }
+    case ParamType::shape:  // read by bind(), which holds the diagnostics
+      break;
   }
   return std::string("unsupported parameter type");
 }
@@ -358,6 +368,23 @@ Parameters Parameters::bind(const std::string& owner, const Schema& schema,
       fallback = *defaults.find(spec.key);
       fallback.location = "default";
       given = &fallback;
+    }
+    if (spec.type == ParamType::shape) {
+      if (given == &fallback) {  // optional and absent
+        p.values_[spec.key] = std::any();
+      } else if (!given->read_block) {
+        errors.error(given->location, prefix + "'" + spec.key +
+                                          "' expects a shape block, e.g. {type: box, size: "
+                                          "[0.1, 0.1, 0.1]} (see the shapes in docs/scenes.md)");
+        continue;
+      } else {
+        const std::size_t before = errors.items().size();
+        std::any shape = given->read_block(ParamType::shape, errors);
+        if (errors.items().size() != before) continue;
+        p.values_[spec.key] = std::move(shape);
+      }
+      p.locations_[spec.key] = given->location;
+      continue;
     }
     auto parsed = parse(spec, *given);
     if (auto* message = std::get_if<std::string>(&parsed)) {

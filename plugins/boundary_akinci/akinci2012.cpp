@@ -15,11 +15,13 @@
 
 #include "akinci_kernels.hpp"
 #include "solvo/buffer.hpp"
-#include "solvo/geometry/solids.hpp"
+#include "solvo/geometry/solid_set.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
 #include "solvo/sph/lattice.hpp"
+#include "solvo/sph/phase_change.hpp"
+#include "solvo/sph/rigid_contracts.hpp"
 
 namespace solvo::akinci {
 
@@ -115,9 +117,9 @@ class Akinci2012 final : public Plugin {
       psi_ready_ = true;
     });
     // Solids are boundaries too, each body with its own Psi (eq. 4 over its own particles),
-    // recomputed when dissolution or a split changed them (geometry::SolidsChanged).
+    // recomputed when dissolution or a split changed them (sph::SolidsChanged).
     solids_changed_.upload(sim.backend(), std::vector<Index>{1});
-    sim.share(geometry::SolidsChanged{solids_changed_.data()});
+    sim.share(sph::SolidsChanged{solids_changed_.data()});
     sim.schedule(Stage::neighbours, "akinci2012 solids", [this](Simulation& s) {
       const auto* solids = s.shared<geometry::SolidSet>();
       if (!solids) return;
@@ -145,9 +147,9 @@ class Akinci2012 final : public Plugin {
     sim.schedule(Stage::output, "akinci2012", [this](Simulation& s) { reaction(s, false); });
     // Moving solids need the fluid's force on them every step (two-way coupling).
     sim.schedule(Stage::forces, "akinci2012 reaction", [this](Simulation& s) {
-      if (s.shared<geometry::ReactionForcesWanted>()) reaction(s, true);
+      if (s.shared<sph::ReactionForcesWanted>()) reaction(s, true);
     });
-    sim.share(geometry::ContainerBox{lo_, hi_, open_top_});
+    sim.share(sph::ContainerBox{lo_, hi_, open_top_});
   }
 
  private:
@@ -238,7 +240,7 @@ class Akinci2012 final : public Plugin {
   bool solid_volumes_set_ = false;
   sph::Settings settings_{};
   bool psi_ready_ = false;
-  Buffer<Index> solids_changed_;  ///< geometry::SolidsChanged
+  Buffer<Index> solids_changed_;  ///< sph::SolidsChanged
 };
 
 }  // namespace solvo::akinci

@@ -40,12 +40,14 @@
 #include "dissolution_views.hpp"
 #include "solvo/atomic_file.hpp"
 #include "solvo/buffer.hpp"
-#include "solvo/geometry/solids.hpp"
+#include "solvo/geometry/solid_set.hpp"
 #include "solvo/neighbour_grid.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
 #include "solvo/sph/excitation.hpp"
+#include "solvo/sph/phase_change.hpp"
+#include "solvo/sph/rigid_contracts.hpp"
 #include "solvo/sph/settings.hpp"
 
 namespace solvo::dissolution {
@@ -92,6 +94,13 @@ class Dissolution final : public Plugin {
              "a pass over the solid after the integration (the same bits every run on "
              "OpenMP); auto, fluid on CUDA and own on OpenMP");
   }
+  /// Material data of each solid (its `solids:` entry).
+  static void declare_solid(Schema& s) {
+    s.real("activation_energy", 0.0, "J",
+           "activation energy E0 of this solid's particles; 0: the dissolution plugin's "
+           "activation_energy or specific_activation_energy")
+        .at_least(0);
+  }
   explicit Dissolution(const Parameters& p)
       : activation_(p.real("activation_energy")),
         specific_(p.real("specific_activation_energy")),
@@ -127,37 +136,22 @@ class Dissolution final : public Plugin {
     ParticleSet& ps = sim.particles();
     ps.add_field<Real>("excitation", "J", true, "excitation energy E_s (Eq. 2)");
     ps.add_field<Real>("activation_energy", "J", false, "activation energy E0");
-    ps.add_field<Real>("dissolved_at", "s", true, "time a particle dissolved; -1: never");
-    ps.add_field<Real>("solid_fraction", "1", true,
-                       "phi_s: how much of a solid particle's kernel solids and walls fill");
-    ps.add_field<Real>("exposure_support", "m", false, "h_e of the exposure rule's kernel");
-    ps.add_field<Real>("exposure_volume", "m^3", false, "V_e of the exposure rule");
     const auto body = ps.download<std::int32_t>("body");
     const auto volume_mass = ps.download<Real>("volume_mass");
     const auto phase = ps.download<std::int32_t>("phase");
     std::vector<Real> e0(body.size(), std::numeric_limits<Real>::infinity());
-    std::vector<Real> when(body.size(), Real(-1));
     for (std::size_t i = 0; i < body.size(); ++i) {
       if (phase[i] != phase::solid || body[i] < 0) continue;
-      const auto& s = solids->solids[std::size_t(body[i])];
-      e0[i] = Real(s.activation_energy > 0 ? s.activation_energy
-                   : specific_ > 0         ? specific_ * double(volume_mass[i])
-                                           : activation_);
+      const double own = solid_activation_energy(solids->solids[std::size_t(body[i])]);
+      e0[i] = Real(own > 0         ? own
+                   : specific_ > 0 ? specific_ * double(volume_mass[i])
+                                   : activation_);
     }
     ps.upload("activation_energy", e0);
-    if (settings_.solid_support) {
-      const auto origin = ps.download<std::int32_t>("origin");
-      std::vector<Real> support(body.size(), 0);
-      for (std::size_t i = 0; i < body.size(); ++i) {
-        const int k = origin[i] - 1;
-        if (phase[i] != phase::solid || k < 0 || k >= int(solids->solids.size())) continue;
-        support[i] = Real(std::min(exposure_support_ * solids->solids[std::size_t(k)].spacing,
-                                   double(settings_.h)));
-      }
-      ps.upload("exposure_support", support);
-      exposure_stale_.upload(sim.backend(), std::vector<Index>{1});
-    }
-    ps.upload("dissolved_at", when);
+    // The shared path: E_s past E0 at the surface -> fluid (solvo/sph/phase_change.hpp).
+    phase_change_.setup(
+        sim, {"excitation", "activation_energy", "dissolved_at",
+              "time a particle dissolved; -1: never", settings_.exposure, exposure_support_});
     const bool in_fluid = excitation_pass_ == "fluid" ||
                           (excitation_pass_ == "auto" && sim.backend().kind() == BackendKind::cuda);
     if (in_fluid && sim.shared<sph::ExcitationRequest>()) {
@@ -177,27 +171,27 @@ class Dissolution final : public Plugin {
     sim.schedule(Stage::output, "dissolution", [this](Simulation& s) {
       // phi_s of every solid particle for the exported column (the steps compute it only
       // where the exposure rule asks).
-      const Views v = views_of(s.particles());
-      SOLVO_RUN_KERNEL(s.backend(), dissolution_exposure_volumes, s.grid().view(), v, settings_,
-                       stale());
-      SOLVO_RUN_KERNEL(s.backend(), dissolution_exposure, s.grid().view(), v, settings_, true);
+      phase_change_.update_solid_fraction(s);
       log_.record(s.particles(), s.time());
     });
   }
 
  private:
+  /// The solid's own E0 (its `activation_energy` key), 0 when it sets none.
+  static double solid_activation_energy(const geometry::SolidInfo& solid) {
+    const Parameters* m = solid.material_of("dissolution");
+    return m ? m->real("activation_energy") : 0.0;
+  }
   void step(Simulation& sim) {
     ParticleSet& ps = sim.particles();
     const Views v = views_of(ps);
     update_motion(sim);
     if (fluid_sums_)
-      excite_from_sums(sim.backend(), sim.grid(), v, settings_,
-                       ps.field<Real>("excitation_sum").data, stale());
+      SOLVO_RUN_KERNEL(sim.backend(), dissolution_fold_sums, v,
+                       ps.field<Real>("excitation_sum").data);
     else
-      excite(sim.backend(), sim.grid(), v, settings_, motion_, fluid_cells_, stale());
-    const auto* changed = sim.shared<geometry::SolidsChanged>();
-    SOLVO_RUN_KERNEL(sim.backend(), dissolution_detach, v, settings_, sim.time(),
-                     changed ? changed->flag : nullptr, stale());
+      gather_excitation(sim.backend(), sim.grid(), v, settings_, motion_, fluid_cells_);
+    phase_change_.detach(sim);
   }
   /// The bodies' spin after this step's integration: for this step's own pass, or for the
   /// next step's force pass, which sees the state this step's integration left. Spinning
@@ -205,14 +199,12 @@ class Dissolution final : public Plugin {
   void update_motion(Simulation& sim) {
     motion_ = {nullptr, nullptr, 0};
     if (!spin_) return;
-    if (const auto* m = sim.shared<geometry::BodyMotionSet>(); m && !m->omega.empty()) {
+    if (const auto* m = sim.shared<sph::BodyMotionSet>(); m && !m->omega.empty()) {
       omega_.upload(sim.backend(), m->omega);  // no allocation once large enough
       centre_.upload(sim.backend(), m->centre);
       motion_ = {omega_.data(), centre_.data(), int(m->omega.size())};
     }
   }
-  /// Set when particles detach, so that the exposure volumes are recomputed (solid support).
-  Index* stale() { return settings_.solid_support ? exposure_stale_.data() : nullptr; }
 
   double activation_, specific_;
   Settings settings_;
@@ -225,7 +217,7 @@ class Dissolution final : public Plugin {
   DissolutionLog log_{"", {}};
   Buffer<Vec3> omega_, centre_;
   Buffer<std::uint8_t> fluid_cells_;  ///< per grid cell: does it hold fluid (excitation pass)
-  Buffer<Index> exposure_stale_;      ///< non-zero: the solids changed since V_e was computed
+  sph::PhaseChange phase_change_;
 };
 
 }  // namespace solvo::dissolution

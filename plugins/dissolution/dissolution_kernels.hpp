@@ -45,7 +45,8 @@ SOLVO_DECLARE_KERNEL(void, dissolution_fluid_cells,
                      (Backend & b, GridView grid, dissolution::Views v, std::uint8_t* fluid_cells))
 /// Eq. 2: E_s += 1/2 m_vs sum_f (m_f / rho_f) (|v_l| + |v_w| + eps)^2 W_poly6(x_s - x_f, h)
 /// for every solid particle, scanning only the cells that hold fluid (nothing comes back to
-/// the host: dissolution_detach runs every step and finds the particles past E0 itself).
+/// the host: the phase change, sph::PhaseChange, runs every step and finds the particles past
+/// E0 itself).
 SOLVO_DECLARE_KERNEL(void, dissolution_excite,
                      (Backend & b, GridView grid, const std::uint8_t* fluid_cells,
                       dissolution::Views v, dissolution::Settings s,
@@ -53,21 +54,3 @@ SOLVO_DECLARE_KERNEL(void, dissolution_excite,
 /// With the fluid's force pass summing Eq. 2 (sph::ExcitationRequest): E_s += 1/2 m_vs
 /// sums[s] for every solid particle, and sums[s] = 0 for the next step.
 SOLVO_DECLARE_KERNEL(void, dissolution_fold_sums, (Backend & b, dissolution::Views v, Real* sums))
-/// With Settings::solid_support, the exposure volumes V_e = 1 / sum_k W(x_s - x_k, h_e) of
-/// every solid particle over the solid particles k within its h_e (itself included), where
-/// *stale is non-zero (nullptr: always); then clears *stale on the device. Nothing otherwise.
-SOLVO_DECLARE_KERNEL(void, dissolution_exposure_volumes,
-                     (Backend & b, GridView grid, dissolution::Views v, dissolution::Settings s,
-                      Index* stale))
-/// The solid fraction phi_s of the solid particles past E0 (the exposure rule needs it only
-/// there), or of all with `all` (for the exported column at outputs): the sum over solids and
-/// walls of (Psi_b / rho0) W(x_s - x_b, h), or with Settings::solid_support of V_b W(x_s - x_b,
-/// h_e) with V_b the exposure volume of a solid particle and Psi_b / rho0 of a wall.
-SOLVO_DECLARE_KERNEL(void, dissolution_exposure,
-                     (Backend & b, GridView grid, dissolution::Views v, dissolution::Settings s,
-                      bool all))
-/// Exposed solid particles past E0 become fluid: phase, body -1, mass m_s, dissolved_at;
-/// each sets *solids_changed = 1 (geometry::SolidsChanged) and *exposure_stale = 1 when given.
-SOLVO_DECLARE_KERNEL(void, dissolution_detach,
-                     (Backend & b, dissolution::Views v, dissolution::Settings s, double time,
-                      Index* solids_changed, Index* exposure_stale))

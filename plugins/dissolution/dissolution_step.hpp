@@ -1,32 +1,62 @@
 #pragma once
-// Eq. 2 over the solid and the exposure rule's phi_s, the kernels in their order: shared by
-// the plugin and the tests, so that both run the same sequence, with Eq. 2 summed by the
-// dissolution's own pass (excite) or by the fluid's force pass (excite_from_sums).
+// Eq. 2 over the solid and the shared phase change's exposure rule, the kernels in their
+// order: shared by the plugin and the tests, so that both run the same sequence, with Eq. 2
+// summed by the dissolution's own pass (excite) or by the fluid's force pass
+// (excite_from_sums). The phase change itself is sph::PhaseChange's (solvo/sph/phase_change.hpp).
 #include <cstdint>
 
 #include "dissolution_kernels.hpp"
 #include "solvo/buffer.hpp"
+#include "solvo/sph/phase_change_kernels.hpp"
 
 namespace solvo::dissolution {
 
-/// phi_s for the particles past E0, where dissolution_detach applies the exposure rule; with
+/// The phase change's view of the dissolution's columns: E_s is the energy, E0 the threshold.
+inline sph::PhaseChangeViews phase_change_views(const Views& v) {
+  return {v.x,
+          v.phase,
+          v.body,
+          v.mass,
+          v.solid_mass,
+          v.excitation,
+          v.activation,
+          v.dissolved_at,
+          v.solid_fraction,
+          v.exposure_support,
+          v.exposure_volume,
+          v.n};
+}
+inline sph::PhaseChangeRule phase_change_rule(const Settings& s) {
+  return {s.h, s.rest_density, s.exposure, s.solid_support};
+}
+
+/// phi_s for the particles past E0, where the phase change applies the exposure rule; with
 /// Settings::solid_support the exposure volumes first, where *exposure_stale says the solids
 /// changed (nullptr: always).
 inline void expose(Backend& b, const NeighbourGrid& grid, const Views& v, const Settings& s,
                    Index* exposure_stale) {
-  SOLVO_RUN_KERNEL(b, dissolution_exposure_volumes, grid.view(), v, s, exposure_stale);
-  SOLVO_RUN_KERNEL(b, dissolution_exposure, grid.view(), v, s, false);
+  SOLVO_RUN_KERNEL(b, phase_change_exposure_volumes, grid.view(), phase_change_views(v),
+                   phase_change_rule(s), exposure_stale);
+  SOLVO_RUN_KERNEL(b, phase_change_exposure, grid.view(), phase_change_views(v),
+                   phase_change_rule(s), false);
 }
 
-/// Marks the grid's cells that hold fluid, adds Eq. 2's excitation to every solid particle
-/// (scanning only those cells), then expose().
-inline void excite(Backend& b, const NeighbourGrid& grid, const Views& v, const Settings& s,
-                   BodyMotion motion, Buffer<std::uint8_t>& fluid_cells,
-                   Index* exposure_stale = nullptr) {
+/// Marks the grid's cells that hold fluid and adds Eq. 2's excitation to every solid particle
+/// (scanning only those cells).
+inline void gather_excitation(Backend& b, const NeighbourGrid& grid, const Views& v,
+                              const Settings& s, BodyMotion motion,
+                              Buffer<std::uint8_t>& fluid_cells) {
   fluid_cells.resize(b, Index(grid.cell_count()));
   SOLVO_RUN_KERNEL(b, dissolution_fluid_cells, grid.view(), v, fluid_cells.data());
   SOLVO_RUN_KERNEL(b, dissolution_excite, grid.view(),
                    static_cast<const std::uint8_t*>(fluid_cells.data()), v, s, motion);
+}
+
+/// gather_excitation(), then expose().
+inline void excite(Backend& b, const NeighbourGrid& grid, const Views& v, const Settings& s,
+                   BodyMotion motion, Buffer<std::uint8_t>& fluid_cells,
+                   Index* exposure_stale = nullptr) {
+  gather_excitation(b, grid, v, s, motion, fluid_cells);
   expose(b, grid, v, s, exposure_stale);
 }
 
@@ -36,6 +66,14 @@ inline void excite_from_sums(Backend& b, const NeighbourGrid& grid, const Views&
                              const Settings& s, Real* sums, Index* exposure_stale = nullptr) {
   SOLVO_RUN_KERNEL(b, dissolution_fold_sums, v, sums);
   expose(b, grid, v, s, exposure_stale);
+}
+
+/// The phase change of the exposed particles past E0 (what sph::PhaseChange::detach() runs
+/// after expose()).
+inline void detach(Backend& b, const Views& v, const Settings& s, double time,
+                   Index* solids_changed, Index* exposure_stale) {
+  SOLVO_RUN_KERNEL(b, phase_change_detach, phase_change_views(v), phase_change_rule(s), time,
+                   solids_changed, exposure_stale);
 }
 
 }  // namespace solvo::dissolution

@@ -41,10 +41,12 @@
 #include "body_motion_kernels.hpp"
 #include "solvo/buffer.hpp"
 #include "solvo/connected_components.hpp"
-#include "solvo/geometry/solids.hpp"
+#include "solvo/geometry/solid_set.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
+#include "solvo/sph/phase_change.hpp"
+#include "solvo/sph/rigid_contracts.hpp"
 
 namespace solvo::rigid_bodies {
 
@@ -119,11 +121,11 @@ class RigidBodies final : public Plugin {
         bodies_[b].omega = eig(info.angular_velocity);
       }
     }
-    if (const auto* box = sim.shared<geometry::ContainerBox>()) box_ = *box;
+    if (const auto* box = sim.shared<sph::ContainerBox>()) box_ = *box;
     ParticleSet& ps = sim.particles();
     ps.add_field<Vec3>("body_offset", "m", false, "position in its body's frame");
     ps.add_field<Vec3>("boundary_force", "N", true, "force of the fluid on a particle");
-    sim.share(geometry::ReactionForcesWanted{});
+    sim.share(sph::ReactionForcesWanted{});
     Columns c = download(ps);
     update_mass_properties(ps, c, true);
     parent_.assign(bodies_.size(), -1);
@@ -260,7 +262,7 @@ class RigidBodies final : public Plugin {
       if (phase[i] == phase::solid && body[i] >= 0)
         if (auto it = new_id.find(label[i]); it != new_id.end()) body[i] = it->second;
     ps.upload("body", body);
-    if (const auto* changed = sim.shared<geometry::SolidsChanged>())  // new bodies: new Psi
+    if (const auto* changed = sim.shared<sph::SolidsChanged>())  // new bodies: new Psi
       sim.backend().copy_from_host(changed->flag, std::vector<Index>{1}.data(), sizeof(Index));
     std::vector<Vector3d> old_centre;
     for (const auto& b : bodies_) old_centre.push_back(b.centre);
@@ -375,7 +377,7 @@ class RigidBodies final : public Plugin {
   }
 
   void publish(Simulation& sim) const {
-    geometry::BodyMotionSet motion;
+    sph::BodyMotionSet motion;
     for (const auto& b : bodies_) {
       motion.omega.push_back(vec(b.omega));
       motion.centre.push_back(vec(b.centre));
@@ -386,7 +388,7 @@ class RigidBodies final : public Plugin {
   Vector3d gravity_;
   double stiffness_, damping_;
   double link_factor_;
-  std::optional<geometry::ContainerBox> box_;
+  std::optional<sph::ContainerBox> box_;
   std::vector<Body> bodies_;
   std::vector<int> parent_;  ///< by body: the body it split from this step, or -1
   bool split_;

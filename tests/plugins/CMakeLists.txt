@@ -4,12 +4,12 @@ target_include_directories(test_wcsph PRIVATE ${CMAKE_SOURCE_DIR}/plugins/surfac
   ${CMAKE_SOURCE_DIR}/plugins/fluid_wcsph)
 solvo_add_test(test_sph_kernels SOURCES test_sph_kernels.cpp LIBS solvo_sph)
 solvo_add_backend_test(test_dissolution SOURCES test_dissolution.cpp
-  LIBS solvo_plugins solvo_sph solvo_geometry)
+  LIBS solvo_plugins solvo_sph solvo_geometry solvo_solids)
 target_include_directories(test_dissolution PRIVATE ${CMAKE_SOURCE_DIR}/plugins/dissolution
   ${CMAKE_SOURCE_DIR}/plugins/fluid_wcsph)
 if(TARGET rigid_bodies)
   solvo_add_backend_test(test_rigid_bodies SOURCES test_rigid_bodies.cpp
-    LIBS solvo_plugins solvo_geometry)
+    LIBS solvo_plugins solvo_geometry solvo_solids)
   solvo_add_backend_test(test_solid_boundaries SOURCES test_solid_boundaries.cpp
-    LIBS solvo_plugins solvo_geometry)
+    LIBS solvo_plugins solvo_geometry solvo_solids)
 endif()

@@ -165,7 +165,7 @@ TEST_CASE("past E0 a solid particle becomes fluid with its own mass") {
   }
   Buffer<Index> changed(b, std::vector<Index>{0});
   Buffer<Index> stale(b, std::vector<Index>{0});
-  SOLVO_RUN_KERNEL(b, dissolution_detach, s.views(), settings, 0.25, changed.data(), stale.data());
+  dissolution::detach(b, s.views(), settings, 0.25, changed.data(), stale.data());
   CHECK(changed.at(0) == 1);  // the boundary plugin recomputes the solids' Psi
   CHECK(stale.at(0) == 1);    // and the exposure volumes are recomputed
   const auto phase = s.ps.download<std::int32_t>("phase");
@@ -202,7 +202,7 @@ TEST_CASE("a solid particle against a wall stays solid past E0 (no room for flui
   dissolution::excite(b, grid, s.views(), settings, dissolution::BodyMotion{nullptr, nullptr, 0},
                       cells);
   Buffer<Index> changed(b, std::vector<Index>{0});
-  SOLVO_RUN_KERNEL(b, dissolution_detach, s.views(), settings, 0.25, changed.data(), nullptr);
+  dissolution::detach(b, s.views(), settings, 0.25, changed.data(), nullptr);
   CHECK(changed.at(0) == 0);  // nothing detached: the solids' Psi stays
   const auto phase = s.ps.download<std::int32_t>("phase");
   const auto id = s.ps.download<std::int32_t>("id");
@@ -232,7 +232,9 @@ TEST_CASE("Eq. 2 over the cells that hold fluid equals the sum over every partic
   Buffer<std::uint8_t> cells;
   dissolution::excite(b, grid, dissolution::views_of(ps), settings,
                       dissolution::BodyMotion{nullptr, nullptr, 0}, cells);
-  SOLVO_RUN_KERNEL(b, dissolution_exposure, grid.view(), dissolution::views_of(ps), settings, true);
+  SOLVO_RUN_KERNEL(b, phase_change_exposure, grid.view(),
+                   dissolution::phase_change_views(dissolution::views_of(ps)),
+                   dissolution::phase_change_rule(settings), true);
   const auto xs = ps.download<Vec3>("position"), vs = ps.download<Vec3>("velocity");
   const auto ph = ps.download<std::int32_t>("phase");
   const auto m = ps.download<Real>("mass");
@@ -275,9 +277,12 @@ TEST_CASE("Eq. 2 over the cells that hold fluid equals the sum over every partic
   ps.upload("exposure_support", support);
   dissolution::Settings own = settings;
   own.solid_support = true;
-  SOLVO_RUN_KERNEL(b, dissolution_exposure_volumes, grid.view(), dissolution::views_of(ps), own,
-                   nullptr);
-  SOLVO_RUN_KERNEL(b, dissolution_exposure, grid.view(), dissolution::views_of(ps), own, true);
+  SOLVO_RUN_KERNEL(b, phase_change_exposure_volumes, grid.view(),
+                   dissolution::phase_change_views(dissolution::views_of(ps)),
+                   dissolution::phase_change_rule(own), nullptr);
+  SOLVO_RUN_KERNEL(b, phase_change_exposure, grid.view(),
+                   dissolution::phase_change_views(dissolution::views_of(ps)),
+                   dissolution::phase_change_rule(own), true);
   const auto phi_own = ps.download<Real>("solid_fraction");
   auto dist2 = [&](std::size_t i, std::size_t j) {
     const double rx = xs[i].x - xs[j].x, ry = xs[i].y - xs[j].y, rz = xs[i].z - xs[j].z;
@@ -341,8 +346,10 @@ std::pair<double, double> face_and_second_layer(Backend& b, double d, bool solid
   dissolution::Settings s{Real(h), {Real(1e-5), true}, 1000, Real(0.98)};
   s.solid_support = solid_support;
   const dissolution::Views v = dissolution::views_of(ps);
-  SOLVO_RUN_KERNEL(b, dissolution_exposure_volumes, grid.view(), v, s, nullptr);
-  SOLVO_RUN_KERNEL(b, dissolution_exposure, grid.view(), v, s, true);
+  SOLVO_RUN_KERNEL(b, phase_change_exposure_volumes, grid.view(),
+                   dissolution::phase_change_views(v), dissolution::phase_change_rule(s), nullptr);
+  SOLVO_RUN_KERNEL(b, phase_change_exposure, grid.view(), dissolution::phase_change_views(v),
+                   dissolution::phase_change_rule(s), true);
   const auto phi = ps.download<Real>("solid_fraction");
   const auto pos = ps.download<Vec3>("position");
   double face = -1, second = -1;
@@ -459,10 +466,10 @@ std::vector<Real> excitation_of_a_submerged_cube(const std::string& pass) {
   sim.add_plugin("akinci2012",
                  test::create_plugin(PluginKind::boundary, "akinci2012",
                                      {{"box_min", "[0, 0, 0]"}, {"box_max", "[0.2, 0.3, 0.2]"}}));
-  geometry::SolidSpec cube = test::grid_solid("cube", test::cube_at({0.1, 0.08, 0.1}, 0.06), 0.005);
+  solids::SolidSpec cube = test::grid_solid("cube", test::cube_at({0.1, 0.08, 0.1}, 0.06), 0.005);
   cube.density = 1200;
-  sim.add_plugin("solids", std::make_unique<geometry::Solids>(
-                               std::vector<geometry::SolidSpec>{std::move(cube)}));
+  sim.add_plugin("solids",
+                 std::make_unique<solids::Solids>(std::vector<solids::SolidSpec>{std::move(cube)}));
   sim.add_plugin("dissolution", test::create_plugin(PluginKind::phenomenon, "dissolution",
                                                     {{"specific_activation_energy", "1e12"},
                                                      {"excitation_pass", pass},

@@ -17,10 +17,10 @@ using namespace solvo;
 namespace {
 
 /// A solid of density 500 sampled on a 1 cm grid.
-geometry::SolidSpec solid(const std::string& name, geometry::ShapePtr shape,
-                          const std::string& motion, Vec3 velocity = {0, 0, 0},
-                          Vec3 omega = {0, 0, 0}) {
-  geometry::SolidSpec spec = test::grid_solid(name, std::move(shape), 0.01);
+solids::SolidSpec solid(const std::string& name, geometry::ShapePtr shape,
+                        const std::string& motion, Vec3 velocity = {0, 0, 0},
+                        Vec3 omega = {0, 0, 0}) {
+  solids::SolidSpec spec = test::grid_solid(name, std::move(shape), 0.01);
   spec.density = 500;
   spec.motion = motion;
   spec.velocity = velocity;
@@ -29,7 +29,7 @@ geometry::SolidSpec solid(const std::string& name, geometry::ShapePtr shape,
 }
 
 /// The solids and the rigid_bodies plugin; no fluid, no container.
-std::unique_ptr<Simulation> bodies(Backend& b, std::vector<geometry::SolidSpec> specs, double end,
+std::unique_ptr<Simulation> bodies(Backend& b, std::vector<solids::SolidSpec> specs, double end,
                                    std::map<std::string, std::string> rigid = {},
                                    double dt = 1e-3) {
   TimeSettings t;
@@ -37,7 +37,7 @@ std::unique_ptr<Simulation> bodies(Backend& b, std::vector<geometry::SolidSpec> 
   t.dt_max = dt;
   auto sim = std::make_unique<Simulation>(b, t);
   sim->set_domain({-1, -1, -1}, {1, 3, 1}, "test");  // no container: the grid's extent
-  sim->add_plugin("solids", std::make_unique<geometry::Solids>(std::move(specs)));
+  sim->add_plugin("solids", std::make_unique<solids::Solids>(std::move(specs)));
   sim->add_plugin("rigid_bodies", test::create_plugin(PluginKind::rigid, "rigid_bodies", rigid));
   return sim;
 }
@@ -107,13 +107,13 @@ TEST_CASE("a kinematic body spins about its centre of mass") {
 }
 
 TEST_CASE("a kinematic body without a motion is refused") {
-  geometry::SolidSpec spec;
+  solids::SolidSpec spec;
   Diagnostics errors;
   const Parameters p =
-      Parameters::bind("solid", geometry::solid_schema(),
+      Parameters::bind("solid", solids::solid_schema(),
                        MapSource({{"name", "spinner"}, {"motion", "kinematic"}}), errors);
   REQUIRE(errors.empty());
-  CHECK_THROWS_WITH(geometry::read_solid_keys(p, spec),
+  CHECK_THROWS_WITH(solids::read_solid_keys(p, spec),
                     Catch::Contains("kinematic body needs a velocity or an angular_velocity"));
 }
 
@@ -148,7 +148,7 @@ TEST_CASE("a body whose bridge dissolves splits into two, each with the parent's
     before /= mass;
   }
   sim->advance();
-  const auto* motion = sim->shared<geometry::BodyMotionSet>();
+  const auto* motion = sim->shared<sph::BodyMotionSet>();
   REQUIRE(motion);
   REQUIRE(motion->omega.size() == 2);
   x = ps.download<Vec3>("position");
@@ -251,7 +251,7 @@ TEST_CASE("a body left with one particle, or none, moves on without a NaN") {
   ps.upload("phase", phase);
   sim->advance();
   for (const Vec3& p : ps.download<Vec3>("position")) REQUIRE(std::isfinite(double(norm(p))));
-  const auto* motion = sim->shared<geometry::BodyMotionSet>();
+  const auto* motion = sim->shared<sph::BodyMotionSet>();
   REQUIRE(motion);
   CHECK(norm(motion->omega[0]) == 0);  // the empty body no longer spins
 }

@@ -1,5 +1,5 @@
 // Solids as Akinci boundaries while they dissolve: their Psi is recomputed only after
-// particles dissolved (geometry::SolidsChanged), and must stay exactly what the particles
+// particles dissolved (sph::SolidsChanged), and must stay exactly what the particles
 // left give.
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -29,7 +29,7 @@ void cube_in_dam_break(Simulation& sim, std::map<std::string, std::string> bound
   sim.add_plugin("akinci2012",
                  test::create_plugin(PluginKind::boundary, "akinci2012", boundary_keys));
   sim.add_plugin("solids",
-                 std::make_unique<geometry::Solids>(std::vector<geometry::SolidSpec>{
+                 std::make_unique<solids::Solids>(std::vector<solids::SolidSpec>{
                      test::grid_solid("cube", test::cube_at({0.17, 0.025, 0.02}, 0.03), 0.005)}));
   if (specific_activation_energy)
     sim.add_plugin(
@@ -41,7 +41,7 @@ void cube_in_dam_break(Simulation& sim, std::map<std::string, std::string> bound
 
 TEST_CASE("a dissolving solid's Psi is that of the particles it has left", "[akinci2012]") {
   // Akinci Psi of solid particles is recomputed only in steps after particles dissolved
-  // (geometry::SolidsChanged): after a dam break has dissolved part of a cube, every solid
+  // (sph::SolidsChanged): after a dam break has dissolved part of a cube, every solid
   // particle's Psi (its `mass`) must equal rho0 / sum_k W_poly6 over the solid particles
   // left within h, computed here by brute force.
   TimeSettings t;

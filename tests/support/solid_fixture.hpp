@@ -6,7 +6,9 @@
 
 #include "plugin_fixture.hpp"
 #include "solvo/geometry/shape_catalog.hpp"
-#include "solvo/geometry/solids.hpp"
+#include "solvo/solids/solids.hpp"
+#include "solvo/sph/phase_change.hpp"
+#include "solvo/sph/rigid_contracts.hpp"
 
 namespace solvo::test {
 
@@ -18,9 +20,9 @@ inline geometry::ShapePtr cube_at(Vec3 centre, double edge) {
 }
 
 /// A fixed solid `name` of `shape`, sampled on a grid at `spacing` (m), density 1000 kg/m^3.
-inline geometry::SolidSpec grid_solid(const std::string& name, geometry::ShapePtr shape,
-                                      double spacing) {
-  geometry::SolidSpec spec;
+inline solids::SolidSpec grid_solid(const std::string& name, geometry::ShapePtr shape,
+                                    double spacing) {
+  solids::SolidSpec spec;
   spec.name = name;
   spec.location = "test";
   spec.shape = std::move(shape);

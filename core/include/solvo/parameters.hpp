@@ -5,7 +5,9 @@
 // wrong types, values out of range, missing required keys. The source abstracts where
 // values come from (a YAML scene, --set on the command line, a test), so this knows no
 // file format.
+#include <any>
 #include <array>
+#include <functional>
 #include <initializer_list>
 #include <map>
 #include <optional>
@@ -18,7 +20,10 @@
 
 namespace solvo {
 
-enum class ParamType { boolean, integer, real, vec3, string, choice, path };
+/// `shape`: a block that the scene's reader turns into a geometry shape (any shape or CSG a
+/// solid takes); the core carries it without knowing what it is (geometry::shape_parameter
+/// reads it).
+enum class ParamType { boolean, integer, real, vec3, string, choice, path, shape };
 const char* to_string(ParamType type);
 
 struct ParamSpec {
@@ -69,6 +74,9 @@ class Schema {
   ParamSpec& choice(const std::string& key, std::vector<std::string> choices,
                     std::optional<std::string> def, const std::string& doc);
   ParamSpec& path(const std::string& key, std::optional<std::string> def, const std::string& doc);
+  /// A shape block; `required` false: the key may be left out (geometry::shape_parameter then
+  /// gives nullptr).
+  ParamSpec& shape(const std::string& key, bool required, const std::string& doc);
 
   const std::vector<ParamSpec>& specs() const { return specs_; }
   const ParamSpec* find(const std::string& key) const;
@@ -78,12 +86,17 @@ class Schema {
   std::vector<ParamSpec> specs_;
 };
 
+class Diagnostics;
+
 /// A raw value as the source holds it: one scalar text or a list of texts, with where it
 /// came from ("scene.yaml:12:5", "--set fluid.density").
 struct SourceValue {
   std::vector<std::string> items;
   bool is_list = false;
   std::string location;
+  /// For a block (a mapping): reads it as a value of the given type (ParamType::shape), adding
+  /// its errors; empty where the source has no reader for blocks or the value is a scalar.
+  std::function<std::any(ParamType, Diagnostics&)> read_block;
 };
 
 class ParameterSource {
@@ -146,7 +159,8 @@ class InputError : public Error {
 /// The checked values of one plugin's parameters.
 class Parameters {
  public:
-  using Value = std::variant<bool, long long, double, std::array<double, 3>, std::string>;
+  /// std::any: a block read by the source (a shape), empty when an optional one is absent.
+  using Value = std::variant<bool, long long, double, std::array<double, 3>, std::string, std::any>;
 
   /// Checks `source` against `schema`; adds every problem to `errors` prefixed by `owner`
   /// (e.g. "plugin 'gravity_box'"). Keys in the source that the schema does not declare
@@ -159,6 +173,8 @@ class Parameters {
   double real(const std::string& key) const { return get<double>(key); }
   Vec3 vec3(const std::string& key) const;
   const std::string& string(const std::string& key) const { return get<std::string>(key); }
+  /// A block value (ParamType::shape): what the source's reader made of it; empty if absent.
+  const std::any& object(const std::string& key) const { return get<std::any>(key); }
   /// Where the value came from ("default" when the schema's default was used).
   const std::string& location(const std::string& key) const;
   const std::string& owner() const { return owner_; }

@@ -8,6 +8,9 @@
 //   explicit MyPlugin(const Parameters&);  // reads them; throws solvo::Error if they conflict
 //   void setup(Simulation&) override;
 // and one line at file scope: SOLVO_REGISTER_PLUGIN(phenomenon, my_plugin, MyPlugin)
+// Optionally, material data that each solid of the scene may set for this plugin:
+//   static void declare_solid(Schema&);    // keys of a `solids:` entry, read through
+//                                          // geometry::SolidInfo::material_of("my_plugin")
 #include <functional>
 #include <memory>
 #include <string>

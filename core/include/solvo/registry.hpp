@@ -6,7 +6,9 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <typeinfo>
+#include <utility>
 #include <vector>
 
 #include "solvo/plugin.hpp"
@@ -18,6 +20,10 @@ struct PluginInfo {
   std::string name;
   std::string doc;
   Schema schema;
+  /// Keys the plugin reads from each entry of the scene's `solids:` (its material data, such
+  /// as dissolution's activation_energy), declared by an optional static declare_solid();
+  /// empty for most plugins.
+  Schema solid_schema;
   std::function<std::unique_ptr<Plugin>(const Parameters&)> create;
   std::string type_name;  ///< typeid name, so registering the same plugin twice is harmless
   std::string origin;     ///< "built-in" or the library it was loaded from
@@ -46,6 +52,14 @@ class Registry {
   std::string load_error_;
 };
 
+namespace detail {
+template <class T, class = void>
+struct declares_solid_keys : std::false_type {};
+template <class T>
+struct declares_solid_keys<T, std::void_t<decltype(T::declare_solid(std::declval<Schema&>()))>>
+    : std::true_type {};
+}  // namespace detail
+
 template <class T>
 PluginInfo make_plugin_info(PluginKind kind, const char* name) {
   PluginInfo info;
@@ -53,6 +67,7 @@ PluginInfo make_plugin_info(PluginKind kind, const char* name) {
   info.name = name;
   info.doc = T::doc;
   T::declare(info.schema);
+  if constexpr (detail::declares_solid_keys<T>::value) T::declare_solid(info.solid_schema);
   info.create = [](const Parameters& p) -> std::unique_ptr<Plugin> {
     return std::make_unique<T>(p);
   };

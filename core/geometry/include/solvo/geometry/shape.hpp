@@ -7,6 +7,7 @@
 // Primitives follow the closed forms collected by Quilez ("distance functions",
 // iquilezles.org); every primitive is centred at the origin with its axis along y (the
 // up direction of our scenes) and placed by a Transform.
+#include <any>
 #include <memory>
 #include <optional>
 #include <string>
@@ -14,6 +15,7 @@
 
 #include "solvo/geometry/aabb.hpp"
 #include "solvo/geometry/mat3.hpp"
+#include "solvo/parameters.hpp"
 
 namespace solvo::geometry {
 
@@ -38,6 +40,13 @@ class Shape {
 };
 
 using ShapePtr = std::shared_ptr<const Shape>;
+
+/// The shape a plugin declared with Schema::shape(key, ...), as the scene gave it; nullptr
+/// where an optional shape was left out.
+inline ShapePtr shape_parameter(const Parameters& p, const std::string& key) {
+  const std::any& value = p.object(key);
+  return value.has_value() ? std::any_cast<ShapePtr>(value) : nullptr;
+}
 
 ShapePtr make_sphere(double radius);
 /// `size`: full edge lengths.

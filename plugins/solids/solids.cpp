@@ -1,4 +1,4 @@
-#include "solvo/geometry/solids.hpp"
+#include "solvo/solids/solids.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -6,9 +6,12 @@
 #include "solvo/geometry/solid_sampling.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/simulation.hpp"
+#include "solvo/sph/phase_change.hpp"
 #include "solvo/sph/settings.hpp"
 
-namespace solvo::geometry {
+namespace solvo::solids {
+
+using namespace geometry;
 
 const Schema& solid_schema() {
   static const Schema s = [] {
@@ -17,9 +20,6 @@ const Schema& solid_schema() {
     x.real("spacing", 0.0, "m", "particle spacing; 0: the fluid's spacing").at_least(0);
     x.integer("count", 0, "number of particles instead of a spacing; 0: V / spacing^3").at_least(0);
     x.real("density", 1000.0, "kg/m^3", "density of the solid (particle mass, Eq. 4)").positive();
-    x.real("activation_energy", 0.0, "J",
-           "activation energy E0 of its particles (dissolution); 0: the dissolution plugin's")
-        .at_least(0);
     x.vec3("velocity", std::array<double, 3>{0, 0, 0}, "m/s", "velocity at start");
     x.choice("motion", {"fixed", "kinematic", "dynamic"}, "fixed",
              "fixed: never moves; kinematic: moves with its velocity and angular_velocity; "
@@ -49,7 +49,6 @@ void read_solid_keys(const Parameters& p, SolidSpec& spec) {
   spec.spacing = p.real("spacing");
   spec.count = p.integer("count");
   spec.density = p.real("density");
-  spec.activation_energy = p.real("activation_energy");
   spec.velocity = p.vec3("velocity");
   spec.motion = p.string("motion");
   spec.angular_velocity = p.vec3("angular_velocity");
@@ -108,9 +107,8 @@ void Solids::setup(Simulation& sim) {
                     s.sdf_from_cache ? "cached, " : "", s.sdf_seconds);
       log_(line);
     }
-    set.solids.push_back({spec.name, int(b), s.count, s.volume, spec.density, s.spacing,
-                          spec.activation_energy, spec.shape, spec.motion, spec.velocity,
-                          spec.angular_velocity});
+    set.solids.push_back({spec.name, int(b), s.count, s.volume, spec.density, s.spacing, spec.shape,
+                          spec.motion, spec.velocity, spec.angular_velocity, spec.material});
   }
 
   // Fluid where a solid is goes: particles closer than half a fluid spacing to a solid.
@@ -139,7 +137,10 @@ void Solids::setup(Simulation& sim) {
   ps.add_field<Real>("mass", "kg", true, "particle mass (boundary: Akinci 2012 Psi)");
   for (std::size_t b = 0; b < sampled.size(); ++b)
     append_solid(ps, sampled[b], std::int32_t(b), specs_[b].velocity);
+  sph::SolidSpacings spacings;
+  for (const auto& s : set.solids) spacings.spacing.push_back(s.spacing);
+  sim.share(spacings);
   sim.share(set);
 }
 
-}  // namespace solvo::geometry
+}  // namespace solvo::solids

@@ -1,0 +1,80 @@
+#pragma once
+// The one phase-change path (solid -> fluid) that every phenomenon calls: dissolution,
+// erosion and melting differ only in the energy a solid particle gathers and its threshold.
+//
+// A phenomenon owns a PhaseChange. In setup() it adds its energy and threshold columns and
+// calls PhaseChange::setup() with their names; each step, after adding to the energy, it
+// calls detach(), which
+//   1. with the exposure rule, computes phi_s for the particles past their threshold,
+//   2. turns the exposed ones into fluid with their mass m_s (the density ratio rho_s / rho0
+//      sets the volume change, paper section 6.2) and records the time,
+//   3. raises sph::SolidsChanged, on which the boundary recomputes the solids' volumes Psi
+//      and the rigid-body plugin regrows its bodies (region growing) and their mass
+//      properties.
+// The kernels are in solvo/sph/phase_change_kernels.hpp.
+#include <string>
+#include <vector>
+
+#include "solvo/buffer.hpp"
+#include "solvo/sph/phase_change_kernels.hpp"
+#include "solvo/view.hpp"
+
+namespace solvo {
+class ParticleSet;
+class Simulation;
+}  // namespace solvo
+
+namespace solvo::sph {
+
+/// A flag in device memory, published by the boundary plugin: a plugin that changes which
+/// particles are solid or which body they belong to (a phase change, region growing) sets
+/// *flag = 1, on the device or from the host; the boundary plugin then recomputes the solids'
+/// volumes Psi in its next neighbours stage and clears it, and the rigid-body plugin regrows
+/// its bodies. Bodies are rigid, so nothing else changes a solid particle's Psi, and unchanged
+/// solids cost no neighbour pass.
+struct SolidsChanged {
+  Index* flag = nullptr;
+};
+
+/// Published by the solids plugin: each solid's sampling spacing (V / N)^(1/3), by the
+/// `origin` column's value - 1, for rules on the solid's own scale.
+struct SolidSpacings {
+  std::vector<double> spacing;
+};
+
+class PhaseChange {
+ public:
+  struct Options {
+    std::string energy;      ///< column of E_s (Real), added by the phenomenon
+    std::string threshold;   ///< column of E0 (Real), added by the phenomenon
+    std::string changed_at;  ///< column of the time of the change (Real, -1 before), added here
+    std::string changed_doc = "time a particle changed phase; -1: never";
+    /// The exposure rule: detach only where phi_s <= exposure; above 1.5 nothing is buried so
+    /// deep, so a larger value turns the rule off.
+    double exposure = 0.9;
+    /// phi_s's kernel in units of each solid's sampling spacing (V / N)^(1/3); 0: the fluid's h.
+    double exposure_support = 0;
+  };
+
+  /// Adds the columns (changed_at, solid_fraction, exposure_support, exposure_volume) and
+  /// reads the fluid's h and rho0 (sph::Settings) and the solids (geometry::SolidSet through
+  /// `solid_spacing`, each solid particle's sampling spacing by `origin`). Call in setup(),
+  /// after the phenomenon added its energy and threshold columns.
+  void setup(Simulation& sim, Options options);
+  /// Steps 1-3 above; call once per step after the energy was updated.
+  void detach(Simulation& sim);
+  /// phi_s of every solid particle (the exported `solid_fraction` column); for outputs.
+  void update_solid_fraction(Simulation& sim);
+
+  const PhaseChangeRule& rule() const { return rule_; }
+  PhaseChangeViews views(ParticleSet& ps) const;
+
+ private:
+  /// Set when particles detach, so that the exposure volumes are recomputed (solid support).
+  Index* stale() { return rule_.solid_support ? exposure_stale_.data() : nullptr; }
+  Options options_;
+  PhaseChangeRule rule_{};
+  Buffer<Index> exposure_stale_;
+};
+
+}  // namespace solvo::sph
