@@ -14,6 +14,8 @@ packages=(
   libvtk9-dev catch2 libcli11-dev libspdlog-dev libfmt-dev libbenchmark-dev
   # test shapes (Stanford bunny in its data) and Python users' tools
   libcgal-demo python3 python3-numpy python3-h5py python3-matplotlib
+  # pip install ./python (docs/analysis.md), offline: pip, venv and setuptools
+  python3-pip python3-venv python3-setuptools
   # an X server without a screen, for ParaView renders of the docs figures
   xvfb xauth
   # ParaView (pvpython); python3-paraview is unpacked privately, see below

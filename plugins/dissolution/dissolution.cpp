@@ -126,7 +126,7 @@ class Dissolution final : public Plugin {
     settings_.rest_density = fluid->rest_density;
     ParticleSet& ps = sim.particles();
     ps.add_field<Real>("excitation", "J", true, "excitation energy E_s (Eq. 2)");
-    ps.add_field<Real>("activation_energy", "J", false, "activation energy E0");
+    ps.add_field<Real>("activation_energy", "J", true, "activation energy E0");
     ps.add_field<Real>("dissolved_at", "s", true, "time a particle dissolved; -1: never");
     ps.add_field<Real>("solid_fraction", "1", true,
                        "phi_s: how much of a solid particle's kernel solids and walls fill");

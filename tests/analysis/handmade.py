@@ -106,3 +106,33 @@ def write(folder, drop=(), phase_values=PHASE_VALUES, solid=True, log=False):
             for k, t in enumerate(TIMES):
                 f.write(f"{t:.9g},{REMAINING['crystal'][k]},{FRACTION['crystal'][k]:.6f},"
                         f"{REMAINING['pebble'][k]},{FRACTION['pebble'][k]:.6f}\n")
+
+
+def write_xdmf(folder):
+    """FOLDER/particles.xdmf indexing FOLDER/particles.h5, as solvo's hdf5 writer writes it."""
+    out = ['<?xml version="1.0" ?>\n<Xdmf Version="3.0">\n <Domain>\n'
+           '  <Grid Name="particles" GridType="Collection" CollectionType="Temporal">\n']
+    with h5py.File(os.path.join(folder, "particles.h5"), "r") as f:
+        for name in sorted(k for k in f if k.startswith("step_")):
+            g = f[name]
+            n = int(g.attrs["particles"])
+
+            def item(c):
+                d = g[c]
+                dims = f"{n} 3" if d.ndim == 2 else f"{n}"
+                kind = "Int" if d.dtype.kind == "i" else "Float"
+                return (f'<DataItem Dimensions="{dims}" NumberType="{kind}" Precision="'
+                        f'{d.dtype.itemsize}" Format="HDF">particles.h5:/{name}/{c}</DataItem>')
+
+            out.append(f'   <Grid Name="{name}" GridType="Uniform">\n'
+                       f'    <Time Value="{float(g.attrs["time"])!r}"/>\n'
+                       f'    <Topology TopologyType="Polyvertex" NumberOfElements="{n}" NodesPerElement="1"/>\n'
+                       f'    <Geometry GeometryType="XYZ">{item("position")}</Geometry>\n')
+            for c in g:
+                if c != "position":
+                    kind = "Vector" if g[c].ndim == 2 else "Scalar"
+                    out.append(f'    <Attribute Name="{c}" AttributeType="{kind}" Center="Node">{item(c)}</Attribute>\n')
+            out.append("   </Grid>\n")
+    out.append("  </Grid>\n </Domain>\n</Xdmf>\n")
+    with open(os.path.join(folder, "particles.xdmf"), "w") as f:
+        f.write("".join(out))
