@@ -91,3 +91,11 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/solvoConfig.cmake
   cmake/SolvoPlugin.cmake cmake/SolvoKernels.cmake cmake/SolvoCompilerSettings.cmake
   cmake/kernel_tu.in
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/solvo)
+
+# The analysis tools (docs/analysis.md): the ParaView plugin in share/solvo/paraview and the
+# solvo_analysis package it imports in share/solvo/python (the plugin looks there, beside
+# itself). `cmake --install build/cpu --component analysis` installs only these.
+install(FILES paraview/solvo_filters.py DESTINATION ${CMAKE_INSTALL_DATADIR}/solvo/paraview
+  COMPONENT analysis)
+install(DIRECTORY python/solvo_analysis DESTINATION ${CMAKE_INSTALL_DATADIR}/solvo/python
+  COMPONENT analysis FILES_MATCHING PATTERN "*.py")

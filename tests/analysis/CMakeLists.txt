@@ -10,7 +10,8 @@ add_test(NAME analysis.pip_install COMMAND sh -c
   "set -e; rm -rf \"$2\"; mkdir -p \"$2\"; cp -r \"$1\" \"$2/src\"; /usr/bin/python3 -m venv --system-site-packages \"$2/venv\"; \"$2/venv/bin/pip\" install -q --no-build-isolation --no-deps --no-index \"$2/src\"; cd /; \"$2/venv/bin/python\" -c \"import solvo_analysis, sys; p = solvo_analysis.__file__; print(p); sys.exit(0 if p.startswith('$2/venv/') else 1)\""
   sh ${CMAKE_SOURCE_DIR}/python ${out}/pip)
 add_test(NAME analysis.paraview_plugin
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_plugin_check.sh $<TARGET_FILE:solvo> ${out}/plugin)
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_plugin_check.sh $<TARGET_FILE:solvo> ${CMAKE_BINARY_DIR}
+  ${out}/plugin)
 set_tests_properties(analysis.paraview_plugin PROPERTIES
   ENVIRONMENT SOLVO_CACHE_DIR=${out}/cache)
 set_tests_properties(analysis.package_measures analysis.pip_install analysis.paraview_plugin

@@ -2,7 +2,9 @@
 run and compares the values with the solvo_analysis package's on the same files, then checks
 that bad input gives a clear message in the output window, not a crash.
 
-usage: scripts/pvpython check_plugin.py RUN NO_SOLID_RUN VTK_ONLY_FOLDER
+usage: scripts/pvpython check_plugin.py PLUGIN RUN NO_SOLID_RUN VTK_ONLY_FOLDER
+PLUGIN: the plugin file as `cmake --install` puts it (share/solvo/paraview/solvo_filters.py);
+the package must then be imported from beside it (share/solvo/python), as users get it.
 RUN: a run with a dissolving solid, both writers (tiny_dam_solid.yaml); NO_SOLID_RUN: a run
 without solids (tests/output/small_scene.yaml); VTK_ONLY_FOLDER: a folder with a .pvd and
 its .vtp files but no particles.h5.
@@ -26,13 +28,9 @@ from vtkmodules.numpy_interface import dataset_adapter as dsa  # noqa: E402
 from vtkmodules.util.misc import calldata_type  # noqa: E402
 from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand, vtkOutputWindow  # noqa: E402
 
-here = os.path.dirname(os.path.abspath(__file__))
-root = os.path.join(here, "..", "..")
-sys.path.insert(0, os.path.join(root, "python"))
 import numpy as np  # noqa: E402
-import solvo_analysis as sa  # noqa: E402
 
-run_folder, no_solid, vtk_only = sys.argv[1:4]
+plugin, run_folder, no_solid, vtk_only = sys.argv[1:5]
 
 
 class Errors:
@@ -48,7 +46,9 @@ class Errors:
 
 
 log = Errors()
-LoadPlugin(os.path.join(root, "paraview", "solvo_filters.py"), ns=globals())
+LoadPlugin(plugin, ns=globals())
+import solvo_analysis as sa  # noqa: E402 (where the plugin found it)
+
 failures = []
 
 
@@ -67,6 +67,9 @@ def column(table, name):
     return np.array(table.RowData[name], dtype=np.float64)
 
 
+beside = os.path.realpath(os.path.join(os.path.dirname(plugin), "..", "python"))
+check(os.path.realpath(sa.__file__).startswith(beside + os.sep),
+      f"the plugin imported solvo_analysis from {sa.__file__}, not from {beside}")
 run = sa.open_run(run_folder)
 steps = list(run)
 for reader_name in ("particles.xdmf", "particles.pvd"):
