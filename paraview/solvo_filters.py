@@ -74,15 +74,15 @@ def _file_of(alg):
         return None
 
 
-def _run_folder(algorithm):
-    """The folder of the file the pipeline above ALGORITHM was read from (the first upstream
-    algorithm that reads a file)."""
+def _run_file(algorithm):
+    """The file the pipeline above ALGORITHM was read from (the first upstream algorithm that
+    reads a file)."""
     alg = algorithm
     for _ in range(64):
         if alg is not algorithm:
             name = _file_of(alg)
             if name:
-                return os.path.dirname(os.path.abspath(name))
+                return os.path.abspath(name)
         if alg.GetNumberOfInputPorts() == 0 or alg.GetNumberOfInputConnections(0) == 0:
             break
         alg = alg.GetInputAlgorithm(0, 0)
@@ -91,8 +91,9 @@ def _run_folder(algorithm):
 
 
 def _open_run(algorithm):
-    """solvo_analysis.Run of the folder the input was read from."""
-    return sa.open_run(_run_folder(algorithm))
+    """solvo_analysis.Run of the file the input was read from (an .xdmf: its .h5; a .pvd:
+    the particles.h5 of its folder)."""
+    return sa.open_run(_run_file(algorithm))
 
 
 def _leaf(data):

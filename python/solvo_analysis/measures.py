@@ -74,7 +74,8 @@ def remaining_solid(run, by="solid"):
 @dataclass
 class SurgeFront:
     """The surge front of a dam break over time: times (s); toe, the rule's particle (m);
-    front = toe + spacing / 2 (m); spacing, the fluid spacing used (m)."""
+    front = toe + spacing / 2 (m); spacing, the fluid spacing used (m; a numpy scalar of the
+    positions' precision where it comes from the run)."""
 
     times: np.ndarray
     toe: np.ndarray
@@ -118,7 +119,7 @@ def surge_front(run, spacing=None, neighbours=4, axis=0):
         toes.append(toe(x, spacing, neighbours, axis) if len(x) else np.nan)
     toes = np.array(toes)
     return SurgeFront(times=np.array(times), toe=toes, front=toes + spacing / 2,
-                      spacing=float(spacing), source=run.path)
+                      spacing=spacing, source=run.path)
 
 
 def excitation_ratio(step):

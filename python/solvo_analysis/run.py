@@ -111,7 +111,10 @@ class Step:
 
 
 class Run:
-    """A solvo run folder. Opens FOLDER/particles.h5 (and notes FOLDER/dissolution.csv).
+    """A solvo run. PATH: its folder (particles.h5 there, or the folder's only .h5 file when
+    the writer's `file` named it otherwise), its .h5 file, or the .xdmf/.pvd/.vtp ParaView
+    opens (the .h5 of the same name for an .xdmf; the folder's for the others). Notes the
+    folder's dissolution.csv.
 
         with Run("out/sphere_pour") as run:
             for step in run:                       # in the order written (time increasing)
@@ -122,17 +125,10 @@ class Run:
     the file lacks the root attribute phase_values or has no step groups.
     """
 
-    def __init__(self, folder):
-        self.folder = os.fspath(folder)
-        if os.path.isfile(self.folder) and self.folder.endswith((".h5", ".xdmf")):
-            self.folder = os.path.dirname(os.path.abspath(self.folder))
-        self.path = os.path.join(self.folder, PARTICLES)
-        if not os.path.isdir(self.folder):
-            raise NotARunError(f"{self.folder}: no such folder")
-        if not os.path.isfile(self.path):
-            found = sorted(os.listdir(self.folder))[:8]
-            raise NotARunError(f"{self.path}: missing: {self.folder} is not a solvo run folder "
-                               f"with the hdf5 writer's output (it holds {found or 'nothing'})")
+    def __init__(self, path):
+        path = os.fspath(path)
+        self.path = self._h5_path(path)
+        self.folder = os.path.dirname(self.path)
         try:
             self.file = h5py.File(self.path, "r")
         except OSError as e:
@@ -154,6 +150,31 @@ class Run:
             raise LayoutError(f"{self.path}: no step groups (step_NNNNNN): the run wrote no output")
         log = os.path.join(self.folder, "dissolution.csv")
         self.log_path = log if os.path.isfile(log) else None
+
+    @staticmethod
+    def _h5_path(path):
+        """The particles file of PATH (see the class); NotARunError where there is none."""
+        if os.path.isfile(path):
+            base, ext = os.path.splitext(os.path.abspath(path))
+            if ext == ".h5":
+                return base + ext
+            if ext == ".xdmf":
+                if not os.path.isfile(base + ".h5"):
+                    raise NotARunError(f"{base}.h5: missing (the data of {path})")
+                return base + ".h5"
+            path = os.path.dirname(base)
+        if not os.path.isdir(path):
+            raise NotARunError(f"{path}: no such folder")
+        default = os.path.join(path, PARTICLES)
+        if os.path.isfile(default):
+            return default
+        found = sorted(os.listdir(path))
+        h5 = [f for f in found if f.endswith(".h5")]
+        if len(h5) == 1:
+            return os.path.join(path, h5[0])
+        raise NotARunError(f"{default}: missing: {path} is not a solvo run folder with the hdf5 "
+                           f"writer's output (it holds {found[:8] or 'nothing'}"
+                           f"{' ...' if len(found) > 8 else ''}); the measures read particles.h5")
 
     def __enter__(self):
         return self
@@ -267,6 +288,6 @@ def solid_names_from_scene(scene):
     return names
 
 
-def open_run(folder):
-    """Opens the run folder FOLDER (or the folder of a particles.h5/.xdmf path): a Run."""
-    return Run(folder)
+def open_run(path):
+    """Opens the run at PATH (its folder, .h5, .xdmf or .pvd): a Run."""
+    return Run(path)

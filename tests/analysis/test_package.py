@@ -41,6 +41,18 @@ class Measures(unittest.TestCase):
             self.assertEqual(run.units["position"], "m")
             self.assertEqual(run.solid_names(), ["crystal", "pebble"])  # from the scene text
 
+    def test_opens_by_folder_file_or_index(self):
+        # The writer's `file: solids` names the file solids.h5 (and solids.xdmf).
+        other = os.path.join(WORK, "named")
+        shutil.rmtree(other, ignore_errors=True)
+        os.makedirs(other)
+        shutil.copy(os.path.join(self.path, "particles.h5"), os.path.join(other, "solids.h5"))
+        open(os.path.join(other, "solids.xdmf"), "w").write("<Xdmf/>\n")
+        for path in (other, os.path.join(other, "solids.h5"), os.path.join(other, "solids.xdmf")):
+            with sa.open_run(path) as run:
+                self.assertEqual(run.path, os.path.join(other, "solids.h5"))
+                self.assertEqual(len(run), 3)
+
     def test_phases_by_name_from_the_file(self):
         with sa.open_run(self.path) as run:
             self.assertEqual(run.phases, {"fluid": 0, "boundary": 1, "solid": 2, "bubble": 3})
