@@ -28,7 +28,7 @@ import argparse
 import json
 
 import numpy as np
-from particles_h5 import SOLID, fluid_near, outputs
+from particles_h5 import fluid_near, outputs
 
 
 def nearest(xf, xs, block=64):
@@ -47,14 +47,13 @@ def profile(folder, h, shell):
     rows = []
     before = None  # the solid at the previous output: ids and positions
     for g in outputs(folder):
-        phase = g["phase"][()]
-        solid = phase == SOLID
+        solid = g.select("solid")
         if not solid.any():
             continue
         x = g["position"][()].astype(np.float64)
         xs = x[solid]
         ids = g["id"][()][solid]
-        near = fluid_near(g, x, phase, xs, h)
+        near = fluid_near(g, x, xs, h)
         xf = x[near]
         d, k = nearest(xf, xs)
         within, in_shell = d < h, d < shell
@@ -63,7 +62,7 @@ def profile(folder, h, shell):
         u = np.maximum((v * towards).sum(axis=1), 0.0)
         p = g["pressure"][()].astype(np.float64)[near]
         dissolved = g["origin"][()][near] > 0
-        row = {"time": float(g.attrs["time"]), "solid": int(solid.sum())}
+        row = {"time": g.time, "solid": int(solid.sum())}
         for label, part in (("poured", ~dissolved), ("dissolved", dissolved)):
             m = part & within
             s = part & in_shell

@@ -23,20 +23,20 @@ and its mean over the last 0.5 s.
 import sys
 
 import numpy as np
-from particles_h5 import FLUID, SOLID, outputs
+from particles_h5 import outputs
 
 folder, edge = sys.argv[1], float(sys.argv[2])
 spacing = float(sys.argv[3]) if len(sys.argv) > 3 else 0.01
 rho0 = float(sys.argv[4]) if len(sys.argv) > 4 else 1000.0
 rows, expected = [], None
 for g in outputs(folder):
-    x, phase = g["position"][()], g["phase"][()]
-    solid, fluid = x[phase == SOLID], x[phase == FLUID]
+    x, is_solid = g["position"], g.select("solid")
+    solid, fluid = x[is_solid], x[g.select("fluid")]
     if expected is None:
         if "volume_mass" not in g:
             sys.exit(f"archimedes.py: {folder}/particles.h5 has no volume_mass column: write "
                      f"it (writers: [{{plugin: hdf5, fields: \"phase,volume_mass\"}}])")
-        expected = float(g["volume_mass"][()][phase == SOLID].sum()) / (rho0 * edge**3)
+        expected = float(g["volume_mass"][is_solid].sum()) / (rho0 * edge**3)
     s = edge / np.cbrt(len(solid))
     centre = solid.mean(axis=0)
     far = fluid[np.hypot(fluid[:, 0] - centre[0], fluid[:, 2] - centre[2]) > 1.5 * edge]
@@ -44,7 +44,7 @@ for g in outputs(folder):
     level = np.percentile(far[:, 1], 99) + 0.5 * spacing
     below = np.clip((level - (solid[:, 1] - 0.5 * s)) / s, 0.0, 1.0)
     height = solid[:, 1].max() - solid[:, 1].min() + s
-    rows.append((float(g.attrs["time"]), float(centre[1]), float(level), float(height),
+    rows.append((g.time, float(centre[1]), float(level), float(height),
                  float(below.mean())))
 step = max(1, len(rows) // 10)
 for t, c, l, hgt, fr in rows[::step]:

@@ -1,32 +1,23 @@
-"""The remaining solid volume of one run against time (scripts/dissolution-curves.py and
-scripts/resolution-ensemble.py read runs through it).
+"""The remaining solid volume of one run against time (scripts/dissolution-curves.py,
+scripts/pour-counts.py and scripts/resolution-ensemble.py read runs through it).
 
 curve(FOLDER or FOLDER:NAME) -> (times, fraction left). Each solid particle stands for V / N
 of its solid, so the remaining volume fraction is the fraction of its particles still solid.
 The folder's dissolution.csv (the dissolution plugin's log, written even without writers) is
-read when present, else particles.h5; the first solid of the scene, or the solid NAME.
+read when present, else particles.h5 (counted by particle id); the first solid of the scene,
+or the solid NAME. Both through the solvo_analysis package (python/, docs/analysis.md).
 """
-import csv
 import os
 
-import numpy as np
-from particles_h5 import SOLID, outputs
+from particles_h5 import sa
 
 
 def curve(folder):
     folder, _, name = folder.partition(":")
-    log = f"{folder}/dissolution.csv"
-    if os.path.exists(log):
-        with open(log) as f:
-            rows = list(csv.DictReader(f))
-        key = f"{name}_fraction" if name else next(k for k in rows[0] if k.endswith("_fraction"))
-        return (np.array([float(r["time_s"]) for r in rows]),
-                np.array([float(r[key]) for r in rows]))
-    times, left = [], []
-    first = None
-    for g in outputs(folder):
-        n = int(np.count_nonzero(g["phase"][()] == SOLID))
-        first = n if first is None else first
-        times.append(float(g.attrs["time"]))
-        left.append(n / first if first else 0.0)
-    return np.array(times), np.array(left)
+    if os.path.exists(f"{folder}/dissolution.csv"):
+        left = sa.read_dissolution_log(folder)
+    else:
+        with sa.open_run(folder) as run:
+            left = sa.remaining_solid(run)
+    _, fraction = left.of(name or left.names[0])
+    return left.times, fraction

@@ -23,7 +23,7 @@ import math
 import sys
 
 import numpy as np
-from particles_h5 import SOLID, fluid_near, outputs
+from particles_h5 import fluid_near, outputs
 
 EPS = 1e-5
 
@@ -36,12 +36,11 @@ def budget(folder, h, e0, rho_s):
     rows = []
     prev = None
     for g in outputs(folder):
-        t = float(g.attrs["time"])
-        phase = g["phase"][()]
+        t = g.time
         ids = g["id"][()]
         x = g["position"][()].astype(np.float64)
         v = g["velocity"][()].astype(np.float64)
-        solid = phase == SOLID
+        solid = g.select("solid")
         # Every particle's excitation (a detached one keeps the E_s it had): what the
         # particles solid at the last output gained since, until they detached too.
         exc_all = dict(zip(ids.tolist(), g["excitation"][()].tolist()))
@@ -50,7 +49,7 @@ def budget(folder, h, e0, rho_s):
         row = {"time": t, "solid": int(solid.sum())}
         if prev is not None and solid.any():
             xs = x[solid]
-            fluid = fluid_near(g, x, phase, xs, h)
+            fluid = fluid_near(g, x, xs, h)
             rho = g["density"][()]
             xf, vf = x[fluid], v[fluid]
             # Fluid that was solid (origin > 0, when the run wrote the column) apart.

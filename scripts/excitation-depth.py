@@ -21,20 +21,20 @@ import argparse
 import json
 
 import numpy as np
-from particles_h5 import SOLID, outputs
+from particles_h5 import outputs
 
 
 def depth_profile(folder, e0, radius, centre, width, bins):
     rows = []
     for g in outputs(folder):
-        solid = g["phase"][()] == SOLID
+        solid = g.select("solid")
         x = g["position"][()].astype(np.float64)[solid]
         q = g["excitation"][()].astype(np.float64)[solid] / (
             e0 * g["volume_mass"][()].astype(np.float64)[solid])
         z = radius - np.sqrt(((x - centre) ** 2).sum(axis=1))
         k = np.minimum((np.maximum(z, 0) / width).astype(int), bins - 1)
         mean = [float(q[k == b].mean()) if (k == b).any() else None for b in range(bins)]
-        rows.append({"time": float(g.attrs["time"]), "n": int(solid.sum()),
+        rows.append({"time": g.time, "n": int(solid.sum()),
                      "past": float(100 * (q >= 1).mean()), "q": mean})
     return rows
 

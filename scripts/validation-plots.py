@@ -5,12 +5,12 @@ usage: python3 scripts/validation-plots.py HYDROSTATIC_OUT MARTIN_MOYCE_OUT[,MOR
 import os
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+from particles_h5 import sa
 
 here = os.path.dirname(os.path.abspath(__file__))
 hydro, mm_runs, figures = sys.argv[1], sys.argv[2].split(","), sys.argv[3]
@@ -18,34 +18,26 @@ os.makedirs(figures, exist_ok=True)
 g, rho0 = 9.81, 1000.0
 
 
-def steps(path):
-    f = h5py.File(os.path.join(path, "particles.h5"), "r")
-    return f, sorted(k for k in f if k.startswith("step_"))
-
-
 # Hydrostatic tank: time-averaged pressure per 2 cm layer over the last 0.5 s, and KE(t).
-f, names = steps(hydro)
+run = sa.open_run(hydro)
 H = 0.2
 ke, t = [], []
-for k in names:
-    s = f[k]
-    fluid = s["phase"][()] == 0
-    v, m = s["velocity"][()][fluid], s["mass"][()][fluid]
+for s in run:
+    fluid = s.select("fluid")
+    v, m = s["velocity"][fluid], s["mass"][fluid]
     ke.append(0.5 * float(np.sum(m * np.sum(v * v, axis=1))))
-    t.append(float(s.attrs["time"]))
+    t.append(s.time)
 layers = np.arange(0, H, 0.02)
 profiles = []
-end = float(f[names[-1]].attrs["time"])
+end = run.step(-1).time
 reaction, weight = [], 0.0
-for k in names:
-    s = f[k]
-    if float(s.attrs["time"]) < end - 0.5:
+for s in run:
+    if s.time < end - 0.5:
         continue
-    phase = s["phase"][()]
-    reaction.append(-float(s["boundary_force"][()][phase == 1, 1].sum()))
-    weight = 9.81 * float(s["mass"][()][phase == 0].sum())
-    fluid = s["phase"][()] == 0
-    y, p = s["position"][()][fluid][:, 1], s["pressure"][()][fluid]
+    fluid = s.select("fluid")
+    reaction.append(-float(s["boundary_force"][s.select("boundary"), 1].sum()))
+    weight = 9.81 * float(s["mass"][fluid].sum())
+    y, p = s["position"][fluid][:, 1], s["pressure"][fluid]
     profiles.append([p[(y >= lo) & (y < lo + 0.02)].mean() for lo in layers])
 p_mean = np.mean(profiles, axis=0)
 yc = layers + 0.01
@@ -74,20 +66,11 @@ fig, ax = plt.subplots(figsize=(6, 4))
 ax.plot(exp[:, 0], exp[:, 1], "ks", label="Martin & Moyce 1952")
 for run in mm_runs:
     a = 0.05715
-    fr, names = steps(run)
-    T, Z, Zp = [], [], []
-    d = None
-    for k in names:
-        s = fr[k]
-        fluid = s["phase"][()] == 0
-        x = s["position"][()][fluid]
-        if d is None:
-            d = 2 * x[:, 0].min()
-        order = np.argsort(-x[:, 0])
-        toe = next(x[i, 0] for i in order if np.count_nonzero(np.sum((x - x[i]) ** 2, 1) < (2 * d) ** 2) > 4)
-        T.append(float(s.attrs["time"]) * np.sqrt(2 * g / a))
-        Z.append((toe + d / 2) / a)
-        Zp.append((np.percentile(x[:, 0], 99.5) + d / 2) / a)
+    with sa.open_run(run) as r:
+        front = sa.surge_front(r)  # the toe rule of scripts/validate-martin-moyce.py
+        d = front.spacing
+        Zp = [(np.percentile(s["position"][s.select("fluid")][:, 0], 99.5) + d / 2) / a for s in r]
+    T, Z = front.times * np.sqrt(2 * g / a), front.front / a
     ax.plot(T, Z, "-", label=f"wcsph d = a/{a / d:.0f}, toe")
     ax.plot(T, Zp, "--", label=f"wcsph d = a/{a / d:.0f}, 99.5th percentile")
 ax.set_xlim(0, 3.2)

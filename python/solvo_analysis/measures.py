@@ -117,7 +117,7 @@ def surge_front(run, spacing=None, neighbours=4, axis=0):
             spacing = 2 * x[:, axis].min()
         times.append(step.time)
         toes.append(toe(x, spacing, neighbours, axis) if len(x) else np.nan)
-    toes = np.array(toes)
+    toes = np.array(toes, dtype=np.float64)  # the toe as stored, in double from here on
     return SurgeFront(times=np.array(times), toe=toes, front=toes + spacing / 2,
                       spacing=spacing, source=run.path)
 

@@ -18,7 +18,8 @@ import re
 import subprocess
 import sys
 
-import h5py
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import solvo_analysis as sa  # noqa: E402 (docs/analysis.md)
 
 floating, sinking = sys.argv[1], sys.argv[2]
 here = os.path.dirname(os.path.abspath(__file__))
@@ -36,12 +37,11 @@ if abs(fraction / expected - 1) > 0.09:
     failures.append(f"floating: submerged fraction {fraction:.3f}, more than 9 % from {expected:.3f}")
 if height <= 0.09:
     failures.append(f"floating: body height {height:.4f} m, still flat (unstable at ratio 0.5)")
-with h5py.File(f"{sinking}/particles.h5", "r") as f:
-    last = f[sorted(k for k in f if k.startswith("step_"))[-1]]
-    x, phase = last["position"][()], last["phase"][()]
-    solid = x[phase == 2]
+with sa.open_run(sinking) as run:
+    last = run.step(-1)
+    solid = last["position"][last.select("solid")]
     lowest, centre = float(solid[:, 1].min()), float(solid[:, 1].mean())
-    time = float(last.attrs["time"])
+    time = last.time
 print(f"sinking: lowest particle {lowest:.4f} m, centre {centre:.4f} m at t = {time:.2f} s")
 if lowest > 0.02:
     failures.append(f"sinking: lowest particle {lowest:.4f} m above the floor (> 2 spacings)")

@@ -16,23 +16,22 @@ Exit 1 with the figures when a check fails.
 import os
 import sys
 
-import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import solvo_analysis as sa  # noqa: E402 (docs/analysis.md)
 
 g, rho0, H = 9.81, 1000.0, 0.2
 lo_box, hi_box = np.array([0, 0, 0]), np.array([0.2, 0.3, 0.2])
-f = h5py.File(os.path.join(sys.argv[1], "particles.h5"), "r")
-names = sorted(k for k in f if k.startswith("step_"))
-end = float(f[names[-1]].attrs["time"])
+run = sa.open_run(sys.argv[1])
+end = run.step(-1).time
 layers = np.arange(0, H, 0.02)
 profiles, reaction, ke, ke_late, failures = [], [], [], [], []
 weight = 0.0
-for k in names:
-    s = f[k]
-    t = float(s.attrs["time"])
-    phase = s["phase"][()]
-    fluid = phase == 0
-    x, v, m = s["position"][()][fluid], s["velocity"][()][fluid], s["mass"][()][fluid]
+for s in run:
+    t = s.time
+    fluid = s.select("fluid")
+    x, v, m = s["position"][fluid], s["velocity"][fluid], s["mass"][fluid]
     outside = np.any((x < lo_box - 1e-6) | (x > hi_box + 1e-6), axis=1)
     if outside.any():
         failures.append(f"t = {t}: {int(outside.sum())} fluid particles outside the tank")
@@ -42,8 +41,8 @@ for k in names:
         continue
     ke_late.append(e)
     weight = g * float(m.sum())
-    reaction.append(-float(s["boundary_force"][()][phase == 1, 1].sum()))
-    y, p = x[:, 1], s["pressure"][()][fluid]
+    reaction.append(-float(s["boundary_force"][s.select("boundary"), 1].sum()))
+    y, p = x[:, 1], s["pressure"][fluid]
     profiles.append([p[(y >= lo) & (y < lo + 0.02)].mean() for lo in layers])
 err = 100 * (np.mean(profiles, axis=0) - rho0 * g * (H - (layers + 0.01))) / (rho0 * g * H)
 ratio = np.mean(reaction) / weight
