@@ -42,6 +42,17 @@ for _path in (os.path.join(_here, "..", "python"),):
 import solvo_analysis as sa  # noqa: E402
 
 
+def _documented(cls):
+    """Gives the filter CLS its docstring as help text (the properties panel's "?"; ParaView
+    shows the first sentence as the short help)."""
+    from xml.sax.saxutils import escape, quoteattr
+
+    text = " ".join(cls.__doc__.split())
+    short = cls.short_help
+    return smproperty.xml(f"<Documentation long_help={quoteattr(short)} "
+                          f"short_help={quoteattr(short)}>{escape(text)}</Documentation>")(cls)
+
+
 def _error(algorithm, message):
     """Shows MESSAGE in ParaView's output window (stderr in pvpython)."""
     vtkOutputWindow.GetInstance().DisplayErrorText(f"solvo: {algorithm.__class__.__name__}: {message}\n")
@@ -182,10 +193,13 @@ class _SolvoFilter(VTKPythonAlgorithmBase):
 @smhint.xml('<ShowInMenu category="solvo" />')
 @smdomain.datatype(dataTypes=["vtkDataSet", "vtkCompositeDataSet"], composite_data_supported=True)
 @smproperty.input(name="Input", port_index=0)
+@_documented
 class SelectPhase(_SolvoFilter):
     """The particles of one phase of a solvo run, by name: fluid, boundary (or wall), solid,
     bubble (the names of the run's phase_values attribute) or dissolved (fluid that was
     solid). Output: the points with all their arrays."""
+
+    short_help = "The particles of one phase, by name (fluid, boundary, solid, bubble, dissolved)."
 
     def __init__(self):
         _SolvoFilter.__init__(self, "vtkPolyData")
@@ -224,10 +238,13 @@ class SelectPhase(_SolvoFilter):
 @smhint.xml('<ShowInMenu category="solvo" />')
 @smdomain.datatype(dataTypes=["vtkDataSet", "vtkCompositeDataSet"], composite_data_supported=True)
 @smproperty.input(name="Input", port_index=0)
+@_documented
 class ExcitationRatio(_SolvoFilter):
     """Adds the point array excitation_ratio = E_s / E0 (Eq. 2's excitation over the
     activation energy) to every solid particle of a solvo run, NaN elsewhere: 1 is where an
     exposed particle detaches. Needs the columns excitation and activation_energy."""
+
+    short_help = "E_s / E0 of every solid particle, as the point array excitation_ratio."
 
     def __init__(self):
         _SolvoFilter.__init__(self, "vtkPolyData")
@@ -277,10 +294,13 @@ class _TimeTable(_SolvoFilter):
 @smhint.xml('<View type="XYChartView" />')
 @smdomain.datatype(dataTypes=["vtkDataObject"])
 @smproperty.input(name="Input", port_index=0)
+@_documented
 class RemainingSolid(_TimeTable):
     """A table over time of each solid's remaining particles (NAME_particles) and volume
     fraction (NAME_fraction), counted by particle id from the run's particles.h5, for a line
     chart. Group by: solid (the scene's solids, as dissolution.csv) or body."""
+
+    short_help = "A table over time of each solid's particles left and remaining volume fraction."
 
     def __init__(self):
         _TimeTable.__init__(self)
@@ -312,11 +332,14 @@ class RemainingSolid(_TimeTable):
 @smhint.xml('<View type="XYChartView" />')
 @smdomain.datatype(dataTypes=["vtkDataObject"])
 @smproperty.input(name="Input", port_index=0)
+@_documented
 class SurgeFront(_TimeTable):
     """The surge front of a dam break over time (table: time, front, toe), by the validation
     report's rule: the largest x of a fluid particle with at least 4 fluid neighbours within
     two spacings, plus half a spacing. Spacing 0: from the run (twice the smallest fluid x at
     t = 0)."""
+
+    short_help = "A table over time of the dam-break surge front (the validation report's rule)."
 
     def __init__(self):
         _TimeTable.__init__(self)

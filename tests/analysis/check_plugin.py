@@ -72,6 +72,12 @@ check(os.path.realpath(sa.__file__).startswith(beside + os.sep),
       f"the plugin imported solvo_analysis from {sa.__file__}, not from {beside}")
 run = sa.open_run(run_folder)
 steps = list(run)
+# Every filter carries its help text (the properties panel's "?").
+probe = OpenDataFile(os.path.join(run_folder, "particles.xdmf"))
+for name in ("SolvoSelectPhase", "SolvoExcitationRatio", "SolvoRemainingSolid", "SolvoSurgeFront"):
+    doc = globals()[name](Input=probe).SMProxy.GetDocumentation()
+    check(len(doc.GetShortHelp() or "") > 20 and len(doc.GetDescription() or "") > 80,
+          f"{name}: no help text")
 for reader_name in ("particles.xdmf", "particles.pvd"):
     reader = OpenDataFile(os.path.join(run_folder, reader_name))
     times = list(reader.TimestepValues)
