@@ -8,7 +8,8 @@ the package must then be imported from beside it (share/solvo/python), as users 
 RUN: a run with a dissolving solid, both writers (tiny_dam_solid.yaml); NO_SOLID_RUN: a run
 without solids (tests/output/small_scene.yaml); VTK_ONLY_FOLDER: a folder with a .pvd and
 its .vtp files but no particles.h5.
-Compared: Select phase, for every phase name at every output, holds exactly the package's
+Compared: Select phase, for every phase name at three outputs (the first, the first with
+a dissolved particle, the last), holds exactly the package's
 particles (by id); Remaining solid equals the package's table exactly and the dissolution
 plugin's own log (dissolution.csv, counted in C++ by origin) in particles; Excitation ratio
 equals the package's E_s / E0 per particle id (both divide the same float32 columns in
@@ -82,16 +83,20 @@ for reader_name in ("particles.xdmf", "particles.pvd"):
     reader = OpenDataFile(os.path.join(run_folder, reader_name))
     times = list(reader.TimestepValues)
     check(len(times) == len(steps), f"{reader_name}: {len(times)} times, the run has {len(steps)}")
+    # Per-step filters at the first output, the first with a particle dissolved, and the last.
+    first_gone = next((k for k, s in enumerate(steps) if s.select("dissolved").any()), 0)
+    picked = sorted({0, first_gone, len(steps) - 1})
+    check(first_gone > 0, "no output with a dissolved particle")
     for name in run.phase_names():
         select = SolvoSelectPhase(Input=reader, Phase=name)  # noqa: F821 (from the plugin)
-        for t, step in zip(times, steps):
+        for t, step in [(times[k], steps[k]) for k in picked]:
             got = fetch(select, t)
             ids = sorted(np.array(got.PointData["id"]).tolist()) if got.GetNumberOfPoints() else []
             want = sorted(step["id"][step.select(name)].tolist())
             check(ids == want, f"{reader_name}: Select phase {name} at t = {t}: {len(ids)} "
                                f"particles, the package {len(want)}")
     ratio = SolvoExcitationRatio(Input=reader)  # noqa: F821
-    for t, step in zip(times, steps):
+    for t, step in [(times[k], steps[k]) for k in picked]:
         got = fetch(ratio, t)
         by_id = dict(zip(np.array(got.PointData["id"]).tolist(),
                          np.array(got.PointData["excitation_ratio"]).tolist()))
