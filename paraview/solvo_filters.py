@@ -34,17 +34,23 @@ from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkPoints, vtkStringArray
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkDataObject, vtkPolyData, vtkTable
 
 _here = os.path.dirname(os.path.abspath(__file__))
-# The package: installed (pip), beside this file (cmake --install: share/solvo/python) or in
-# the source tree (python/).
-for _path in (os.path.join(_here, "..", "python"),):
-    if os.path.isdir(os.path.join(_path, "solvo_analysis")) and _path not in sys.path:
-        sys.path.append(_path)
-import solvo_analysis as sa  # noqa: E402
+# The package beside this file (cmake --install: share/solvo/python; the source tree:
+# python/) comes first, so the plugin uses the version it was installed with; else one that
+# pip installed.
+_beside = os.path.normpath(os.path.join(_here, "..", "python"))
+if os.path.isdir(os.path.join(_beside, "solvo_analysis")) and _beside not in sys.path:
+    sys.path.insert(0, _beside)
+try:
+    import solvo_analysis as sa  # noqa: E402
+except ImportError as e:
+    raise ImportError(f"solvo_filters.py: cannot import solvo_analysis ({e}); it should lie in "
+                      f"{_beside}, and ParaView's Python needs h5py and numpy (Debian: "
+                      f"python3-h5py, python3-numpy)") from None
 
 
 def _documented(cls):
-    """Gives the filter CLS its docstring as help text (the properties panel's "?"; ParaView
-    shows the first sentence as the short help)."""
+    """Gives the filter CLS its docstring as help text (the properties panel's "?") and its
+    short_help as the tooltip."""
     from xml.sax.saxutils import escape, quoteattr
 
     text = " ".join(cls.__doc__.split())
