@@ -3,6 +3,7 @@ run and compares the values with the solvo_analysis package's on the same files,
 that bad input gives a clear message in the output window, not a crash.
 
 usage: scripts/pvpython check_plugin.py PLUGIN RUN NO_SOLID_RUN VTK_ONLY_FOLDER
+(it writes hand-made runs, tests/analysis/handmade.py, beside NO_SOLID_RUN)
 PLUGIN: the plugin file as `cmake --install` puts it (share/solvo/paraview/solvo_filters.py);
 the package must then be imported from beside it (share/solvo/python), as users get it.
 RUN: a run with a dissolving solid, both writers (tiny_dam_solid.yaml); NO_SOLID_RUN: a run
@@ -13,7 +14,8 @@ a dissolved particle, the last), holds exactly the package's
 particles (by id); Remaining solid equals the package's table exactly and the dissolution
 plugin's own log (dissolution.csv, counted in C++ by origin) in particles; Excitation ratio
 equals the package's E_s / E0 per particle id (both divide the same float32 columns in
-float64, so exactly); Surge front lies within one particle spacing of the package's.
+float64, so exactly); Surge front lies within one particle spacing of the package's. On the
+hand-made run, Remaining solid and Surge front give the answers known by construction.
 """
 import inspect
 import math
@@ -126,8 +128,28 @@ check(csv.particles.tolist() == left.particles.tolist(), "package and dissolutio
 check(left.particles[-1, 0] < left.particles[0, 0], "the test run dissolved nothing: no test")
 check(not log.text.strip(), f"errors on good input: {log.text}")
 
+# The hand-made run (handmade.py), whose answers are known by construction.
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import handmade  # noqa: E402
+
+made = os.path.join(os.path.dirname(os.path.abspath(no_solid)), "handmade")
+handmade.write(made)
+handmade.write_xdmf(made)
+reader = OpenDataFile(os.path.join(made, "particles.xdmf"))
+table = fetch(SolvoRemainingSolid(Input=reader))  # noqa: F821
+for name, fractions in handmade.FRACTION.items():
+    check(column(table, f"{name}_fraction").tolist() == fractions,
+          f"hand-made run: {name}_fraction {column(table, f'{name}_fraction').tolist()}, expected {fractions}")
+table = fetch(SolvoSurgeFront(Input=reader))  # noqa: F821
+check(np.abs(column(table, "front") - handmade.FRONT).max() < 1e-6,
+      f"hand-made run: front {column(table, 'front').tolist()}, expected {handmade.FRONT}")
+old = os.path.join(os.path.dirname(made), "older_layout")
+handmade.write(old, phase_values=None)
+handmade.write_xdmf(old)
+
 # Bad input: a message naming the file and what is missing, and pvpython goes on.
 cases = [
+    (os.path.join(old, "particles.xdmf"), "SolvoSelectPhase", "no root attribute 'phase_values'"),
     (os.path.join(no_solid, "particles.xdmf"), "SolvoRemainingSolid", "no solid particles"),
     (os.path.join(no_solid, "particles.xdmf"), "SolvoExcitationRatio", "no point array 'excitation'"),
     (os.path.join(vtk_only, "particles.pvd"), "SolvoSelectPhase", "particles.h5: missing"),
