@@ -1,6 +1,6 @@
 """The measures of the paper's figures, from a run's particles.h5: remaining solid over time,
 the dam-break surge front and the excitation ratio E_s / E0."""
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
