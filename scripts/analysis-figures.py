@@ -106,6 +106,6 @@ chart(SolvoRemainingSolid(Input=reader), "time", ["sphere_fraction"],  # noqa: F
 # Surge front: the Martin & Moyce dam break at a/10.
 dam_reader = OpenDataFile(os.path.join(dam, "particles.xdmf"))
 chart(SolvoSurgeFront(Input=dam_reader), "time", ["front"],  # noqa: F821
-      "Surge front: Martin & Moyce dam break, d = a/10", "front x (m)",
+      "Surge front: Martin & Moyce, d = a/10", "front x (m)",
       os.path.join(figures, "analysis_surge_front.png"))
 print("wrote", figures)
