@@ -135,7 +135,7 @@ class Dissolution final : public Plugin {
     settings_.rest_density = fluid->rest_density;
     ParticleSet& ps = sim.particles();
     ps.add_field<Real>("excitation", "J", true, "excitation energy E_s (Eq. 2)");
-    ps.add_field<Real>("activation_energy", "J", false, "activation energy E0");
+    ps.add_field<Real>("activation_energy", "J", true, "activation energy E0");
     const auto body = ps.download<std::int32_t>("body");
     const auto volume_mass = ps.download<Real>("volume_mass");
     const auto phase = ps.download<std::int32_t>("phase");
