@@ -3,6 +3,8 @@
 //
 // Layout (for h5py users; docs/output.md has more):
 //   /                      attributes: scene (text), scene_path, solvo_version, git_revision
+//   /polyvertex            (M) int32 0, 1, ..., M - 1, M the most particles of any step: the
+//                          connectivity of the XDMF's Polyvertex cells (grown as needed)
 //   /step_000000 ...       attributes: time [s] (double), step (int64), particles (int64)
 //     /<column>            one dataset per exported column: (N) or (N, 3); attributes
 //                          unit, doc. Always includes id (stable) and phase (0 fluid,
@@ -114,6 +116,7 @@ class Hdf5Writer final : public Plugin {
  private:
   void write_step(Simulation& sim) {
     const HostSnapshot snap = fields_.snapshot(sim.particles());
+    grow_polyvertex(hsize_t(snap.size));
     char group_name[32];
     std::snprintf(group_name, sizeof group_name, "/step_%06zu", steps_.size());
     const hid_t group = H5Gcreate2(file_, group_name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -150,11 +153,45 @@ class Hdf5Writer final : public Plugin {
     H5Gclose(group);
     check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flushing", h5_path_);
     steps_.push_back(std::move(step));
-    write_file_atomically(
-        xdmf_path_, xdmf_document(std::filesystem::path(h5_path_).filename().string(), steps_));
+    write_file_atomically(xdmf_path_,
+                          xdmf_document(std::filesystem::path(h5_path_).filename().string(), steps_,
+                                        (long long)polyvertex_size_));
+  }
+
+  /// Extends /polyvertex (chunked, unlimited) to 0, 1, ..., n - 1 if it is shorter.
+  void grow_polyvertex(hsize_t n) {
+    if (n <= polyvertex_size_) return;
+    if (polyvertex_ < 0) {
+      const hsize_t zero = 0, unlimited = H5S_UNLIMITED, chunk = 65536;
+      const hid_t space = H5Screate_simple(1, &zero, &unlimited);
+      const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+      H5Pset_chunk(dcpl, 1, &chunk);
+      polyvertex_ =
+          H5Dcreate2(file_, "polyvertex", H5T_NATIVE_INT32, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+      H5Pclose(dcpl);
+      H5Sclose(space);
+      check(polyvertex_ < 0 ? -1 : 0, "creating dataset polyvertex", h5_path_);
+      string_attribute(polyvertex_, "unit", "1");
+      string_attribute(polyvertex_, "doc", "0, 1, 2, ...: the XDMF's Polyvertex connectivity");
+    }
+    check(H5Dset_extent(polyvertex_, &n), "extending polyvertex", h5_path_);
+    std::vector<std::int32_t> rows(n - polyvertex_size_);
+    for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = std::int32_t(polyvertex_size_ + i);
+    const hsize_t count = rows.size();
+    const hid_t file_space = H5Dget_space(polyvertex_);
+    H5Sselect_hyperslab(file_space, H5S_SELECT_SET, &polyvertex_size_, nullptr, &count, nullptr);
+    const hid_t memory_space = H5Screate_simple(1, &count, nullptr);
+    check(
+        H5Dwrite(polyvertex_, H5T_NATIVE_INT32, memory_space, file_space, H5P_DEFAULT, rows.data()),
+        "writing polyvertex", h5_path_);
+    H5Sclose(memory_space);
+    H5Sclose(file_space);
+    polyvertex_size_ = n;
   }
 
   void close() {
+    if (polyvertex_ >= 0) H5Dclose(polyvertex_);
+    polyvertex_ = -1;
     if (file_ >= 0) H5Fclose(file_);
     file_ = -1;
   }
@@ -164,6 +201,8 @@ class Hdf5Writer final : public Plugin {
   FieldSelection fields_;
   std::string h5_path_, xdmf_path_;
   hid_t file_ = -1;
+  hid_t polyvertex_ = -1;
+  hsize_t polyvertex_size_ = 0;
   std::vector<XdmfStep> steps_;
 };
 

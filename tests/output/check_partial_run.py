@@ -18,11 +18,17 @@ if len(grids) < min_steps:
 with h5py.File(os.path.join(folder, "particles.h5"), "r") as f:
     for grid in grids:
         for item in grid.iter("DataItem"):
+            if item.attrib.get("Format") != "HDF":
+                continue  # the HyperSlab around /polyvertex and its start-stride-count
             name, path = item.text.split(":")
             dims = tuple(int(d) for d in item.attrib["Dimensions"].split())
             data = f[path][()]
             if data.shape != dims:
                 failures.append(f"{path}: shape {data.shape}, the XDMF says {dims}")
+        # The Polyvertex connectivity: the first N rows of /polyvertex must be 0 .. N - 1.
+        n = int(grid.find("Topology").attrib["NumberOfElements"])
+        if (f["polyvertex"][:n] != range(n)).any():
+            failures.append(f"/polyvertex does not start 0, 1, ..., {n - 1}")
 pvd = ET.parse(os.path.join(folder, "particles.pvd")).getroot()
 for ds in pvd.iter("DataSet"):
     if not os.path.getsize(os.path.join(folder, ds.attrib["file"])):

@@ -1,4 +1,5 @@
-"""Opens a run's .xdmf and .pvd in ParaView (pvpython), as a user would, and checks them.
+"""Opens a run's .xdmf and .pvd in ParaView (pvpython), as a user would, and checks them:
+steps, times, one point and one vertex cell per particle, fields, a particle's position.
 
 usage: scripts/pvpython open_in_paraview.py FOLDER STEPS PARTICLES END_TIME X0 Y0 Z0
 X0 Y0 Z0: expected position of the particle with id 0 at t = 0.
@@ -37,6 +38,9 @@ for name in ("particles.xdmf", "particles.pvd"):
         wrapped = dsa.WrapDataObject(data)
         check(data.GetNumberOfPoints() == particles,
               f"{name} at t={t}: {data.GetNumberOfPoints()} points, expected {particles}")
+        # One vertex cell per particle: with points but no cells ParaView draws nothing.
+        check(data.GetNumberOfCells() == particles,
+              f"{name} at t={t}: {data.GetNumberOfCells()} cells, expected {particles}")
         arrays = set(wrapped.PointData.keys())
         for field in ("id", "phase", "body", "velocity"):
             check(field in arrays, f"{name}: no point array '{field}' (has {sorted(arrays)})")
