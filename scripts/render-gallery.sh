@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Runs the scenes of docs/gallery.md and renders each with its view script
+# (paraview/views/) into docs/figures/gallery/SCENE.png. About 6 minutes on 2 CPU cores.
+#
+#   bash scripts/render-gallery.sh                 # every scene below
+#   bash scripts/render-gallery.sh dam_break ...   # some of them
+#   RENDER_ONLY=1 bash scripts/render-gallery.sh   # re-render the runs already in out/gallery
+#
+# Each scene: SOLVO run SCENE.yaml --out out/gallery/NAME, then
+# scripts/pvpython paraview/views/VIEW.py out/gallery/NAME --out docs/figures/gallery/NAME.png
+# (under xvfb-run where there is no display). SOLVO defaults to build/cpu/apps/solvo/solvo.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+solvo=${SOLVO:-build/cpu/apps/solvo/solvo}
+runs=out/gallery
+figures=docs/figures/gallery
+
+# name  scene file  view script
+gallery=(
+  "bouncing_block data/scenes/bouncing_block.yaml bouncing_block"
+  "dam_break data/scenes/dam_break.yaml dam_break"
+  "sphere_pour_small_coarse data/scenes/sphere_pour_small_coarse.yaml sphere_pour"
+)
+
+wanted=("$@")
+xvfb=()
+if [ -z "${DISPLAY:-}" ]; then
+  # -noreset: see tests/output/run_and_render.sh
+  xvfb=(xvfb-run -a -n $((100 + RANDOM % 800)) -s "-noreset -screen 0 1280x1024x24")
+fi
+mkdir -p "$runs" "$figures"
+for entry in "${gallery[@]}"; do
+  read -r name scene view <<<"$entry"
+  if [ ${#wanted[@]} -gt 0 ] && [[ ! " ${wanted[*]} " == *" $name "* ]]; then continue; fi
+  if [ -z "${RENDER_ONLY:-}" ]; then
+    echo "+ $solvo run $scene --out $runs/$name"
+    "$solvo" run "$scene" --out "$runs/$name"
+  fi
+  echo "+ scripts/pvpython paraview/views/$view.py $runs/$name --out $figures/$name.png"
+  "${xvfb[@]}" scripts/pvpython "paraview/views/$view.py" "$runs/$name" --out "$figures/$name.png"
+done
