@@ -183,16 +183,25 @@ def render(reader, view: View, times, annotate=True):
     centre = (lo + hi) / 2
     d = np.array(view.direction, float)
     d /= np.linalg.norm(d)
-    # Camera: fits the sphere around every particle of every panel, seen along `direction`.
-    radius = float(np.linalg.norm(hi - lo)) / 2
+    # Camera: looks along -direction at the centre of every particle of every panel, as
+    # close as it can with the box around them inside the view (5 % margin), then `zoom`.
     angle = 30.0
-    distance = radius / math.sin(math.radians(angle / 2)) / view.zoom
+    tan = math.tan(math.radians(angle / 2))
+    right = np.cross(-d, view.up)
+    right /= np.linalg.norm(right)
+    up = np.cross(right, -d)
+    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                        for z in (lo[2], hi[2])]) - centre
+    half_w, half_h = np.abs(corners @ right).max(), np.abs(corners @ up).max()
+    near = float((corners @ d).max())
+    distance = near + 1.05 * max(half_h / tan, half_w / (tan * w / h))
+    distance /= view.zoom
     rv.CameraFocalPoint = list(centre)
     rv.CameraPosition = list(centre + d * distance)
     rv.CameraViewUp = list(view.up)
     rv.CameraViewAngle = angle
     rv.CameraParallelProjection = 0
-    pixels_per_metre = h / (2 * distance * math.tan(math.radians(angle / 2)))
+    pixels_per_metre = h / (2 * distance * tan)
 
     def size(phase, factor):
         if view.point_size:
