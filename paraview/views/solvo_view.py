@@ -47,7 +47,7 @@ class View:
     times: List[float]  # s; each snapped to the nearest output step
     direction: Tuple[float, float, float] = (0.4, 0.45, 1.0)  # from the focal point to the camera
     up: Tuple[float, float, float] = (0.0, 1.0, 0.0)
-    cut_fluid: bool = False  # drop the fluid's half nearer the camera, so solids show
+    cut_fluid: bool = False  # drop the fluid in front of a vertical plane through the centre
     point_size: Optional[float] = None  # pixels; None: about one particle spacing
     zoom: float = 1.0  # > 1 moves the camera closer
     speed_max: Optional[float] = None  # m/s; None: the 99th percentile over the panels
@@ -212,8 +212,12 @@ def render(reader, view: View, times, annotate=True):
     fluid = _phase(reader, FLUID)
     if view.cut_fluid:
         fluid = pv.Clip(Input=fluid, ClipType="Plane", Invert=1, Crinkleclip=1)
+        # A vertical plane through the centre, facing the camera: solids in the middle of
+        # the tank show in section, the water behind them stays. Invert keeps the far side.
+        up_axis = np.array(view.up, float) / np.linalg.norm(view.up)
+        normal = d - (d @ up_axis) * up_axis
         fluid.ClipType.Origin = list(centre)
-        fluid.ClipType.Normal = list(d)  # Invert keeps the far side of the plane
+        fluid.ClipType.Normal = list(normal if np.linalg.norm(normal) > 1e-6 else d)
     shown = pv.Show(fluid, rv)
     _points(shown, size(FLUID, 1.0))
     pv.ColorBy(shown, ("POINTS", "velocity", "Magnitude"))

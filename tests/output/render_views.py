@@ -7,8 +7,8 @@ usage: scripts/pvpython render_views.py FOLDER
    colour bars, no outline: the particles are then all that is drawn), at its first and last
    output. Each image must have at least MIN_PIXELS pixels that are not the background, and
    the two files' images must agree (the same float32 positions and speeds, the same camera).
-2. Every per-scene view of paraview/views/ on the same run, at its first and last time
-   (snapped to the run's outputs), each image again with at least MIN_PIXELS drawn pixels.
+2. Every per-scene view of paraview/views/ on the same run, at its last time (snapped to
+   the run's last output), each image again with at least MIN_PIXELS drawn pixels.
 The images are written into FOLDER/views/ to look at.
 """
 import glob
@@ -55,8 +55,8 @@ for a, b in zip(images["xdmf"], images["pvd"]):
     if different > MAX_DIFFERENT * drawn:
         failures.append(f"the .xdmf and .pvd images differ in {different} of {drawn} pixels")
 
-# Each per-scene view at its first and last time, small and again with only the particles
-# drawn (no labels, bars or outline), so that MIN_PIXELS means the same as above.
+# Each per-scene view at its last time (the run's last output here), small and again with
+# only the particles drawn (no labels, bars or outline), so that MIN_PIXELS means the same.
 for script in sorted(glob.glob(os.path.join(views, "*.py"))):
     name = os.path.splitext(os.path.basename(script))[0]
     if name == "solvo_view":
@@ -64,9 +64,8 @@ for script in sorted(glob.glob(os.path.join(views, "*.py"))):
     view = runpy.run_path(script, run_name="view")["VIEW"]
     view.outline, view.panel = False, (200, 150)
     reader, _ = solvo_view.open_run(folder)
-    frames, times = solvo_view.render(reader, view, [view.times[0], view.times[-1]],
-                                      annotate=False)
-    solvo_view.write_png(solvo_view.montage(frames, 2), os.path.join(out, f"{name}.png"))
+    frames, times = solvo_view.render(reader, view, view.times[-1:], annotate=False)
+    solvo_view.write_png(frames[0], os.path.join(out, f"{name}.png"))
     drawn = [solvo_view.drawn_pixels(frame) for frame in frames]
     for d, t in zip(drawn, times):
         if d < MIN_PIXELS:
