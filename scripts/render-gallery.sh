@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs the scenes of docs/gallery.md and renders each with its view script
-# (paraview/views/) into docs/figures/gallery/NAME.png. About 4 minutes on 2 idle CPU cores.
+# (paraview/views/) into docs/figures/gallery/NAME.png. About 5 minutes on 2 idle CPU cores
+# (the scenes' run times in docs/validation.md).
 #
 #   bash scripts/render-gallery.sh                 # every scene below
 #   bash scripts/render-gallery.sh dam_break ...   # some of them
