@@ -5,21 +5,22 @@ one shipped scene with a `View` (times, camera direction, how solids are coloure
 `main`. The picture: fluid particles (phase 0) as points coloured by speed |v|, solid
 particles (phase 2) coloured by their excitation E_s (Eq. 2) where the run has that column,
 else in one colour; walls (phase 1) only as the outline of their box; one panel per time,
-side by side in one PNG. Usage of every script:
+in a grid in one PNG. Usage of every script:
 
     scripts/pvpython paraview/views/SCENE.py RUN_FOLDER [--out FILE.png] [--source xdmf|pvd]
                      [--times T1 T2 ...] [--size W H] [--no-annotations]
 
 RUN_FOLDER is what `solvo run SCENE --out RUN_FOLDER` wrote (particles.xdmf with
 particles.h5, and/or particles.pvd with its .vtp files). Each time is snapped to the
-nearest output step. Under a display-less shell wrap the call in `xvfb-run -a`.
+nearest output step. Where there is no display, wrap the call in
+`xvfb-run -a -s "-noreset -screen 0 1280x1024x24"` (tests/output/run_and_render.sh says why).
 """
 import argparse
 import math
 import os
 import sys
 import tempfile
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import List, Optional, Tuple
 
 from paraview import servermanager
@@ -54,7 +55,6 @@ class View:
     panel: Tuple[int, int] = (400, 300)  # pixels of one panel
     columns: int = 2  # panels per row
     outline: bool = True  # the walls' box, or without walls the box around every particle
-    notes: List[str] = field(default_factory=list)
 
 
 def open_run(folder: str, source: Optional[str] = None):
