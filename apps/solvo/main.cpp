@@ -108,6 +108,9 @@ int main(int argc, char** argv) {
       ->type_name("KEY=VALUE");
   run_cmd->add_option("--plugin", ro.plugins, "load an out-of-tree plugin library");
   run_cmd->add_flag("--quiet", ro.quiet, "no progress output");
+  run_cmd->add_flag("--explain", ro.explain,
+                    "print the pipeline (stages, each plugin's work in order, the columns each "
+                    "reads and writes) and run nothing");
   run_cmd->add_flag("--profile", ro.profile,
                     "time every plugin's work and time-step limit, waiting for the device "
                     "after each (slower); printed at the end");

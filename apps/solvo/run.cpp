@@ -9,6 +9,8 @@
 #include <csignal>
 #include <filesystem>
 
+#include <stdlib.h>
+
 #include "progress.hpp"
 #include "scene.hpp"
 #include "solvo/phase.hpp"
@@ -47,6 +49,35 @@ void print_profile(const Simulation& sim, double wall) {
     spdlog::info("  {:>9.4f} ms/step {:5.1f} %  {} ({} calls)", 1e3 * r.seconds / steps,
                  100 * r.seconds / std::max(total, 1e-12), r.what, r.calls);
 }
+/// --explain: the plugins set up on the scene, the pipeline printed, nothing run or kept.
+int explain_scene(Scene& scene, const RunOptions& o, Backend& backend) {
+  namespace fs = std::filesystem;
+  std::string pattern = (fs::temp_directory_path() / "solvo-explain-XXXXXX").string();
+  if (!mkdtemp(pattern.data())) throw Error("--explain: cannot create a temporary folder");
+  const fs::path folder(pattern);
+  struct Remove {
+    fs::path p;
+    ~Remove() {
+      std::error_code ec;
+      fs::remove_all(p, ec);
+    }
+  } remove{folder};
+  Simulation sim(backend, scene.time);
+  sim.set_run_info({folder.string(), fs::absolute(o.scene).string(), scene.text});
+  std::string plugins;
+  for (auto& p : scene.plugins) {
+    plugins += fmt::format("  {} ({}, {})\n", p.name, p.section, p.location);
+    sim.add_plugin(p.name, std::move(p.plugin));
+  }
+  try {
+    sim.prepare();
+  } catch (const Error& e) {
+    throw InputError({{o.scene, e.what()}}, e.what());
+  }
+  fmt::print("scene {} on {}\nplugins, in set-up order:\n{}{}", o.scene, backend.description(),
+             plugins, sim.explain());
+  return exit_ok;
+}
 }  // namespace
 
 int run_scene(const RunOptions& o) {
@@ -54,6 +85,7 @@ int run_scene(const RunOptions& o) {
   const std::string backend_name = o.backend.empty() ? scene.backend : o.backend;
   const int threads = o.threads >= 0 ? o.threads : scene.threads;
   auto backend = make_backend(backend_name, BackendOptions{threads, 0});
+  if (o.explain) return explain_scene(scene, o, *backend);
   const std::string folder = o.out.empty() ? scene.output_folder : o.out;
   const bool folder_existed = std::filesystem::exists(folder);
   std::filesystem::create_directories(folder);

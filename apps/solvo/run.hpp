@@ -24,6 +24,10 @@ struct RunOptions {
   std::vector<std::string> plugins;
   bool quiet = false;
   bool profile = false;  ///< time every plugin's work, synchronised (slower)
+  /// Print the pipeline (stages, each plugin's work in order, the columns each reads and
+  /// writes, extension points) after setting the plugins up, and run nothing; the writers'
+  /// set-up goes to a temporary folder, removed after.
+  bool explain = false;
 };
 
 int run_scene(const RunOptions& options);

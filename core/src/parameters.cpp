@@ -443,5 +443,6 @@ template const bool& Parameters::get<bool>(const std::string&) const;
 template const long long& Parameters::get<long long>(const std::string&) const;
 template const double& Parameters::get<double>(const std::string&) const;
 template const std::string& Parameters::get<std::string>(const std::string&) const;
+template const std::any& Parameters::get<std::any>(const std::string&) const;
 
 }  // namespace solvo

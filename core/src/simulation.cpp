@@ -56,8 +56,8 @@ void Simulation::add_plugin(const std::string& name, std::unique_ptr<Plugin> plu
   plugins_.emplace_back(name, std::move(plugin));
 }
 
-void Simulation::schedule(Stage stage, const std::string& who, Work work) {
-  stages_[int(stage)].push_back({who, std::move(work)});
+void Simulation::schedule(Stage stage, const std::string& who, Work work, Access access) {
+  stages_[int(stage)].push_back({who, std::move(work), std::move(access)});
 }
 
 void Simulation::limit_time_step(const std::string& who,
@@ -93,9 +93,68 @@ bool Simulation::finished() const {
          (settings_.max_steps >= 0 && step_ >= settings_.max_steps);
 }
 
+void Simulation::prepare() {
+  if (prepared_) return;
+  for (auto& [name, plugin] : plugins_) plugin->setup(*this);
+  check_extensions();
+  prepared_ = true;
+}
+
+void Simulation::check_extensions() const {
+  for (const auto& [type, point] : extension_points_) {
+    std::string who;
+    for (const auto& s : point.subscribers) who += (who.empty() ? "" : ", ") + s.who;
+    if (point.owner.empty())
+      throw Error("simulation: " + who + " asked to add terms to a pass (" + point.type +
+                  ") that no plugin of this scene offers");
+    if (int(point.subscribers.size()) > point.max_subscribers)
+      throw Error("simulation: " + std::to_string(point.subscribers.size()) + " plugins (" + who +
+                  ") add terms to " + point.owner + "'s pass (" + point.type + "), which serves " +
+                  std::to_string(point.max_subscribers));
+  }
+}
+
+std::string Simulation::explain() const {
+  const auto list = [](const std::vector<std::string>& names) {
+    std::string out;
+    for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out.empty() ? std::string("-") : out;
+  };
+  std::string out =
+      "pipeline (each step: dt, then the stages in order; output work at output "
+      "times):\n";
+  out += "  time step = min(dt_max, the limits below, time to the next output)\n";
+  for (const auto& l : limits_) out += "    limit by " + l.who + "\n";
+  for (int st = 0; st < stage_count; ++st) {
+    out += std::string("  ") + to_string(Stage(st)) + ":\n";
+    if (st == int(Stage::neighbours) && requested_radius_ > 0)
+      out += "    neighbour grid (sorts every column; reads position)\n";
+    if (stages_[st].empty() && !(st == int(Stage::neighbours) && requested_radius_ > 0))
+      out += "    (nothing)\n";
+    for (const auto& w : stages_[st]) {
+      out += "    " + w.who + "\n";
+      if (!w.access.reads.empty() || !w.access.writes.empty())
+        out += "      reads " + list(w.access.reads) + "; writes " + list(w.access.writes) + "\n";
+    }
+  }
+  if (!extension_points_.empty()) {
+    out += "  extension points (terms added to another plugin's pass):\n";
+    for (const auto& [type, point] : extension_points_) {
+      std::vector<std::string> who;
+      for (const auto& s : point.subscribers) who.push_back(s.who);
+      out += "    " + point.owner + " offers " + point.type + ": " +
+             (who.empty() ? std::string("no subscriber") : "used by " + list(who)) + "\n";
+    }
+  }
+  out += "  columns:\n";
+  for (const auto& f : particles_.fields())
+    out += "    " + f.name + " [" + f.unit + "]" + (f.exported ? "" : " (not exported)") + "\n";
+  return out;
+}
+
 void Simulation::initialise() {
   if (initialised_) return;
-  for (auto& [name, plugin] : plugins_) plugin->setup(*this);
+  prepare();
   if (requested_radius_ > 0) {
     if (!has_domain_)
       throw Error(
@@ -105,9 +164,9 @@ void Simulation::initialise() {
                                             requested_cells_per_radius_);
     stages_[int(Stage::neighbours)].insert(
         stages_[int(Stage::neighbours)].begin(),
-        Scheduled{"neighbour grid", [](Simulation& s) {
-                    s.guard_grid([&] { s.grid_->build(s.particles_, false); });
-                  }});
+        Scheduled{"neighbour grid",
+                  [](Simulation& s) { s.guard_grid([&] { s.grid_->build(s.particles_, false); }); },
+                  {{"position"}, {"every column (sorted by cell)"}}});
     run_stage(Stage::neighbours);  // so that the initial output sees sorted, ready particles
   }
   initialised_ = true;

@@ -110,45 +110,58 @@ class Akinci2012 final : public Plugin {
     sim.request_neighbours(settings_.support_radius);
 
     // Static walls: Psi once the first grid exists (before the initial output).
-    sim.schedule(Stage::neighbours, "akinci2012", [this](Simulation& s) {
-      if (psi_ready_) return;
-      SOLVO_RUN_KERNEL(s.backend(), akinci_psi, s.grid().view(), views(s), settings_.rest_density,
-                       settings_.support_radius, settings_.kernel, phase::boundary, nullptr);
-      psi_ready_ = true;
-    });
+    sim.schedule(Stage::neighbours, "akinci2012",
+                 [this](Simulation& s) {
+                   if (psi_ready_) return;
+                   SOLVO_RUN_KERNEL(s.backend(), akinci_psi, s.grid().view(), views(s),
+                                    settings_.rest_density, settings_.support_radius,
+                                    settings_.kernel, phase::boundary, nullptr);
+                   psi_ready_ = true;
+                 },
+                 {{"position", "phase"}, {"mass"}});
     // Solids are boundaries too, each body with its own Psi (eq. 4 over its own particles),
     // recomputed when dissolution or a split changed them (sph::SolidsChanged).
     solids_changed_.upload(sim.backend(), std::vector<Index>{1});
     sim.share(sph::SolidsChanged{solids_changed_.data()});
-    sim.schedule(Stage::neighbours, "akinci2012 solids", [this](Simulation& s) {
-      const auto* solids = s.shared<geometry::SolidSet>();
-      if (!solids) return;
-      if (particle_solid_volume_) {
-        if (!solid_volumes_set_) set_solid_volumes(s, *solids);
-        return;
-      }
-      SOLVO_RUN_KERNEL(s.backend(), akinci_psi, s.grid().view(), views(s), settings_.rest_density,
-                       settings_.support_radius, settings_.kernel, phase::solid,
-                       solids_changed_.data());
-    });
+    sim.schedule(Stage::neighbours, "akinci2012 solids",
+                 [this](Simulation& s) {
+                   const auto* solids = s.shared<geometry::SolidSet>();
+                   if (!solids) return;
+                   if (particle_solid_volume_) {
+                     if (!solid_volumes_set_) set_solid_volumes(s, *solids);
+                     return;
+                   }
+                   SOLVO_RUN_KERNEL(s.backend(), akinci_psi, s.grid().view(), views(s),
+                                    settings_.rest_density, settings_.support_radius,
+                                    settings_.kernel, phase::solid, solids_changed_.data());
+                 },
+                 {{"position", "phase", "body"}, {"mass"}});
     // Akinci's wall pressure is the fluid particle's own, clamped at zero: a thin splash
     // (under-dense, no pressure) meets no resistance and would pass the walls. The
     // container's faces hold it, after the fluid has moved (scene order: fluid first).
     if (contain_)
-      sim.schedule(Stage::integrate, "akinci2012 contain", [this](Simulation& s) {
-        ParticleSet& set = s.particles();
-        SOLVO_RUN_KERNEL(
-            s.backend(), akinci_contain, set.field<Vec3>("position"), set.field<Vec3>("velocity"),
-            View<const std::int32_t>(set.field<std::int32_t>("phase")), lo_, hi_, open_top_);
-      });
+      sim.schedule(Stage::integrate, "akinci2012 contain",
+                   [this](Simulation& s) {
+                     ParticleSet& set = s.particles();
+                     SOLVO_RUN_KERNEL(s.backend(), akinci_contain, set.field<Vec3>("position"),
+                                      set.field<Vec3>("velocity"),
+                                      View<const std::int32_t>(set.field<std::int32_t>("phase")),
+                                      lo_, hi_, open_top_);
+                   },
+                   {{"phase"}, {"position", "velocity"}});
     // The container is static: nothing moves it, so its reaction forces are only computed
     // for the output (wall loads in ParaView), saving a neighbour pass per step; rigid
     // bodies compute theirs every step.
-    sim.schedule(Stage::output, "akinci2012", [this](Simulation& s) { reaction(s, false); });
+    sim.schedule(
+        Stage::output, "akinci2012", [this](Simulation& s) { reaction(s, false); },
+        {{"position", "velocity", "phase", "mass", "density", "pressure"}, {"boundary_force"}});
     // Moving solids need the fluid's force on them every step (two-way coupling).
-    sim.schedule(Stage::forces, "akinci2012 reaction", [this](Simulation& s) {
-      if (s.shared<sph::ReactionForcesWanted>()) reaction(s, true);
-    });
+    sim.schedule(
+        Stage::forces, "akinci2012 reaction",
+        [this](Simulation& s) {
+          if (s.shared<sph::ReactionForcesWanted>()) reaction(s, true);
+        },
+        {{"position", "velocity", "phase", "mass", "density", "pressure"}, {"boundary_force"}});
     sim.share(sph::ContainerBox{lo_, hi_, open_top_});
   }
 

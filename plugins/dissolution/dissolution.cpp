@@ -154,13 +154,21 @@ class Dissolution final : public Plugin {
               "time a particle dissolved; -1: never", settings_.exposure, exposure_support_});
     const bool in_fluid = excitation_pass_ == "fluid" ||
                           (excitation_pass_ == "auto" && sim.backend().kind() == BackendKind::cuda);
-    if (in_fluid && sim.shared<sph::ExcitationRequest>()) {
+    if (in_fluid && sim.extension_offered<sph::ExcitationRequest>()) {
       ps.add_field<Real>("excitation_sum", "J/kg", false,
                          "Eq. 2's sum over the fluid of this step, from the fluid's force pass");
-      sim.share(sph::ExcitationRequest{"excitation_sum", settings_.excitation, &motion_});
+      sim.extend("dissolution",
+                 sph::ExcitationRequest{"excitation_sum", settings_.excitation, &motion_});
       fluid_sums_ = true;
     }
-    sim.schedule(Stage::phenomena, "dissolution", [this](Simulation& s) { step(s); });
+    sim.schedule(
+        Stage::phenomena, "dissolution", [this](Simulation& s) { step(s); },
+        {fluid_sums_
+             ? std::vector<std::string>{"phase", "volume_mass", "excitation_sum", "position",
+                                        "mass", "body", "solid_mass", "activation_energy"}
+             : std::vector<std::string>{"position", "velocity", "phase", "body", "mass", "density",
+                                        "volume_mass", "solid_mass", "activation_energy"},
+         {"excitation", "phase", "body", "mass", "dissolved_at", "solid_fraction"}});
     std::vector<std::string> names;
     for (const auto& s : solids->solids) names.push_back(s.name);
     log_ = DissolutionLog(
@@ -168,12 +176,14 @@ class Dissolution final : public Plugin {
             ? ""
             : (std::filesystem::path(sim.run_info().output_folder) / log_name_).string(),
         names);
-    sim.schedule(Stage::output, "dissolution", [this](Simulation& s) {
-      // phi_s of every solid particle for the exported column (the steps compute it only
-      // where the exposure rule asks).
-      phase_change_.update_solid_fraction(s);
-      log_.record(s.particles(), s.time());
-    });
+    sim.schedule(Stage::output, "dissolution",
+                 [this](Simulation& s) {
+                   // phi_s of every solid particle for the exported column (the steps compute it
+                   // only where the exposure rule asks).
+                   phase_change_.update_solid_fraction(s);
+                   log_.record(s.particles(), s.time());
+                 },
+                 {{"position", "phase", "mass", "body"}, {"solid_fraction"}});
   }
 
  private:

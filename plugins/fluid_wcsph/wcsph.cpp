@@ -165,52 +165,61 @@ class Wcsph final : public Plugin {
     sim.set_particle_spacing(spacing_);
     sim.share(sph::Settings{params_.h, params_.rest_density, params_.sound_speed, params_.kernel,
                             params_.wall_pressure});
-    sim.share(sph::SurfaceNormalRequest{});   // the force pass can sum Akinci 2013's normals
-    sim.share(sph::SurfaceTensionRequest{});  // ... and add its forces
-    sim.share(sph::ExcitationRequest{});      // ... and sum Eq. 2 for the solid neighbours
+    // The force pass can sum Akinci 2013's normals, add its forces and sum Eq. 2 for the
+    // solid neighbours: one subscriber each (one set of columns per pass).
+    sim.offer_extension<sph::SurfaceNormalRequest>("wcsph");
+    sim.offer_extension<sph::SurfaceTensionRequest>("wcsph");
+    sim.offer_extension<sph::ExcitationRequest>("wcsph");
     sim.request_neighbours(params_.h, cells_per_radius_);
 
     // The neighbour list of this step: recorded by the density pass, read by the force pass
     // and by surface tension (sph::FluidNeighbours).
     sim.share(sph::FluidNeighbours{&list_view_});
-    sim.schedule(Stage::density, "wcsph", [this](Simulation& s) {
-      list_view_ = list_capacity_ > 0
-                       ? list_.prepare(s.backend(), s.particles().size(), list_capacity_)
-                       : NeighbourListView{};
-      FluidViews f = views(s);
-      f.neighbours = list_view_;
-      SOLVO_RUN_KERNEL(s.backend(), wcsph_density, s.grid().view(), f, params_);
-    });
-    sim.schedule(Stage::forces, "wcsph", [this](Simulation& s) {
-      FluidViews f = views(s);
-      f.neighbours = list_view_;
-      const auto* normals = s.shared<sph::SurfaceNormalRequest>();
-      if (normals && !normals->column.empty())
-        f.surface_normal = s.particles().field<Vec3>(normals->column).data;
-      FluidParameters p = params_;
-      const auto* tension = s.shared<sph::SurfaceTensionRequest>();
-      if (tension && !tension->previous_normal.empty()) {
-        f.surface_normal = s.particles().field<Vec3>(tension->normal).data;
-        f.previous_normal = s.particles().field<Vec3>(tension->previous_normal).data;
-        p.surface_tension = tension->gamma;
-        p.adhesion = tension->beta;
-      }
-      const auto* excitation = s.shared<sph::ExcitationRequest>();
-      if (excitation && !excitation->sums.empty()) {
-        f.excitation_sums = s.particles().field<Real>(excitation->sums).data;
-        f.body = s.particles().field<std::int32_t>("body").data;
-        p.excitation = excitation->constants;
-        if (excitation->spin) p.spin = *excitation->spin;
-      }
-      SOLVO_RUN_KERNEL(s.backend(), wcsph_forces, s.grid().view(), f, p);
-    });
-    sim.schedule(Stage::integrate, "wcsph", [this](Simulation& s) {
-      SOLVO_RUN_KERNEL(s.backend(), wcsph_integrate, views(s), Real(s.dt()));
-    });
+    sim.schedule(Stage::density, "wcsph",
+                 [this](Simulation& s) {
+                   list_view_ =
+                       list_capacity_ > 0
+                           ? list_.prepare(s.backend(), s.particles().size(), list_capacity_)
+                           : NeighbourListView{};
+                   FluidViews f = views(s);
+                   f.neighbours = list_view_;
+                   SOLVO_RUN_KERNEL(s.backend(), wcsph_density, s.grid().view(), f, params_);
+                 },
+                 {{"position", "phase", "mass"}, {"density", "pressure"}});
+    sim.schedule(Stage::forces, "wcsph",
+                 [this](Simulation& s) {
+                   FluidViews f = views(s);
+                   f.neighbours = list_view_;
+                   for (const auto* normals : s.extensions<sph::SurfaceNormalRequest>())
+                     f.surface_normal = s.particles().field<Vec3>(normals->column).data;
+                   FluidParameters p = params_;
+                   for (const auto* tension : s.extensions<sph::SurfaceTensionRequest>()) {
+                     f.surface_normal = s.particles().field<Vec3>(tension->normal).data;
+                     f.previous_normal = s.particles().field<Vec3>(tension->previous_normal).data;
+                     p.surface_tension = tension->gamma;
+                     p.adhesion = tension->beta;
+                   }
+                   for (const auto* excitation : s.extensions<sph::ExcitationRequest>()) {
+                     f.excitation_sums = s.particles().field<Real>(excitation->sums).data;
+                     f.body = s.particles().field<std::int32_t>("body").data;
+                     p.excitation = excitation->constants;
+                     if (excitation->spin) p.spin = *excitation->spin;
+                   }
+                   SOLVO_RUN_KERNEL(s.backend(), wcsph_forces, s.grid().view(), f, p);
+                 },
+                 {{"position", "velocity", "phase", "mass", "density", "pressure",
+                   "boundary_viscosity", "extensions' columns"},
+                  {"acceleration", "extensions' columns"}});
+    sim.schedule(Stage::integrate, "wcsph",
+                 [this](Simulation& s) {
+                   SOLVO_RUN_KERNEL(s.backend(), wcsph_integrate, views(s), Real(s.dt()));
+                 },
+                 {{"acceleration", "phase"}, {"position", "velocity"}});
     // The divergence guard runs with the time step at the start of every step (one
     // reduction, read back a step later: no wait for the GPU) and before every output
     // (waiting), so nothing diverged is ever written.
-    sim.schedule(Stage::output, "wcsph", [this](Simulation& s) { check(s); });
+    sim.schedule(Stage::output, "wcsph", [this](Simulation& s) { check(s); },
+                 {{"position", "velocity", "density"}, {}});
     checks_.resize(sim.backend(), 2);
     for (auto& r : read_backs_) r = sim.backend().read_back(sizeof(StepCheck));
     sim.limit_time_step("wcsph", [this](const Simulation& s) { return time_step(s); });

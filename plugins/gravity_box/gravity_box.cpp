@@ -79,11 +79,13 @@ class GravityBox final : public Plugin {
     particles.upload("velocity", std::vector<Vec3>(x.size(), velocity_), first);
     particles.upload("phase", std::vector<std::int32_t>(x.size(), phase::fluid), first);
 
-    sim.schedule(Stage::integrate, "gravity_box", [this](Simulation& s) {
-      ParticleSet& ps = s.particles();
-      SOLVO_RUN_KERNEL(s.backend(), gravity_box_step, ps.field<Vec3>("position"),
-                       ps.field<Vec3>("velocity"), motion_, s.dt());
-    });
+    sim.schedule(Stage::integrate, "gravity_box",
+                 [this](Simulation& s) {
+                   ParticleSet& ps = s.particles();
+                   SOLVO_RUN_KERNEL(s.backend(), gravity_box_step, ps.field<Vec3>("position"),
+                                    ps.field<Vec3>("velocity"), motion_, s.dt());
+                 },
+                 {{"position", "velocity"}, {"position", "velocity"}});
   }
 
  private:

@@ -143,7 +143,9 @@ class RigidBodies final : public Plugin {
       sim.request_neighbours(Real(contact_distance_));
     }
     publish(sim);
-    sim.schedule(Stage::integrate, "rigid_bodies", [this](Simulation& s) { step(s); });
+    sim.schedule(Stage::integrate, "rigid_bodies", [this](Simulation& s) { step(s); },
+                 {{"phase", "body", "origin", "boundary_force", "volume_mass", "body_offset"},
+                  {"position", "velocity", "body"}});
   }
 
  private:

@@ -43,30 +43,37 @@ class Akinci2013 final : public Plugin {
     coefficients_ = {sph->support_radius, sph->rest_density, gamma_, beta_, sph->kernel};
     sim.particles().add_field<Vec3>("surface_normal", "1", true,
                                     "Akinci 2013 surface normal h sum m/rho grad W");
-    if (in_fluid_pass_ && sim.shared<sph::SurfaceTensionRequest>()) {
+    if (in_fluid_pass_ && sim.extension_offered<sph::SurfaceTensionRequest>()) {
       // The fluid's force pass reads the previous step's normals and writes this step's;
       // they are kept here for the next step (zero before the first: no curvature term).
       sim.particles().add_field<Vec3>("surface_normal_previous", "1", false,
                                       "surface normal of the previous step");
-      sim.share(
-          sph::SurfaceTensionRequest{"surface_normal", "surface_normal_previous", gamma_, beta_});
-      sim.schedule(Stage::forces, "akinci2013", [](Simulation& s) {
-        ParticleSet& ps = s.particles();
-        s.backend().copy(ps.field<Vec3>("surface_normal_previous").data,
-                         ps.field<Vec3>("surface_normal").data, sizeof(Vec3) * ps.size());
-      });
+      sim.extend("akinci2013", sph::SurfaceTensionRequest{
+                                   "surface_normal", "surface_normal_previous", gamma_, beta_});
+      sim.schedule(Stage::forces, "akinci2013",
+                   [](Simulation& s) {
+                     ParticleSet& ps = s.particles();
+                     s.backend().copy(ps.field<Vec3>("surface_normal_previous").data,
+                                      ps.field<Vec3>("surface_normal").data,
+                                      sizeof(Vec3) * ps.size());
+                   },
+                   {{"surface_normal"}, {"surface_normal_previous"}});
       return;
     }
-    fluid_sums_normals_ = sim.shared<sph::SurfaceNormalRequest>() != nullptr;
+    fluid_sums_normals_ = sim.extension_offered<sph::SurfaceNormalRequest>();
     if (const auto* shared = sim.shared<sph::FluidNeighbours>()) fluid_neighbours_ = shared->list;
-    if (fluid_sums_normals_) sim.share(sph::SurfaceNormalRequest{"surface_normal"});
-    sim.schedule(Stage::forces, "akinci2013", [this](Simulation& s) {
-      const Views v = views_of(s.particles());
-      if (!fluid_sums_normals_)
-        SOLVO_RUN_KERNEL(s.backend(), akinci2013_normals, s.grid().view(), v, coefficients_);
-      const NeighbourListView list = fluid_neighbours_ ? *fluid_neighbours_ : NeighbourListView{};
-      SOLVO_RUN_KERNEL(s.backend(), akinci2013_forces, s.grid().view(), list, v, coefficients_);
-    });
+    if (fluid_sums_normals_) sim.extend("akinci2013", sph::SurfaceNormalRequest{"surface_normal"});
+    sim.schedule(
+        Stage::forces, "akinci2013",
+        [this](Simulation& s) {
+          const Views v = views_of(s.particles());
+          if (!fluid_sums_normals_)
+            SOLVO_RUN_KERNEL(s.backend(), akinci2013_normals, s.grid().view(), v, coefficients_);
+          const NeighbourListView list =
+              fluid_neighbours_ ? *fluid_neighbours_ : NeighbourListView{};
+          SOLVO_RUN_KERNEL(s.backend(), akinci2013_forces, s.grid().view(), list, v, coefficients_);
+        },
+        {{"position", "phase", "mass", "density"}, {"surface_normal", "acceleration"}});
   }
 
  private:

@@ -108,7 +108,8 @@ class Hdf5Writer final : public Plugin {
     string_attribute(file_, "solvo_version", version());
     string_attribute(file_, "git_revision", git_revision());
     string_attribute(file_, "phase_values", "0 fluid, 1 boundary, 2 solid, 3 bubble");
-    sim.schedule(Stage::output, "hdf5", [this](Simulation& s) { write_step(s); });
+    sim.schedule(Stage::output, "hdf5", [this](Simulation& s) { write_step(s); },
+                 {{"every exported column"}, {}});
   }
 
   void finish(Simulation&) override { close(); }

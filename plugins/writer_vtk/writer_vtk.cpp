@@ -77,7 +77,8 @@ class VtkWriter final : public Plugin {
 
   void setup(Simulation& sim) override {
     folder_ = sim.run_info().output_folder;
-    sim.schedule(Stage::output, "vtk", [this](Simulation& s) { write_step(s); });
+    sim.schedule(Stage::output, "vtk", [this](Simulation& s) { write_step(s); },
+                 {{"every exported column"}, {}});
   }
 
  private:

@@ -97,3 +97,19 @@ add_test(NAME app.set_nested_key_location COMMAND ${expect} 2 "fields \\(--set w
 add_test(NAME app.writer_fields_unknown COMMAND ${expect} 2 "no exported column 'densty' \\(there are: id, phase"
   $<TARGET_FILE:solvo> run ${CMAKE_SOURCE_DIR}/tests/output/small_scene.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/fields_bad
   --set "writers=[{plugin: vtk, fields: \"phase, densty\"}]")
+
+# `solvo run --explain` on every shipped scene: the pipeline, each scene's plugins listed,
+# nothing run. The work's declared columns are printed too (a declaration, not a check).
+file(GLOB shipped_scenes ${scenes}/*.yaml)
+add_test(NAME app.explain_every_scene COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/explain.sh
+  $<TARGET_FILE:solvo> ${shipped_scenes})
+set_tests_properties(app.explain_every_scene PROPERTIES TIMEOUT 900
+  ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
+
+# A solid's own activation_energy (dissolution's declare_solid) reaches its particles' E0,
+# which the writer exports: 0.5 J against specific_activation_energy's e0 m_vs (about 1e-4 J).
+add_test(NAME app.solid_material_key COMMAND sh -c
+  "\"$1\" run \"$2\" --quiet --out \"$3\" --set time.max_steps=1 --set solids.0.activation_energy=0.5 --set 'writers=[{plugin: hdf5, fields: \"phase,activation_energy\"}]' && /usr/bin/python3 -c \"import h5py,numpy as np,sys; g=h5py.File('$3/particles.h5')['step_000000']; e=g['activation_energy'][()][g['phase'][()]==2]; print(len(e), e.min(), e.max()); sys.exit(0 if len(e) > 0 and np.all(e == np.float32(0.5)) else 1)\""
+  sh $<TARGET_FILE:solvo> ${scenes}/sphere_pour_small_coarse.yaml ${CMAKE_CURRENT_BINARY_DIR}/solid_material)
+set_tests_properties(app.solid_material_key PROPERTIES
+  ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)

@@ -92,3 +92,61 @@ TEST_CASE("errors are reported in file order", "[parameters]") {
     REQUIRE(e.items()[2].message == "third");
   }
 }
+
+namespace {
+/// A source whose one key is a block, read as the number of characters of its text (a
+/// stand-in for the scene's shape reader, which lives above the core).
+class BlockSource final : public ParameterSource {
+ public:
+  explicit BlockSource(std::string text) {
+    value_.location = "scene.yaml:3:5";
+    value_.read_block = [text](ParamType type, Diagnostics& errors) -> std::any {
+      if (text.empty()) {
+        errors.error("scene.yaml:3:7", "an empty shape");
+        return {};
+      }
+      return type == ParamType::shape ? std::any(text.size()) : std::any();
+    };
+  }
+  std::vector<std::string> keys() const override { return {"region"}; }
+  const SourceValue* find(const std::string& key) const override {
+    return key == "region" ? &value_ : nullptr;
+  }
+  std::string location() const override { return "scene.yaml:2:3"; }
+
+ private:
+  SourceValue value_;
+};
+}  // namespace
+
+TEST_CASE("shape keys are blocks that the source's reader turns into a value", "[parameters]") {
+  Schema s;
+  s.shape("region", false, "where the force acts");
+  Diagnostics errors;
+  SECTION("read by the source's reader") {
+    const auto p = Parameters::bind("plugin 'x'", s, BlockSource("box"), errors);
+    REQUIRE(errors.empty());
+    REQUIRE(std::any_cast<std::size_t>(p.object("region")) == 3);
+  }
+  SECTION("an optional shape left out is empty") {
+    const auto p = Parameters::bind("plugin 'x'", s, MapSource({}), errors);
+    REQUIRE(errors.empty());
+    REQUIRE_FALSE(p.object("region").has_value());
+  }
+  SECTION("a scalar where a block is expected, and the reader's own errors") {
+    Parameters::bind("plugin 'x'", s, MapSource({{"region", "3"}}), errors);
+    REQUIRE(errors.items().size() == 1);
+    REQUIRE(errors.items()[0].message.find("'region' expects a shape block") != std::string::npos);
+    Diagnostics more;
+    Parameters::bind("plugin 'x'", s, BlockSource(""), more);
+    REQUIRE(more.items().size() == 1);
+    REQUIRE(more.items()[0].message == "an empty shape");
+  }
+  SECTION("a required shape left out") {
+    Schema r;
+    r.shape("heater", true, "the heated pan");
+    Parameters::bind("plugin 'x'", r, MapSource({}), errors);
+    REQUIRE(errors.items().size() == 1);
+    REQUIRE(errors.items()[0].message.find("missing required key 'heater'") != std::string::npos);
+  }
+}

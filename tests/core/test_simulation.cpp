@@ -127,3 +127,52 @@ TEST_CASE("a non-finite position stops the run before the next output", "[simula
     CHECK(grid->calls >= 4);
   }
 }
+
+namespace {
+struct Term {
+  static constexpr const char* extension_name = "a test pass's terms";
+  int value = 0;
+};
+/// Offers Term with room for `room` subscribers, or subscribes with `value` (offer false).
+struct PassPlugin final : Plugin {
+  bool offer;
+  int value;
+  PassPlugin(bool o, int v) : offer(o), value(v) {}
+  void setup(Simulation& sim) override {
+    if (offer)
+      sim.offer_extension<Term>("owner", value);
+    else
+      sim.extend("subscriber " + std::to_string(value), Term{value});
+  }
+};
+}  // namespace
+
+TEST_CASE("extension points: every request has an offer, none replaces another", "[simulation]") {
+  TimeSettings t;
+  SECTION("two subscribers of a pass that serves two: both requests, in order") {
+    Simulation sim(test::backend(), t);
+    sim.add_plugin("owner", std::make_unique<PassPlugin>(true, 2));
+    sim.add_plugin("a", std::make_unique<PassPlugin>(false, 7));
+    sim.add_plugin("b", std::make_unique<PassPlugin>(false, 9));
+    sim.prepare();
+    const auto requests = sim.extensions<Term>();
+    REQUIRE(requests.size() == 2);
+    REQUIRE(requests[0]->value == 7);
+    REQUIRE(requests[1]->value == 9);
+    REQUIRE(sim.explain().find("owner offers a test pass's terms: used by subscriber 7, "
+                               "subscriber 9") != std::string::npos);
+  }
+  SECTION("more subscribers than the pass serves: an error naming them") {
+    Simulation sim(test::backend(), t);
+    sim.add_plugin("owner", std::make_unique<PassPlugin>(true, 1));
+    sim.add_plugin("a", std::make_unique<PassPlugin>(false, 7));
+    sim.add_plugin("b", std::make_unique<PassPlugin>(false, 9));
+    REQUIRE_THROWS_WITH(sim.prepare(), Catch::Contains("2 plugins (subscriber 7, subscriber 9)") &&
+                                           Catch::Contains("which serves 1"));
+  }
+  SECTION("a request nobody offers: an error") {
+    Simulation sim(test::backend(), t);
+    sim.add_plugin("a", std::make_unique<PassPlugin>(false, 7));
+    REQUIRE_THROWS_WITH(sim.prepare(), Catch::Contains("no plugin of this scene offers"));
+  }
+}

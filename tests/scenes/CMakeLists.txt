@@ -66,3 +66,8 @@ scene_error(dissolution_two_energies dissolution_two_energies.yaml
 scene_error(dissolution_exposure_support dissolution_two_energies.yaml
   "dissolution: exposure_support must be 0 .* \\(--set phenomena.0.exposure_support\\)"
   --set phenomena.0.specific_activation_energy=0 --set phenomena.0.exposure_support=0.5)
+# Material keys of a solid belong to the plugin that declares them (declare_solid).
+scene_error(solid_key_of_unused_plugin solid_key_of_unused_plugin.yaml
+  "solid_key_of_unused_plugin.yaml:5:5: solid: 'activation_energy' is a key of plugin 'dissolution', which this scene does not use")
+scene_error(solid_material_out_of_range solid_material_out_of_range.yaml
+  "solid_material_out_of_range.yaml:6:5: solid \\(plugin 'dissolution'\\): value -1 of 'activation_energy' is out of range")

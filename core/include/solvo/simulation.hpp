@@ -68,8 +68,13 @@ class Simulation {
   void add_plugin(const std::string& name, std::unique_ptr<Plugin> plugin);
 
   using Work = std::function<void(Simulation&)>;
+  /// The particle columns a work reads and writes, for `solvo run --explain` (a declaration:
+  /// nothing enforces it).
+  struct Access {
+    std::vector<std::string> reads, writes;
+  };
   /// Runs `work` every step in `stage` (output work: at every output time).
-  void schedule(Stage stage, const std::string& who, Work work);
+  void schedule(Stage stage, const std::string& who, Work work, Access access = {});
   /// Adds a bound on the time step (CFL, force condition, ...), evaluated every step.
   void limit_time_step(const std::string& who, std::function<double(const Simulation&)> limit);
 
@@ -100,6 +105,49 @@ class Simulation {
     auto it = shared_.find(std::type_index(typeid(T)));
     return it == shared_.end() ? nullptr : static_cast<const T*>(it->second.get());
   }
+  /// Extension points: a pass of one plugin that others add their terms to (the fluid's
+  /// force pass sums Eq. 2 for dissolution and Akinci 2013's normals and forces). The owner
+  /// offers point T in setup(), with how many subscribers its pass serves; a plugin
+  /// subscribes with its request (extend); the owner reads the requests when its pass runs.
+  /// initialise() checks that every request has an offer and that no offer has more
+  /// subscribers than it serves, so no request silently replaces another. T names itself in
+  /// a `static constexpr const char* extension_name`.
+  template <class T>
+  void offer_extension(const std::string& owner, int max_subscribers = 1) {
+    auto& point = extension_points_[std::type_index(typeid(T))];
+    point.owner = owner;
+    point.type = T::extension_name;
+    point.max_subscribers = max_subscribers;
+  }
+  template <class T>
+  bool extension_offered() const {
+    auto it = extension_points_.find(std::type_index(typeid(T)));
+    return it != extension_points_.end() && !it->second.owner.empty();
+  }
+  template <class T>
+  void extend(const std::string& who, const T& request) {
+    auto& point = extension_points_[std::type_index(typeid(T))];
+    point.type = T::extension_name;
+    point.subscribers.push_back({who, std::make_shared<T>(request)});
+  }
+  /// The requests for point T, in the order they were made.
+  template <class T>
+  std::vector<const T*> extensions() const {
+    std::vector<const T*> out;
+    auto it = extension_points_.find(std::type_index(typeid(T)));
+    if (it != extension_points_.end())
+      for (const auto& s : it->second.subscribers)
+        out.push_back(static_cast<const T*>(s.request.get()));
+    return out;
+  }
+
+  /// Sets up every plugin in order (their setup()) and checks the extension points, without
+  /// building the grid or writing anything; initialise() calls it first.
+  void prepare();
+  /// The pipeline, as `solvo run --explain` prints it: each stage's work in order with the
+  /// columns it declared, the time-step limits, the extension points and their subscribers.
+  std::string explain() const;
+
   /// The grid after initialise(), or nullptr when no plugin asked for one.
   NeighbourGrid* neighbour_grid() { return grid_.get(); }
   /// The grid; an error when no plugin asked for neighbours.
@@ -138,7 +186,19 @@ class Simulation {
   struct Scheduled {
     std::string who;
     Work work;
+    Access access;
   };
+  struct Subscriber {
+    std::string who;
+    std::shared_ptr<void> request;
+  };
+  struct ExtensionPoint {
+    std::string owner;  ///< empty: requested, but nobody offers it
+    std::string type;
+    int max_subscribers = 1;
+    std::vector<Subscriber> subscribers;
+  };
+  void check_extensions() const;
   struct Limit {
     std::string who;
     std::function<double(const Simulation&)> limit;
@@ -163,6 +223,8 @@ class Simulation {
   std::vector<Limit> limits_;
   std::unique_ptr<NeighbourGrid> grid_;
   std::map<std::type_index, std::shared_ptr<void>> shared_;
+  std::map<std::type_index, ExtensionPoint> extension_points_;
+  bool prepared_ = false;
   Real requested_radius_ = 0;
   int requested_cells_per_radius_ = 1;
   double particle_spacing_ = 0;

@@ -48,13 +48,14 @@ struct Excitation {
   }
 };
 
-/// What a fluid solver publishes (Simulation::share) when its force pass can sum Eq. 2 for
-/// the solid particles among its neighbours, and what the dissolution plugin fills to have it
-/// do so: the Real column the pass adds each solid particle's sum of terms to (atomically;
-/// empty: not wanted), the terms' settings and the bodies' spin (pointers to the plugin's
+/// An extension point of a fluid solver's force pass (Simulation::offer_extension) that sums
+/// Eq. 2 for the solid particles among its neighbours; the dissolution plugin subscribes
+/// (Simulation::extend) with the Real column the pass adds each solid particle's sum of terms
+/// to (atomically), the terms' settings and the bodies' spin (pointers to the plugin's
 /// buffers, which it keeps current). The pass uses the state it sees, before the step's
 /// integration; the plugin folds the sums into E_s afterwards and clears them.
 struct ExcitationRequest {
+  static constexpr const char* extension_name = "Eq. 2 sums for the solid neighbours";
   std::string sums;
   ExcitationConstants constants;
   const BodySpin* spin = nullptr;

@@ -18,11 +18,12 @@ struct SurfaceNormalSum {
   SOLVO_HD Vec3 normal(Real h) const { return h * sum; }
 };
 
-/// What a fluid solver publishes (Simulation::share) when it can sum the normals in its force
-/// pass, and what a plugin that needs them sets to have it do so: the name of the Vec3 column
-/// to fill (empty: none wanted). The solver fills it for fluid particles before the rest of
-/// the forces stage runs.
+/// An extension point of a fluid solver that can sum the normals in its force pass
+/// (Simulation::offer_extension); a plugin that needs them subscribes (Simulation::extend)
+/// with the name of the Vec3 column to fill. The solver fills it for fluid particles before the
+/// rest of the forces stage runs.
 struct SurfaceNormalRequest {
+  static constexpr const char* extension_name = "Akinci 2013 normals";
   std::string column;
 };
 

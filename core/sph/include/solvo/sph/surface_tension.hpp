@@ -75,12 +75,13 @@ struct SurfaceTensionSum {
   }
 };
 
-/// What a fluid solver publishes (Simulation::share) when its force pass can add surface
-/// tension and adhesion, and what a surface tension plugin fills to have it do so. The pass
-/// then reads the normals n_j of the previous step from column `previous_normal` (they are
-/// summed in the same pass, so this step's are not complete until it ends) and writes this
-/// step's to `normal`. Empty columns: not wanted.
+/// An extension point of a fluid solver whose force pass can add surface tension and
+/// adhesion (Simulation::offer_extension); a surface tension plugin subscribes
+/// (Simulation::extend). The pass then reads the normals n_j of the previous step from column
+/// `previous_normal` (they are summed in the same pass, so this step's are not complete until
+/// it ends) and writes this step's to `normal`.
 struct SurfaceTensionRequest {
+  static constexpr const char* extension_name = "Akinci 2013 cohesion and adhesion";
   std::string normal, previous_normal;
   Real gamma = 0, beta = 0;
 };
