@@ -13,6 +13,7 @@
 
 #include "progress.hpp"
 #include "scene.hpp"
+#include "solvo/columns.hpp"
 #include "solvo/phase.hpp"
 
 namespace solvo::app {
@@ -26,7 +27,7 @@ extern "C" void on_signal(int) {
 /// "103968 fluid, 64540 boundary, 8538 solid": what the scene is made of.
 std::string phase_counts(const ParticleSet& ps) {
   Index count[4] = {0, 0, 0, 0};
-  for (const std::int32_t p : ps.download<std::int32_t>("phase"))
+  for (const std::int32_t p : ps.download(columns::phase))
     if (p >= 0 && p < 4) ++count[p];
   static_assert(phase::fluid == 0 && phase::boundary == 1 && phase::solid == 2 &&
                 phase::bubble == 3);

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "neighbour_grid_kernels.hpp"
+#include "solvo/columns.hpp"
 
 namespace solvo {
 
@@ -59,7 +60,7 @@ void NeighbourGrid::build(ParticleSet& particles, bool check_now) {
   const Index n = particles.size();
   cells_.resize(*backend_, n);
   order_.resize(*backend_, n);
-  const View<const Vec3> x = particles.field<Vec3>("position");
+  const View<const Vec3> x = particles.field(columns::position);
   const auto cells = std::uint32_t(cell_count());
   // Non-finite positions get the extra bin `cells` and sort to the end: one bin count
   // read back after the whole build is queued tells whether there are any.
@@ -80,8 +81,8 @@ void NeighbourGrid::check(const ParticleSet& particles) {
   const Index n = built_size_;
   const Index finite = *static_cast<const Index*>(finite_count_->wait());
   if (finite < n) {
-    const Vec3 p = particles.download<Vec3>("position")[finite];
-    const std::int32_t id = particles.download<std::int32_t>("id")[finite];
+    const Vec3 p = particles.download(columns::position)[finite];
+    const std::int32_t id = particles.download(columns::id)[finite];
     throw Error("neighbour grid: particle " + std::to_string(order_.at(finite)) + " (id " +
                 std::to_string(id) + ") has a non-finite position " + to_string(p));
   }

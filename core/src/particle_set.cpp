@@ -5,6 +5,7 @@
 
 #include "particle_set_kernels.hpp"
 #include "solvo/buffer.hpp"
+#include "solvo/columns.hpp"
 
 namespace solvo {
 
@@ -47,11 +48,11 @@ std::size_t element_size(FieldType type) {
 }
 
 ParticleSet::ParticleSet(Backend& backend) : backend_(&backend) {
-  add_field<std::int32_t>("id", "1", true, "stable particle id, unique within a run");
-  add_field<std::int32_t>("phase", "1", true, "0 fluid, 1 boundary (wall), 2 solid, 3 bubble");
-  add_field<std::int32_t>("body", "1", true, "rigid body id of a solid particle, -1 if none");
-  add_field<Vec3>("position", "m", true, "particle position");
-  add_field<Vec3>("velocity", "m/s", true, "particle velocity");
+  add_field(columns::id, "1", true, "stable particle id, unique within a run");
+  add_field(columns::phase, "1", true, "0 fluid, 1 boundary (wall), 2 solid, 3 bubble");
+  add_field(columns::body, "1", true, "rigid body id of a solid particle, -1 if none");
+  add_field(columns::position, "m", true, "particle position");
+  add_field(columns::velocity, "m/s", true, "particle velocity");
 }
 
 ParticleSet::~ParticleSet() = default;
@@ -144,10 +145,10 @@ Index ParticleSet::append(std::int64_t count) {
     backend_->fill_zero(static_cast<char*>(c->storage.data()) + std::size_t(first) * elem,
                         std::size_t(n) * elem);
   }
-  SOLVO_RUN_KERNEL(*backend_, fill_sequence,
-                   View<std::int32_t>{field<std::int32_t>("id").data + first, n}, next_id_);
-  SOLVO_RUN_KERNEL(*backend_, fill_value,
-                   View<std::int32_t>{field<std::int32_t>("body").data + first, n}, -1);
+  SOLVO_RUN_KERNEL(*backend_, fill_sequence, View<std::int32_t>{field(columns::id).data + first, n},
+                   next_id_);
+  SOLVO_RUN_KERNEL(*backend_, fill_value, View<std::int32_t>{field(columns::body).data + first, n},
+                   -1);
   next_id_ += n;
   return first;
 }

@@ -8,6 +8,8 @@
 #include <limits>
 #include <sstream>
 
+#include "solvo/columns.hpp"
+
 namespace solvo {
 
 const char* to_string(Stage stage) {
@@ -203,7 +205,7 @@ void Simulation::check_finite() {
     const Index bad = particles_.first_non_finite(name);
     if (bad >= particles_.size()) continue;
     const Vec3 value = particles_.download<Vec3>(name)[std::size_t(bad)];
-    const std::int32_t id = particles_.download<std::int32_t>("id")[std::size_t(bad)];
+    const std::int32_t id = particles_.download(columns::id)[std::size_t(bad)];
     std::ostringstream m;
     m << "step " << step_ << ", t = " << time_ << " s: particle " << bad << " (id " << id
       << ") has a non-finite " << name << " " << to_string(value);

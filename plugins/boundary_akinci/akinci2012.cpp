@@ -19,6 +19,7 @@
 #include "solvo/phase.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
+#include "solvo/sph/columns.hpp"
 #include "solvo/sph/lattice.hpp"
 #include "solvo/sph/phase_change.hpp"
 #include "solvo/sph/rigid_contracts.hpp"
@@ -82,13 +83,14 @@ class Akinci2012 final : public Plugin {
                   " m < h = " + std::to_string(settings_.support_radius) +
                   " m; use more layers or volume: sampled");
     ParticleSet& ps = sim.particles();
-    ps.add_field<Vec3>("boundary_force", "N", true, "force of the fluid on a boundary particle");
+    ps.add_field(sph::columns::boundary_force, "N", true,
+                 "force of the fluid on a boundary particle");
     check_fluid_inside(ps);
     const std::vector<Vec3> walls = sample_walls(d);
     const Index first = ps.append(Index(walls.size()));
-    ps.upload("position", walls, first);
-    ps.upload("phase", std::vector<std::int32_t>(walls.size(), phase::boundary), first);
-    ps.upload("boundary_viscosity", std::vector<Real>(walls.size(), friction_), first);
+    ps.upload(columns::position, walls, first);
+    ps.upload(columns::phase, std::vector<std::int32_t>(walls.size(), phase::boundary), first);
+    ps.upload(sph::columns::boundary_viscosity, std::vector<Real>(walls.size(), friction_), first);
     if (lattice_volume_) {
       // Psi_b = rho0 V_b with V_b the lattice volume 1 / sum W: Akinci's eq. 4 for a wall
       // that continues beyond its outer layer, which is what the fluid sees.
@@ -100,7 +102,7 @@ class Akinci2012 final : public Plugin {
       std::vector<Real> psi(walls.size());
       for (std::size_t i = 0; i < walls.size(); ++i)
         psi[i] = Real(volume * (hydro ? hydro->density(walls[i]) : double(settings_.rest_density)));
-      ps.upload("mass", psi, first);
+      ps.upload(sph::columns::mass, psi, first);
       psi_ready_ = true;
     }
     const Real t = Real(layers_ * d);
@@ -143,10 +145,10 @@ class Akinci2012 final : public Plugin {
       sim.schedule(Stage::integrate, "akinci2012 contain",
                    [this](Simulation& s) {
                      ParticleSet& set = s.particles();
-                     SOLVO_RUN_KERNEL(s.backend(), akinci_contain, set.field<Vec3>("position"),
-                                      set.field<Vec3>("velocity"),
-                                      View<const std::int32_t>(set.field<std::int32_t>("phase")),
-                                      lo_, hi_, open_top_);
+                     SOLVO_RUN_KERNEL(s.backend(), akinci_contain, set.field(columns::position),
+                                      set.field(columns::velocity),
+                                      View<const std::int32_t>(set.field(columns::phase)), lo_, hi_,
+                                      open_top_);
                    },
                    {{"phase"}, {"position", "velocity"}});
     // The container is static: nothing moves it, so its reaction forces are only computed
@@ -183,8 +185,8 @@ class Akinci2012 final : public Plugin {
   }
 
   void check_fluid_inside(const ParticleSet& ps) const {
-    const auto x = ps.download<Vec3>("position");
-    const auto phase = ps.download<std::int32_t>("phase");
+    const auto x = ps.download(columns::position);
+    const auto phase = ps.download(columns::phase);
     for (std::size_t i = 0; i < x.size(); ++i) {
       if (phase[i] != phase::fluid) continue;
       for (int a = 0; a < 3; ++a)
@@ -212,9 +214,9 @@ class Akinci2012 final : public Plugin {
   /// mass from the dissolution plugin.
   void set_solid_volumes(Simulation& s, const geometry::SolidSet& solids) {
     ParticleSet& ps = s.particles();
-    const auto phase = ps.download<std::int32_t>("phase");
-    const auto origin = ps.download<std::int32_t>("origin");
-    auto mass = ps.download<Real>("mass");
+    const auto phase = ps.download(columns::phase);
+    const auto origin = ps.download(sph::columns::origin);
+    auto mass = ps.download(sph::columns::mass);
     for (std::size_t i = 0; i < phase.size(); ++i) {
       if (phase[i] != phase::solid) continue;
       const int k = origin[i] - 1;
@@ -224,21 +226,21 @@ class Akinci2012 final : public Plugin {
       const geometry::SolidInfo& info = solids.solids[std::size_t(k)];
       mass[i] = Real(double(settings_.rest_density) * info.volume / double(info.count));
     }
-    ps.upload("mass", mass);
+    ps.upload(sph::columns::mass, mass);
     solid_volumes_set_ = true;
   }
 
   BoundaryViews views(Simulation& s) const {
     ParticleSet& ps = s.particles();
-    Real* mass = ps.field<Real>("mass").data;
-    return BoundaryViews{ps.field<Vec3>("position").data,
-                         ps.field<std::int32_t>("phase").data,
-                         ps.field<std::int32_t>("body").data,
+    Real* mass = ps.field(sph::columns::mass).data;
+    return BoundaryViews{ps.field(columns::position).data,
+                         ps.field(columns::phase).data,
+                         ps.field(columns::body).data,
                          mass,
                          mass,
-                         ps.field<Real>("density").data,
-                         ps.field<Real>("pressure").data,
-                         ps.field<Vec3>("boundary_force").data,
+                         ps.field(sph::columns::density).data,
+                         ps.field(sph::columns::pressure).data,
+                         ps.field(sph::columns::boundary_force).data,
                          ps.size()};
   }
 

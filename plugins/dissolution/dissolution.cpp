@@ -45,6 +45,7 @@
 #include "solvo/phase.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
+#include "solvo/sph/columns.hpp"
 #include "solvo/sph/excitation.hpp"
 #include "solvo/sph/phase_change.hpp"
 #include "solvo/sph/rigid_contracts.hpp"
@@ -136,9 +137,9 @@ class Dissolution final : public Plugin {
     ParticleSet& ps = sim.particles();
     ps.add_field<Real>("excitation", "J", true, "excitation energy E_s (Eq. 2)");
     ps.add_field<Real>("activation_energy", "J", true, "activation energy E0");
-    const auto body = ps.download<std::int32_t>("body");
-    const auto volume_mass = ps.download<Real>("volume_mass");
-    const auto phase = ps.download<std::int32_t>("phase");
+    const auto body = ps.download(columns::body);
+    const auto volume_mass = ps.download(sph::columns::volume_mass);
+    const auto phase = ps.download(columns::phase);
     std::vector<Real> e0(body.size(), std::numeric_limits<Real>::infinity());
     for (std::size_t i = 0; i < body.size(); ++i) {
       if (phase[i] != phase::solid || body[i] < 0) continue;

@@ -4,6 +4,7 @@
 
 #include "solvo/atomic_file.hpp"
 #include "solvo/phase.hpp"
+#include "solvo/sph/columns.hpp"
 
 namespace solvo::dissolution {
 
@@ -16,8 +17,8 @@ DissolutionLog::DissolutionLog(std::string path, std::vector<std::string> names)
 
 std::vector<std::int64_t> DissolutionLog::count(const ParticleSet& ps) const {
   std::vector<std::int64_t> n(names_.size(), 0);
-  const auto phase = ps.download<std::int32_t>("phase");
-  const auto origin = ps.download<std::int32_t>("origin");
+  const auto phase = ps.download(columns::phase);
+  const auto origin = ps.download(sph::columns::origin);
   for (std::size_t i = 0; i < phase.size(); ++i) {
     const std::size_t s = std::size_t(origin[i] - 1);
     if (phase[i] == phase::solid && origin[i] > 0 && s < n.size()) ++n[s];

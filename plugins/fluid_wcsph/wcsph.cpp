@@ -18,6 +18,7 @@
 #include "solvo/phase.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
+#include "solvo/sph/columns.hpp"
 #include "solvo/sph/kernels.hpp"
 #include "solvo/sph/lattice.hpp"
 #include "solvo/sph/settings.hpp"
@@ -120,11 +121,11 @@ class Wcsph final : public Plugin {
 
   void setup(Simulation& sim) override {
     ParticleSet& ps = sim.particles();
-    ps.add_field<Real>("mass", "kg", true, "particle mass (boundary: Akinci 2012 Psi)");
-    ps.add_field<Real>("density", "kg/m^3", true, "SPH density");
-    ps.add_field<Real>("pressure", "Pa", true, "Tait pressure");
-    ps.add_field<Vec3>("acceleration", "m/s^2", false, "acceleration of the last step");
-    ps.add_field<Real>("boundary_viscosity", "1", false, "Akinci 2012 friction of walls");
+    ps.add_field(sph::columns::mass, "kg", true, "particle mass (boundary: Akinci 2012 Psi)");
+    ps.add_field(sph::columns::density, "kg/m^3", true, "SPH density");
+    ps.add_field(sph::columns::pressure, "Pa", true, "Tait pressure");
+    ps.add_field(sph::columns::acceleration, "m/s^2", false, "acceleration of the last step");
+    ps.add_field(sph::columns::boundary_viscosity, "1", false, "Akinci 2012 friction of walls");
     const std::int64_t nx = lattice_count(0), ny = lattice_count(1), nz = lattice_count(2);
     const Index first = ps.append(nx * ny * nz);
     std::vector<Vec3> x;
@@ -135,8 +136,8 @@ class Wcsph final : public Plugin {
         for (std::int64_t i = 0; i < nx; ++i)
           x.push_back(block_min_ + Vec3{half + Real(i * spacing_), half + Real(j * spacing_),
                                         half + Real(k * spacing_)});
-    ps.upload("position", x, first);
-    ps.upload("phase", std::vector<std::int32_t>(x.size(), phase::fluid), first);
+    ps.upload(columns::position, x, first);
+    ps.upload(columns::phase, std::vector<std::int32_t>(x.size(), phase::fluid), first);
     // Masses: rho / lattice sum, so that summation gives rho on the lattice; rho is rho0,
     // or the hydrostatic density at each particle's depth below the block's top.
     const double g = norm(params_.gravity);
@@ -159,8 +160,8 @@ class Wcsph final : public Plugin {
       rho[i] = Real(hydro.density(x[i]));
       mass[i] = Real(mass_ * double(rho[i]) / double(params_.rest_density));
     }
-    ps.upload("mass", mass, first);
-    ps.upload("density", rho, first);
+    ps.upload(sph::columns::mass, mass, first);
+    ps.upload(sph::columns::density, rho, first);
     sim.share(hydro);
     sim.set_particle_spacing(spacing_);
     sim.share(sph::Settings{params_.h, params_.rest_density, params_.sound_speed, params_.kernel,
@@ -201,7 +202,7 @@ class Wcsph final : public Plugin {
                    }
                    for (const auto* excitation : s.extensions<sph::ExcitationRequest>()) {
                      f.excitation_sums = s.particles().field<Real>(excitation->sums).data;
-                     f.body = s.particles().field<std::int32_t>("body").data;
+                     f.body = s.particles().field(columns::body).data;
                      p.excitation = excitation->constants;
                      if (excitation->spin) p.spin = *excitation->spin;
                    }
@@ -276,9 +277,9 @@ class Wcsph final : public Plugin {
     const Index bad = e.first_invalid;
     if (bad >= f.n) return e;
     const ParticleSet& ps = s.particles();
-    const Vec3 x = ps.download<Vec3>("position")[bad];
-    const Vec3 v = ps.download<Vec3>("velocity")[bad];
-    const std::int32_t id = ps.download<std::int32_t>("id")[bad];
+    const Vec3 x = ps.download(columns::position)[bad];
+    const Vec3 v = ps.download(columns::velocity)[bad];
+    const std::int32_t id = ps.download(columns::id)[bad];
     std::ostringstream m;
     m << "wcsph: step " << s.step() << ", t = " << s.time() << " s: particle " << bad << " (id "
       << id << ") ";

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "gravity_box_kernels.hpp"
+#include "solvo/columns.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
@@ -75,15 +76,15 @@ class GravityBox final : public Plugin {
         for (std::int64_t i = 0; i < nx; ++i)
           x.push_back(block_min_ +
                       Vec3{Real(i * spacing_), Real(j * spacing_), Real(k * spacing_)});
-    particles.upload("position", x, first);
-    particles.upload("velocity", std::vector<Vec3>(x.size(), velocity_), first);
-    particles.upload("phase", std::vector<std::int32_t>(x.size(), phase::fluid), first);
+    particles.upload(columns::position, x, first);
+    particles.upload(columns::velocity, std::vector<Vec3>(x.size(), velocity_), first);
+    particles.upload(columns::phase, std::vector<std::int32_t>(x.size(), phase::fluid), first);
 
     sim.schedule(Stage::integrate, "gravity_box",
                  [this](Simulation& s) {
                    ParticleSet& ps = s.particles();
-                   SOLVO_RUN_KERNEL(s.backend(), gravity_box_step, ps.field<Vec3>("position"),
-                                    ps.field<Vec3>("velocity"), motion_, s.dt());
+                   SOLVO_RUN_KERNEL(s.backend(), gravity_box_step, ps.field(columns::position),
+                                    ps.field(columns::velocity), motion_, s.dt());
                  },
                  {{"position", "velocity"}, {"position", "velocity"}});
   }

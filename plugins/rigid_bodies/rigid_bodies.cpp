@@ -45,6 +45,7 @@
 #include "solvo/phase.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
+#include "solvo/sph/columns.hpp"
 #include "solvo/sph/phase_change.hpp"
 #include "solvo/sph/rigid_contracts.hpp"
 
@@ -123,8 +124,8 @@ class RigidBodies final : public Plugin {
     }
     if (const auto* box = sim.shared<sph::ContainerBox>()) box_ = *box;
     ParticleSet& ps = sim.particles();
-    ps.add_field<Vec3>("body_offset", "m", false, "position in its body's frame");
-    ps.add_field<Vec3>("boundary_force", "N", true, "force of the fluid on a particle");
+    ps.add_field(sph::columns::body_offset, "m", false, "position in its body's frame");
+    ps.add_field(sph::columns::boundary_force, "N", true, "force of the fluid on a particle");
     sim.share(sph::ReactionForcesWanted{});
     Columns c = download(ps);
     update_mass_properties(ps, c, true);
@@ -156,9 +157,9 @@ class RigidBodies final : public Plugin {
     std::vector<Real> m;
   };
   static Columns download(const ParticleSet& ps) {
-    return {ps.download<Vec3>("position"), ps.download<Vec3>("body_offset"),
-            ps.download<std::int32_t>("body"), ps.download<std::int32_t>("phase"),
-            ps.download<Real>("volume_mass")};
+    return {ps.download(columns::position), ps.download(sph::columns::body_offset),
+            ps.download(columns::body), ps.download(columns::phase),
+            ps.download(sph::columns::volume_mass)};
   }
 
   /// Mass, centre and body-frame inertia from the bodies' remaining particles; offsets in
@@ -213,7 +214,7 @@ class RigidBodies final : public Plugin {
         bodies_[b].v = bodies_[b].omega = Vector3d::Zero();
       }
     }
-    ps.upload("body_offset", offsets);
+    ps.upload(sph::columns::body_offset, offsets);
     return true;
   }
 
@@ -235,9 +236,9 @@ class RigidBodies final : public Plugin {
     // lose particles and split (connected_components.hpp).
     if (!links_)
       links_ =
-          std::make_unique<LinkGraph>(sim.backend(), sim.grid().view(), ps.field<Vec3>("position"),
-                                      groups.view(), ps.field<std::int32_t>("id"), Real(link_));
-    connected_components(sim.backend(), *links_, groups.view(), ps.field<std::int32_t>("id"),
+          std::make_unique<LinkGraph>(sim.backend(), sim.grid().view(), ps.field(columns::position),
+                                      groups.view(), ps.field(columns::id), Real(link_));
+    connected_components(sim.backend(), *links_, groups.view(), ps.field(columns::id),
                          labels.view());
     const auto label = labels.to_host();
     // Particles per component, per body.
@@ -263,7 +264,7 @@ class RigidBodies final : public Plugin {
     for (std::size_t i = 0; i < body.size(); ++i)
       if (phase[i] == phase::solid && body[i] >= 0)
         if (auto it = new_id.find(label[i]); it != new_id.end()) body[i] = it->second;
-    ps.upload("body", body);
+    ps.upload(columns::body, body);
     if (const auto* changed = sim.shared<sph::SolidsChanged>())  // new bodies: new Psi
       sim.backend().copy_from_host(changed->flag, std::vector<Index>{1}.data(), sizeof(Index));
     std::vector<Vector3d> old_centre;
@@ -321,10 +322,14 @@ class RigidBodies final : public Plugin {
   /// Each body's loads (body_loads), summed on the backend, one record per body read back.
   std::vector<Loads> gather_loads(Simulation& sim) {
     ParticleSet& ps = sim.particles();
-    const LoadViews v{ps.field<Vec3>("position").data,       ps.field<Vec3>("velocity").data,
-                      ps.field<Vec3>("boundary_force").data, contact_forces(sim),
-                      ps.field<std::int32_t>("phase").data,  ps.field<std::int32_t>("body").data,
-                      ps.field<Real>("volume_mass").data,    ps.size()};
+    const LoadViews v{ps.field(columns::position).data,
+                      ps.field(columns::velocity).data,
+                      ps.field(sph::columns::boundary_force).data,
+                      contact_forces(sim),
+                      ps.field(columns::phase).data,
+                      ps.field(columns::body).data,
+                      ps.field(sph::columns::volume_mass).data,
+                      ps.size()};
     WallContact wall{false, false, {0, 0, 0}, {0, 0, 0}, stiffness_, damping_};
     if (box_) wall = {true, box_->open_top, box_->lo, box_->hi, stiffness_, damping_};
     const Point g{gravity_.x(), gravity_.y(), gravity_.z()};
@@ -354,9 +359,12 @@ class RigidBodies final : public Plugin {
     }
     states_.upload(sim.backend(), states);
     ParticleSet& ps = sim.particles();
-    const MoveViews v{ps.field<Vec3>("position").data,     ps.field<Vec3>("velocity").data,
-                      ps.field<Vec3>("body_offset").data,  ps.field<std::int32_t>("phase").data,
-                      ps.field<std::int32_t>("body").data, ps.size()};
+    const MoveViews v{ps.field(columns::position).data,
+                      ps.field(columns::velocity).data,
+                      ps.field(sph::columns::body_offset).data,
+                      ps.field(columns::phase).data,
+                      ps.field(columns::body).data,
+                      ps.size()};
     SOLVO_RUN_KERNEL(sim.backend(), body_move, v, states_.data(), std::int32_t(bodies_.size()));
   }
 
@@ -366,11 +374,11 @@ class RigidBodies final : public Plugin {
     if (contact_distance_ <= 0 || bodies_.size() < 2) return nullptr;
     ParticleSet& ps = sim.particles();
     contact_force_.resize(sim.backend(), ps.size());
-    const ContactViews v{ps.field<Vec3>("position").data,
-                         ps.field<Vec3>("velocity").data,
-                         ps.field<std::int32_t>("phase").data,
-                         ps.field<std::int32_t>("body").data,
-                         ps.field<Real>("volume_mass").data,
+    const ContactViews v{ps.field(columns::position).data,
+                         ps.field(columns::velocity).data,
+                         ps.field(columns::phase).data,
+                         ps.field(columns::body).data,
+                         ps.field(sph::columns::volume_mass).data,
                          contact_force_.data(),
                          ps.size()};
     const ContactSettings s{Real(contact_distance_), Real(stiffness_), Real(damping_)};

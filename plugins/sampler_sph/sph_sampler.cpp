@@ -25,6 +25,7 @@
 #include "solvo/neighbour_grid.hpp"
 #include "solvo/particle_set.hpp"
 #include "solvo/registry.hpp"
+#include "solvo/sph/columns.hpp"
 #include "sph_sampling_kernels.hpp"
 
 namespace solvo::sampler_sph {
@@ -107,9 +108,9 @@ class SphSampler final : public geometry::Sampler {
 
     ParticleSet particles(backend);
     particles.append(task.count);
-    particles.upload("position", geometry::stratified_points_inside(sdf, task.count, seed_,
-                                                                    -surface_depth_ * a));
-    particles.add_field<Real>("density", "1/m^3", false);
+    particles.upload(columns::position, geometry::stratified_points_inside(sdf, task.count, seed_,
+                                                                           -surface_depth_ * a));
+    particles.add_field(sph::columns::density, "1/m^3", false);
     Buffer<Vec3> next(backend, particles.size());
 
     const geometry::DeviceSdf field(backend, sdf);
@@ -129,14 +130,14 @@ class SphSampler final : public geometry::Sampler {
       const double fade = std::clamp(2.0 - 2.0 * it / std::max(1, iterations_ - 1), 0.0, 1.0);
       s.repulsion = Real(repulsion_ * fade);
       grid.build(particles);
-      const View<Vec3> x = particles.field<Vec3>("position");
-      const View<Real> rho = particles.field<Real>("density");
+      const View<Vec3> x = particles.field(columns::position);
+      const View<Real> rho = particles.field(sph::columns::density);
       SOLVO_RUN_KERNEL(backend, sph_sampling_density, grid.view(), x, field.view(), s, rho);
       SOLVO_RUN_KERNEL(backend, sph_sampling_step, grid.view(), x,
-                       particles.field<Vec3>("velocity"), rho, field.view(), s, next.view());
+                       particles.field(columns::velocity), rho, field.view(), s, next.view());
       backend.copy(x.data, next.data(), std::size_t(x.size) * sizeof(Vec3));
     }
-    return particles.download<Vec3>("position");
+    return particles.download(columns::position);
   }
 
   std::string key() const override {

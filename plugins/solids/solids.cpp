@@ -6,6 +6,7 @@
 #include "solvo/geometry/solid_sampling.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/simulation.hpp"
+#include "solvo/sph/columns.hpp"
 #include "solvo/sph/phase_change.hpp"
 #include "solvo/sph/settings.hpp"
 
@@ -114,8 +115,8 @@ void Solids::setup(Simulation& sim) {
   // Fluid where a solid is goes: particles closer than half a fluid spacing to a solid.
   const double margin = 0.5 * sim.particle_spacing();
   if (ps.size() > 0 && !sampled.empty()) {
-    const auto x = ps.download<Vec3>("position");
-    const auto phase = ps.download<std::int32_t>("phase");
+    const auto x = ps.download(columns::position);
+    const auto phase = ps.download(columns::phase);
     std::vector<std::int32_t> remove(x.size(), 0);
     Index removed = 0;
     for (std::size_t i = 0; i < x.size(); ++i) {
@@ -134,7 +135,7 @@ void Solids::setup(Simulation& sim) {
     }
   }
 
-  ps.add_field<Real>("mass", "kg", true, "particle mass (boundary: Akinci 2012 Psi)");
+  ps.add_field(sph::columns::mass, "kg", true, "particle mass (boundary: Akinci 2012 Psi)");
   for (std::size_t b = 0; b < sampled.size(); ++b)
     append_solid(ps, sampled[b], std::int32_t(b), specs_[b].velocity);
   sph::SolidSpacings spacings;

@@ -10,6 +10,7 @@
 #include "akinci2013_views.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
+#include "solvo/sph/columns.hpp"
 #include "solvo/sph/surface_normal.hpp"
 #include "solvo/sph/surface_tension.hpp"
 
@@ -41,20 +42,20 @@ class Akinci2013 final : public Plugin {
     if (!sph)
       throw Error("akinci2013: needs a fluid plugin (fluid: {plugin: wcsph, ...}) before it");
     coefficients_ = {sph->support_radius, sph->rest_density, gamma_, beta_, sph->kernel};
-    sim.particles().add_field<Vec3>("surface_normal", "1", true,
-                                    "Akinci 2013 surface normal h sum m/rho grad W");
+    sim.particles().add_field(sph::columns::surface_normal, "1", true,
+                              "Akinci 2013 surface normal h sum m/rho grad W");
     if (in_fluid_pass_ && sim.extension_offered<sph::SurfaceTensionRequest>()) {
       // The fluid's force pass reads the previous step's normals and writes this step's;
       // they are kept here for the next step (zero before the first: no curvature term).
-      sim.particles().add_field<Vec3>("surface_normal_previous", "1", false,
-                                      "surface normal of the previous step");
+      sim.particles().add_field(sph::columns::surface_normal_previous, "1", false,
+                                "surface normal of the previous step");
       sim.extend("akinci2013", sph::SurfaceTensionRequest{
                                    "surface_normal", "surface_normal_previous", gamma_, beta_});
       sim.schedule(Stage::forces, "akinci2013",
                    [](Simulation& s) {
                      ParticleSet& ps = s.particles();
-                     s.backend().copy(ps.field<Vec3>("surface_normal_previous").data,
-                                      ps.field<Vec3>("surface_normal").data,
+                     s.backend().copy(ps.field(sph::columns::surface_normal_previous).data,
+                                      ps.field(sph::columns::surface_normal).data,
                                       sizeof(Vec3) * ps.size());
                    },
                    {{"surface_normal"}, {"surface_normal_previous"}});

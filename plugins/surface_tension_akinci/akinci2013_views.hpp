@@ -4,16 +4,17 @@
 
 #include "akinci2013_kernels.hpp"
 #include "solvo/particle_set.hpp"
+#include "solvo/sph/columns.hpp"
 
 namespace solvo::akinci2013 {
 
 /// With the normals in column `normal` (the plugin's: surface_normal).
 inline Views views_of(ParticleSet& ps, const std::string& normal = "surface_normal") {
-  return {ps.field<Vec3>("position").data,
-          ps.field<Vec3>("acceleration").data,
-          ps.field<std::int32_t>("phase").data,
-          ps.field<Real>("mass").data,
-          ps.field<Real>("density").data,
+  return {ps.field(columns::position).data,
+          ps.field(sph::columns::acceleration).data,
+          ps.field(columns::phase).data,
+          ps.field(sph::columns::mass).data,
+          ps.field(sph::columns::density).data,
           ps.field<Vec3>(normal).data,
           ps.size()};
 }

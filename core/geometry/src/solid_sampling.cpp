@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "solvo/phase.hpp"
+#include "solvo/sph/columns.hpp"
 
 namespace solvo::geometry {
 
@@ -121,25 +122,26 @@ SampledSolid sample_solid(const SolidRequest& r, Backend& backend, const Cache& 
 }
 
 void append_solid(ParticleSet& ps, const SampledSolid& solid, std::int32_t body, Vec3 velocity) {
-  ps.add_field<Real>("volume_mass", "kg", true, "volume mass m_vs of solid particles (Eq. 4)");
-  ps.add_field<Real>("solid_mass", "kg", false,
-                     "mass m_s = rho_s V / N of a solid particle (it keeps it when it dissolves)");
-  ps.add_field<std::int32_t>("surface", "1", true,
-                             "1 where a solid particle took its volume mass from the nearest "
-                             "interior particle");
-  ps.add_field<std::int32_t>("origin", "1", true,
-                             "1 + index of the scene solid a particle was sampled in (it keeps "
-                             "it when it dissolves or its body splits); 0: not from a solid");
+  ps.add_field(sph::columns::volume_mass, "kg", true,
+               "volume mass m_vs of solid particles (Eq. 4)");
+  ps.add_field(sph::columns::solid_mass, "kg", false,
+               "mass m_s = rho_s V / N of a solid particle (it keeps it when it dissolves)");
+  ps.add_field(sph::columns::surface, "1", true,
+               "1 where a solid particle took its volume mass from the nearest "
+               "interior particle");
+  ps.add_field(sph::columns::origin, "1", true,
+               "1 + index of the scene solid a particle was sampled in (it keeps "
+               "it when it dissolves or its body splits); 0: not from a solid");
   const std::size_t n = solid.positions.size();
   const Index first = ps.append(std::int64_t(n));
-  ps.upload("position", solid.positions, first);
-  ps.upload("velocity", std::vector<Vec3>(n, velocity), first);
-  ps.upload("phase", std::vector<std::int32_t>(n, phase::solid), first);
-  ps.upload("body", std::vector<std::int32_t>(n, body), first);
-  ps.upload("origin", std::vector<std::int32_t>(n, body + 1), first);
-  ps.upload("volume_mass", solid.mass.volume_mass, first);
-  ps.upload("solid_mass", std::vector<Real>(n, Real(solid.mass.particle_mass)), first);
-  ps.upload("surface",
+  ps.upload(columns::position, solid.positions, first);
+  ps.upload(columns::velocity, std::vector<Vec3>(n, velocity), first);
+  ps.upload(columns::phase, std::vector<std::int32_t>(n, phase::solid), first);
+  ps.upload(columns::body, std::vector<std::int32_t>(n, body), first);
+  ps.upload(sph::columns::origin, std::vector<std::int32_t>(n, body + 1), first);
+  ps.upload(sph::columns::volume_mass, solid.mass.volume_mass, first);
+  ps.upload(sph::columns::solid_mass, std::vector<Real>(n, Real(solid.mass.particle_mass)), first);
+  ps.upload(sph::columns::surface,
             std::vector<std::int32_t>(solid.mass.surface.begin(), solid.mass.surface.end()), first);
 }
 

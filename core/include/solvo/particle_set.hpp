@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "solvo/backend.hpp"
+#include "solvo/column.hpp"
 #include "solvo/error.hpp"
 #include "solvo/field.hpp"
 #include "solvo/view.hpp"
@@ -44,6 +45,17 @@ class ParticleSet {
     return {static_cast<T*>(column_data(name, FieldTypeOf<T>::value)), size_};
   }
 
+  /// The same by typed handle (solvo/column.hpp).
+  template <class T>
+  View<T> field(Column<T> c) const {
+    return field<T>(c.name);
+  }
+  template <class T>
+  View<T> add_field(Column<T> c, const std::string& unit, bool exported = true,
+                    const std::string& doc = "") {
+    return add_field<T>(c.name, unit, exported, doc);
+  }
+
   bool has_field(const std::string& name) const;
   const FieldInfo& info(const std::string& name) const;
   /// All columns, in the order they were added.
@@ -66,6 +78,10 @@ class ParticleSet {
                            out.size() * sizeof(T));
     return out;
   }
+  template <class T>
+  std::vector<T> download(Column<T> c) const {
+    return download<T>(c.name);
+  }
   /// Copies column `name` to host memory of element_size(type) * size() bytes.
   void download_raw(const std::string& name, void* host_dst) const {
     const FieldInfo& i = info(name);
@@ -78,6 +94,11 @@ class ParticleSet {
     check_range(name, first, values.size());
     backend_->copy_from_host(static_cast<T*>(column_data(name, FieldTypeOf<T>::value)) + first,
                              values.data(), values.size() * sizeof(T));
+  }
+
+  template <class T>
+  void upload(Column<T> c, const std::vector<T>& values, Index first = 0) {
+    upload<T>(c.name, values, first);
   }
 
   /// The first particle whose Vec3 column `name` is not finite, or size() when none is.

@@ -6,6 +6,7 @@
 #include "solvo/error.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/simulation.hpp"
+#include "solvo/sph/columns.hpp"
 #include "solvo/sph/settings.hpp"
 
 namespace solvo::sph {
@@ -24,16 +25,16 @@ void PhaseChange::setup(Simulation& sim, Options options) {
     if (!ps.has_field(*c))
       throw Error("phase change: the phenomenon must add its column '" + *c + "' first");
   ps.add_field<Real>(options_.changed_at, "s", true, options_.changed_doc);
-  ps.add_field<Real>("solid_fraction", "1", true,
-                     "phi_s: how much of a solid particle's kernel solids and walls fill");
-  ps.add_field<Real>("exposure_support", "m", false, "h_e of the exposure rule's kernel");
-  ps.add_field<Real>("exposure_volume", "m^3", false, "V_e of the exposure rule");
+  ps.add_field(columns::solid_fraction, "1", true,
+               "phi_s: how much of a solid particle's kernel solids and walls fill");
+  ps.add_field(columns::exposure_support, "m", false, "h_e of the exposure rule's kernel");
+  ps.add_field(columns::exposure_volume, "m^3", false, "V_e of the exposure rule");
   ps.upload(options_.changed_at, std::vector<Real>(ps.size(), Real(-1)));
   if (rule_.solid_support) {
     // h_e = exposure_support x the solid's own spacing (V / N)^(1/3), at most the fluid's h
     // (the neighbour grid's reach); `origin` is the solid's index + 1.
-    const auto origin = ps.download<std::int32_t>("origin");
-    const auto phase = ps.download<std::int32_t>("phase");
+    const auto origin = ps.download(columns::origin);
+    const auto phase = ps.download(columns::phase);
     const auto* solids = sim.shared<SolidSpacings>();
     std::vector<Real> support(origin.size(), 0);
     for (std::size_t i = 0; i < origin.size(); ++i) {
@@ -43,18 +44,24 @@ void PhaseChange::setup(Simulation& sim, Options options) {
       support[i] = Real(
           std::min(options_.exposure_support * solids->spacing[std::size_t(k)], double(rule_.h)));
     }
-    ps.upload("exposure_support", support);
+    ps.upload(columns::exposure_support, support);
     exposure_stale_.upload(sim.backend(), std::vector<Index>{1});
   }
 }
 
 PhaseChangeViews PhaseChange::views(ParticleSet& ps) const {
-  return {ps.field<Vec3>("position").data,         ps.field<std::int32_t>("phase").data,
-          ps.field<std::int32_t>("body").data,     ps.field<Real>("mass").data,
-          ps.field<Real>("solid_mass").data,       ps.field<Real>(options_.energy).data,
-          ps.field<Real>(options_.threshold).data, ps.field<Real>(options_.changed_at).data,
-          ps.field<Real>("solid_fraction").data,   ps.field<Real>("exposure_support").data,
-          ps.field<Real>("exposure_volume").data,  ps.size()};
+  return {ps.field(columns::position).data,
+          ps.field(columns::phase).data,
+          ps.field(columns::body).data,
+          ps.field(columns::mass).data,
+          ps.field(columns::solid_mass).data,
+          ps.field<Real>(options_.energy).data,
+          ps.field<Real>(options_.threshold).data,
+          ps.field<Real>(options_.changed_at).data,
+          ps.field(columns::solid_fraction).data,
+          ps.field(columns::exposure_support).data,
+          ps.field(columns::exposure_volume).data,
+          ps.size()};
 }
 
 void PhaseChange::detach(Simulation& sim) {
