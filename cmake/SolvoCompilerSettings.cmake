@@ -4,7 +4,8 @@ set(SOLVO_SANITIZE "" CACHE STRING "Sanitizers, e.g. address;undefined")
 # CUDA kernels use the GPU's fast float division and square root (--use_fast_math: about 2
 # ulp instead of IEEE rounding, denormals flushed to zero, the hardware's exp and pow). The
 # SPH sums divide and take a root for every neighbour; on an H100 this runs the dam break
-# at 100k particles 28 % faster (4 100 -> 5 260 steps/s, bench/results/session7_h100/).
+# at 100k particles 36 % faster and at 1M 37 %
+# (bench/results/dam-break-h100-2026-12-13-b673d5f.json).
 # isfinite() stays exact, so the divergence guard is unaffected; the OpenMP backend keeps
 # IEEE arithmetic and stays the reference the CUDA results are tested against. The option
 # SOLVO_CUDA_FAST_MATH (CMakeLists.txt) turns it off.

@@ -2,7 +2,8 @@
 
 usage: /usr/bin/python3 scripts/plot-archimedes.py STUDY.txt OUT.png [ARCHIMEDES]
 ARCHIMEDES: the value to plot against, for a study written before scripts/archimedes.py
-printed it (session 6's: 0.500, the cube's volume masses over rho0 V).
+printed it (the H100 study in bench/results/archimedes-h100-2026-12-13.json: 0.500, the cube's
+volume masses over rho0 V).
 Plots the submerged volume fraction against the fluid spacing for each solid volume model,
 with a fit f0 - C d^p over its spacings (printed; three or more), and the body's Archimedes
 value (its volume masses over rho0 V, as scripts/archimedes.py prints it for each run).

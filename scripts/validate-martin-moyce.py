@@ -8,6 +8,7 @@ centre, so the initial column's front is at x = a, not a - d/2), Z = x / a, at
 T = t sqrt(2 g / a); the experiment's Z(T) is interpolated at the simulated times.
 Prints the relative error per experimental point for T <= 3 and the largest one.
 """
+import os
 import sys
 
 import numpy as np
@@ -15,7 +16,9 @@ from particles_h5 import sa
 
 folder = sys.argv[1]
 a = float(sys.argv[2]) if len(sys.argv) > 2 else 0.05715
-csv = sys.argv[3] if len(sys.argv) > 3 else "../shared/validation/martin_moyce_1952_surge_front.csv"
+csv = sys.argv[3] if len(sys.argv) > 3 else os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "data", "validation",
+    "martin_moyce_1952_surge_front.csv")
 exp = np.loadtxt(csv, delimiter=",", comments="#", skiprows=0, dtype=str)
 exp = np.array([[float(v) for v in row] for row in exp if row[0] != "T"])
 g = 9.81

@@ -60,7 +60,7 @@ print(f"hydrostatic: walls' vertical reaction / fluid weight, mean over the last
       f"{np.mean(reaction) / weight:.4f} ({len(reaction)} outputs)")
 
 # Martin & Moyce: surge front against the experiment.
-csv = os.path.join(here, "..", "..", "shared", "validation", "martin_moyce_1952_surge_front.csv")
+csv = os.path.join(here, "..", "data", "validation", "martin_moyce_1952_surge_front.csv")
 exp = np.array([[float(v) for v in line.split(",")] for line in open(csv) if line[0].isdigit()])
 fig, ax = plt.subplots(figsize=(6, 4))
 ax.plot(exp[:, 0], exp[:, 1], "ks", label="Martin & Moyce 1952")

@@ -1,4 +1,4 @@
-// The solvo command; `solvo --help` and docs/cli.md describe it.
+// The solvo command; `solvo --help` and the README's "The `solvo` command" describe it.
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
