@@ -489,9 +489,10 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
         continue;
       }
       const std::size_t before = errors.items().size();
-      Parameters params =
-          Parameters::bind("plugin '" + name + "'", info->schema,
-                           YamlSource(block, path, dotted, overridden, {"plugin"}), errors);
+      const ShapeContext shapes{path, dir.string(), &overridden};
+      Parameters params = Parameters::bind(
+          "plugin '" + name + "'", info->schema,
+          YamlSource(block, path, dotted, overridden, {"plugin"}, &shapes), errors);
       params.resolve_paths(info->schema, dir.string(), errors);
       if (errors.items().size() != before) continue;
       try {

@@ -113,3 +113,9 @@ add_test(NAME app.solid_material_key COMMAND sh -c
   sh $<TARGET_FILE:solvo> ${scenes}/sphere_pour_small_coarse.yaml ${CMAKE_CURRENT_BINARY_DIR}/solid_material)
 set_tests_properties(app.solid_material_key PROPERTIES
   ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
+
+# forcing against momentum balance: everywhere, in a region (a shape parameter given with
+# --set), and driven to a target mean velocity (tests/apps/check_forcing.py).
+add_test(NAME app.forcing_momentum COMMAND /usr/bin/python3
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_forcing.py $<TARGET_FILE:solvo>
+  ${CMAKE_CURRENT_SOURCE_DIR}/forcing_block.yaml ${CMAKE_CURRENT_BINARY_DIR}/forcing)

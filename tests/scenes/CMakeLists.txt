@@ -71,3 +71,6 @@ scene_error(solid_key_of_unused_plugin solid_key_of_unused_plugin.yaml
   "solid_key_of_unused_plugin.yaml:5:5: solid: 'activation_energy' is a key of plugin 'dissolution', which this scene does not use")
 scene_error(solid_material_out_of_range solid_material_out_of_range.yaml
   "solid_material_out_of_range.yaml:6:5: solid \\(plugin 'dissolution'\\): value -1 of 'activation_energy' is out of range")
+# A shape parameter of a plugin is read like a solid's shape, with the same errors.
+scene_error(forcing_bad_region forcing_bad_region.yaml
+  "forcing_bad_region.yaml:6:20: unknown shape type 'sphre' \\(did you mean 'sphere'\\?\\)")
