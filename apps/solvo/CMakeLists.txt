@@ -1,11 +1,13 @@
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost REQUIRED)
 
 # Everything of the command but main(), so that tests can load scenes as the command does.
 add_library(solvo_app STATIC scene.cpp yaml_source.cpp shape_yaml.cpp run.cpp sample.cpp progress.cpp
-  reference.cpp)
-target_link_libraries(solvo_app PUBLIC solvo_sdk solvo_plugins solvo_solids yaml-cpp
+  reference.cpp calibrate.cpp)
+target_link_libraries(solvo_app PUBLIC solvo_sdk solvo_plugins solvo_solids Eigen3::Eigen Boost::headers yaml-cpp
   spdlog::spdlog nlohmann_json::nlohmann_json)
 target_include_directories(solvo_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 solvo_target_settings(solvo_app)

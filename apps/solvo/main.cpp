@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "calibrate.hpp"
 #include "neighbour_bench.hpp"
 #include "reference.hpp"
 #include "run.hpp"
@@ -177,6 +178,18 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"openmp", "cuda"}));
   sample_cmd->add_option("--threads", so.threads, "OpenMP threads (0: all)")
       ->check(CLI::Range(0, 4096));
+  CalibrateOptions co;
+  auto* calibrate_cmd = app.add_subcommand(
+      "calibrate",
+      "fit Eq. 5, T = exp(alpha E0) / (theta S^beta), to a results table (columns "
+      "activation_energy, surface_area, dissolution_time), or predict with a fit");
+  calibrate_cmd->add_option("table", co.table, "results table (CSV) to fit");
+  calibrate_cmd->add_option("--out", co.out, "fit JSON to write (default: TABLE.fit.json)");
+  calibrate_cmd->add_option("--fit", co.fit, "a fit written before: predict instead of fitting");
+  calibrate_cmd->add_option("--time", co.time, "with --fit: the E0 that dissolves in T s");
+  calibrate_cmd->add_option("--e0", co.e0, "with --fit: the dissolution time of this E0 (J)");
+  calibrate_cmd->add_option("--area", co.area, "with --fit: the solid's surface area (m^2)");
+  calibrate_cmd->add_flag("--fixed-beta", co.fixed_beta, "with --fit: use the beta = 1 fit");
   bool no_cache = false;
   sample_cmd->add_flag("--no-cache", no_cache, "neither read nor write cached samples");
 
@@ -204,6 +217,12 @@ int main(int argc, char** argv) {
     if (*sample_cmd) {
       so.use_cache = !no_cache;
       return sample_shape(so);
+    }
+    if (*calibrate_cmd) {
+      if (co.fit.empty() && co.table.empty())
+        throw InputError({{"calibrate", "give a results table to fit, or --fit FIT.json"}},
+                         "calibrate: nothing to do");
+      return calibrate(co);
     }
     if (*bench_cmd)
       return run_bench(bench_what, bench_backend, bench_threads, bench_sizes, bench_reps,

@@ -119,3 +119,7 @@ set_tests_properties(app.solid_material_key PROPERTIES
 add_test(NAME app.forcing_momentum COMMAND /usr/bin/python3
   ${CMAKE_CURRENT_SOURCE_DIR}/check_forcing.py $<TARGET_FILE:solvo>
   ${CMAKE_CURRENT_SOURCE_DIR}/forcing_block.yaml ${CMAKE_CURRENT_BINARY_DIR}/forcing)
+
+# solvo calibrate (Eq. 5) on tables made from known coefficients, its inverse, bad tables.
+add_test(NAME app.calibrate_eq5 COMMAND /usr/bin/python3
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_calibrate.py $<TARGET_FILE:solvo> ${CMAKE_CURRENT_BINARY_DIR}/calibrate)
