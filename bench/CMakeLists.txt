@@ -17,3 +17,10 @@ endif()
 add_executable(bench_components bench_components.cpp)
 target_link_libraries(bench_components PRIVATE solvo_core nlohmann_json::nlohmann_json)
 solvo_target_settings(bench_components)
+
+if(TARGET rigid_bodies)
+  add_executable(bench_rigid_bodies bench_rigid_bodies.cpp)
+  target_link_libraries(bench_rigid_bodies PRIVATE solvo_plugins solvo_geometry
+    nlohmann_json::nlohmann_json)
+  solvo_target_settings(bench_rigid_bodies)
+endif()

@@ -1,9 +1,9 @@
 #pragma once
 // Entry points of body_motion.kernels.inl: the per-step work of rigid bodies on the
 // backend. What the fluid, gravity and contact do to each body is summed over its particles
-// (body_loads); the host integrates the few bodies (rigid_bodies.cpp) and body_move puts
-// their particles where the bodies went. Nothing but one small record per body crosses to
-// the host and back.
+// (body_loads: one segmented reduction keyed by body id, whatever the number of bodies); the
+// host integrates the few bodies (rigid_bodies.cpp) and body_move puts their particles where
+// the bodies went. Nothing but one small record per body crosses to the host and back.
 #include <cstdint>
 
 #include "solvo/kernel.hpp"
@@ -42,6 +42,25 @@ struct Loads {
   std::int64_t count;
 };
 
+/// Particles summed by one work item of body_loads: a segment of a body's particles is cut
+/// into tiles of this many, each summed in order, and a body's tiles are added in order.
+constexpr Index load_tile = 32;
+
+/// The most tiles n particles of `bodies` bodies can make: each body's last tile may be
+/// partly filled.
+inline Index load_tiles_at_most(Index n, std::int32_t bodies) {
+  return n / load_tile + Index(bodies) + 1;
+}
+
+/// Backend memory body_loads works in, sized by the caller (rigid_bodies.cpp).
+struct LoadWork {
+  std::uint32_t* key;    ///< n: each particle's body, or `bodies` when it is in none
+  Index* order;          ///< n: the particles grouped by body (counting sort)
+  Index* segment_start;  ///< bodies + 2: where each body's particles begin in `order`
+  Index* tile_start;     ///< bodies + 1: where each body's tiles begin
+  Loads* tile_loads;     ///< load_tiles_at_most(n, bodies): each tile's sum
+};
+
 struct MoveViews {
   Vec3* x;
   Vec3* v;
@@ -59,13 +78,16 @@ struct BodyState {
 
 }  // namespace solvo::rigid_bodies
 
-/// Queues into *out the loads on body `body`: over its solid particles, the fluid's force,
-/// m g, the wall contact m a_wall(x, v) and the other bodies' contact, and their torques
-/// about `centre`; plus its particle count.
+/// Queues into out[k], for every body k below `bodies`, the loads on it: over its solid
+/// particles, the fluid's force, m g, the wall contact m a_wall(x, v) and the other bodies'
+/// contact, and their torques about centres[k]; plus its particle count. One pass over the
+/// particles for all bodies (a counting sort by body id, then sums per tile of each body's
+/// run). On OpenMP the result does not depend on the thread count: the sort is stable and
+/// every sum runs in a fixed order.
 SOLVO_DECLARE_KERNEL(void, body_loads,
                      (Backend & b, rigid_bodies::LoadViews v, rigid_bodies::WallContact wall,
-                      rigid_bodies::Point gravity, std::int32_t body, rigid_bodies::Point centre,
-                      rigid_bodies::Loads* out))
+                      rigid_bodies::Point gravity, const rigid_bodies::Point* centres,
+                      std::int32_t bodies, rigid_bodies::LoadWork work, rigid_bodies::Loads* out))
 /// Moves every solid particle of a body below `bodies` rigidly with states[body].
 SOLVO_DECLARE_KERNEL(void, body_move,
                      (Backend & b, rigid_bodies::MoveViews v, const rigid_bodies::BodyState* states,

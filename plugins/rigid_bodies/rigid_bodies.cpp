@@ -8,10 +8,10 @@
 // dissolution takes particles away, the mass properties are recomputed from those left. Publishes
 // each body's spin and centre for the v_w term of dissolution (Eq. 2).
 //
-// Every step the forces and torques are summed over each body's particles on the backend
-// (body_motion.kernels.inl), the host integrates the bodies (Eigen) from one record per
-// body, and the backend moves the particles. The particle columns come to the host only
-// when a body lost particles (mass properties, splitting).
+// Every step the forces and torques are summed over each body's particles on the backend, in
+// one pass over the particles for all bodies (body_motion.kernels.inl), the host integrates
+// the bodies (Eigen) from one record per body, and the backend moves the particles. The particle
+// columns come to the host only when a body lost particles (mass properties, splitting).
 //
 // When particles dissolve, a body whose particles no longer form one connected part splits:
 // each part but the largest becomes a body of its own (region growing by union-find on the
@@ -314,7 +314,8 @@ class RigidBodies final : public Plugin {
     publish(sim);
   }
 
-  /// Each body's loads (body_loads), summed on the backend, one record per body read back.
+  /// Each body's loads (body_loads), summed on the backend in one pass over the particles,
+  /// one record per body read back.
   std::vector<Loads> gather_loads(Simulation& sim) {
     ParticleSet& ps = sim.particles();
     const LoadViews v{ps.field<Vec3>("position").data,       ps.field<Vec3>("velocity").data,
@@ -324,17 +325,25 @@ class RigidBodies final : public Plugin {
     WallContact wall{false, false, {0, 0, 0}, {0, 0, 0}, stiffness_, damping_};
     if (box_) wall = {true, box_->open_top, box_->lo, box_->hi, stiffness_, damping_};
     const Point g{gravity_.x(), gravity_.y(), gravity_.z()};
-    loads_.resize(sim.backend(), Index(bodies_.size()));
-    for (std::size_t b = 0; b < bodies_.size(); ++b) {
-      const Vector3d& c = bodies_[b].centre;
-      if (bodies_[b].count == 0) {  // dissolved: nothing can join it again
-        sim.backend().fill_zero(loads_.data() + b, sizeof(Loads));
-        continue;
-      }
-      SOLVO_RUN_KERNEL(sim.backend(), body_loads, v, wall, g, std::int32_t(b),
-                       Point{c.x(), c.y(), c.z()}, loads_.data() + b);
-    }
-    return loads_.to_host();
+    Backend& b = sim.backend();
+    const auto bodies = std::int32_t(bodies_.size());
+    std::vector<Point> centres(bodies_.size());
+    for (std::size_t k = 0; k < bodies_.size(); ++k)
+      centres[k] = {bodies_[k].centre.x(), bodies_[k].centre.y(), bodies_[k].centre.z()};
+    centres_.upload(b, centres);
+    key_.resize(b, v.n);
+    order_.resize(b, v.n);
+    segment_start_.resize(b, Index(bodies) + 2);
+    tile_start_.resize(b, Index(bodies) + 1);
+    tile_loads_.resize(b, load_tiles_at_most(v.n, bodies));
+    loads_.resize(b, Index(bodies));
+    const LoadWork work{key_.data(), order_.data(), segment_start_.data(), tile_start_.data(),
+                        tile_loads_.data()};
+    SOLVO_RUN_KERNEL(b, body_loads, v, wall, g, centres_.data(), bodies, work, loads_.data());
+    std::vector<Loads> loads = loads_.to_host();
+    for (std::size_t k = 0; k < bodies_.size(); ++k)
+      if (bodies_[k].count == 0) loads[k] = Loads{0, 0, 0, 0, 0, 0, 0};  // dissolved: for good
+    return loads;
   }
 
   /// Every solid particle where its body is now (body_move).
@@ -395,6 +404,11 @@ class RigidBodies final : public Plugin {
   std::unique_ptr<LinkGraph> links_;  ///< built at the first split check
   double contact_distance_ = 0;       ///< 0: no contact between bodies
   Buffer<Vec3> contact_force_;
+  // body_loads' memory, kept from step to step.
+  Buffer<Point> centres_;
+  Buffer<std::uint32_t> key_;
+  Buffer<Index> order_, segment_start_, tile_start_;
+  Buffer<Loads> tile_loads_;
   Buffer<Loads> loads_;
   Buffer<BodyState> states_;
 };

@@ -1,10 +1,12 @@
 // rigid_bodies: mass properties from the volume masses, free fall (symplectic Euler, exact
 // to rounding), a kinematic spin that turns every particle about the centre of mass, splitting,
-// and an elastic collision between two bodies.
+// an elastic collision between two bodies, and the loads of several bodies (summed in one
+// pass over the particles) against sums on the host.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
+#include <random>
 
 #include "backend_fixture.hpp"
 #include "plugin_fixture.hpp"
@@ -254,4 +256,102 @@ TEST_CASE("a body left with one particle, or none, moves on without a NaN") {
   const auto* motion = sim->shared<geometry::BodyMotionSet>();
   REQUIRE(motion);
   CHECK(norm(motion->omega[0]) == 0);  // the empty body no longer spins
+}
+
+TEST_CASE("the loads of four bodies, summed in one pass, move each as Newton-Euler predicts") {
+  // Four cubes of 70 000 particles at 5 mm in all (enough for the backend's threads to split
+  // every pass), side by side so that the neighbour grid's order interleaves their
+  // particles; no gravity, and on every particle a force uploaded as the fluid's. One step
+  // from rest: v = dt F / M and omega = dt I^-1 T (no gyroscopic term at rest), with F, T
+  // and I summed here on the host in double, body by body.
+  const double s = 0.005, dt = 1e-3;
+  std::vector<geometry::SolidSpec> specs;
+  const double edges[4] = {0.16, 0.12, 0.16, 0.05};
+  double x0 = 0;
+  for (int k = 0; k < 4; ++k) {
+    geometry::SolidSpec spec =
+        test::grid_solid("cube" + std::to_string(k), test::cube_at({Real(x0), 1, 0}, edges[k]), s);
+    spec.density = 500;
+    spec.motion = "dynamic";
+    specs.push_back(std::move(spec));
+    x0 += edges[k] / 2 + 0.02 + (k < 3 ? edges[k + 1] / 2 : 0);
+  }
+  auto sim = bodies(test::backend(), std::move(specs), dt, {{"gravity", "[0, 0, 0]"}}, dt);
+  sim->initialise();
+  ParticleSet& ps = sim->particles();
+  const auto x = ps.download<Vec3>("position");
+  const auto m = ps.download<Real>("volume_mass");
+  const auto body = ps.download<std::int32_t>("body");
+  const auto id = ps.download<std::int32_t>("id");
+  REQUIRE(x.size() > 65000);
+  // A force with a torque about every axis, a uniform part and a random one.
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> noise(-1e-3f, 1e-3f);
+  std::vector<Vec3> f(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i)
+    f[i] = Vec3{2e-4f + 0.01f * (x[i].y - 1) + noise(rng), 1e-4f + 0.01f * x[i].z + noise(rng),
+                0.01f * x[i].x + noise(rng)};
+  ps.upload("boundary_force", f);
+  const auto* solids = sim->shared<geometry::SolidSet>();
+  REQUIRE(solids);
+  sim->advance();
+  const auto* motion = sim->shared<geometry::BodyMotionSet>();
+  REQUIRE(motion);
+  REQUIRE(motion->omega.size() == 4);
+  const auto v1 = ps.download<Vec3>("velocity");
+  const auto id1 = ps.download<std::int32_t>("id");
+  std::vector<std::size_t> now(x.size());  // by id: where the particle is after the step
+  for (std::size_t i = 0; i < id1.size(); ++i) now[std::size_t(id1[i])] = i;
+  for (int k = 0; k < 4; ++k) {
+    double M = 0, c[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (body[i] == k) {
+        M += double(m[i]);
+        for (int a = 0; a < 3; ++a) c[a] += double(m[i]) * double(at(x[i], a));
+      }
+    for (double& ca : c) ca /= M;
+    double F[3] = {0, 0, 0}, T[3] = {0, 0, 0}, I[3][3] = {}, mv[3] = {0, 0, 0};
+    const double own = solids->solids[std::size_t(k)].spacing;  // (V / N)^(1/3)
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (body[i] != k) continue;
+      const double r[3] = {x[i].x - c[0], x[i].y - c[1], x[i].z - c[2]};
+      const double fi[3] = {f[i].x, f[i].y, f[i].z};
+      for (int a = 0; a < 3; ++a) F[a] += fi[a];
+      T[0] += r[1] * fi[2] - r[2] * fi[1];
+      T[1] += r[2] * fi[0] - r[0] * fi[2];
+      T[2] += r[0] * fi[1] - r[1] * fi[0];
+      const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + own * own / 6;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) I[a][b] += double(m[i]) * ((a == b) * r2 - r[a] * r[b]);
+      const Vec3 vi = v1[now[std::size_t(id[i])]];
+      for (int a = 0; a < 3; ++a) mv[a] += double(m[i]) * double(at(vi, a));
+    }
+    // omega = dt I^-1 T by Cramer's rule.
+    const auto det = [](const double A[3][3]) {
+      return A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
+             A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
+             A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
+    };
+    double omega[3], largest = 0;
+    for (int col = 0; col < 3; ++col) {
+      double A[3][3];
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) A[a][b] = b == col ? T[a] : I[a][b];
+      omega[col] = dt * det(A) / det(I);
+      largest = std::max(largest, std::fabs(omega[col]));
+    }
+    INFO("body " << k << ": F = " << F[0] << ", " << F[1] << ", " << F[2]
+                 << " N; omega = " << omega[0] << ", " << omega[1] << ", " << omega[2] << " rad/s");
+    REQUIRE(largest > 1e-6);  // the torque is there
+    for (int a = 0; a < 3; ++a) {
+      // The mass-weighted mean particle velocity is the centre's, v = dt F / M (the spin
+      // adds nothing to it): the body's sums agree with the host's to double rounding, the
+      // float velocities and their mean to a few 1e-7 of the largest component.
+      const double v = dt * F[a] / M;
+      CHECK(mv[a] / M == Approx(v).margin(1e-5 * std::fabs(dt * F[0] / M) + 1e-12));
+      // The published spin is float: 1e-6 of the largest component.
+      CHECK(double(at(motion->omega[std::size_t(k)], a)) ==
+            Approx(omega[a]).margin(1e-6 * largest));
+    }
+  }
 }

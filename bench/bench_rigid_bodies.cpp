@@ -1,0 +1,182 @@
+// The rigid_bodies plugin's step (load gathering, body update, particle move) at a fixed
+// total particle count split over 1, 10 and 100 dynamic bodies: cubes of random points,
+// falling under gravity, no fluid, no container. The loads are one pass over the particles
+// keyed by body id, so the time per step should not grow with the body count.
+// Contact between bodies and splitting are off: both are neighbour work per particle, the
+// same for any number of bodies, and would time the neighbour grid instead.
+// Prints a table and writes JSON stamped with the commit, date, machine and command.
+//
+// usage: bench_rigid_bodies [--backend B] [--threads T] [--particles N] [--steps S] [--out F]
+#include <sys/utsname.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "solvo/builtin_plugins.hpp"
+#include "solvo/geometry/shape_catalog.hpp"
+#include "solvo/geometry/solids.hpp"
+#include "solvo/registry.hpp"
+#include "solvo/simulation.hpp"
+
+using namespace solvo;
+
+namespace {
+
+const double spacing = 0.01;  // m, the mean distance of the particles
+
+/// A plugin of `kind` from key/value text, as a scene block would give it.
+std::unique_ptr<Plugin> create(PluginKind kind, const std::string& name,
+                               const std::map<std::string, std::string>& keys) {
+  const PluginInfo& info = Registry::instance().get(kind, name);
+  Diagnostics errors;
+  const Parameters p = Parameters::bind(name, info.schema, MapSource(keys), errors);
+  errors.throw_if_any();
+  return info.create(p);
+}
+
+/// `bodies` dynamic cubes of particles / bodies random points each (the random sampler
+/// gives exactly the count asked for), side by side.
+std::vector<geometry::SolidSpec> cubes(int bodies, int particles) {
+  const int per_body = particles / bodies;
+  const double edge = std::cbrt(double(per_body)) * spacing;
+  const int row = int(std::ceil(std::sqrt(double(bodies))));
+  std::vector<geometry::SolidSpec> specs;
+  for (int k = 0; k < bodies; ++k) {
+    geometry::SolidSpec s;
+    s.name = "cube" + std::to_string(k);
+    s.location = "bench";
+    const double pitch = edge + 2 * spacing;
+    s.shape = geometry::make_transformed(
+        geometry::make_box({edge, edge, edge}),
+        {{(k % row) * pitch, 1, (k / row) * pitch}, geometry::Mat3d::identity(), 1});
+    s.sampler_name = "random";
+    auto sampler = create(PluginKind::sampler, "random", {{"seed", std::to_string(k + 1)}});
+    s.sampler.reset(dynamic_cast<geometry::Sampler*>(sampler.release()));
+    s.count = per_body;
+    s.cache = false;
+    s.density = 500;
+    s.motion = "dynamic";
+    specs.push_back(std::move(s));
+  }
+  return specs;
+}
+
+std::string machine() {
+  utsname u{};
+  uname(&u);
+  std::string cpu = "unknown CPU";
+  std::ifstream info("/proc/cpuinfo");
+  for (std::string line; std::getline(info, line);)
+    if (line.rfind("model name", 0) == 0) {
+      cpu = line.substr(line.find(':') + 2);
+      break;
+    }
+  return std::string(u.nodename) + ", " + cpu + ", " +
+         std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
+}
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char s[32];
+  std::strftime(s, sizeof s, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string backend_name = "openmp", out = "bench_rigid_bodies.json";
+  int threads = 0, particles = 100000, steps = 100;
+  std::string command = argv[0];
+  for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--backend"))
+      backend_name = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--threads"))
+      threads = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--particles"))
+      particles = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--steps"))
+      steps = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--out"))
+      out = argv[i + 1];
+    else {
+      std::fprintf(stderr, "bench_rigid_bodies: unknown option '%s'\n", argv[i]);
+      return 2;
+    }
+  }
+  if (particles < 100 || steps < 1) {
+    std::fprintf(stderr, "bench_rigid_bodies: --particles must be at least 100, --steps 1\n");
+    return 2;
+  }
+  register_builtin_plugins();
+  auto backend = make_backend(backend_name, BackendOptions{threads, 0});
+  Backend& b = *backend;
+  nlohmann::json rows = nlohmann::json::array();
+  std::printf("rigid_bodies step on %s, %d steps of each timed after 5\n", b.description().c_str(),
+              steps);
+  std::printf("%8s %10s %14s %11s %11s %12s\n", "bodies", "particles", "median ms/step", "min ms",
+              "max ms", "ns/particle");
+  // The three scenes side by side, their steps interleaved: a machine busy with other work
+  // slows all three alike, and the median of each discards the steps it hit hardest.
+  const int counts[3] = {1, 10, 100};
+  std::vector<std::unique_ptr<Simulation>> sims;
+  for (int bodies : counts) {
+    TimeSettings t;
+    t.end_time = 1e9;
+    t.dt_max = 1e-4;
+    auto sim = std::make_unique<Simulation>(b, t);
+    sim->set_domain({-1, -1, -1}, {10, 3, 10}, "bench");
+    sim->add_plugin("solids", std::make_unique<geometry::Solids>(cubes(bodies, particles)));
+    sim->add_plugin("rigid_bodies", create(PluginKind::rigid, "rigid_bodies",
+                                           {{"split", "false"}, {"body_contact", "false"}}));
+    sim->initialise();
+    for (int k = 0; k < 5; ++k) sim->advance();  // warm-up: buffers sized, caches filled
+    sims.push_back(std::move(sim));
+  }
+  std::vector<double> ms[3];
+  for (int k = 0; k < steps; ++k)
+    for (int s = 0; s < 3; ++s) {
+      b.synchronize();
+      const auto t0 = std::chrono::steady_clock::now();
+      sims[s]->advance();
+      b.synchronize();
+      ms[s].push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+  for (int s = 0; s < 3; ++s) {
+    std::sort(ms[s].begin(), ms[s].end());
+    const double median = ms[s][ms[s].size() / 2];
+    const Index n = sims[s]->particles().size();
+    std::printf("%8d %10lld %14.3f %11.3f %11.3f %12.2f\n", counts[s], static_cast<long long>(n),
+                median, ms[s].front(), ms[s].back(), 1e6 * median / double(n));
+    rows.push_back({{"bodies", counts[s]},
+                    {"particles", n},
+                    {"steps", steps},
+                    {"median_ms_per_step", median},
+                    {"min_ms_per_step", ms[s].front()},
+                    {"max_ms_per_step", ms[s].back()}});
+  }
+  const nlohmann::json doc{{"benchmark", "rigid_bodies"},
+                           {"commit", git_revision()},
+                           {"date", utc_now()},
+                           {"machine", machine()},
+                           {"backend", b.description()},
+                           {"command", command},
+                           {"results", rows}};
+  std::ofstream(out) << doc.dump(2) << "\n";
+  std::printf("wrote %s\n", out.c_str());
+  return 0;
+}
