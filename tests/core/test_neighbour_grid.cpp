@@ -118,24 +118,29 @@ TEST_CASE("empty and single-particle sets", "[neighbours]") {
   REQUIRE(pairs[0] == std::set<std::int32_t>{0});  // a particle is its own neighbour
 }
 
-TEST_CASE("the grid agrees with the reference backend on neighbour counts", "[neighbours]") {
+TEST_CASE("neighbour counts of 20 000 particles agree with brute force", "[neighbours]") {
+  // At the scale where the grid's threads and cells matter; brute force on the host, with
+  // the same float test |x_i - x_j|^2 < h^2, is the independent reference: counts exact.
   std::mt19937 rng(4);
   const auto x = uniform(rng, 20000, {0, 0, 0}, {1, 1, 1});
-  auto counts_by_id = [&](Backend& b) {
-    ParticleSet ps(b);
-    fill(ps, x);
-    NeighbourGrid grid(b, {0, 0, 0}, {1, 1, 1}, Real(0.04));
-    grid.build(ps);
-    Buffer<Index> counts(b, ps.size());
-    SOLVO_RUN_KERNEL(b, test_neighbour_counts, grid.view(), ps.field<Vec3>("position"),
-                     counts.data());
-    const auto c = counts.to_host();
-    const auto id = ps.download<std::int32_t>("id");
-    std::vector<Index> out(c.size());
-    for (std::size_t i = 0; i < c.size(); ++i) out[id[i]] = c[i];
-    return out;
-  };
-  REQUIRE(counts_by_id(test::backend()) == counts_by_id(test::reference()));
+  const Real h = 0.04f;
+  std::vector<Index> expected(x.size(), 1);  // a particle is its own neighbour
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (std::size_t j = i + 1; j < x.size(); ++j)
+      if (norm2(x[i] - x[j]) < h * h) ++expected[i], ++expected[j];
+  Backend& b = test::backend();
+  ParticleSet ps(b);
+  fill(ps, x);
+  NeighbourGrid grid(b, {0, 0, 0}, {1, 1, 1}, h);
+  grid.build(ps);
+  Buffer<Index> counts(b, ps.size());
+  SOLVO_RUN_KERNEL(b, test_neighbour_counts, grid.view(), ps.field<Vec3>("position"),
+                   counts.data());
+  const auto c = counts.to_host();
+  const auto id = ps.download<std::int32_t>("id");  // ids number the particles as appended
+  std::vector<Index> by_id(c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) by_id[std::size_t(id[i])] = c[i];
+  REQUIRE(by_id == expected);
 }
 
 TEST_CASE("bad grid input is a clear error", "[neighbours]") {

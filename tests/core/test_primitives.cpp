@@ -130,14 +130,14 @@ TEST_CASE("counting_sort groups indices by bin", "[primitives]") {
     std::sort(o.begin(), o.end());
     for (Index i = 0; i < n; ++i) REQUIRE(o[i] == i);  // a permutation
     if (b.kind() == BackendKind::openmp) {
-      // The OpenMP sort is stable, whatever the thread count.
-      Buffer<Index> ref_order(test::reference(), n);
-      Buffer<Index> ref_start(test::reference(), Index(bins) + 1);
-      Buffer<std::uint32_t> ref_keys(test::reference(), keys);
-      SOLVO_RUN_KERNEL(test::reference(), test_counting_sort,
-                       View<const std::uint32_t>(ref_keys.view()), bins, ref_start.data(),
-                       ref_order.data());
-      REQUIRE(order.to_host() == ref_order.to_host());
+      // The OpenMP sort is stable, whatever the thread count: each bin lists its indices in
+      // increasing order, as std::stable_sort of the indices by key does. (CUDA hands out
+      // the slots in a bin with atomics, in any order.)
+      std::vector<Index> stable(keys.size());
+      std::iota(stable.begin(), stable.end(), Index(0));
+      std::stable_sort(stable.begin(), stable.end(),
+                       [&](Index l, Index r) { return keys[l] < keys[r]; });
+      REQUIRE(order.to_host() == stable);
     }
   }
 }

@@ -77,8 +77,15 @@ TEST_CASE("sph samples are blue noise and agree with the reference backend") {
   CHECK(s.rho_avg >= 0.85);
   CHECK(s.rho_min >= 0.65);  // a small sphere is mostly surface layer: a looser floor
   // Another backend sums in another order, so its particles take other paths; the
-  // distribution's figures must agree with the one-thread reference.
+  // distribution's figures must agree with the one-thread reference (the blue-noise floors
+  // above are the independent check, on the reference too).
+  if (test::backend_is_reference()) {
+    WARN("the backend is the one-thread reference: no cross-backend comparison");
+    return;
+  }
   const Spacing r = spacing_of(sample_sphere(test::reference(), n), volume);
+  // rho_avg is a mean over 3000 particles: 1 % holds for any path; rho_min is the worst
+  // particle's, which moves with the paths by up to about a tenth of the spacing.
   CHECK(s.rho_avg == Approx(r.rho_avg).epsilon(0.01));
   CHECK(s.rho_min == Approx(r.rho_min).margin(0.08));
 }

@@ -89,11 +89,29 @@ TEST_CASE("a hydrostatic start follows the Tait law with depth", "[wcsph]") {
 
 TEST_CASE("a short dam break agrees with the one-thread reference", "[wcsph]") {
   auto sim = dam_break(test::backend(), 0.05);
-  auto ref = dam_break(test::reference(), 0.05);
   sim->run();
+  const auto x = by_id<Vec3>(sim->particles(), "position");
+  const auto phase = by_id<std::int32_t>(sim->particles(), "phase");
+  // On every backend, the physics: the water moved (the front advanced from 8 cm) and stayed
+  // in the 0.3 x 0.2 x 0.04 m tank (the walls' particles sit within a spacing outside it).
+  double front = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (phase[i] != phase::fluid) continue;
+    front = std::max(front, double(x[i].x));
+    REQUIRE(x[i].x > -0.01f);
+    REQUIRE(x[i].x < 0.31f);
+    REQUIRE(x[i].y > -0.01f);
+    REQUIRE(x[i].z > -0.01f);
+    REQUIRE(x[i].z < 0.05f);
+  }
+  REQUIRE(front > 0.09);
+  if (test::backend_is_reference()) {
+    WARN("the backend is the one-thread reference: no cross-backend comparison");
+    return;
+  }
+  auto ref = dam_break(test::reference(), 0.05);
   ref->run();
   REQUIRE(sim->step() == ref->step());
-  const auto x = by_id<Vec3>(sim->particles(), "position");
   const auto xr = by_id<Vec3>(ref->particles(), "position");
   double worst = 0;
   for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, double(norm(x[i] - xr[i])));
@@ -106,12 +124,6 @@ TEST_CASE("a short dam break agrees with the one-thread reference", "[wcsph]") {
     // amplifies that; 1 % of the spacing is far below any physical difference.
     REQUIRE(worst < 1e-4);
   }
-  // The water moved: the front advanced from 8 cm.
-  double front = 0;
-  const auto phase = by_id<std::int32_t>(sim->particles(), "phase");
-  for (std::size_t i = 0; i < x.size(); ++i)
-    if (phase[i] == phase::fluid) front = std::max(front, double(x[i].x));
-  REQUIRE(front > 0.09);
 }
 
 TEST_CASE("the divergence guard names the step, particle and field", "[wcsph]") {

@@ -28,6 +28,9 @@ Backend& backend() {
 Backend& reference() {
   return *g_reference;
 }
+bool backend_is_reference() {
+  return g_backend->description() == g_reference->description();
+}
 }  // namespace solvo::test
 
 int main(int argc, char** argv) {
