@@ -13,3 +13,11 @@ if(TARGET rigid_bodies)
   solvo_add_backend_test(test_solid_boundaries SOURCES test_solid_boundaries.cpp
     LIBS solvo_plugins solvo_geometry)
 endif()
+
+# Every plugin's short scene on each backend against the one-thread reference (the scenes
+# are loaded as `solvo run` loads them: the test needs the app's scene loader).
+if(SOLVO_BUILD_APPS AND TARGET rigid_bodies)
+  solvo_add_backend_test(test_plugin_scenes SOURCES test_plugin_scenes.cpp LIBS solvo_app)
+  target_compile_definitions(test_plugin_scenes PRIVATE
+    SOLVO_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+endif()
