@@ -89,5 +89,9 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/solvoConfigVersion.
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/solvoConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/solvoConfigVersion.cmake
   cmake/SolvoPlugin.cmake cmake/SolvoKernels.cmake cmake/SolvoCompilerSettings.cmake
-  cmake/kernel_tu.in
+  cmake/SolvoTesting.cmake cmake/kernel_tu.in
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/solvo)
+# The test harness (solvo_add_backend_test, cmake/SolvoTesting.cmake): its main() and
+# fixture header, so that an out-of-tree plugin's tests run on every backend.
+install(FILES tests/support/main.cpp tests/support/backend_fixture.hpp
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/solvo/testing)

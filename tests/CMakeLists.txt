@@ -7,34 +7,9 @@ add_library(solvo_test_main OBJECT support/main.cpp)
 target_link_libraries(solvo_test_main PUBLIC solvo_core Catch2::Catch2)
 target_include_directories(solvo_test_main PUBLIC support)
 
-set(SOLVO_TEST_BACKENDS openmp1 openmp)
-if(SOLVO_WITH_CUDA)
-  list(APPEND SOLVO_TEST_BACKENDS cuda)
-endif()
-
-# solvo_add_backend_test(<name> SOURCES ... [KERNELS ...] [LIBS ...] [LABELS ...])
-function(solvo_add_backend_test name)
-  cmake_parse_arguments(arg "" "" "SOURCES;KERNELS;LIBS;LABELS" ${ARGN})
-  add_executable(${name} ${arg_SOURCES})
-  target_link_libraries(${name} PRIVATE solvo_test_main ${arg_LIBS})
-  solvo_target_settings(${name})
-  if(arg_KERNELS)
-    solvo_add_kernels(${name} ${arg_KERNELS})
-  endif()
-  foreach(backend IN LISTS SOLVO_TEST_BACKENDS)
-    set(env "")
-    if(backend STREQUAL "openmp1")
-      set(env SOLVO_TEST_BACKEND=openmp SOLVO_TEST_THREADS=1)
-    elseif(backend STREQUAL "openmp")
-      set(env SOLVO_TEST_BACKEND=openmp SOLVO_TEST_THREADS=0)
-    else()
-      set(env SOLVO_TEST_BACKEND=${backend})
-    endif()
-    add_test(NAME "${name}[${backend}]" COMMAND ${name})
-    set_tests_properties("${name}[${backend}]" PROPERTIES
-      ENVIRONMENT "${env}" SKIP_RETURN_CODE 77 LABELS "backend;${backend};${arg_LABELS}")
-  endforeach()
-endfunction()
+# solvo_add_backend_test(<name> SOURCES ... [KERNELS ...] [LIBS ...] [LABELS ...]): the
+# harness an out-of-tree plugin gets too (installed with the SDK, cmake/SolvoTesting.cmake).
+include(SolvoTesting)
 
 # solvo_add_test(<name> SOURCES ... [LIBS ...]): a test that does not depend on a backend.
 function(solvo_add_test name)

@@ -14,11 +14,10 @@ endif()
 # One line per plugin: sources, and the kernel file compiled once per backend.
 solvo_add_plugin(drag SOURCES drag.cpp KERNELS drag.kernels.inl)
 
-# The plugin's test: loads the library like `solvo run --plugin` does.
-find_package(Catch2 2 REQUIRED)
-add_executable(test_drag test_drag.cpp)
-target_link_libraries(test_drag PRIVATE solvo::solvo Catch2::Catch2)
+# The plugin's test, on every backend solvo was built with (test_drag[openmp1], [openmp],
+# [cuda]): solvo's own test harness, installed with it. The test loads the library as
+# `solvo run --plugin` does.
+enable_testing()
+solvo_add_backend_test(test_drag SOURCES test_drag.cpp)
 target_compile_definitions(test_drag PRIVATE DRAG_LIBRARY="$<TARGET_FILE:drag>")
 add_dependencies(test_drag drag)
-enable_testing()
-add_test(NAME drag COMMAND test_drag)

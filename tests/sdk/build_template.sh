@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # build_template.sh BUILD_DIR WORK_DIR: installs solvo from BUILD_DIR into a prefix, builds
 # examples/plugin_template out of tree against it, runs its test, and runs its demo scene
-# with the installed `solvo run --plugin`.
+# with the installed `solvo run --plugin`. The template's test uses the installed harness
+# (solvo_add_backend_test): it must be registered once per backend.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -12,6 +13,10 @@ cmake -S "$root/examples/plugin_template" -B "$work/build" -G Ninja \
   -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >/dev/null
 cmake --build "$work/build"
 ctest --test-dir "$work/build" --output-on-failure
+registered=$(ctest --test-dir "$work/build" -N)
+for backend in openmp1 openmp; do
+  grep -qF "test_drag[$backend]" <<<"$registered" || { echo "test_drag[$backend] not registered"; exit 1; }
+done
 "$work/prefix/bin/solvo" info drag --plugin "$work/build/libdrag.so" | grep -q "relaxation_time (real, s)"
 "$work/prefix/bin/solvo" run "$root/examples/plugin_template/drag_demo.yaml" \
   --plugin "$work/build/libdrag.so" --out "$work/out" --quiet
