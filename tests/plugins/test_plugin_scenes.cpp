@@ -230,5 +230,7 @@ TEST_CASE("rigid_bodies' scene: two cubes dropped into water stay rigid", "[scen
   // heavy one (2000 kg/m^3), which free fall alone would drop alike (measured: 1.63 and
   // 1.73 cm).
   CHECK(falls[0] < falls[1] - 5e-4);
+  // As the dam break's: the water's sums round otherwise on CUDA; the bodies' loads are
+  // summed in double and add nothing to that.
   compare_with_reference(r, "rigid_bodies.yaml", 1e-4);
 }
