@@ -64,50 +64,89 @@ SOLVO_HD SOLVO_INLINE std::int32_t body_of_tile(const Index* tile_start, std::in
 }
 }  // namespace
 
+/// tile_start[k] for every body k below `bodies` (and the total at `bodies`): where its
+/// tiles begin when its run, from item_start[k] to item_start[k + 1], is cut into tiles.
+void body_load_tile_starts(Backend& b, std::int32_t bodies, const Index* item_start,
+                           Index* tile_start) {
+  using rigid_bodies::load_tile;
+  parallel_for(
+      b, Index(bodies) + 1, SOLVO_LAMBDA(Index k) {
+        const Index count = k < bodies ? item_start[k + 1] - item_start[k] : 0;
+        tile_start[k] = (count + load_tile - 1) / load_tile;
+      });
+  exclusive_scan(b, tile_start, tile_start, Index(bodies) + 1);
+}
+
 void body_loads(Backend& b, rigid_bodies::LoadViews v, rigid_bodies::WallContact wall,
                 rigid_bodies::Point gravity, const rigid_bodies::Point* centres,
                 std::int32_t bodies, rigid_bodies::LoadWork w, rigid_bodies::Loads* out) {
   using rigid_bodies::load_tile;
+  using rigid_bodies::load_tiles_at_most;
+  using rigid_bodies::Loads;
   if (bodies <= 0) return;
   const std::uint32_t none = std::uint32_t(bodies);
+  std::uint32_t* key = w.key;
+  const Index* order = w.order;
+  const Index* segment = w.segment_start;
   // 1. Key: the body of each solid particle; every other particle in the last bin.
   parallel_for(
       b, v.n, SOLVO_LAMBDA(Index i) {
         const std::int32_t k = v.body[i];
-        w.key[i] = v.phase[i] == phase::solid && k >= 0 && k < bodies ? std::uint32_t(k) : none;
+        key[i] = v.phase[i] == phase::solid && k >= 0 && k < bodies ? std::uint32_t(k) : none;
       });
-  // 2. The particles grouped by body: body k's run is order[segment_start[k] ...
-  //    segment_start[k + 1]).
-  counting_sort(b, w.key, v.n, none + 1, w.segment_start, w.order);
-  // 3. Each run cut into tiles of load_tile particles; tile_start[k]: body k's first tile.
-  parallel_for(
-      b, Index(bodies) + 1, SOLVO_LAMBDA(Index k) {
-        const Index count = k < bodies ? w.segment_start[k + 1] - w.segment_start[k] : 0;
-        w.tile_start[k] = (count + load_tile - 1) / load_tile;
-      });
-  exclusive_scan(b, w.tile_start, w.tile_start, Index(bodies) + 1);
-  // 4. Every tile summed in order (the host sized the pass for the most tiles there can be;
-  //    those past the last body's do nothing).
-  parallel_for(
-      b, rigid_bodies::load_tiles_at_most(v.n, bodies), SOLVO_LAMBDA(Index t) {
-        if (t >= w.tile_start[bodies]) return;
-        const std::int32_t k = body_of_tile(w.tile_start, bodies, t);
-        const Index begin = w.segment_start[k] + (t - w.tile_start[k]) * load_tile;
-        const Index run_end = w.segment_start[k + 1];
-        const Index end = begin + load_tile < run_end ? begin + load_tile : run_end;
-        const rigid_bodies::Point c = centres[k];
-        rigid_bodies::Loads sum{0, 0, 0, 0, 0, 0, 0};
-        for (Index j = begin; j < end; ++j)
-          sum = AddLoads{}(sum, particle_loads(v, wall, gravity, c, w.order[j]));
-        w.tile_loads[t] = sum;
-      });
-  // 5. Each body's tiles added in order.
+  // 2. The particles grouped by body: body k's run is order[segment[k] ... segment[k + 1]).
+  counting_sort(b, key, v.n, none + 1, w.segment_start, w.order);
+  // 3. Each run cut into tiles, every tile summed in order (the pass is sized for the most
+  //    tiles there can be; those past the last body's do nothing).
+  {
+    const Index* starts = w.tile_start[0];
+    Loads* sums = w.tile_loads[0];
+    body_load_tile_starts(b, bodies, segment, w.tile_start[0]);
+    parallel_for(
+        b, load_tiles_at_most(v.n, bodies), SOLVO_LAMBDA(Index t) {
+          if (t >= starts[bodies]) return;
+          const std::int32_t k = body_of_tile(starts, bodies, t);
+          const Index begin = segment[k] + (t - starts[k]) * load_tile;
+          const Index end = begin + load_tile < segment[k + 1] ? begin + load_tile : segment[k + 1];
+          const rigid_bodies::Point c = centres[k];
+          Loads sum{0, 0, 0, 0, 0, 0, 0};
+          for (Index j = begin; j < end; ++j)
+            sum = AddLoads{}(sum, particle_loads(v, wall, gravity, c, order[j]));
+          sums[t] = sum;
+        });
+  }
+  // 4. The tiles' sums of each body summed in tiles again, level by level, until each body
+  //    has one: ceil(log_32 n) levels in all, known on the host without a read-back.
+  int level = 0;
+  Index largest = (v.n + load_tile - 1) / load_tile;  // the most tiles one body can have
+  Index bound = load_tiles_at_most(v.n, bodies);      // the most tiles of all bodies
+  while (largest > 1) {
+    const Index* in_start = w.tile_start[level % 2];
+    const Loads* in = w.tile_loads[level % 2];
+    const Index* starts = w.tile_start[(level + 1) % 2];
+    Loads* sums = w.tile_loads[(level + 1) % 2];
+    body_load_tile_starts(b, bodies, in_start, w.tile_start[(level + 1) % 2]);
+    bound = load_tiles_at_most(bound, bodies);
+    parallel_for(
+        b, bound, SOLVO_LAMBDA(Index t) {
+          if (t >= starts[bodies]) return;
+          const std::int32_t k = body_of_tile(starts, bodies, t);
+          const Index begin = in_start[k] + (t - starts[k]) * load_tile;
+          const Index end =
+              begin + load_tile < in_start[k + 1] ? begin + load_tile : in_start[k + 1];
+          Loads sum{0, 0, 0, 0, 0, 0, 0};
+          for (Index j = begin; j < end; ++j) sum = AddLoads{}(sum, in[j]);
+          sums[t] = sum;
+        });
+    largest = (largest + load_tile - 1) / load_tile;
+    ++level;
+  }
+  // 5. Each body's one tile (none for a body without particles).
+  const Index* starts = w.tile_start[level % 2];
+  const Loads* sums = w.tile_loads[level % 2];
   parallel_for(
       b, Index(bodies), SOLVO_LAMBDA(Index k) {
-        rigid_bodies::Loads sum{0, 0, 0, 0, 0, 0, 0};
-        for (Index t = w.tile_start[k]; t < w.tile_start[k + 1]; ++t)
-          sum = AddLoads{}(sum, w.tile_loads[t]);
-        out[k] = sum;
+        out[k] = starts[k + 1] > starts[k] ? sums[starts[k]] : Loads{0, 0, 0, 0, 0, 0, 0};
       });
 }
 

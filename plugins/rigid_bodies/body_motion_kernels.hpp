@@ -42,12 +42,14 @@ struct Loads {
   std::int64_t count;
 };
 
-/// Particles summed by one work item of body_loads: a segment of a body's particles is cut
-/// into tiles of this many, each summed in order, and a body's tiles are added in order.
+/// Items summed by one work item of body_loads: a body's run of particles is cut into tiles
+/// of this many, each summed in order; the tiles' sums are summed again in tiles of this
+/// many, and so on until one is left per body (a tree of fan-in 32, so that no work item of
+/// a GPU adds more than 32 records whatever the size of a body).
 constexpr Index load_tile = 32;
 
-/// The most tiles n particles of `bodies` bodies can make: each body's last tile may be
-/// partly filled.
+/// The most tiles n items of `bodies` bodies can make: each body's last tile may be partly
+/// filled.
 inline Index load_tiles_at_most(Index n, std::int32_t bodies) {
   return n / load_tile + Index(bodies) + 1;
 }
@@ -57,8 +59,8 @@ struct LoadWork {
   std::uint32_t* key;    ///< n: each particle's body, or `bodies` when it is in none
   Index* order;          ///< n: the particles grouped by body (counting sort)
   Index* segment_start;  ///< bodies + 2: where each body's particles begin in `order`
-  Index* tile_start;     ///< bodies + 1: where each body's tiles begin
-  Loads* tile_loads;     ///< load_tiles_at_most(n, bodies): each tile's sum
+  Index* tile_start[2];  ///< bodies + 1 each: where each body's tiles begin, levels alternating
+  Loads* tile_loads[2];  ///< load_tiles_at_most(n, bodies) each: the tiles' sums, alternating
 };
 
 struct MoveViews {
@@ -82,8 +84,8 @@ struct BodyState {
 /// particles, the fluid's force, m g, the wall contact m a_wall(x, v) and the other bodies'
 /// contact, and their torques about centres[k]; plus its particle count. One pass over the
 /// particles for all bodies (a counting sort by body id, then sums per tile of each body's
-/// run). On OpenMP the result does not depend on the thread count: the sort is stable and
-/// every sum runs in a fixed order.
+/// run, and of the tiles' sums). On OpenMP the result does not depend on the thread count: the sort
+/// is stable and every sum runs in a fixed order.
 SOLVO_DECLARE_KERNEL(void, body_loads,
                      (Backend & b, rigid_bodies::LoadViews v, rigid_bodies::WallContact wall,
                       rigid_bodies::Point gravity, const rigid_bodies::Point* centres,

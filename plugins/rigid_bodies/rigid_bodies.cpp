@@ -334,11 +334,16 @@ class RigidBodies final : public Plugin {
     key_.resize(b, v.n);
     order_.resize(b, v.n);
     segment_start_.resize(b, Index(bodies) + 2);
-    tile_start_.resize(b, Index(bodies) + 1);
-    tile_loads_.resize(b, load_tiles_at_most(v.n, bodies));
+    for (int level = 0; level < 2; ++level) {
+      tile_start_[level].resize(b, Index(bodies) + 1);
+      tile_loads_[level].resize(b, load_tiles_at_most(v.n, bodies));
+    }
     loads_.resize(b, Index(bodies));
-    const LoadWork work{key_.data(), order_.data(), segment_start_.data(), tile_start_.data(),
-                        tile_loads_.data()};
+    const LoadWork work{key_.data(),
+                        order_.data(),
+                        segment_start_.data(),
+                        {tile_start_[0].data(), tile_start_[1].data()},
+                        {tile_loads_[0].data(), tile_loads_[1].data()}};
     SOLVO_RUN_KERNEL(b, body_loads, v, wall, g, centres_.data(), bodies, work, loads_.data());
     std::vector<Loads> loads = loads_.to_host();
     for (std::size_t k = 0; k < bodies_.size(); ++k)
@@ -407,8 +412,8 @@ class RigidBodies final : public Plugin {
   // body_loads' memory, kept from step to step.
   Buffer<Point> centres_;
   Buffer<std::uint32_t> key_;
-  Buffer<Index> order_, segment_start_, tile_start_;
-  Buffer<Loads> tile_loads_;
+  Buffer<Index> order_, segment_start_, tile_start_[2];
+  Buffer<Loads> tile_loads_[2];
   Buffer<Loads> loads_;
   Buffer<BodyState> states_;
 };
