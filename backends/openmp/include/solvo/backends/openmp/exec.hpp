@@ -118,12 +118,15 @@ inline void counting_sort(Backend& b, const std::uint32_t* keys, Index n, std::u
   int threads = threads_of(b);
   while (threads > 1 && std::int64_t(threads) * bins > 4 * std::int64_t(n)) --threads;
   if (n < 4096) threads = 1;
-  const std::size_t hist_bytes = std::size_t(threads) * bins * sizeof(Index);
+  // Each thread's histogram on cache lines of its own: with few bins (a key per rigid body)
+  // the threads' counters would otherwise share a line and every increment bounce it.
+  const std::size_t stride = (std::size_t(bins) + 15) / 16 * 16;
+  const std::size_t hist_bytes = std::size_t(threads) * stride * sizeof(Index);
   Index* hist = static_cast<Index*>(b.scratch(hist_bytes));
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
-    Index* mine = hist + std::size_t(t) * bins;
+    Index* mine = hist + std::size_t(t) * stride;
     std::fill(mine, mine + bins, Index(0));
     const auto [begin, end] = chunk(n, t, omp_get_num_threads());
     for (Index i = begin; i < end; ++i) ++mine[keys[i]];
@@ -133,7 +136,7 @@ inline void counting_sort(Backend& b, const std::uint32_t* keys, Index n, std::u
     for (std::int64_t c = 0; c < std::int64_t(bins); ++c) {
       Index running = 0;
       for (int u = 0; u < threads; ++u) {
-        Index& h = hist[std::size_t(u) * bins + c];
+        Index& h = hist[std::size_t(u) * stride + std::size_t(c)];
         const Index count = h;
         h = running;
         running += count;
@@ -146,7 +149,7 @@ inline void counting_sort(Backend& b, const std::uint32_t* keys, Index n, std::u
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
-    Index* mine = hist + std::size_t(t) * bins;
+    Index* mine = hist + std::size_t(t) * stride;
     const auto [begin, end] = chunk(n, t, omp_get_num_threads());
     for (Index i = begin; i < end; ++i) {
       const std::uint32_t k = keys[i];
