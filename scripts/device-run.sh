@@ -147,6 +147,9 @@ tests=(test_core_backend test_gravity_box test_wcsph test_sph_sampler)
 [ -x "$bin/test_rigid_bodies" ] && tests+=(test_rigid_bodies)
 [ -x "$bin/test_solid_boundaries" ] && tests+=(test_solid_boundaries)
 [ -x "$bin/test_samplers" ] && tests+=(test_samplers)
+# Every plugin's short scene against the one-thread reference (needs the scene loader).
+[ -x "$bin/test_plugin_scenes" ] && tests+=(test_plugin_scenes) &&
+  export SOLVO_TEST_SCENES_DIR="$PWD/tests/plugins/scenes"
 for t in "${tests[@]}"; do
   for backend in cuda openmp; do
     echo "== $t [$backend]"
@@ -158,6 +161,9 @@ done
 for backend in cuda openmp; do
   "$bin/bench_components" --backend $backend --out "$out/bench_components_$backend.json" | tee -a "$out/bench.txt"
 done
+if [ -x "$bin/bench_rigid_bodies" ]; then
+  "$bin/bench_rigid_bodies" --backend cuda --out "$out/bench_rigid_bodies_cuda.json" | tee -a "$out/bench.txt"
+fi
 # The whole command on the GPU: the default scene with --backend cuda (carried build only).
 if [ -x .device/bin/solvo ] && [ "$bin" = .device/bin ]; then
   for backend in cuda openmp; do

@@ -8,17 +8,18 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "backend_fixture.hpp"
 #include "scene.hpp"
 #include "solvo/builtin_plugins.hpp"
+#include "solvo/phase.hpp"
+#include "solvo/simulation.hpp"
 #include "solvo/solids/solids.hpp"
 #include "solvo/sph/phase_change.hpp"
 #include "solvo/sph/rigid_contracts.hpp"
-#include "solvo/phase.hpp"
-#include "solvo/simulation.hpp"
 
 using namespace solvo;
 
@@ -55,7 +56,10 @@ struct Run {
 
 Run run(Backend& b, const std::string& scene_file) {
   register_builtin_plugins();
-  app::Scene scene = app::load_scene(std::string(SOLVO_TEST_SCENES) + "/" + scene_file);
+  // SOLVO_TEST_SCENES_DIR: where the scenes are when the binary runs in another tree (the
+  // GPU machine's copy, scripts/device-run.sh).
+  const char* dir = std::getenv("SOLVO_TEST_SCENES_DIR");
+  app::Scene scene = app::load_scene(std::string(dir ? dir : SOLVO_TEST_SCENES) + "/" + scene_file);
   Simulation sim(b, scene.time);
   for (auto& p : scene.plugins) sim.add_plugin(p.name, std::move(p.plugin));
   sim.initialise();
