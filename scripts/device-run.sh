@@ -39,6 +39,22 @@ kernel_table() {
     "$out/$name.nsys-rep" >>"$out/nsys_$name.log" 2>&1
   rm -f "$out/$name.nsys-rep" "$out/$name.sqlite"
 }
+# `device-run.sh cuda`: the carried build's [cuda] test cases only, the rigid-body benchmark
+# and the sphere pour's steps/s: the short check after a change, on a tight device budget.
+if [ "$mode" = cuda ]; then
+  export SOLVO_BUNNY="$PWD/.device/meshes/bunny00.off" SOLVO_CACHE_DIR="$PWD/device-cache"
+  export SOLVO_TEST_SCENES_DIR="$PWD/tests/plugins/scenes"
+  for t in test_core_backend test_gravity_box test_wcsph test_sph_sampler test_samplers \
+      test_dissolution test_rigid_bodies test_solid_boundaries test_plugin_scenes; do
+    echo "== $t [cuda]" | tee -a "$out/tests.txt"
+    SOLVO_TEST_BACKEND=cuda timeout 150 "$bin/$t" 2>&1 | tail -4 | tee -a "$out/tests.txt"
+  done
+  timeout 90 "$bin/bench_rigid_bodies" --backend cuda --out "$out/bench_rigid_bodies_cuda.json" |
+    tee "$out/bench.txt"
+  timeout 120 bash bench/sphere_pour.sh "$bin/solvo" cuda 2000 "$out/sphere_pour_cuda.json" |
+    tee -a "$out/bench.txt"
+  exit 0
+fi
 if [ "$mode" = scenes ]; then
   mkdir -p build/cpu/data/meshes && cp .device/meshes/bunny00.off build/cpu/data/meshes/
   export SOLVO_CACHE_DIR="$PWD/device-cache"
