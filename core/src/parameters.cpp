@@ -1,6 +1,7 @@
 #include "solvo/parameters.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -56,6 +57,21 @@ std::optional<double> parse_real(const std::string& text) {
   const double v = std::strtod(begin, &end);
   if (end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(v)) return std::nullopt;
   return v;
+}
+
+/// NaN or infinity however it is spelt: strtod's (nan, inf, infinity, any case, a sign),
+/// YAML's (.nan, .inf, .Inf, .NaN, .INF) and a number past the range of a double (1e400).
+bool non_finite_text(const std::string& text) {
+  std::string t;
+  for (char c : text) t += char(std::tolower(static_cast<unsigned char>(c)));
+  if (!t.empty() && (t[0] == '+' || t[0] == '-')) t.erase(0, 1);
+  if (!t.empty() && t[0] == '.') t.erase(0, 1);
+  if (t == "nan" || t == "inf" || t == "infinity" || t.rfind("nan(", 0) == 0) return true;
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  return end != begin && *end == '\0' && (!std::isfinite(v) || (errno == ERANGE && v != 0));
 }
 
 std::optional<long long> parse_integer(const std::string& text) {
@@ -278,6 +294,9 @@ std::variant<std::string, Parameters::Value> parse(const ParamSpec& spec, const 
              spec.range_text();
     return "";
   };
+  const auto not_finite = [&](const std::string& text) {
+    return "'" + spec.key + "' must be a finite real, got '" + text + "' (NaN or infinity)";
+  };
   const std::string type_error =
       "'" + spec.key + "' expects " +
       (spec.type == ParamType::vec3      ? std::string("a list of 3 reals")
@@ -300,6 +319,7 @@ std::variant<std::string, Parameters::Value> parse(const ParamSpec& spec, const 
     case ParamType::real: {
       const std::string* s = expect_scalar();
       const auto x = s ? parse_real(*s) : std::nullopt;
+      if (!x && s && non_finite_text(*s)) return not_finite(*s);
       if (!x) return type_error + (s ? ", got '" + *s + "'" : ", got a list");
       if (auto e = in_range(*x); !e.empty()) return e;
       return Result(Parameters::Value(*x));
@@ -309,6 +329,8 @@ std::variant<std::string, Parameters::Value> parse(const ParamSpec& spec, const 
       std::array<double, 3> out{};
       for (int k = 0; k < 3; ++k) {
         const auto x = parse_real(v.items[k]);
+        if (!x && non_finite_text(v.items[k]))
+          return not_finite(v.items[k]) + " at position " + std::to_string(k);
         if (!x) return type_error + ", got '" + v.items[k] + "' at position " + std::to_string(k);
         out[k] = *x;
       }

@@ -66,6 +66,37 @@ TEST_CASE("strict numbers: no trailing text, no NaN, no overflow", "[parameters]
   }
 }
 
+TEST_CASE("NaN and infinity are rejected as such, in reals and vec3 components", "[parameters]") {
+  // strtod's spellings, YAML's (.inf, .nan) and overflow past the largest double.
+  for (const char* bad : {"nan", "NaN", "-nan", ".nan", ".NaN", "inf", "-inf", "+Infinity", ".inf",
+                          "-.inf", ".INF", "1e400", "-1e400"}) {
+    INFO(bad);
+    Diagnostics errors;
+    Parameters::bind("p", example(), MapSource({{"spacing", bad}}, "scene.yaml:3:5"), errors);
+    REQUIRE(errors.items().size() == 1);
+    REQUIRE_THAT(errors.str(), Catch::Contains("scene.yaml:3:5: spacing: p: 'spacing' must be a "
+                                               "finite real, got '" +
+                                               std::string(bad) + "' (NaN or infinity)"));
+    Diagnostics vec_errors;
+    Parameters::bind("p", example(),
+                     MapSource({{"spacing", "1"}, {"gravity", "[0, " + std::string(bad) + ", 0]"}},
+                               "scene.yaml:4:5"),
+                     vec_errors);
+    REQUIRE(vec_errors.items().size() == 1);
+    REQUIRE_THAT(vec_errors.str(),
+                 Catch::Contains("'gravity' must be a finite real, got '" + std::string(bad) +
+                                 "' (NaN or infinity) at "
+                                 "position 1"));
+  }
+  // Not finite-looking: these stay plain type errors, and a tiny number is not an overflow.
+  for (const char* bad : {"nano", "information", "1e400x"}) {
+    INFO(bad);
+    Diagnostics errors;
+    Parameters::bind("p", example(), MapSource({{"spacing", bad}}), errors);
+    REQUIRE_THAT(errors.str(), Catch::Contains("'spacing' expects a real, got"));
+  }
+}
+
 TEST_CASE("a schema rejects a key declared twice", "[parameters]") {
   Schema s;
   s.real("a", 1.0, "m", "a");

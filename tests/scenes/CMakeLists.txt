@@ -38,6 +38,16 @@ scene_error(set_unknown_key valid.yaml
 scene_error(set_bad_value valid.yaml
   "--set phenomena.0.restitution: plugin 'gravity_box': value 2 of 'restitution'" --set phenomena.0.restitution=2)
 scene_error(set_bad_index valid.yaml "'3' is not an index of the list at 'phenomena'" --set phenomena.3.spacing=1)
+# NaN and infinity, in YAML's spelling, strtod's, or past the range of a double (1e400).
+scene_error(not_finite_real not_finite.yaml
+  "not_finite.yaml:7:5: plugin 'gravity_box': 'spacing' must be a finite real, got '.nan' \\(NaN or infinity\\)")
+scene_error(not_finite_vec3 not_finite.yaml
+  "not_finite.yaml:5:5: plugin 'gravity_box': 'block_min' must be a finite real, got '1e400' \\(NaN or infinity\\) at position 1")
+scene_error(set_not_finite valid.yaml
+  "--set time.end: time: 'end' must be a finite real, got 'inf'" --set time.end=inf)
+scene_error(set_not_finite_vec3 valid.yaml
+  "--set phenomena.0.block_max: plugin 'gravity_box': 'block_max' must be a finite real, got '-.inf' \\(NaN or infinity\\) at position 2"
+  "--set" "phenomena.0.block_max=[0.4, 0.9, -.inf]")
 scene_error(bad_backend valid.yaml "scene.*backend|'backend' must be one of: openmp, cuda" --set backend=gpu)
 
 add_test(NAME scene.validate_valid COMMAND ${CMAKE_SOURCE_DIR}/tests/apps/expect.sh 0
