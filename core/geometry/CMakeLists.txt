@@ -20,6 +20,7 @@ if(SOLVO_WITH_MESHES)
   target_sources(solvo_geometry PRIVATE
     src/mesh.cpp
     src/mesh_io.cpp
+    src/mesh_precheck.cpp
     src/mesh_check.cpp
     src/mesh_shape.cpp
     src/sampling_metrics.cpp

@@ -176,10 +176,58 @@ TEST_CASE("meshes that bound no volume are rejected, naming the file and the rea
                         (Catch::Contains("no volume") || Catch::Contains("intersects itself")));
   CHECK_THROWS_WITH(load_mesh_shape(temp("missing.off"), notes),
                     Catch::Contains("missing.off: no such mesh file"));
-  const std::string junk = temp("junk.off");
+  const std::string junk = temp("junk.dat");
   std::ofstream(junk) << "this is not a mesh\n";
   CHECK_THROWS_WITH(load_mesh_shape(junk, notes),
-                    Catch::Contains("junk.off") && Catch::Contains("assimp"));
+                    Catch::Contains("junk.dat") && Catch::Contains("assimp"));
+}
+
+// Damaged files of the kinds that made assimp 5.2 abort, crash or hang (the inputs under
+// tests/fuzz/regressions/ are more of them): each is an Error naming the file and the fault.
+TEST_CASE("damaged OFF, PLY and STL files are rejected before assimp reads them") {
+  std::vector<std::string> notes;
+  const auto damaged = [](const std::string& name, const std::string& text) {
+    const std::string path = temp(name);
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  };
+  const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  const std::string faces = "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 2 0 3\n";
+  // The tetrahedron itself loads: the checks accept what they should.
+  CHECK_NOTHROW(load_mesh_shape(damaged("tet.off", "OFF\n4 4 0\n" + vertices + faces), notes));
+  // One vertex more declared than given: assimp's triangulation asserted.
+  CHECK_THROWS_WITH(load_mesh_shape(damaged("count.off", "OFF\n5 4 0\n" + vertices + faces), notes),
+                    Catch::Contains("count.off: not a valid OFF file: the header declares 5 "
+                                    "vertices and 4 faces, the file holds 8 lines"));
+  CHECK_THROWS_WITH(
+      load_mesh_shape(
+          damaged("index.off", "OFF\n4 4 0\n" + vertices + faces.substr(0, 24) + "3 2 0 7\n"),
+          notes),
+      Catch::Contains("index.off: not a valid OFF file: face 3 names vertex '7' of 4"));
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 4\nproperty list uchar int vertex_indices\n";
+  CHECK_NOTHROW(
+      load_mesh_shape(damaged("tet.ply", header + "end_header\n" + vertices + faces), notes));
+  // No end_header: assimp never finished.
+  CHECK_THROWS_WITH(load_mesh_shape(damaged("open.ply", header + vertices + faces), notes),
+                    Catch::Contains("open.ply: not a valid PLY file: line 9: unexpected header "
+                                    "line '0 0 0'"));
+  CHECK_THROWS_WITH(load_mesh_shape(damaged("noend.ply", header), notes),
+                    Catch::Contains("noend.ply: not a valid PLY file: the header has no "
+                                    "'end_header' line"));
+  // Binary data that ends before the declared counts: assimp read past the end.
+  std::string binary = header + "end_header\n";
+  binary.replace(binary.find("ascii"), 5, "binary_little_endian");
+  binary += std::string(4 * 12 - 1, '\0');
+  CHECK_THROWS_WITH(load_mesh_shape(damaged("short.ply", binary), notes),
+                    Catch::Contains("short.ply: not a valid PLY file: vertex 3, property z: "
+                                    "missing or not a finite number"));
+  std::string stl(84, '\0');
+  stl[80] = 12;  // 12 triangles declared, none given
+  CHECK_THROWS_WITH(load_mesh_shape(damaged("short.stl", stl), notes),
+                    Catch::Contains("short.stl: not a valid STL file: the header declares 12 "
+                                    "triangles, the file holds 0"));
 }
 
 TEST_CASE("the spiky cube has the paper's area at unit volume and bounds a volume") {

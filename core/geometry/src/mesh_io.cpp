@@ -8,6 +8,7 @@
 #include <map>
 #include <tuple>
 
+#include "mesh_precheck.hpp"
 #include "solvo/error.hpp"
 #include "solvo/geometry/mesh.hpp"
 
@@ -16,13 +17,16 @@ namespace solvo::geometry {
 TriangleMesh read_mesh(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw Error(path + ": no such mesh file");
   if (!std::ifstream(path).good()) throw Error(path + ": cannot be read");
+  detail::precheck_mesh_file(path);  // what assimp would trust blindly
   Assimp::Importer importer;
   // No post-processing that could reorder or reorient faces: triangulate polygons, apply
-  // node transforms, drop points and lines.
+  // node transforms, drop points and lines. The imported data are validated (indices in
+  // range, counts consistent) before any of these steps runs.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                                  aiProcess_PreTransformVertices | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode)
     throw Error(path + ": not a mesh assimp can read (" + importer.GetErrorString() + ")");
 
