@@ -223,6 +223,12 @@ TEST_CASE("damaged OFF, PLY and STL files are rejected before assimp reads them"
   CHECK_THROWS_WITH(load_mesh_shape(damaged("short.ply", binary), notes),
                     Catch::Contains("short.ply: not a valid PLY file: vertex 3, property z: "
                                     "missing or not a finite number"));
+  // assimp's OBJ reader takes "nan" for a coordinate; the mesh checks cannot.
+  CHECK_THROWS_WITH(load_mesh_shape(damaged("nan.obj",
+                                            "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 nan\n"
+                                            "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n"),
+                                    notes),
+                    Catch::Contains("nan.obj: vertex") && Catch::Contains("is not finite"));
   std::string stl(84, '\0');
   stl[80] = 12;  // 12 triangles declared, none given
   CHECK_THROWS_WITH(load_mesh_shape(damaged("short.stl", stl), notes),

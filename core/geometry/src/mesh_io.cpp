@@ -3,6 +3,7 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -37,6 +38,8 @@ TriangleMesh read_mesh(const std::string& path) {
     std::vector<int> map(in->mNumVertices);
     for (unsigned v = 0; v < in->mNumVertices; ++v) {
       const aiVector3D& p = in->mVertices[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        throw Error(path + ": vertex " + std::to_string(v) + " is not finite (NaN or infinity)");
       const auto key = std::make_tuple(double(p.x), double(p.y), double(p.z));
       auto [it, added] = index.emplace(key, int(mesh.vertices.size()));
       if (added) mesh.vertices.push_back({p.x, p.y, p.z});
