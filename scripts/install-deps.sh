@@ -20,6 +20,8 @@ packages=(
   xvfb xauth
   # ParaView (pvpython); python3-paraview is unpacked privately, see below
   paraview
+  # the fuzz preset (tests/fuzz, docs/reliability.md): clang with libFuzzer, ASan, UBSan, OpenMP
+  clang-16 libfuzzer-16-dev libclang-rt-16-dev libomp-16-dev
 )
 
 missing=()

@@ -237,7 +237,8 @@ class Wcsph final : public Plugin {
   /// error names it as it is now.
   double time_step(const Simulation& s) {
     const FluidViews f = views(const_cast<Simulation&>(s));
-    const auto [lo, hi] = domain(s);
+    // Not a structured binding: clang cannot capture one in the OpenMP kernel.
+    const Vec3 lo = domain(s).first, hi = domain(s).second;
     const int slot = int(checks_queued_ % 2);
     SOLVO_RUN_KERNEL(s.backend(), wcsph_check_to, f, lo, hi, checks_.data() + slot);
     read_backs_[slot]->start(checks_.data() + slot);
@@ -262,7 +263,7 @@ class Wcsph final : public Plugin {
   /// naming the step, particle and field.
   StepCheck check(const Simulation& s) const {
     const FluidViews f = views(const_cast<Simulation&>(s));
-    const auto [lo, hi] = domain(s);
+    const Vec3 lo = domain(s).first, hi = domain(s).second;
     const StepCheck e = SOLVO_RUN_KERNEL(s.backend(), wcsph_check, f, lo, hi);
     const Index bad = e.first_invalid;
     if (bad >= f.n) return e;
