@@ -15,6 +15,7 @@
 #include "solvo/geometry/solid_sampling.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
+#include "yaml_source.hpp"
 
 namespace solvo::app {
 
@@ -76,6 +77,7 @@ geometry::ShapePtr shape_from_argument(const std::string& arg, std::vector<std::
       errors.throw_if_any();
     }
   }
+  if (!check_tree(node, ctx.file, errors)) errors.throw_if_any();
   auto shape = read_shape(node, "shape", ctx, errors, notes);
   errors.throw_if_any();
   return shape;

@@ -353,11 +353,13 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     errors.error(where(path, root), "a scene is a mapping of sections (time, output, ...)");
     errors.throw_if_any();
   }
+  if (!check_tree(root, path, errors)) errors.throw_if_any();
   check_duplicates(root, path, errors);
 
   std::map<std::string, std::string> overridden;
   for (const auto& o : overrides)
     if (auto p = apply_override(root, o, errors); !p.empty()) overridden[p] = "--set " + p;
+  if (!overrides.empty() && !check_tree(root, "--set", errors)) errors.throw_if_any();
 
   const fs::path dir = scene_dir(path);
   // Top-level keys.

@@ -2,12 +2,51 @@
 
 #include <spdlog/spdlog.h>
 
+#include <functional>
+#include <vector>
+
 namespace solvo::app {
 
 std::string where(const std::string& file, const YAML::Node& node) {
   const YAML::Mark m = node.Mark();
   if (m.line < 0) return file;
   return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+bool check_tree(const YAML::Node& root, const std::string& file, Diagnostics& errors) {
+  // Scenes nest a few levels (sections, plugins, shapes, a few CSG levels) and hold a few
+  // thousand nodes; these bounds are far beyond that and keep every walk short.
+  constexpr std::size_t max_depth = 100, max_nodes = 1000000;
+  std::vector<YAML::Node> ancestors;
+  std::size_t nodes = 0;
+  std::string problem;
+  YAML::Node at;
+  const std::function<bool(const YAML::Node&)> walk = [&](const YAML::Node& node) {
+    for (const auto& a : ancestors)
+      if (a.is(node)) {
+        problem = "an alias refers to a node that contains it";
+        at = node;
+        return false;
+      }
+    if (++nodes > max_nodes || ancestors.size() >= max_depth) {
+      problem =
+          nodes > max_nodes
+              ? "the YAML expands to more than " + std::to_string(max_nodes) + " nodes (aliases?)"
+              : "the YAML nests deeper than " + std::to_string(max_depth) + " levels";
+      at = node;
+      return false;
+    }
+    if (!node.IsMap() && !node.IsSequence()) return true;
+    ancestors.push_back(node);
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      if (node.IsMap() ? !walk(it->first) || !walk(it->second) : !walk(*it)) return false;
+    }
+    ancestors.pop_back();
+    return true;
+  };
+  if (walk(root)) return true;
+  errors.error(where(file, at), problem);
+  return false;
 }
 
 namespace {

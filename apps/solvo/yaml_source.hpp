@@ -16,6 +16,12 @@ namespace solvo::app {
 /// "file:line:col" of a node (yaml-cpp counts from 0; editors from 1).
 std::string where(const std::string& file, const YAML::Node& node);
 
+/// Every later walk of a YAML tree assumes it is a tree of modest size: an alias inside the
+/// node it names (`&a [*a]`) makes a cycle, nested aliases can expand a small text into
+/// billions of nodes, and yaml-cpp builds nesting thousands of levels deep. Reports the first
+/// such node (file:line:col) and returns false.
+bool check_tree(const YAML::Node& root, const std::string& file, Diagnostics& errors);
+
 class YamlSource final : public ParameterSource {
  public:
   /// `block` is a mapping; `path` its dotted path in the scene ("phenomena.0"), used to

@@ -48,6 +48,9 @@ scene_error(set_not_finite valid.yaml
 scene_error(set_not_finite_vec3 valid.yaml
   "--set phenomena.0.block_max: plugin 'gravity_box': 'block_max' must be a finite real, got '-.inf' \\(NaN or infinity\\) at position 2"
   "--set" "phenomena.0.block_max=[0.4, 0.9, -.inf]")
+# YAML aliases that would make the tree a graph with a cycle (yaml-cpp allows it).
+scene_error(alias_cycle alias_cycle.yaml
+  "alias_cycle.yaml:[0-9]+:[0-9]+: an alias refers to a node that contains it")
 scene_error(bad_backend valid.yaml "scene.*backend|'backend' must be one of: openmp, cuda" --set backend=gpu)
 
 add_test(NAME scene.validate_valid COMMAND ${CMAKE_SOURCE_DIR}/tests/apps/expect.sh 0
