@@ -186,6 +186,10 @@ void check_ply(const std::string& path, const std::string& text) {
     std::string line = text.substr(at, e - at);
     at = e + 1;
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (std::any_of(line.begin(), line.end(), [](char c) {
+          return c != '\t' && (static_cast<unsigned char>(c) < 32 || c == 127);
+        }))
+      fail("line " + std::to_string(line_no) + ": control characters in the header");
     std::istringstream in(line);
     std::vector<std::string> w;
     for (std::string word; in >> word;) w.push_back(word);
@@ -220,6 +224,10 @@ void check_ply(const std::string& path, const std::string& text) {
       }
       if (!p.size || (w.size() == 5 && !p.count_size))
         fail("line " + std::to_string(line_no) + ": unknown property type in '" + line + "'");
+      if (p.name.find_first_not_of(
+              "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
+          std::string::npos)
+        fail("line " + std::to_string(line_no) + ": property name '" + p.name + "'");
       elements.back().properties.push_back(p);
     } else {
       fail("line " + std::to_string(line_no) + ": unexpected header line '" + line + "'");
@@ -237,6 +245,15 @@ void check_ply(const std::string& path, const std::string& text) {
   }
   if (!vertex || vertex->count < 3) fail("no 'vertex' element with at least 3 vertices");
   if (!face || face->count < 1) fail("no 'face' element");
+  const auto has = [](const PlyElement* el, const std::string& name, bool list) {
+    return std::any_of(el->properties.begin(), el->properties.end(), [&](const PlyProperty& p) {
+      return p.name == name && (p.count_size != 0) == list;
+    });
+  };
+  if (!has(vertex, "x", false) || !has(vertex, "y", false) || !has(vertex, "z", false))
+    fail("the vertices lack one of the properties x, y, z");
+  if (!has(face, "vertex_indices", true) && !has(face, "vertex_index", true))
+    fail("the faces lack the list property vertex_indices");
   PlyData values(text, data, format == "ascii", format == "binary_big_endian");
   for (const auto& el : elements) {
     for (long long r = 0; r < el.count; ++r) {
@@ -249,8 +266,9 @@ void check_ply(const std::string& path, const std::string& text) {
           continue;
         }
         double n = 0;
-        if (!values.next(p.count_size, false, p.count_signed, n) || n < 0)
-          fail(where + ": missing or negative list length (the file ends early?)");
+        if (!values.next(p.count_size, false, p.count_signed, n) || n < 0 ||
+            n > double(text.size()))
+          fail(where + ": missing, negative or impossible list length (the file ends early?)");
         const bool indices = &el == face;
         if (indices && n < 3) fail(where + ": a face of fewer than 3 vertices");
         for (long long k = 0; k < (long long)n; ++k) {
