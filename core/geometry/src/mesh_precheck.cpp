@@ -34,14 +34,14 @@ bool integer_token(const std::string& t, long long& v) {
   if (t.empty()) return false;
   char* end = nullptr;
   v = std::strtoll(t.c_str(), &end, 10);
-  return *end == '\0';
+  return end == t.c_str() + t.size();  // the whole word (a NUL inside is not)
 }
 
 bool finite_token(const std::string& t) {
   if (t.empty()) return false;
   char* end = nullptr;
   const double v = std::strtod(t.c_str(), &end);
-  return *end == '\0' && std::isfinite(v);
+  return end == t.c_str() + t.size() && std::isfinite(v);
 }
 
 /// Whitespace-separated words of each line, without '#' comments and blank lines.
@@ -254,6 +254,10 @@ void check_ply(const std::string& path, const std::string& text) {
     fail("the vertices lack one of the properties x, y, z");
   if (!has(face, "vertex_indices", true) && !has(face, "vertex_index", true))
     fail("the faces lack the list property vertex_indices");
+  if (format == "ascii" && std::any_of(text.begin() + std::ptrdiff_t(data), text.end(), [](char c) {
+        return static_cast<unsigned char>(c) < 32 && !std::isspace(static_cast<unsigned char>(c));
+      }))
+    fail("control characters in the ASCII data");
   PlyData values(text, data, format == "ascii", format == "binary_big_endian");
   for (const auto& el : elements) {
     for (long long r = 0; r < el.count; ++r) {
