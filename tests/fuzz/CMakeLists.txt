@@ -48,7 +48,7 @@ foreach(t IN LISTS targets)
     target_compile_definitions(fuzz_${t} PRIVATE ${defs_${t}})
     solvo_target_settings(fuzz_${t})
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
-    add_dependencies(solvo_fuzzers fuzz_${t})
+    add_dependencies(solvo_fuzzers fuzz_${t} fuzz_${t}_replay)
     set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/${t})
     file(MAKE_DIRECTORY ${corpus})
     add_test(NAME fuzz.run.${t} COMMAND fuzz_${t} -max_total_time=${SOLVO_FUZZ_SECONDS}
