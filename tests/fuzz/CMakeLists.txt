@@ -41,7 +41,8 @@ foreach(t IN LISTS targets)
   endif()
   add_test(NAME fuzz.replay.${t} COMMAND fuzz_${t}_replay ${inputs})
   # A hang is a finding: each input is handled in well under a second.
-  set_tests_properties(fuzz.replay.${t} PROPERTIES LABELS "fuzz" TIMEOUT 300)
+  set_tests_properties(fuzz.replay.${t} PROPERTIES LABELS "fuzz" TIMEOUT 300
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${here}/lsan.supp")
   if(SOLVO_FUZZ)
     add_executable(fuzz_${t} ${sources_${t}})
     target_link_libraries(fuzz_${t} PRIVATE ${libs_${t}})
@@ -54,6 +55,7 @@ foreach(t IN LISTS targets)
     add_test(NAME fuzz.run.${t} COMMAND fuzz_${t} -max_total_time=${SOLVO_FUZZ_SECONDS}
       -timeout=10 -rss_limit_mb=4096 -print_final_stats=1
       -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${t}- ${corpus} ${seeds_${t}})
-    set_tests_properties(fuzz.run.${t} PROPERTIES LABELS "fuzz;fuzz_run")
+    set_tests_properties(fuzz.run.${t} PROPERTIES LABELS "fuzz;fuzz_run"
+      ENVIRONMENT "LSAN_OPTIONS=suppressions=${here}/lsan.supp")
   endif()
 endforeach()

@@ -25,6 +25,8 @@ TriangleMesh read_mesh(const std::string& path) {
   // range, counts consistent) before any of these steps runs.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  // A file without meshes is an error below, not a stand-in mesh of its node skeleton.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
   const aiScene* scene =
       importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate |
                                   aiProcess_PreTransformVertices | aiProcess_SortByPType);
