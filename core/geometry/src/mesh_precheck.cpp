@@ -131,11 +131,25 @@ class PlyData {
  public:
   PlyData(const std::string& text, std::size_t begin, bool ascii, bool big_endian)
       : text_(text), at_(begin), ascii_(ascii), big_(big_endian) {}
-  /// The next value as a double; false at the end of the file or on a malformed word.
+  /// ASCII records are one line each, as assimp reads them: start_record() takes the next
+  /// line, end_record() is false when words are left on it. No-ops for binary data.
+  void start_record() {
+    if (!ascii_) return;
+    line_end_ = std::min(text_.find('\n', at_), text_.size());
+  }
+  bool end_record() {
+    if (!ascii_) return true;
+    const bool rest_blank =
+        text_.find_first_not_of(" \t\r", at_) >= line_end_;  // npos, or past this line
+    at_ = line_end_ + 1;
+    return rest_blank;
+  }
+  /// The next value as a double; false at the end of the file (or of an ASCII record) or on
+  /// a malformed word.
   bool next(int size, bool is_float, bool is_signed, double& v) {
     if (ascii_) {
-      const auto b = text_.find_first_not_of(" \t\r\n", at_);
-      if (b == std::string::npos) return false;
+      const auto b = text_.find_first_not_of(" \t\r", at_);
+      if (b == std::string::npos || b >= line_end_) return false;
       auto e = text_.find_first_of(" \t\r\n", b);
       if (e == std::string::npos) e = text_.size();
       const std::string word = text_.substr(b, e - b);
@@ -169,7 +183,7 @@ class PlyData {
 
  private:
   const std::string& text_;
-  std::size_t at_;
+  std::size_t at_, line_end_ = 0;
   bool ascii_, big_;
 };
 
@@ -261,6 +275,7 @@ void check_ply(const std::string& path, const std::string& text) {
   PlyData values(text, data, format == "ascii", format == "binary_big_endian");
   for (const auto& el : elements) {
     for (long long r = 0; r < el.count; ++r) {
+      values.start_record();
       for (const auto& p : el.properties) {
         double v = 0;
         const std::string where = el.name + " " + std::to_string(r) + ", property " + p.name;
@@ -283,6 +298,8 @@ void check_ply(const std::string& path, const std::string& text) {
                  std::to_string(vertex->count));
         }
       }
+      if (!values.end_record())
+        fail(el.name + " " + std::to_string(r) + ": more values on its line than declared");
     }
   }
 }
