@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "backend_fixture.hpp"
+#include "by_id.hpp"
 #include "scene.hpp"
 #include "solvo/builtin_plugins.hpp"
 #include "solvo/phase.hpp"
@@ -32,14 +33,7 @@ struct State {
   std::vector<Real> mass;  ///< empty where no plugin has masses (gravity_box)
 };
 
-template <class T>
-std::vector<T> by_id(const ParticleSet& ps, const std::string& field) {
-  const auto id = ps.download<std::int32_t>("id");
-  const auto v = ps.download<T>(field);
-  std::vector<T> out(v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) out[std::size_t(id[i])] = v[i];
-  return out;
-}
+using test::by_id;
 
 State state_of(const ParticleSet& ps) {
   return {by_id<Vec3>(ps, "position"), by_id<Vec3>(ps, "velocity"),

@@ -6,6 +6,7 @@
 
 #include "akinci2013_views.hpp"
 #include "backend_fixture.hpp"
+#include "by_id.hpp"
 #include "plugin_fixture.hpp"
 #include "solvo/builtin_plugins.hpp"
 #include "solvo/phase.hpp"
@@ -37,14 +38,7 @@ std::unique_ptr<Simulation> dam_break(Backend& b, double end, Keys fluid = {}) {
   return sim;
 }
 
-template <class T>
-std::vector<T> by_id(const ParticleSet& ps, const std::string& field) {
-  const auto id = ps.download<std::int32_t>("id");
-  const auto v = ps.download<T>(field);
-  std::vector<T> out(v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) out[std::size_t(id[i])] = v[i];
-  return out;
-}
+using test::by_id;
 
 }  // namespace
 
