@@ -1,8 +1,9 @@
 #pragma once
 // Eq. 2 over the solid and the shared phase change's exposure rule, the kernels in their
-// order: shared by the plugin and the tests, so that both run the same sequence, with Eq. 2
-// summed by the dissolution's own pass (excite) or by the fluid's force pass
-// (excite_from_sums). The phase change itself is sph::PhaseChange's (solvo/sph/phase_change.hpp).
+// order. The plugin runs gather_excitation() (or folds the force pass's sums) and then
+// sph::PhaseChange::detach() (solvo/sph/phase_change.hpp), which runs the kernels that
+// expose() and detach() run here; the tests call these, on the dissolution's own views, to
+// check each stage on hand-made states.
 #include <cstdint>
 
 #include "dissolution_kernels.hpp"
