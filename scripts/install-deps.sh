@@ -12,6 +12,10 @@ packages=(
   # libraries
   libeigen3-dev libcgal-dev libassimp-dev libhdf5-dev libyaml-cpp-dev nlohmann-json3-dev
   libvtk9-dev catch2 libcli11-dev libspdlog-dev libfmt-dev libbenchmark-dev
+  # counter-based random streams, the same on host and device (bubbles)
+  librandom123-dev
+  # batch studies on a real scheduler (solvo sweep --launcher slurm, its CTest)
+  slurm-wlm munge
   # test shapes (Stanford bunny in its data) and Python users' tools
   libcgal-demo python3 python3-numpy python3-h5py python3-matplotlib
   # pip install ./python (docs/analysis.md), offline: pip, venv and setuptools
