@@ -11,6 +11,7 @@ add_library(solvo_core SHARED
   src/particle_set.cpp
   src/registry.cpp
   src/simulation.cpp
+  src/state.cpp
   src/vec3.cpp
 )
 set_target_properties(solvo_core PROPERTIES OUTPUT_NAME solvo EXPORT_NAME core)

@@ -99,7 +99,8 @@ int main(int argc, char** argv) {
   RunOptions ro;
   std::string log_file;
   auto* run_cmd = app.add_subcommand("run", "run a scene");
-  run_cmd->add_option("scene", ro.scene, "scene file (YAML)")->required();
+  run_cmd->add_option("scene", ro.scene,
+                      "scene file (YAML); with --resume, default: the checkpoint's");
   run_cmd->add_option("--backend", ro.backend, "openmp or cuda (default: the scene's)")
       ->check(CLI::IsMember({"openmp", "cuda"}));
   run_cmd->add_option("--threads", ro.threads, "OpenMP threads, 0 for all (default: the scene's)")
@@ -116,6 +117,15 @@ int main(int argc, char** argv) {
                     "time every plugin's work and time-step limit, waiting for the device "
                     "after each (slower); printed at the end");
   run_cmd->add_option("--log", log_file, "also write the log to this file");
+  run_cmd
+      ->add_option("--checkpoint-every", ro.checkpoint_every,
+                   "simulated seconds between checkpoints (default: the scene's "
+                   "checkpoint.interval; 0: none)")
+      ->check(CLI::NonNegativeNumber);
+  run_cmd->add_option("--resume", ro.resume,
+                      "continue the run in this output folder from its newest checkpoint");
+  run_cmd->add_flag("--force", ro.force,
+                    "with --resume: continue although the scene differs from the checkpoint's");
 
   std::string validate_scene;
   std::vector<std::string> validate_set, validate_plugins;

@@ -71,6 +71,9 @@ void print_reference_markdown(std::ostream& out) {
   table(out, time_schema());
   out << "## `output`\n\n";
   table(out, output_schema());
+  out << "## `checkpoint`\n\n"
+         "Checkpoints and restarts: docs/checkpoints.md.\n\n";
+  table(out, checkpoint_schema());
   out << "## `solids`\n\n"
          "A list of solids. Each entry takes the keys below plus `shape` (a shape type name, or a "
          "block `{type: NAME, ...}` with the keys of that type, see *Shapes*) and `sampler` (a "

@@ -6,13 +6,17 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <optional>
 
 #include <stdlib.h>
 
+#include "checkpoint.hpp"
 #include "progress.hpp"
 #include "scene.hpp"
+#include "scene_diff.hpp"
 #include "solvo/columns.hpp"
 #include "solvo/phase.hpp"
 
@@ -81,8 +85,104 @@ int explain_scene(Scene& scene, const RunOptions& o, Backend& backend) {
 }
 }  // namespace
 
-int run_scene(const RunOptions& o) {
+namespace {
+/// Scene keys that a restart may change: extending the run, checkpointing differently.
+const std::vector<std::string> restart_may_change{
+    "time.end", "time.max_steps", "checkpoint.interval", "checkpoint.keep", "output.folder"};
+
+std::string join(const std::vector<std::string>& items, const char* sep) {
+  std::string out;
+  for (const auto& i : items) out += (out.empty() ? "" : sep) + i;
+  return out;
+}
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    out.push_back(text.substr(at, end - at));
+    at = end + 1;
+  }
+  return out;
+}
+
+/// --resume: the newest complete checkpoint of the folder, read.
+State newest_state(const std::string& folder, std::string& path) {
+  auto newest = newest_checkpoint(folder);
+  if (!newest)
+    throw InputError({{folder, "no complete checkpoint in " + folder +
+                                   "/checkpoints (checkpoints are written when the scene sets "
+                                   "checkpoint.interval or with --checkpoint-every)"}},
+                     "nothing to resume");
+  path = *newest;
+  return read_checkpoint(path);
+}
+
+/// Writes checkpoints every `interval` of simulated time and when asked.
+class Checkpoints {
+ public:
+  Checkpoints(std::string folder, double interval, int keep, State run)
+      : folder_(std::move(folder)), interval_(interval), keep_(keep), run_(std::move(run)) {}
+  bool enabled() const { return interval_ > 0; }
+  /// The first checkpoint time after `time`.
+  void start_after(double time) {
+    next_ = interval_ * (std::floor(time / interval_ * (1 + 1e-12)) + 1);
+  }
+  void after_step(const Simulation& sim) {
+    if (!enabled() || sim.time() < next_ * (1 - 1e-12)) return;
+    write(sim);
+    while (next_ <= sim.time() * (1 + 1e-12)) next_ += interval_;
+  }
+  void write(const Simulation& sim) {
+    if (!enabled() || sim.step() == written_step_) return;
+    State state = sim.save_state();
+    for (const auto& [key, entry] : run_.entries()) state.put_entry(key, entry);
+    const std::string path = write_checkpoint(folder_, state, keep_);
+    written_step_ = sim.step();
+    spdlog::debug("checkpoint at t = {} s (step {}): {}", sim.time(), sim.step(), path);
+  }
+
+ private:
+  std::string folder_;
+  double interval_;
+  int keep_;
+  State run_;
+  double next_ = 0;
+  std::int64_t written_step_ = -1;
+};
+}  // namespace
+
+int run_scene(const RunOptions& options) {
+  RunOptions o = options;
+  std::optional<State> resumed;
+  std::string checkpoint_path;
+  if (!o.resume.empty()) {
+    resumed = newest_state(o.resume, checkpoint_path);
+    if (!o.out.empty() && std::filesystem::path(o.out).lexically_normal() !=
+                              std::filesystem::path(o.resume).lexically_normal())
+      throw InputError({{"--out", "a resumed run continues in its own folder, " + o.resume}},
+                       "--out with --resume");
+    o.out = o.resume;
+    if (o.scene.empty()) o.scene = resumed->get_text("run/scene_path");
+    // The checkpointed run's --set overrides first, so that new ones (time.end) add to them.
+    std::vector<std::string> overrides = split_lines(resumed->get_text("run/overrides"));
+    overrides.insert(overrides.end(), options.overrides.begin(), options.overrides.end());
+    o.overrides = overrides;
+  }
+  if (o.scene.empty())
+    throw InputError({{"solvo run", "give a scene file, or --resume OUTDIR"}}, "no scene");
   Scene scene = load_scene(o.scene, o.overrides, o.plugins);  // throws InputError
+  if (resumed) {
+    const auto keys =
+        differing_keys(resumed->get_text("run/resolved"), scene.resolved, restart_may_change);
+    if (!keys.empty() && !o.force)
+      throw InputError(
+          {{o.scene, "the scene differs from the one of checkpoint " + checkpoint_path + " in " +
+                         join(keys, ", ") + " (--force continues anyway)"}},
+          "scene changed since the checkpoint");
+    if (!keys.empty())
+      spdlog::warn("--force: the scene differs from the checkpoint's in {}", join(keys, ", "));
+  }
   const std::string backend_name = o.backend.empty() ? scene.backend : o.backend;
   const int threads = o.threads >= 0 ? o.threads : scene.threads;
   auto backend = make_backend(backend_name, BackendOptions{threads, 0});
@@ -101,15 +201,35 @@ int run_scene(const RunOptions& o) {
   spdlog::info("scene {} on {}", o.scene, backend->description());
   if (!writes) spdlog::warn("the scene has no writers: nothing will be written");
   try {
-    sim.initialise();
+    if (resumed)
+      sim.resume(*resumed);
+    else
+      sim.initialise();
   } catch (const Error& e) {
     // Set-up checks that need the whole scene (a fluid block outside its container, say):
     // bad input, and no half-written output is left behind.
     if (!folder_existed) std::filesystem::remove_all(folder);
+    if (resumed) throw InputError({{checkpoint_path, e.what()}}, e.what());
     throw InputError({{o.scene, e.what()}}, e.what());
   }
-  spdlog::info("{} particles ({}), t = 0 .. {} s, output to {}", sim.particles().size(),
-               phase_counts(sim.particles()), scene.time.end_time, folder);
+  if (resumed)
+    spdlog::info("resumed from {} at t = {} s (step {})", checkpoint_path, sim.time(), sim.step());
+  spdlog::info("{} particles ({}), t = {} .. {} s, output to {}", sim.particles().size(),
+               phase_counts(sim.particles()), sim.time(), scene.time.end_time, folder);
+
+  State run;
+  run.put_text("run/scene", scene.text);
+  run.put_text("run/resolved", scene.resolved);
+  run.put_text("run/scene_path", std::filesystem::absolute(o.scene).string());
+  run.put_text("run/overrides", join(o.overrides, "\n"));
+  run.put_text("run/solvo_version", version());
+  // --checkpoint-every, else the scene's interval, else (resuming) the checkpointed run's.
+  double interval = o.checkpoint_every >= 0 ? o.checkpoint_every : scene.checkpoint.interval;
+  if (o.checkpoint_every < 0 && interval == 0 && resumed && resumed->has("run/checkpoint_interval"))
+    interval = resumed->get_one<double>("run/checkpoint_interval");
+  run.put("run/checkpoint_interval", interval);
+  Checkpoints checkpoints(folder, interval, scene.checkpoint.keep, std::move(run));
+  checkpoints.start_after(sim.time());
 
   g_stop = false;
   auto old_int = std::signal(SIGINT, on_signal);
@@ -127,7 +247,13 @@ int run_scene(const RunOptions& o) {
   Progress progress(Progress::detect(o.quiet));
   const auto start = std::chrono::steady_clock::now();
   try {
-    sim.run([&](const Simulation& s) { progress.update(s); }, &g_stop);
+    sim.run(
+        [&](const Simulation& s) {
+          checkpoints.after_step(s);
+          progress.update(s);
+        },
+        &g_stop);
+    checkpoints.write(sim);  // the end, or where Ctrl-C stopped the run: --resume goes on
   } catch (const DivergenceError& e) {
     progress.done(sim);
     sim.finish(false);
@@ -135,6 +261,13 @@ int run_scene(const RunOptions& o) {
     spdlog::error("output up to t = {} s ({} outputs) in {} stays valid", sim.time(),
                   sim.outputs_written(), folder);
     return exit_diverged;
+  } catch (const Error& e) {
+    // An I/O failure (a full disk): what was written before stays valid.
+    progress.done(sim);
+    spdlog::error("{}", e.what());
+    spdlog::error("stopped at step {} (t = {} s); the {} outputs before in {} stay valid",
+                  sim.step(), sim.time(), sim.outputs_written(), folder);
+    return exit_runtime_error;
   }
   progress.done(sim);
   const double wall =

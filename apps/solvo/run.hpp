@@ -28,6 +28,12 @@ struct RunOptions {
   /// writes, extension points) after setting the plugins up, and run nothing; the writers'
   /// set-up goes to a temporary folder, removed after.
   bool explain = false;
+  /// Simulated seconds between checkpoints; negative: the scene's `checkpoint.interval`.
+  double checkpoint_every = -1;
+  /// An output folder to continue from its newest complete checkpoint (docs/checkpoints.md).
+  std::string resume;
+  /// With `resume`: continue although the scene differs from the checkpoint's.
+  bool force = false;
 };
 
 int run_scene(const RunOptions& options);

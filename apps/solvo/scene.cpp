@@ -26,6 +26,8 @@ const std::vector<SceneSection>& scene_sections() {
       {"threads", "OpenMP threads, 0 for all (--threads overrides)"},
       {"time", "time range and stepping (mapping, see below)"},
       {"output", "where results go (mapping, see below)"},
+      {"checkpoint",
+       "checkpoints for restarts (mapping, see below; off unless an interval is set)"},
       {"plugins", "list of shared libraries with out-of-tree plugins, relative to the scene"},
       {"fluid", "the fluid solver: a block {plugin: NAME, ...}"},
       {"boundary", "the boundary handler: a block {plugin: NAME, ...}"},
@@ -56,6 +58,19 @@ const Schema& time_schema() {
     x.real("output_interval", 0.0, "s", "time between outputs; 0: first and last state only")
         .at_least(0);
     x.integer("max_steps", -1, "stop after this many steps; -1: no limit").at_least(-1);
+    return x;
+  }();
+  return s;
+}
+
+const Schema& checkpoint_schema() {
+  static const Schema s = [] {
+    Schema x;
+    x.real("interval", 0.0, "s",
+           "simulated time between checkpoints (and one at the end of the run); 0: none "
+           "(--checkpoint-every overrides)")
+        .at_least(0);
+    x.integer("keep", 2, "how many of the newest checkpoints to keep; 0: all").at_least(0);
     return x;
   }();
   return s;
@@ -365,8 +380,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   // Top-level keys.
   std::vector<std::string> known;
   for (const auto& s : scene_sections()) known.push_back(s.key);
-  std::set<std::string> not_scalar{"time",   "output", "plugins",   "fluid",  "boundary",
-                                   "solids", "rigid",  "phenomena", "writers"};
+  std::set<std::string> not_scalar{"time",     "output", "checkpoint", "plugins",   "fluid",
+                                   "boundary", "solids", "rigid",      "phenomena", "writers"};
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string key = it->first.Scalar();
     if (std::find(known.begin(), known.end(), key) != known.end()) continue;
@@ -427,6 +442,22 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
       }
       scene.output_folder = folder.lexically_normal().string();
     }
+  }
+  {
+    const YAML::Node c = mapping("checkpoint", false);
+    const std::size_t before = errors.items().size();
+    const Parameters p =
+        Parameters::bind("checkpoint", checkpoint_schema(),
+                         YamlSource(c, path, "checkpoint", overridden, {}), errors);
+    if (errors.items().size() == before) {
+      scene.checkpoint.interval = p.real("interval");
+      scene.checkpoint.keep = int(p.integer("keep"));
+    }
+  }
+  {
+    YAML::Emitter resolved;
+    resolved << root;
+    scene.resolved = resolved.c_str();
   }
   // Plugin libraries first, so that their plugins can be named below.
   std::vector<std::pair<std::string, std::string>> libs;  // path, location

@@ -19,12 +19,19 @@ struct PluginInstance {
   std::unique_ptr<Plugin> plugin;
 };
 
+struct CheckpointSettings {
+  double interval = 0;  ///< s of simulated time; 0: no checkpoints
+  int keep = 2;         ///< newest checkpoints kept; 0: all
+};
+
 struct Scene {
   std::string path;  ///< the scene file as given
   std::string text;  ///< its contents, kept as provenance in the output
+  std::string resolved;  ///< the YAML after --set overrides, for comparing restarts
   std::string backend = "openmp";
   int threads = 0;
   TimeSettings time;
+  CheckpointSettings checkpoint;
   std::string output_folder;            ///< absolute or relative to the working directory
   std::vector<PluginInstance> plugins;  ///< in run order: fluid, boundary, phenomena, writers
 };
@@ -43,6 +50,7 @@ const std::vector<SceneSection>& scene_sections();
 /// Schemas of the `time` and `output` sections and of the scene's own scalar keys.
 const Schema& time_schema();
 const Schema& output_schema();
+const Schema& checkpoint_schema();
 const Schema& scene_schema();
 
 }  // namespace solvo::app

@@ -220,6 +220,14 @@ Index ParticleSet::remove(View<const std::int32_t> remove_flags) {
   return removed;
 }
 
+void ParticleSet::restore_layout(Index count, std::int32_t next_id) {
+  if (count < 0 || next_id < 0)
+    throw Error("particle set: cannot restore " + std::to_string(count) + " particles");
+  if (count > capacity_) reserve(count);
+  size_ = count;
+  next_id_ = next_id;
+}
+
 Index ParticleSet::first_non_finite(const std::string& name) const {
   return SOLVO_RUN_KERNEL(*backend_, first_non_finite_vec3, View<const Vec3>(field<Vec3>(name)));
 }

@@ -154,26 +154,103 @@ std::string Simulation::explain() const {
   return out;
 }
 
+void Simulation::create_grid() {
+  if (requested_radius_ <= 0) return;
+  if (!has_domain_)
+    throw Error(
+        "simulation: plugins need a neighbour search, but none set the domain "
+        "(a boundary plugin sets it from its container)");
+  grid_ = std::make_unique<NeighbourGrid>(*backend_, domain_min_, domain_max_, requested_radius_,
+                                          requested_cells_per_radius_);
+  stages_[int(Stage::neighbours)].insert(
+      stages_[int(Stage::neighbours)].begin(),
+      Scheduled{"neighbour grid",
+                [](Simulation& s) { s.guard_grid([&] { s.grid_->build(s.particles_, false); }); },
+                {{"position"}, {"every column (sorted by cell)"}}});
+}
+
 void Simulation::initialise() {
   if (initialised_) return;
   prepare();
-  if (requested_radius_ > 0) {
-    if (!has_domain_)
-      throw Error(
-          "simulation: plugins need a neighbour search, but none set the domain "
-          "(a boundary plugin sets it from its container)");
-    grid_ = std::make_unique<NeighbourGrid>(*backend_, domain_min_, domain_max_, requested_radius_,
-                                            requested_cells_per_radius_);
-    stages_[int(Stage::neighbours)].insert(
-        stages_[int(Stage::neighbours)].begin(),
-        Scheduled{"neighbour grid",
-                  [](Simulation& s) { s.guard_grid([&] { s.grid_->build(s.particles_, false); }); },
-                  {{"position"}, {"every column (sorted by cell)"}}});
-    run_stage(Stage::neighbours);  // so that the initial output sees sorted, ready particles
-  }
+  create_grid();
+  // So that the initial output sees sorted, ready particles.
+  if (grid_) run_stage(Stage::neighbours);
   initialised_ = true;
   next_output_ = 0.0;
   write_output();
+}
+
+namespace {
+StateType state_type(FieldType t) {
+  switch (t) {
+    case FieldType::scalar:
+    case FieldType::vec3:
+      return state_type_of<Real>();
+    case FieldType::integer:
+      return StateType::i32;
+    case FieldType::real64:
+      return StateType::f64;
+  }
+  return StateType::u8;
+}
+}  // namespace
+
+State Simulation::save_state() const {
+  State s;
+  s.put("simulation/time", time_);
+  s.put("simulation/dt", dt_);
+  s.put("simulation/step", std::int64_t(step_));
+  s.put("simulation/next_output", next_output_);
+  s.put("simulation/last_output_time", last_output_time_);
+  s.put("simulation/outputs_written", std::int64_t(outputs_written_));
+  s.put("particles/count", std::int64_t(particles_.size()));
+  s.put("particles/next_id", std::int32_t(particles_.next_id()));
+  std::vector<unsigned char> bytes;
+  for (const FieldInfo& f : particles_.fields()) {
+    bytes.resize(element_size(f.type) * std::size_t(particles_.size()));
+    particles_.download_raw(f.name, bytes.data());
+    s.put_raw("particles/columns/" + f.name, state_type(f.type), std::uint64_t(particles_.size()),
+              f.type == FieldType::vec3 ? 3 : 1, bytes.data(), bytes.size());
+  }
+  for (const auto& [name, plugin] : plugins_) {
+    State own;
+    plugin->save_state(*this, own);
+    s.graft("plugins/" + name, own);
+  }
+  return s;
+}
+
+void Simulation::resume(const State& s) {
+  if (initialised_) throw Error("simulation: resume() after the run started");
+  prepare();
+  create_grid();
+  time_ = s.get_one<double>("simulation/time");
+  dt_ = s.get_one<double>("simulation/dt");
+  step_ = s.get_one<std::int64_t>("simulation/step");
+  next_output_ = s.get_one<double>("simulation/next_output");
+  last_output_time_ = s.get_one<double>("simulation/last_output_time");
+  outputs_written_ = s.get_one<std::int64_t>("simulation/outputs_written");
+  const auto count = s.get_one<std::int64_t>("particles/count");
+  if (count < 0 || count > max_particles)
+    throw Error("checkpoint: " + std::to_string(count) + " particles");
+  const State columns = s.subtree("particles/columns");
+  for (const auto& [name, entry] : columns.entries())
+    if (!particles_.has_field(name))
+      throw Error("checkpoint: it holds a column '" + name + "' that this scene does not have");
+  particles_.restore_layout(Index(count), s.get_one<std::int32_t>("particles/next_id"));
+  for (const FieldInfo& f : particles_.fields()) {
+    if (!columns.has(f.name))
+      throw Error("checkpoint: it has no column '" + f.name + "', which this scene has");
+    const StateEntry& e = columns.entry(f.name);
+    if (e.type != state_type(f.type) || e.count != std::uint64_t(count) ||
+        e.bytes.size() != element_size(f.type) * std::size_t(count))
+      throw Error("checkpoint: column '" + f.name + "' holds " + std::to_string(e.count) + " " +
+                  to_string(e.type) + " values, expected " + std::to_string(count) + " " +
+                  to_string(state_type(f.type)));
+    particles_.upload_raw(f.name, e.bytes.data());
+  }
+  for (auto& [name, plugin] : plugins_) plugin->restore_state(*this, s.subtree("plugins/" + name));
+  initialised_ = true;
 }
 
 template <class F>

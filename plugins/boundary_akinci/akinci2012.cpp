@@ -23,6 +23,7 @@
 #include "solvo/sph/lattice.hpp"
 #include "solvo/sph/phase_change.hpp"
 #include "solvo/sph/rigid_contracts.hpp"
+#include "solvo/state.hpp"
 
 namespace solvo::akinci {
 
@@ -165,6 +166,22 @@ class Akinci2012 final : public Plugin {
         },
         {{"position", "velocity", "phase", "mass", "density", "pressure"}, {"boundary_force"}});
     sim.share(sph::ContainerBox{lo_, hi_, open_top_});
+  }
+
+  /// Psi of the walls is computed once (a restart has it in the mass column),
+  /// and the solids' Psi is due again only when sph::SolidsChanged was raised.
+  void save_state(const Simulation& sim, State& state) const override {
+    state.put("psi_ready", std::int32_t(psi_ready_));
+    state.put("solid_volumes_set", std::int32_t(solid_volumes_set_));
+    Index changed = 0;
+    sim.backend().copy_to_host(&changed, solids_changed_.data(), sizeof changed);
+    state.put("solids_changed", std::int32_t(changed));
+  }
+  void restore_state(Simulation& sim, const State& state) override {
+    psi_ready_ = state.get_one<std::int32_t>("psi_ready") != 0;
+    solid_volumes_set_ = state.get_one<std::int32_t>("solid_volumes_set") != 0;
+    solids_changed_.upload(
+        sim.backend(), std::vector<Index>{Index(state.get_one<std::int32_t>("solids_changed"))});
   }
 
  private:

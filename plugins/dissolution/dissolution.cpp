@@ -187,6 +187,19 @@ class Dissolution final : public Plugin {
                  {{"position", "phase", "mass", "body"}, {"solid_fraction"}});
   }
 
+  void save_state(const Simulation& sim, State& state) const override {
+    State log, change;
+    log_.save(log);
+    phase_change_.save_state(sim, change);
+    state.graft("log", log);
+    state.graft("phase_change", change);
+  }
+  void restore_state(Simulation& sim, const State& state) override {
+    log_.restore(state.subtree("log"));
+    phase_change_.restore_state(sim, state.subtree("phase_change"));
+    update_motion(sim);  // the next force pass sees the bodies' spin, as it would have
+  }
+
  private:
   /// The solid's own E0 (its `activation_energy` key), 0 when it sets none.
   static double solid_activation_energy(const geometry::SolidInfo& solid) {

@@ -42,4 +42,15 @@ void DissolutionLog::record(const ParticleSet& ps, double time) {
   write_file_atomically(path_, text_);
 }
 
+void DissolutionLog::save(State& state) const {
+  state.put("start", start_);
+  state.put_text("rows", text_);
+}
+
+void DissolutionLog::restore(const State& state) {
+  start_ = state.get<std::int64_t>("start");
+  text_ = state.get_text("rows");
+  if (!path_.empty()) write_file_atomically(path_, text_);
+}
+
 }  // namespace solvo::dissolution

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "solvo/particle_set.hpp"
+#include "solvo/state.hpp"
 
 namespace solvo::dissolution {
 
@@ -18,6 +19,10 @@ class DissolutionLog {
   DissolutionLog(std::string path, std::vector<std::string> names);
   /// Counts the solid particles of each solid and appends a row at `time`.
   void record(const ParticleSet& ps, double time);
+  /// For checkpoints: the rows so far and the start counts; restore rewrites the file with
+  /// the checkpoint's rows (a restart drops the rows of the run after it).
+  void save(State& state) const;
+  void restore(const State& state);
 
  private:
   std::vector<std::int64_t> count(const ParticleSet& ps) const;

@@ -24,6 +24,7 @@
 #include "solvo/sph/settings.hpp"
 #include "solvo/sph/surface_normal.hpp"
 #include "solvo/sph/surface_tension.hpp"
+#include "solvo/state.hpp"
 #include "wcsph_kernels.hpp"
 #include "wcsph_views.hpp"
 
@@ -224,6 +225,27 @@ class Wcsph final : public Plugin {
     checks_.resize(sim.backend(), 2);
     for (auto& r : read_backs_) r = sim.backend().read_back(sizeof(StepCheck));
     sim.limit_time_step("wcsph", [this](const Simulation& s) { return time_step(s); });
+  }
+
+  /// The time step uses the previous step's check (time_step below): a restart must see it.
+  void save_state(const Simulation& sim, State& state) const override {
+    state.put("checks_queued", checks_queued_);
+    if (checks_queued_ == 0) return;
+    StepCheck last{};
+    sim.backend().copy_to_host(&last, checks_.data() + (checks_queued_ - 1) % 2, sizeof last);
+    state.put("last_check/v2", std::vector<Real>{last.v2});
+    state.put("last_check/a2", std::vector<Real>{last.a2});
+    state.put("last_check/first_invalid",
+              std::vector<std::int32_t>{std::int32_t(last.first_invalid)});
+  }
+  void restore_state(Simulation& sim, const State& state) override {
+    checks_queued_ = state.get_one<std::int64_t>("checks_queued");
+    if (checks_queued_ == 0) return;
+    const StepCheck last{state.get_one<Real>("last_check/v2"), state.get_one<Real>("last_check/a2"),
+                         Index(state.get_one<std::int32_t>("last_check/first_invalid"))};
+    const int slot = int((checks_queued_ - 1) % 2);
+    sim.backend().copy_from_host(checks_.data() + slot, &last, sizeof last);
+    read_backs_[slot]->start(checks_.data() + slot);
   }
 
  private:

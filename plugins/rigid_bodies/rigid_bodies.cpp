@@ -149,6 +149,51 @@ class RigidBodies final : public Plugin {
                   {"position", "velocity", "body"}});
   }
 
+  /// Every body: motion, particle count and its 23 numbers (mass, spacing, centre, v, omega,
+  /// quaternion w x y z, inertia row by row).
+  void save_state(const Simulation&, State& state) const override {
+    std::vector<std::int32_t> motion;
+    std::vector<std::int64_t> count;
+    std::vector<double> values;
+    for (const Body& b : bodies_) {
+      motion.push_back(std::int32_t(b.motion));
+      count.push_back(b.count);
+      values.insert(values.end(), {b.mass, b.spacing});
+      for (const Vector3d* v : {&b.centre, &b.v, &b.omega})
+        values.insert(values.end(), {v->x(), v->y(), v->z()});
+      values.insert(values.end(), {b.q.w(), b.q.x(), b.q.y(), b.q.z()});
+      for (int k = 0; k < 9; ++k) values.push_back(b.inertia(k / 3, k % 3));
+    }
+    state.put("motion", motion);
+    state.put("count", count);
+    state.put("values", values);
+  }
+  void restore_state(Simulation& sim, const State& state) override {
+    const auto motion = state.get<std::int32_t>("motion");
+    const auto count = state.get<std::int64_t>("count");
+    const auto values = state.get<double>("values");
+    constexpr std::size_t per_body = 2 + 9 + 4 + 9;
+    if (count.size() != motion.size() || values.size() != per_body * motion.size() ||
+        motion.size() < bodies_.size())
+      throw Error("rigid_bodies: the checkpoint's bodies do not fit this scene's solids");
+    bodies_.resize(motion.size());
+    for (std::size_t i = 0; i < motion.size(); ++i) {
+      Body& b = bodies_[i];
+      const double* v = values.data() + per_body * i;
+      b.motion = Motion(motion[i]);
+      b.count = count[i];
+      b.mass = v[0];
+      b.spacing = v[1];
+      b.centre = {v[2], v[3], v[4]};
+      b.v = {v[5], v[6], v[7]};
+      b.omega = {v[8], v[9], v[10]};
+      b.q = Quaterniond(v[11], v[12], v[13], v[14]);
+      for (int k = 0; k < 9; ++k) b.inertia(k / 3, k % 3) = v[15 + k];
+    }
+    parent_.assign(bodies_.size(), -1);
+    publish(sim);
+  }
+
  private:
   /// The columns a step reads, on the host, each downloaded once per step.
   struct Columns {

@@ -1,18 +1,20 @@
-// hdf5: one HDF5 file per run with one group per output step, plus an XDMF index beside it
-// that ParaView opens (also while the run goes on, and after the run was killed).
+// hdf5: an HDF5 file per output step, an index file that links them into one time series,
+// and an XDMF index that ParaView opens (also while the run goes on, and after it was killed).
 //
 // Layout (for h5py users; docs/output.md has more):
-//   /                      attributes: scene (text), scene_path, solvo_version, git_revision
-//   /polyvertex            (M) int32 0, 1, ..., M - 1, M the most particles of any step: the
-//                          connectivity of the XDMF's Polyvertex cells (grown as needed)
-//   /step_000000 ...       attributes: time [s] (double), step (int64), particles (int64)
+//   NAME.h5                the index: attributes scene (text), scene_path, solvo_version,
+//                          git_revision, phase_values; /step_000000 ... are external links
+//                          to the root groups of the step files, so h5py reads
+//                          f["step_000003/position"] as if it were one file
+//   NAME_000003.h5         one output step: attributes time [s] (double), step (int64),
+//                          particles (int64)
 //     /<column>            one dataset per exported column: (N) or (N, 3); attributes
 //                          unit, doc. Always includes id (stable) and phase (0 fluid,
 //                          1 boundary, 2 solid, 3 bubble).
-// Crash safety: the metadata cache keeps dirty metadata in memory between steps
-// (evictions off) and each step ends with H5Fflush, so the file on disk only changes
-// during the flush; the XDMF is rewritten (temporary file + rename) after the flush and
-// lists only completed steps.
+//     /polyvertex          (N) int32 0, 1, ..., N - 1: the XDMF's Polyvertex connectivity
+// Crash safety: every file is written under a temporary name and renamed into place, step
+// file first, then the index and the XDMF, which list only completed steps: a run killed at
+// any moment (or stopped by a full disk) leaves every step before readable.
 #include <hdf5.h>
 
 #include <cstdio>
@@ -23,6 +25,7 @@
 #include "solvo/host_snapshot.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
+#include "solvo/state.hpp"
 #include "xdmf.hpp"
 
 namespace solvo::writer_hdf5 {
@@ -72,10 +75,13 @@ hid_t memory_type(FieldType t) {
 class Hdf5Writer final : public Plugin {
  public:
   static constexpr const char* doc =
-      "HDF5 time series (one group per output step) with an XDMF index for ParaView";
+      "HDF5 time series (a file per output step, linked by an index file) with an XDMF index "
+      "for ParaView";
 
   static void declare(Schema& s) {
-    s.string("file", "particles", "file name without extension: writes NAME.h5 and NAME.xdmf");
+    s.string("file", "particles",
+             "file name without extension: writes NAME.h5 (index), NAME_000000.h5, ... (steps) "
+             "and NAME.xdmf");
     s.integer("compression", 0, "gzip level of the datasets, 0 (off, fastest) to 9").range(0, 9);
     FieldSelection::declare(s);
   }
@@ -85,125 +91,174 @@ class Hdf5Writer final : public Plugin {
         compression_(int(p.integer("compression"))),
         fields_(p) {}
 
-  ~Hdf5Writer() override { close(); }
-
   void setup(Simulation& sim) override {
-    const std::filesystem::path folder(sim.run_info().output_folder);
-    h5_path_ = (folder / (name_ + ".h5")).string();
-    xdmf_path_ = (folder / (name_ + ".xdmf")).string();
-    const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-    H5AC_cache_config_t config;
-    config.version = H5AC__CURR_CACHE_CONFIG_VERSION;
-    H5Pget_mdc_config(fapl, &config);
-    config.evictions_enabled = false;
-    config.incr_mode = H5C_incr__off;
-    config.flash_incr_mode = H5C_flash_incr__off;
-    config.decr_mode = H5C_decr__off;
-    H5Pset_mdc_config(fapl, &config);
-    file_ = H5Fcreate(h5_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-    H5Pclose(fapl);
-    if (file_ < 0) throw Error("hdf5 writer: cannot create '" + h5_path_ + "'");
-    string_attribute(file_, "scene", sim.run_info().scene_text);
-    string_attribute(file_, "scene_path", sim.run_info().scene_path);
-    string_attribute(file_, "solvo_version", version());
-    string_attribute(file_, "git_revision", git_revision());
-    string_attribute(file_, "phase_values", "0 fluid, 1 boundary, 2 solid, 3 bubble");
+    folder_ = sim.run_info().output_folder;
+    scene_ = sim.run_info().scene_text;
+    scene_path_ = sim.run_info().scene_path;
     sim.schedule(Stage::output, "hdf5", [this](Simulation& s) { write_step(s); },
                  {{"every exported column"}, {}});
   }
 
-  void finish(Simulation&) override { close(); }
+  void save_state(const Simulation&, State& state) const override {
+    std::vector<double> times;
+    std::vector<std::int64_t> particles;
+    std::string columns;  // a line a step: name:type,name:type,...
+    for (const auto& st : steps_) {
+      times.push_back(st.time);
+      particles.push_back(st.particles);
+      for (const auto& c : st.columns) columns += c.name + ":" + to_string(c.type) + ",";
+      columns += "\n";
+    }
+    state.put("times", times);
+    state.put("particles", particles);
+    state.put_text("columns", columns);
+  }
+
+  /// A restart keeps the steps written up to the checkpoint and removes later ones.
+  void restore_state(Simulation&, const State& state) override {
+    const auto times = state.get<double>("times");
+    const auto particles = state.get<std::int64_t>("particles");
+    const std::string columns = state.get_text("columns");
+    if (particles.size() != times.size()) throw Error("hdf5 writer: inconsistent checkpoint");
+    steps_.clear();
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      const std::size_t end = columns.find('\n', at);
+      if (end == std::string::npos) throw Error("hdf5 writer: checkpoint lists too few steps");
+      XdmfStep step{step_group(i), times[i], particles[i],
+                    parse_columns(columns.substr(at, end - at))};
+      steps_.push_back(std::move(step));
+      at = end + 1;
+    }
+    remove_numbered_files(folder_, name_ + "_", ".h5", steps_.size());
+    write_indexes();
+  }
 
  private:
+  static std::string step_group(std::size_t i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/step_%06zu", i);
+    return name;
+  }
+  std::string step_file(std::size_t i) const {
+    char name[32];
+    std::snprintf(name, sizeof name, "_%06zu.h5", i);
+    return name_ + name;
+  }
+  static std::vector<FieldInfo> parse_columns(const std::string& line) {
+    std::vector<FieldInfo> out;
+    std::size_t at = 0;
+    while (at < line.size()) {
+      const std::size_t end = std::min(line.find(',', at), line.size());
+      const std::string item = line.substr(at, end - at);
+      const std::size_t colon = item.rfind(':');
+      if (colon == std::string::npos) throw Error("hdf5 writer: bad column list in checkpoint");
+      FieldInfo f;
+      f.name = item.substr(0, colon);
+      const std::string type = item.substr(colon + 1);
+      f.type = type == "vec3"      ? FieldType::vec3
+               : type == "integer" ? FieldType::integer
+               : type == "real64"  ? FieldType::real64
+                                   : FieldType::scalar;
+      out.push_back(f);
+      at = end + 1;
+    }
+    return out;
+  }
+
+  /// Creates `path` (truncating), runs fill(file), closes it; on failure removes it and
+  /// throws an Error naming it.
+  template <class F>
+  void write_file(const std::string& path, F&& fill) {
+    const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (file < 0) throw Error("hdf5 writer: cannot create '" + path + "'");
+    try {
+      fill(file);
+      check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flushing", path);
+    } catch (...) {
+      H5Fclose(file);
+      std::remove(path.c_str());
+      throw;
+    }
+    if (H5Fclose(file) < 0) {
+      std::remove(path.c_str());
+      throw Error("hdf5 writer: closing '" + path + "' failed (disk full?)");
+    }
+  }
+
   void write_step(Simulation& sim) {
     const HostSnapshot snap = fields_.snapshot(sim.particles());
-    grow_polyvertex(hsize_t(snap.size));
-    char group_name[32];
-    std::snprintf(group_name, sizeof group_name, "/step_%06zu", steps_.size());
-    const hid_t group = H5Gcreate2(file_, group_name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    if (group < 0) throw Error("hdf5 writer: cannot create group " + std::string(group_name));
-    number_attribute(group, "time", H5T_NATIVE_DOUBLE, sim.time());
-    number_attribute(group, "step", H5T_NATIVE_INT64, std::int64_t(sim.step()));
-    number_attribute(group, "particles", H5T_NATIVE_INT64, std::int64_t(snap.size));
-    XdmfStep step{group_name, sim.time(), snap.size, {}};
-    for (const HostColumn& c : snap.columns) {
-      const int rank = c.components() == 3 ? 2 : 1;
-      const hsize_t dims[2] = {hsize_t(snap.size), 3};
-      const hid_t space = H5Screate_simple(rank, dims, nullptr);
-      const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-      if (compression_ > 0 && snap.size > 0) {
-        const hsize_t chunk[2] = {std::min<hsize_t>(hsize_t(snap.size), 65536), 3};
-        H5Pset_chunk(dcpl, rank, chunk);
-        H5Pset_shuffle(dcpl);
-        H5Pset_deflate(dcpl, unsigned(compression_));
+    const std::size_t index = steps_.size();
+    const std::string path = (std::filesystem::path(folder_) / step_file(index)).string();
+    XdmfStep step{step_group(index), sim.time(), snap.size, {}};
+    write_file(path + ".tmp", [&](hid_t file) {
+      number_attribute(file, "time", H5T_NATIVE_DOUBLE, sim.time());
+      number_attribute(file, "step", H5T_NATIVE_INT64, std::int64_t(sim.step()));
+      number_attribute(file, "particles", H5T_NATIVE_INT64, std::int64_t(snap.size));
+      for (const HostColumn& c : snap.columns) {
+        write_dataset(file, c.info.name, memory_type(c.info.type), c.components(), snap.size,
+                      c.bytes.data(), c.info.unit, c.info.doc, path);
+        step.columns.push_back(c.info);
       }
-      const hid_t type = memory_type(c.info.type);
-      const hid_t set =
-          H5Dcreate2(group, c.info.name.c_str(), type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
-      check(set < 0 ? -1 : 0, "creating dataset " + c.info.name, h5_path_);
-      if (snap.size > 0)
-        check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.bytes.data()),
-              "writing " + c.info.name, h5_path_);
-      string_attribute(set, "unit", c.info.unit);
-      string_attribute(set, "doc", c.info.doc);
-      H5Dclose(set);
-      H5Pclose(dcpl);
-      H5Sclose(space);
-      step.columns.push_back(c.info);
-    }
-    H5Gclose(group);
-    check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flushing", h5_path_);
+      std::vector<std::int32_t> rows(std::size_t(snap.size));
+      for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = std::int32_t(i);
+      write_dataset(file, "polyvertex", H5T_NATIVE_INT32, 1, snap.size, rows.data(), "1",
+                    "0, 1, 2, ...: the XDMF's Polyvertex connectivity", path);
+    });
+    replace_file(path + ".tmp", path);
     steps_.push_back(std::move(step));
-    write_file_atomically(xdmf_path_,
-                          xdmf_document(std::filesystem::path(h5_path_).filename().string(), steps_,
-                                        (long long)polyvertex_size_));
+    write_indexes();
   }
 
-  /// Extends /polyvertex (chunked, unlimited) to 0, 1, ..., n - 1 if it is shorter.
-  void grow_polyvertex(hsize_t n) {
-    if (n <= polyvertex_size_) return;
-    if (polyvertex_ < 0) {
-      const hsize_t zero = 0, unlimited = H5S_UNLIMITED, chunk = 65536;
-      const hid_t space = H5Screate_simple(1, &zero, &unlimited);
-      const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-      H5Pset_chunk(dcpl, 1, &chunk);
-      polyvertex_ =
-          H5Dcreate2(file_, "polyvertex", H5T_NATIVE_INT32, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
-      H5Pclose(dcpl);
-      H5Sclose(space);
-      check(polyvertex_ < 0 ? -1 : 0, "creating dataset polyvertex", h5_path_);
-      string_attribute(polyvertex_, "unit", "1");
-      string_attribute(polyvertex_, "doc", "0, 1, 2, ...: the XDMF's Polyvertex connectivity");
+  void write_dataset(hid_t file, const std::string& name, hid_t type, int components, Index n,
+                     const void* data, const std::string& unit, const std::string& text,
+                     const std::string& path) {
+    const int rank = components == 3 ? 2 : 1;
+    const hsize_t dims[2] = {hsize_t(n), 3};
+    const hid_t space = H5Screate_simple(rank, dims, nullptr);
+    const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    if (compression_ > 0 && n > 0) {
+      const hsize_t chunk[2] = {std::min<hsize_t>(hsize_t(n), 65536), 3};
+      H5Pset_chunk(dcpl, rank, chunk);
+      H5Pset_shuffle(dcpl);
+      H5Pset_deflate(dcpl, unsigned(compression_));
     }
-    check(H5Dset_extent(polyvertex_, &n), "extending polyvertex", h5_path_);
-    std::vector<std::int32_t> rows(n - polyvertex_size_);
-    for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = std::int32_t(polyvertex_size_ + i);
-    const hsize_t count = rows.size();
-    const hid_t file_space = H5Dget_space(polyvertex_);
-    H5Sselect_hyperslab(file_space, H5S_SELECT_SET, &polyvertex_size_, nullptr, &count, nullptr);
-    const hid_t memory_space = H5Screate_simple(1, &count, nullptr);
-    check(
-        H5Dwrite(polyvertex_, H5T_NATIVE_INT32, memory_space, file_space, H5P_DEFAULT, rows.data()),
-        "writing polyvertex", h5_path_);
-    H5Sclose(memory_space);
-    H5Sclose(file_space);
-    polyvertex_size_ = n;
+    const hid_t set = H5Dcreate2(file, name.c_str(), type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+    H5Pclose(dcpl);
+    H5Sclose(space);
+    check(set < 0 ? -1 : 0, "creating dataset " + name, path);
+    const herr_t written = n > 0 ? H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) : 0;
+    string_attribute(set, "unit", unit);
+    string_attribute(set, "doc", text);
+    H5Dclose(set);
+    check(written, "writing " + name, path);
   }
 
-  void close() {
-    if (polyvertex_ >= 0) H5Dclose(polyvertex_);
-    polyvertex_ = -1;
-    if (file_ >= 0) H5Fclose(file_);
-    file_ = -1;
+  /// The index file (links to every step file) and the XDMF, each replaced atomically.
+  void write_indexes() {
+    const std::string h5 = (std::filesystem::path(folder_) / (name_ + ".h5")).string();
+    write_file(h5 + ".tmp", [&](hid_t file) {
+      string_attribute(file, "scene", scene_);
+      string_attribute(file, "scene_path", scene_path_);
+      string_attribute(file, "solvo_version", version());
+      string_attribute(file, "git_revision", git_revision());
+      string_attribute(file, "phase_values", "0 fluid, 1 boundary, 2 solid, 3 bubble");
+      for (std::size_t i = 0; i < steps_.size(); ++i)
+        check(H5Lcreate_external(step_file(i).c_str(), "/", file, steps_[i].group.c_str(),
+                                 H5P_DEFAULT, H5P_DEFAULT),
+              "linking " + steps_[i].group, h5);
+    });
+    replace_file(h5 + ".tmp", h5);
+    std::vector<std::string> files;
+    for (std::size_t i = 0; i < steps_.size(); ++i) files.push_back(step_file(i));
+    write_file_atomically((std::filesystem::path(folder_) / (name_ + ".xdmf")).string(),
+                          xdmf_document(files, steps_));
   }
 
   std::string name_;
   int compression_;
   FieldSelection fields_;
-  std::string h5_path_, xdmf_path_;
-  hid_t file_ = -1;
-  hid_t polyvertex_ = -1;
-  hsize_t polyvertex_size_ = 0;
+  std::string folder_, scene_, scene_path_;
   std::vector<XdmfStep> steps_;
 };
 

@@ -2,7 +2,7 @@
 // The XDMF 3 index of an HDF5 time series: one uniform grid of Polyvertex points per output
 // step inside a temporal collection, each attribute pointing at its dataset in the .h5 file.
 // The Polyvertex cells (one per particle, so that ParaView draws the points) take their
-// connectivity from the file's /polyvertex dataset (0, 1, 2, ...), shared by all steps.
+// connectivity from each step file's /polyvertex dataset (0, 1, 2, ...).
 #include <string>
 #include <vector>
 
@@ -17,9 +17,9 @@ struct XdmfStep {
   std::vector<FieldInfo> columns;
 };
 
-/// The XDMF document for `steps`, whose datasets live in `h5_name` (a relative file name);
-/// `polyvertex` is the length of its /polyvertex dataset, at least every step's particles.
-std::string xdmf_document(const std::string& h5_name, const std::vector<XdmfStep>& steps,
-                          long long polyvertex);
+/// The XDMF document for `steps`, step i's datasets at the root of file `files[i]` (a name
+/// relative to the XDMF file), with a /polyvertex dataset of its particle count.
+std::string xdmf_document(const std::vector<std::string>& files,
+                          const std::vector<XdmfStep>& steps);
 
 }  // namespace solvo::writer_hdf5

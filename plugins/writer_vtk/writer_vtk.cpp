@@ -5,6 +5,7 @@
 // TimeValue and the units ("name: unit" strings).
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkFloatArray.h>
 #include <vtkIntArray.h>
@@ -26,6 +27,7 @@
 #include "solvo/host_snapshot.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
+#include "solvo/state.hpp"
 
 namespace solvo::writer_vtk {
 
@@ -81,6 +83,33 @@ class VtkWriter final : public Plugin {
                  {{"every exported column"}, {}});
   }
 
+  void save_state(const Simulation&, State& state) const override {
+    std::vector<double> times;
+    std::string files;
+    for (const auto& [t, f] : times_) {
+      times.push_back(t);
+      files += f + "\n";
+    }
+    state.put("times", times);
+    state.put_text("files", files);
+  }
+
+  /// A restart keeps the steps written up to the checkpoint and removes later ones.
+  void restore_state(Simulation&, const State& state) override {
+    const auto times = state.get<double>("times");
+    const std::string files = state.get_text("files");
+    times_.clear();
+    std::size_t at = 0;
+    for (double t : times) {
+      const std::size_t end = files.find('\n', at);
+      if (end == std::string::npos) throw Error("vtk writer: checkpoint lists too few files");
+      times_.emplace_back(t, files.substr(at, end - at));
+      at = end + 1;
+    }
+    remove_numbered_files(folder_, name_ + "_", ".vtp", times_.size());
+    write_collection();
+  }
+
  private:
   void write_step(Simulation& sim) {
     const HostSnapshot snap = fields_.snapshot(sim.particles());
@@ -123,7 +152,12 @@ class VtkWriter final : public Plugin {
     } else {
       writer->SetCompressorTypeToNone();
     }
-    if (writer->Write() != 1) throw Error("vtk writer: cannot write '" + path + ".tmp'");
+    if (writer->Write() != 1) {
+      std::error_code ec;
+      std::filesystem::remove(path + ".tmp", ec);
+      throw Error("vtk writer: cannot write '" + path + ".tmp' (" +
+                  vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode()) + ")");
+    }
     replace_file(path + ".tmp", path);
     times_.emplace_back(sim.time(), file);
     write_collection();

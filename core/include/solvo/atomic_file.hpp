@@ -15,5 +15,9 @@ std::string plain_file_name(const Parameters& p, const std::string& key);
 void write_file_atomically(const std::string& path, const std::string& contents);
 /// Renames `from` over `to` atomically; throws Error naming both on failure.
 void replace_file(const std::string& from, const std::string& to);
+/// Removes the files `<folder>/<prefix><digits><extension>` whose number is at least `first`
+/// (a writer's steps past a restart's checkpoint); returns how many it removed.
+int remove_numbered_files(const std::string& folder, const std::string& prefix,
+                          const std::string& extension, unsigned long long first);
 
 }  // namespace solvo

@@ -101,6 +101,16 @@ class ParticleSet {
     upload<T>(c.name, values, first);
   }
 
+  /// Copies element_size(type) * size() bytes of host memory into column `name`.
+  void upload_raw(const std::string& name, const void* host_src) {
+    const FieldInfo& i = info(name);
+    backend_->copy_from_host(column_data(name, i.type), host_src,
+                             element_size(i.type) * std::size_t(size_));
+  }
+  /// For restarts: makes the set hold `count` particles (contents unspecified until every
+  /// column is uploaded) and the next appended particle get id `next_id`.
+  void restore_layout(Index count, std::int32_t next_id);
+
   /// The first particle whose Vec3 column `name` is not finite, or size() when none is.
   Index first_non_finite(const std::string& name) const;
 

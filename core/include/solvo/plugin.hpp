@@ -11,6 +11,9 @@
 // Optionally, material data that each solid of the scene may set for this plugin:
 //   static void declare_solid(Schema&);    // keys of a `solids:` entry, read through
 //                                          // geometry::SolidInfo::material_of("my_plugin")
+// A plugin whose run-time state is more than its particle columns (body states, counters,
+// the files it has written) saves it for checkpoints with save_state and takes it back on
+// a restart with restore_state (solvo/state.hpp); columns are checkpointed by the core.
 #include <functional>
 #include <memory>
 #include <string>
@@ -21,6 +24,7 @@
 namespace solvo {
 
 class Simulation;
+class State;
 
 enum class PluginKind { fluid, boundary, phenomenon, rigid, sampler, writer };
 const char* to_string(PluginKind kind);
@@ -35,6 +39,12 @@ class Plugin {
   /// Called once after the last output (also when a run is stopped or diverges): close
   /// files, print summaries.
   virtual void finish(Simulation&) {}
+  /// Checkpoint: stores what restore_state needs to continue the run exactly (called
+  /// between steps, after the step's output).
+  virtual void save_state(const Simulation&, State&) const {}
+  /// Restart: called once after setup(), with what save_state stored, in place of the
+  /// initial output; the particle columns, time and step are restored already.
+  virtual void restore_state(Simulation&, const State&) {}
 };
 
 }  // namespace solvo

@@ -22,6 +22,7 @@
 #include "solvo/neighbour_grid.hpp"
 #include "solvo/particle_set.hpp"
 #include "solvo/plugin.hpp"
+#include "solvo/state.hpp"
 
 namespace solvo {
 
@@ -155,6 +156,15 @@ class Simulation {
 
   /// Sets up every plugin in order and writes the initial output.
   void initialise();
+  /// The whole state of the run between two steps, as a checkpoint holds it: time, step,
+  /// output schedule, every particle column (exported or not) and every plugin's
+  /// save_state under "plugins/<name>/".
+  State save_state() const;
+  /// In place of initialise(): sets up every plugin, restores `state` (save_state's, from a
+  /// run of the same scene) and calls every plugin's restore_state; writes no output. The
+  /// run then continues as the saved one would have, bit for bit on the same backend and
+  /// thread count.
+  void resume(const State& state);
   /// Advances one step; returns false once the run is finished.
   bool advance();
   /// Runs to the end (or until *stop becomes true), calling on_step after every step.
@@ -213,6 +223,8 @@ class Simulation {
   template <class F>
   auto profiled(const char* group, const std::string& who, F&& f);
   void write_output();
+  /// Creates the neighbour grid a plugin asked for and schedules its build.
+  void create_grid();
 
   Backend* backend_;
   TimeSettings settings_;

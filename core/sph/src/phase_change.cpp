@@ -8,6 +8,7 @@
 #include "solvo/simulation.hpp"
 #include "solvo/sph/columns.hpp"
 #include "solvo/sph/settings.hpp"
+#include "solvo/state.hpp"
 
 namespace solvo::sph {
 
@@ -47,6 +48,19 @@ void PhaseChange::setup(Simulation& sim, Options options) {
     ps.upload(columns::exposure_support, support);
     exposure_stale_.upload(sim.backend(), std::vector<Index>{1});
   }
+}
+
+void PhaseChange::save_state(const Simulation& sim, State& state) const {
+  if (!rule_.solid_support) return;
+  Index stale = 0;
+  sim.backend().copy_to_host(&stale, exposure_stale_.data(), sizeof stale);
+  state.put("exposure_stale", std::int32_t(stale));
+}
+
+void PhaseChange::restore_state(Simulation& sim, const State& state) {
+  if (!rule_.solid_support) return;
+  exposure_stale_.upload(sim.backend(),
+                         std::vector<Index>{Index(state.get_one<std::int32_t>("exposure_stale"))});
 }
 
 PhaseChangeViews PhaseChange::views(ParticleSet& ps) const {

@@ -22,6 +22,7 @@
 namespace solvo {
 class ParticleSet;
 class Simulation;
+class State;
 }  // namespace solvo
 
 namespace solvo::sph {
@@ -65,6 +66,10 @@ class PhaseChange {
   void detach(Simulation& sim);
   /// phi_s of every solid particle (the exported `solid_fraction` column); for outputs.
   void update_solid_fraction(Simulation& sim);
+
+  /// For checkpoints: whether the exposure volumes are due for recomputation.
+  void save_state(const Simulation& sim, State& state) const;
+  void restore_state(Simulation& sim, const State& state);
 
   const PhaseChangeRule& rule() const { return rule_; }
   PhaseChangeViews views(ParticleSet& ps) const;
