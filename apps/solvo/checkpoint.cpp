@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <vector>
@@ -45,8 +47,11 @@ struct Handle {
   }
 };
 
+/// An Error naming the file and, where the system set one, the cause (a full disk).
 void fail(const std::string& what, const std::string& file) {
-  throw Error("checkpoint: " + what + " failed for '" + file + "'");
+  const int err = errno;
+  throw Error("checkpoint: " + what + " failed for '" + file + "'" +
+              (err ? std::string(": ") + std::strerror(err) : std::string()));
 }
 
 void text_attribute(hid_t object, const char* name, const std::string& value) {
@@ -59,6 +64,8 @@ void text_attribute(hid_t object, const char* name, const std::string& value) {
 }
 
 void write_entries(const std::string& path, const State& state) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // fail() says what failed, not HDF5's stack
+  errno = 0;
   Handle file{H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose};
   if (file.id < 0) fail("creating the file", path);
   text_attribute(file.id, "solvo_version", version());

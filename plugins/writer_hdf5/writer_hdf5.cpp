@@ -17,7 +17,9 @@
 // any moment (or stopped by a full disk) leaves every step before readable.
 #include <hdf5.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <vector>
 
@@ -32,8 +34,13 @@ namespace solvo::writer_hdf5 {
 
 namespace {
 
+/// An HDF5 failure as an Error naming the file and, where the system set one, the cause
+/// (a full disk: "No space left on device").
 void check(herr_t status, const std::string& what, const std::string& file) {
-  if (status < 0) throw Error("hdf5 writer: " + what + " failed for '" + file + "'");
+  if (status >= 0) return;
+  const int err = errno;
+  throw Error("hdf5 writer: " + what + " failed for '" + file + "'" +
+              (err ? std::string(": ") + std::strerror(err) : std::string()));
 }
 
 void string_attribute(hid_t object, const char* name, const std::string& value) {
@@ -170,8 +177,15 @@ class Hdf5Writer final : public Plugin {
   /// throws an Error naming it.
   template <class F>
   void write_file(const std::string& path, F&& fill) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // the Error says what failed, not HDF5's stack
+    errno = 0;
     const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (file < 0) throw Error("hdf5 writer: cannot create '" + path + "'");
+    if (file < 0) {
+      const int err = errno;
+      std::remove(path.c_str());
+      throw Error("hdf5 writer: cannot create '" + path + "'" +
+                  (err ? std::string(": ") + std::strerror(err) : std::string()));
+    }
     try {
       fill(file);
       check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flushing", path);

@@ -3,7 +3,8 @@
 Layout (docs/output.md):
 
     /                 attributes: scene, scene_path, solvo_version, git_revision, phase_values
-    /step_000000      attributes: time (s), step, particles
+    /step_000000      attributes: time (s), step, particles (an external link to the root of
+                      particles_000000.h5, which h5py follows)
         /id, /phase, /body, /position, /velocity, ...  every exported column, each with the
                                                       attributes unit and doc
 """
@@ -169,7 +170,8 @@ class Run:
         if os.path.isfile(default):
             return default
         found = sorted(os.listdir(path))
-        h5 = [f for f in found if f.endswith(".h5")]
+        # The index file, not the step files (NAME_000000.h5, ...) it links.
+        h5 = [f for f in found if f.endswith(".h5") and not re.search(r"_\d{6}\.h5$", f)]
         if len(h5) == 1:
             return os.path.join(path, h5[0])
         raise NotARunError(f"{default}: missing: {path} is not a solvo run folder with the hdf5 "

@@ -15,20 +15,29 @@ xdmf = ET.parse(os.path.join(folder, "particles.xdmf")).getroot()
 grids = xdmf.findall("./Domain/Grid/Grid")
 if len(grids) < min_steps:
     failures.append(f"the XDMF lists {len(grids)} steps, expected at least {min_steps}")
+for grid in grids:
+    files = {}
+    for item in grid.iter("DataItem"):
+        if item.attrib.get("Format") != "HDF":
+            continue
+        name, path = item.text.split(":")
+        if name not in files:
+            files[name] = h5py.File(os.path.join(folder, name), "r")
+        dims = tuple(int(d) for d in item.attrib["Dimensions"].split())
+        data = files[name][path][()]
+        if data.shape != dims:
+            failures.append(f"{name}:{path}: shape {data.shape}, the XDMF says {dims}")
+        if path == "/polyvertex" and (data != range(dims[0])).any():
+            failures.append(f"{name}:/polyvertex is not 0, 1, ..., {dims[0] - 1}")
+    for f in files.values():
+        f.close()
+# The index file links every step the XDMF lists.
 with h5py.File(os.path.join(folder, "particles.h5"), "r") as f:
-    for grid in grids:
-        for item in grid.iter("DataItem"):
-            if item.attrib.get("Format") != "HDF":
-                continue  # the HyperSlab around /polyvertex and its start-stride-count
-            name, path = item.text.split(":")
-            dims = tuple(int(d) for d in item.attrib["Dimensions"].split())
-            data = f[path][()]
-            if data.shape != dims:
-                failures.append(f"{path}: shape {data.shape}, the XDMF says {dims}")
-        # The Polyvertex connectivity: the first N rows of /polyvertex must be 0 .. N - 1.
-        n = int(grid.find("Topology").attrib["NumberOfElements"])
-        if (f["polyvertex"][:n] != range(n)).any():
-            failures.append(f"/polyvertex does not start 0, 1, ..., {n - 1}")
+    steps = sorted(k for k in f.keys() if k.startswith("step_"))
+    if len(steps) != len(grids):
+        failures.append(f"particles.h5 links {len(steps)} steps, the XDMF lists {len(grids)}")
+    for k in steps:
+        f[k]["position"][()]
 pvd = ET.parse(os.path.join(folder, "particles.pvd")).getroot()
 for ds in pvd.iter("DataSet"):
     if not os.path.getsize(os.path.join(folder, ds.attrib["file"])):

@@ -1,0 +1,23 @@
+# Checkpoints and restarts (docs/checkpoints.md): bit-exact continuation on OpenMP with one
+# thread and with all, a changed scene refused, runs killed with SIGKILL at random moments
+# resumed to the uninterrupted run's state, and a full disk (a small tmpfs) stopping cleanly.
+set(check ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.py)
+set(work ${CMAKE_CURRENT_BINARY_DIR})
+foreach(threads 1 0)
+  add_test(NAME restart.bit_exact_threads_${threads}
+    COMMAND /usr/bin/python3 ${check} $<TARGET_FILE:solvo> ${work}/bit_exact_${threads} bit_exact ${threads})
+endforeach()
+add_test(NAME restart.scene_changed_refused
+  COMMAND /usr/bin/python3 ${check} $<TARGET_FILE:solvo> ${work}/scene_changed scene_changed)
+add_test(NAME restart.no_checkpoint
+  COMMAND /usr/bin/python3 ${check} $<TARGET_FILE:solvo> ${work}/no_checkpoint no_checkpoint)
+add_test(NAME restart.sigkill_then_resume
+  COMMAND /usr/bin/python3 ${check} $<TARGET_FILE:solvo> ${work}/kill kill)
+add_test(NAME restart.disk_full
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full.sh $<TARGET_FILE:solvo> ${work}/disk_full)
+set_tests_properties(restart.disk_full PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(restart.bit_exact_threads_1 restart.bit_exact_threads_0
+  restart.scene_changed_refused restart.no_checkpoint restart.sigkill_then_resume
+  restart.disk_full PROPERTIES LABELS "restart")
+# Each kills or fills a run of its own folder; the kill test's timing wants a quiet machine.
+set_tests_properties(restart.sigkill_then_resume PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
