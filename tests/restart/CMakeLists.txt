@@ -21,3 +21,4 @@ set_tests_properties(restart.bit_exact_threads_1 restart.bit_exact_threads_0
   restart.disk_full PROPERTIES LABELS "restart")
 # Each kills or fills a run of its own folder; the kill test's timing wants a quiet machine.
 set_tests_properties(restart.sigkill_then_resume PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+solvo_add_test(test_state SOURCES test_state.cpp LIBS solvo_app LABELS restart)
