@@ -39,8 +39,9 @@ kernel_table() {
     "$out/$name.nsys-rep" >>"$out/nsys_$name.log" 2>&1
   rm -f "$out/$name.nsys-rep" "$out/$name.sqlite"
 }
-# `device-run.sh cuda`: the carried build's [cuda] test cases only, the rigid-body benchmark
-# and the sphere pour's steps/s: the short check after a change, on a tight device budget.
+# `device-run.sh cuda`: the carried build's [cuda] test cases only, a restart on CUDA (its
+# checkpoints come back), the rigid-body benchmark and the sphere pour's steps/s: the short
+# check after a change, on a tight device budget.
 if [ "$mode" = cuda ]; then
   export SOLVO_BUNNY="$PWD/.device/meshes/bunny00.off" SOLVO_CACHE_DIR="$PWD/device-cache"
   export SOLVO_TEST_SCENES_DIR="$PWD/tests/plugins/scenes"
@@ -48,6 +49,20 @@ if [ "$mode" = cuda ]; then
       test_dissolution test_rigid_bodies test_solid_boundaries test_plugin_scenes; do
     echo "== $t [cuda]" | tee -a "$out/tests.txt"
     SOLVO_TEST_BACKEND=cuda timeout 150 "$bin/$t" 2>&1 | tail -4 | tee -a "$out/tests.txt"
+  done
+  # Restart on CUDA: two uninterrupted runs and one resumed at T; their final checkpoints
+  # come back for tests/restart/restart_check.py cuda_compare.
+  mkdir -p "$out/restart"
+  r=tests/restart/restart.yaml
+  for run in full again; do
+    timeout 60 "$bin/solvo" run $r --quiet --backend cuda --out "/tmp/restart_$run" --checkpoint-every 0.05
+  done
+  timeout 60 "$bin/solvo" run $r --quiet --backend cuda --out /tmp/restart_half --checkpoint-every 0.05 \
+    --set time.end=0.1
+  timeout 60 "$bin/solvo" run --resume /tmp/restart_half --quiet --backend cuda --set time.end=0.2 \
+    2>&1 | tail -2 | tee "$out/restart/resume.txt"
+  for run in full again half; do
+    cp "$(ls /tmp/restart_$run/checkpoints/*.h5 | tail -1)" "$out/restart/$run.h5"
   done
   timeout 90 "$bin/bench_rigid_bodies" --backend cuda --out "$out/bench_rigid_bodies_cuda.json" |
     tee "$out/bench.txt"

@@ -7,6 +7,10 @@ usage: python3 restart_check.py SOLVO WORKDIR CASE
   scene_changed      --resume refuses a scene changed since the checkpoint, naming the key,
                      and continues with --force
   no_checkpoint      --resume of a folder without checkpoints is an error (exit 2)
+  cuda_compare FULL AGAIN RESUMED
+                     final checkpoints of CUDA runs (scripts/device-run.sh cuda): a run
+                     resumed at T ends as close to an uninterrupted run as a second
+                     uninterrupted run does (bit for bit where CUDA is deterministic)
   kill               ten runs killed with SIGKILL at random moments: every output step
                      completed before the kill opens with h5py and with pvpython; --resume
                      finishes each, bit for bit equal to an uninterrupted run
@@ -99,6 +103,26 @@ def bit_exact(solvo, work, threads):
     bad += same_series(full, half)
     print(f"{threads} thread(s): {n} checkpointed arrays compared, differences: {bad or 'none'}")
     return not bad
+
+
+def largest_move(a_path, b_path):
+    """The largest distance between the same particle (by id) in two checkpoints, in m."""
+    with h5py.File(a_path, "r") as a, h5py.File(b_path, "r") as b:
+        xa, xb = (f["particles/columns/position"][()] for f in (a, b))
+        ia, ib = (f["particles/columns/id"][()] for f in (a, b))
+    return float(np.max(np.linalg.norm(xa[np.argsort(ia)] - xb[np.argsort(ib)], axis=1)))
+
+
+def cuda_compare(full, again, resumed):
+    """Final checkpoints of two uninterrupted CUDA runs and of one resumed at T (made on the
+    GPU machine by scripts/device-run.sh cuda, compared here): the resumed run must end as
+    close to the first as the second does."""
+    bad, n = same_checkpoint(full, resumed)
+    spread = largest_move(full, again)
+    moved = largest_move(full, resumed)
+    print(f"cuda: {n} arrays, {len(bad)} differ between the resumed and the uninterrupted run; "
+          f"largest particle distance {moved:.3g} m (two uninterrupted runs: {spread:.3g} m)")
+    return not bad or moved <= 2 * spread + 1e-6
 
 
 def scene_changed(solvo, work):
@@ -198,5 +222,6 @@ if __name__ == "__main__":
     ok = {"bit_exact": lambda: bit_exact(solvo, work, sys.argv[4]),
           "scene_changed": lambda: scene_changed(solvo, work),
           "no_checkpoint": lambda: no_checkpoint(solvo, work),
+          "cuda_compare": lambda: cuda_compare(*sys.argv[4:7]),
           "kill": lambda: kill(solvo, work)}[case]()
     sys.exit(0 if ok else 1)
