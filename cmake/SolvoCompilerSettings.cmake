@@ -22,7 +22,16 @@ function(solvo_target_settings target)
   endif()
   if(SOLVO_SANITIZE)
     list(JOIN SOLVO_SANITIZE "," san)
-    target_compile_options(${target} PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-fsanitize=${san} -fno-omit-frame-pointer>)
-    target_link_options(${target} PRIVATE -fsanitize=${san})
+    # UBSan's vptr check makes libsolvo refer to the backends' type information (its kernels,
+    # compiled per backend, cast to the backend's class), which lives in the backend
+    # libraries that depend on libsolvo: a program that links libsolvo alone would not link.
+    # Every other check of `undefined` stays on.
+    set(no_vptr)
+    if("undefined" IN_LIST SOLVO_SANITIZE)
+      set(no_vptr -fno-sanitize=vptr)
+    endif()
+    target_compile_options(${target} PRIVATE
+      $<$<COMPILE_LANGUAGE:CXX>:-fsanitize=${san} ${no_vptr} -fno-omit-frame-pointer>)
+    target_link_options(${target} PRIVATE -fsanitize=${san} ${no_vptr})
   endif()
 endfunction()

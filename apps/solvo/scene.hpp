@@ -25,8 +25,8 @@ struct CheckpointSettings {
 };
 
 struct Scene {
-  std::string path;  ///< the scene file as given
-  std::string text;  ///< its contents, kept as provenance in the output
+  std::string path;      ///< the scene file as given
+  std::string text;      ///< its contents, kept as provenance in the output
   std::string resolved;  ///< the YAML after --set overrides, for comparing restarts
   std::string backend = "openmp";
   int threads = 0;
