@@ -25,7 +25,8 @@ if(SOLVO_WITH_MESHES)
     src/mesh_shape.cpp
     src/sampling_metrics.cpp
     src/volume_mass.cpp
-    src/solid_sampling.cpp)
+    src/solid_sampling.cpp
+    src/surface_area.cpp)
   target_link_libraries(solvo_geometry PRIVATE CGAL::CGAL assimp::assimp)
   target_compile_definitions(solvo_geometry PUBLIC SOLVO_WITH_MESHES)
 endif()

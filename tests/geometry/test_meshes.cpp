@@ -7,6 +7,7 @@
 #include <random>
 
 #include "solvo/geometry/mesh.hpp"
+#include "solvo/geometry/surface_area.hpp"
 
 using namespace solvo;
 using namespace solvo::geometry;
@@ -277,3 +278,22 @@ TEST_CASE("pseudonormal signs agree with ray casting on the Stanford bunny") {
   CHECK(in > points.size() / 5);  // the test is not vacuous: many points are inside
 }
 #endif
+
+// surface_area (CGAL Mesh_3 on the SDF, PMP::area) against closed forms, and on the paper's
+// spiky cube. The meshing cuts sharp edges and tips, so the area comes out a little low:
+// measured -0.16 % (sphere), -0.17 % (cube), -0.8 % (spiky cube, 30 sharp edges and tips).
+TEST_CASE("surface areas of meshed shapes match their closed forms") {
+  const double pi = 3.14159265358979323846;
+  const double sphere = surface_area(*make_sphere(0.05));
+  CHECK(sphere == Approx(4 * pi * 0.05 * 0.05).epsilon(0.005));
+  const double cube = surface_area(*make_box({0.1, 0.1, 0.1}));
+  CHECK(cube == Approx(0.06).epsilon(0.005));
+  const double spiky = surface_area(*make_mesh_shape(make_spiky_cube(1.0), "spiky"));
+  CHECK(spiky == Approx(8.2).epsilon(0.015));
+  // The same solid moved and scaled: the area scales with the square.
+  Transform t;
+  t.translation = {1, 2, 3};
+  t.scale = 2;
+  const double moved = surface_area(*make_transformed(make_sphere(0.05), t));
+  CHECK(moved == Approx(4 * sphere).epsilon(0.005));
+}
