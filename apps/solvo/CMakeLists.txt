@@ -6,7 +6,8 @@ find_package(Boost REQUIRED)
 
 # Everything of the command but main(), so that tests can load scenes as the command does.
 add_library(solvo_app STATIC scene.cpp yaml_source.cpp shape_yaml.cpp run.cpp sample.cpp progress.cpp
-  reference.cpp calibrate.cpp)
+  reference.cpp calibrate.cpp sweep.cpp sweep_study.cpp sweep_member.cpp sweep_pool.cpp
+  sweep_results.cpp sweep_slurm.cpp)
 target_link_libraries(solvo_app PUBLIC solvo_sdk solvo_plugins solvo_solids Eigen3::Eigen Boost::headers yaml-cpp
   spdlog::spdlog nlohmann_json::nlohmann_json)
 target_include_directories(solvo_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

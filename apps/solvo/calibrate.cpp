@@ -29,13 +29,31 @@ namespace {
   throw InputError({{where, what}}, where + ": " + what);
 }
 
+/// The cells of a CSV line; a quoted cell ("a, b", quotes doubled inside) is one cell, as
+/// solvo sweep writes a parameter that is a YAML block.
 std::vector<std::string> split_csv(const std::string& line) {
   std::vector<std::string> out;
-  std::stringstream ss(line);
-  for (std::string cell; std::getline(ss, cell, ',');) {
+  std::string cell;
+  bool quoted = false;
+  auto push = [&] {
     const auto a = cell.find_first_not_of(" \t\r"), b = cell.find_last_not_of(" \t\r");
     out.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
+    cell.clear();
+  };
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      cell += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      push();
+    } else {
+      cell += c;
+    }
   }
+  if (!line.empty()) push();
   return out;
 }
 

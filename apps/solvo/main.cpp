@@ -15,6 +15,8 @@
 #include "scene.hpp"
 #include "solvo/builtin_plugins.hpp"
 #include "solvo/registry.hpp"
+#include "sweep.hpp"
+#include "sweep_member.hpp"
 
 namespace {
 
@@ -90,7 +92,9 @@ int main(int argc, char** argv) {
   app.footer(
       "Exit codes: 0 success; 1 runtime error (unusable backend, I/O failure); 2 bad input "
       "(scene errors, usage); 3 the simulation diverged (output up to the last good step is "
-      "valid); 130 stopped by Ctrl-C after a complete step (output valid).");
+      "valid); 4 a sweep in which some members failed (their logs are in their folders); 130 "
+      "stopped by "
+      "Ctrl-C after a complete step (output valid).");
   app.require_subcommand(1);
   auto console = spdlog::stderr_color_mt("solvo");
   spdlog::set_default_logger(console);
@@ -190,6 +194,31 @@ int main(int argc, char** argv) {
   calibrate_cmd->add_option("--e0", co.e0, "with --fit: the dissolution time of this E0 (J)");
   calibrate_cmd->add_option("--area", co.area, "with --fit: the solid's surface area (m^2)");
   calibrate_cmd->add_flag("--fixed-beta", co.fixed_beta, "with --fit: use the beta = 1 fit");
+  SweepOptions wo;
+  auto* sweep_cmd = app.add_subcommand(
+      "sweep",
+      "run every member of a study (a base scene and parameter axes) on a local pool or on "
+      "Slurm, each in its own folder, and write results.csv and results.json");
+  sweep_cmd->add_option("study", wo.study, "study file (YAML; docs/batch.md)");
+  sweep_cmd->add_option("-j,--jobs", wo.jobs, "members run at once (default: the study's)")
+      ->check(CLI::Range(1, 4096));
+  sweep_cmd
+      ->add_option("--threads", wo.threads,
+                   "OpenMP threads per member (default: the study's, else cores / jobs)")
+      ->check(CLI::Range(1, 4096));
+  sweep_cmd->add_option("--out", wo.out, "the sweep folder (default: the study's)");
+  sweep_cmd->add_option("--launcher", wo.launcher, "local (a pool here) or slurm (sbatch)")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  sweep_cmd->add_flag("--resume", wo.resume,
+                      "continue a sweep: skip members whose result is complete, rerun the rest");
+  sweep_cmd->add_flag("--dry-run", wo.dry_run, "check the study, list its members, run nothing");
+  std::string collect_dir, member_dir;
+  auto* collect_cmd = sweep_cmd->add_subcommand(
+      "collect", "rebuild a sweep folder's results table from the members finished so far");
+  collect_cmd->add_option("folder", collect_dir, "the sweep folder")->required();
+  auto* member_cmd = sweep_cmd->add_subcommand("member", "run one member (used by the launchers)");
+  member_cmd->add_option("folder", member_dir, "the member's folder")->required();
+  member_cmd->group("");
   bool no_cache = false;
   sample_cmd->add_flag("--no-cache", no_cache, "neither read nor write cached samples");
 
@@ -223,6 +252,14 @@ int main(int argc, char** argv) {
         throw InputError({{"calibrate", "give a results table to fit, or --fit FIT.json"}},
                          "calibrate: nothing to do");
       return calibrate(co);
+    }
+    if (*sweep_cmd) {
+      if (*collect_cmd) return sweep_collect(collect_dir);
+      if (*member_cmd) return run_member(member_dir);
+      if (wo.study.empty())
+        throw InputError({{"sweep", "give a study file, or `sweep collect FOLDER`"}},
+                         "sweep: nothing to do");
+      return sweep(wo);
     }
     if (*bench_cmd)
       return run_bench(bench_what, bench_backend, bench_threads, bench_sizes, bench_reps,

@@ -126,10 +126,17 @@ int run_scene(const RunOptions& o) {
   sim.set_profiling(o.profile);
   Progress progress(Progress::detect(o.quiet));
   const auto start = std::chrono::steady_clock::now();
+  auto summarise = [&] {
+    if (o.summary)
+      *o.summary = {
+          sim.step(), sim.time(),
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+  };
   try {
     sim.run([&](const Simulation& s) { progress.update(s); }, &g_stop);
   } catch (const DivergenceError& e) {
     progress.done(sim);
+    summarise();
     sim.finish(false);
     spdlog::error("the simulation diverged: {}", e.what());
     spdlog::error("output up to t = {} s ({} outputs) in {} stays valid", sim.time(),
@@ -137,6 +144,7 @@ int run_scene(const RunOptions& o) {
     return exit_diverged;
   }
   progress.done(sim);
+  summarise();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (g_stop) {

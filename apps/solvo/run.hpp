@@ -15,6 +15,13 @@ enum ExitCode : int {
   exit_interrupted = 130,  ///< stopped by Ctrl-C (SIGINT) or SIGTERM after a complete step
 };
 
+/// What a run did, for callers that record it (solvo sweep's members).
+struct RunSummary {
+  long long steps = 0;
+  double time = 0;  ///< simulated time reached (s)
+  double wall = 0;  ///< wall time of the time loop (s)
+};
+
 struct RunOptions {
   std::string scene;
   std::string backend;  ///< empty: the scene's
@@ -28,6 +35,7 @@ struct RunOptions {
   /// writes, extension points) after setting the plugins up, and run nothing; the writers'
   /// set-up goes to a temporary folder, removed after.
   bool explain = false;
+  RunSummary* summary = nullptr;  ///< filled at the end of the run when given
 };
 
 int run_scene(const RunOptions& options);

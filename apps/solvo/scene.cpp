@@ -139,7 +139,13 @@ std::string apply_override(YAML::Node& root, const std::string& text, Diagnostic
     } else if (node.IsMap() && node[parts[i]]) {
       next.reset(node[parts[i]]);
     } else {
-      errors.error("--set " + path, "the scene has no section '" + parts[i] + "'");
+      std::string msg = "the scene has no section '" + parts[i] + "'";
+      if (node.IsMap()) {
+        std::vector<std::string> keys;
+        for (auto it = node.begin(); it != node.end(); ++it) keys.push_back(it->first.Scalar());
+        if (auto n = nearest(parts[i], keys); !n.empty()) msg += " (did you mean '" + n + "'?)";
+      }
+      errors.error("--set " + path, msg);
       return "";
     }
     node.reset(next);
@@ -507,6 +513,23 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   read_solids(root, path, dir, overridden, scene, errors);
   errors.throw_if_any();
   return scene;
+}
+
+std::string resolved_scene_text(const std::string& path,
+                                const std::vector<std::string>& overrides) {
+  Diagnostics errors;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    errors.error(path, "cannot read the scene: " + e.msg);
+    errors.throw_if_any();
+  }
+  for (const auto& o : overrides) apply_override(root, o, errors);
+  errors.throw_if_any();
+  YAML::Emitter out;
+  out << root;
+  return std::string(out.c_str()) + "\n";
 }
 
 }  // namespace solvo::app

@@ -34,6 +34,10 @@ struct Scene {
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {},
                  const std::vector<std::string>& libraries = {});
 
+/// The scene file's YAML with `overrides` applied, as YAML text (a sweep member's resolved
+/// scene); errors as load_scene's.
+std::string resolved_scene_text(const std::string& path, const std::vector<std::string>& overrides);
+
 /// The top-level keys of a scene and their meaning, for the docs.
 struct SceneSection {
   std::string key;

@@ -54,6 +54,8 @@ class Solids final : public Plugin {
   explicit Solids(std::vector<SolidSpec> specs, Log log = {})
       : specs_(std::move(specs)), log_(std::move(log)) {}
   void setup(Simulation& sim) override;
+  /// The solids as the scene declared them (solvo sweep measures their surface areas).
+  const std::vector<SolidSpec>& specs() const { return specs_; }
 
  private:
   std::vector<SolidSpec> specs_;

@@ -1,0 +1,4 @@
+scene: block.yaml
+axes:
+  - key: tmie.end
+    values: [0.1]

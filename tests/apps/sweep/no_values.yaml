@@ -1,0 +1,4 @@
+scene: block.yaml
+axes:
+  - key: phenomena.0.restitution
+    values: []
