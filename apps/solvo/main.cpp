@@ -211,6 +211,11 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"local", "slurm"}));
   sweep_cmd->add_flag("--resume", wo.resume,
                       "continue a sweep: skip members whose result is complete, rerun the rest");
+  sweep_cmd->add_option("--partition", wo.partition, "Slurm partition (default: the study's)");
+  sweep_cmd->add_option("--time-limit", wo.time_limit, "Slurm time limit per member, e.g. 02:00:00");
+  sweep_cmd->add_option("--cpus-per-task", wo.cpus_per_task, "Slurm CPUs per member")
+      ->check(CLI::Range(1, 4096));
+  sweep_cmd->add_option("--gpus", wo.gpus, "Slurm GPUs per member")->check(CLI::Range(0, 64));
   sweep_cmd->add_flag("--dry-run", wo.dry_run, "check the study, list its members, run nothing");
   std::string collect_dir, member_dir;
   auto* collect_cmd = sweep_cmd->add_subcommand(

@@ -52,7 +52,11 @@ bool same_members(const json& a, const json& b) {
 }  // namespace
 
 int sweep(const SweepOptions& o) {
-  const Study study = read_study(o.study);  // throws InputError; nothing written yet
+  Study study = read_study(o.study);  // throws InputError; nothing written yet
+  if (!o.partition.empty()) study.resources.partition = o.partition;
+  if (!o.time_limit.empty()) study.resources.time_limit = o.time_limit;
+  if (o.cpus_per_task >= 0) study.resources.cpus_per_task = o.cpus_per_task;
+  if (o.gpus >= 0) study.resources.gpus = o.gpus;
   const std::string launcher = o.launcher.empty() ? study.resources.launcher : o.launcher;
   std::string sbatch;
   if (launcher == "slurm") {

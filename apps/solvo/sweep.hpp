@@ -17,6 +17,9 @@ struct SweepOptions {
   int jobs = 0;          ///< 0: the study's
   int threads = -1;      ///< per member; -1: the study's
   bool resume = false;
+  /// Slurm resources; empty or negative: the study's.
+  std::string partition, time_limit;
+  int cpus_per_task = -1, gpus = -1;
   bool dry_run = false;  ///< check and list the members, run nothing, write nothing
 };
 

@@ -123,3 +123,36 @@ add_test(NAME app.forcing_momentum COMMAND /usr/bin/python3
 # solvo calibrate (Eq. 5) on tables made from known coefficients, its inverse, bad tables.
 add_test(NAME app.calibrate_eq5 COMMAND /usr/bin/python3
   ${CMAKE_CURRENT_SOURCE_DIR}/check_calibrate.py $<TARGET_FILE:solvo> ${CMAKE_CURRENT_BINARY_DIR}/calibrate)
+
+# solvo sweep (docs/batch.md) on the local pool: members, folders, the table, --resume, a
+# failing member, Ctrl-C (tests/apps/check_sweep.py).
+set(studies ${CMAKE_CURRENT_SOURCE_DIR}/sweep)
+add_test(NAME app.sweep_local COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep.py
+  $<TARGET_FILE:solvo> ${studies} ${CMAKE_CURRENT_BINARY_DIR}/sweep)
+# Bad studies: an error at the axis' line with the nearest key, nothing written.
+add_test(NAME app.sweep_unknown_key COMMAND ${expect} 2
+  "bad_key.yaml:5:5: axis 'phenomena.0.restitutoin': .*unknown key 'restitutoin' \\(did you mean 'restitution'\\?\\)"
+  $<TARGET_FILE:solvo> sweep ${studies}/bad_key.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad/key)
+add_test(NAME app.sweep_unknown_section COMMAND ${expect} 2
+  "bad_section.yaml:3:5: axis 'tmie.end': the scene has no section 'tmie' \\(did you mean 'time'\\?\\)"
+  $<TARGET_FILE:solvo> sweep ${studies}/bad_section.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad/section)
+add_test(NAME app.sweep_axis_without_values COMMAND ${expect} 2
+  "no_values.yaml:4:13: axis 'phenomena.0.restitution' has no values"
+  $<TARGET_FILE:solvo> sweep ${studies}/no_values.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad/values)
+add_test(NAME app.sweep_same_folder COMMAND ${expect} 2
+  "same_folder.yaml:2:1: members 0 and 1 would write to the same folder 'restitution'"
+  $<TARGET_FILE:solvo> sweep ${studies}/same_folder.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad/same)
+add_test(NAME app.sweep_bad_writes_nothing COMMAND sh -c "! test -e \"$1\" || { echo \"$1 was written\"; exit 1; }"
+  sh ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad)
+set_tests_properties(app.sweep_bad_writes_nothing PROPERTIES DEPENDS
+  "app.sweep_unknown_key;app.sweep_unknown_section;app.sweep_axis_without_values;app.sweep_same_folder")
+add_test(NAME app.sweep_slurm_without_sbatch COMMAND sh -c
+  "PATH=/nonexistent \"$1\" sweep \"$2\" --launcher slurm --out \"$3\" >\"$3.log\" 2>&1; rc=$?; cat \"$3.log\"; test $rc = 2 && grep -q 'sbatch is not in PATH' \"$3.log\" && ! test -e \"$3\""
+  sh $<TARGET_FILE:solvo> ${studies}/four.yaml ${CMAKE_CURRENT_BINARY_DIR}/sweep_nosbatch)
+# The same four members through sbatch on a real single-node Slurm cluster started by the
+# test (munged, slurmctld, slurmd; tests/apps/slurm_sweep.sh), compared with the local pool.
+# Skipped (exit 77) with the reason where a daemon cannot start.
+add_test(NAME slurm.sweep_job_array COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep.sh
+  $<TARGET_FILE:solvo> ${studies}/four.yaml ${CMAKE_CURRENT_BINARY_DIR}/slurm)
+set_tests_properties(slurm.sweep_job_array PROPERTIES LABELS "slurm" SKIP_RETURN_CODE 77
+  TIMEOUT 600 RUN_SERIAL TRUE)

@@ -28,7 +28,7 @@ chmod 400 "$work/munge/munge.key"
 socket="$work/munge/munge.socket"
 munged --foreground --force --key-file="$work/munge/munge.key" --socket="$socket" \
   --pid-file="$work/munge/munged.pid" --seed-file="$work/munge/munged.seed" \
-  --log-file="$work/log/munged.log" &
+  --log-file="$work/log/munged.log" >"$work/log/munged.out" 2>&1 &
 pids+=($!)
 for _ in $(seq 50); do [ -S "$socket" ] && break; sleep 0.1; done
 [ -S "$socket" ] || skip "munged did not start: $(tail -3 "$work/log/munged.log" 2>/dev/null)"
@@ -79,7 +79,7 @@ if [ "$state" != idle ]; then
 fi
 echo "cluster up: $(sinfo -h -o '%P %D %t %c cpus')"
 
-"$solvo" sweep "$study" --launcher slurm --out "$work/slurm" || fail "submission failed"
+"$solvo" sweep "$study" --launcher slurm --partition solvo --time-limit 00:10:00 --out "$work/slurm" || fail "submission failed"
 job=$(cat "$work/slurm/slurm_job") || fail "no job id written"
 echo "job $job submitted"
 "$solvo" sweep collect "$work/slurm" || fail "collect while the job runs failed"
