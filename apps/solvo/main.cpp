@@ -138,6 +138,9 @@ int main(int argc, char** argv) {
   auto* info_cmd = app.add_subcommand("info", "a plugin's parameters: type, default, unit, range");
   info_cmd->add_option("plugin", plugin_name, "plugin name");
   info_cmd->add_flag("--markdown", markdown, "print the whole scene reference as Markdown");
+  bool study_markdown = false;
+  info_cmd->add_flag("--study-markdown", study_markdown,
+                     "print the study file reference (solvo sweep) as Markdown");
   info_cmd->add_option("--plugin", info_plugins, "load an out-of-tree plugin library first");
 
   std::string bench_what = "neighbours", bench_backend = "openmp",
@@ -246,6 +249,10 @@ int main(int argc, char** argv) {
     }
     if (*info_cmd) {
       load_libraries(info_plugins);
+      if (study_markdown) {
+        print_study_reference_markdown(std::cout);
+        return exit_ok;
+      }
       return info(plugin_name, markdown);
     }
     if (*sample_cmd) {

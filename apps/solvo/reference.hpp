@@ -10,4 +10,7 @@ namespace solvo::app {
 void print_plugin_text(std::ostream& out, const PluginInfo& plugin);
 void print_reference_markdown(std::ostream& out);
 
+/// The study-file reference of `solvo sweep` (docs/study-reference.md) as Markdown.
+void print_study_reference_markdown(std::ostream& out);
+
 }  // namespace solvo::app

@@ -19,6 +19,10 @@ add_test(NAME docs.scene_reference_up_to_date
   COMMAND sh -c "\"$1\" info --markdown | diff -u \"$2\" - && echo up to date || { echo 'run scripts/gen-docs.sh'; exit 1; }"
   sh $<TARGET_FILE:solvo> ${CMAKE_SOURCE_DIR}/docs/scene-reference.md)
 
+add_test(NAME docs.study_reference_up_to_date
+  COMMAND sh -c "\"$1\" info --study-markdown | diff -u \"$2\" - && echo up to date || { echo 'run scripts/gen-docs.sh'; exit 1; }"
+  sh $<TARGET_FILE:solvo> ${CMAKE_SOURCE_DIR}/docs/study-reference.md)
+
 # --log FILE keeps the log beside the console.
 add_test(NAME app.log_file COMMAND sh -c "\"$1\" run \"$2\" --quiet --out \"$3/out\" --log \"$3/run.log\" && grep -q 'summary: ' \"$3/run.log\""
   sh $<TARGET_FILE:solvo> ${CMAKE_SOURCE_DIR}/tests/output/small_scene.yaml ${CMAKE_CURRENT_BINARY_DIR}/log)
