@@ -135,9 +135,8 @@ PoolStats run_pool(const std::vector<std::string>& folders, int jobs, const std:
   auto stop_all = [&] {
     for (const auto& [pid, m] : running) kill(-pid, SIGTERM);
   };
-  bool stopping = false;
+  bool stopping = false, changed = false;
   auto last_tick = Clock::now();
-  progress(false);
   while ((next < folders.size() && !stopping) || !running.empty()) {
     if (g_stop && !stopping) {
       stopping = stats.interrupted = true;
@@ -148,7 +147,11 @@ PoolStats run_pool(const std::vector<std::string>& folders, int jobs, const std:
       const pid_t pid = spawn_member(exe, folders[next]);
       running[pid] = {next, Clock::now()};
       ++next;
+      changed = true;
+    }
+    if (changed) {
       progress(false);
+      changed = false;
     }
     int status = 0;
     const pid_t pid = waitpid(-1, &status, WNOHANG);
@@ -166,7 +169,7 @@ PoolStats run_pool(const std::vector<std::string>& folders, int jobs, const std:
       ++finished;
       (ok ? stats.ok : stats.failed)++;
       if (done) done(index);
-      progress(false);
+      changed = true;  // drawn once the next member has started
       continue;
     }
     if (pid < 0 && errno != EINTR && errno != ECHILD) throw Error("waitpid failed");

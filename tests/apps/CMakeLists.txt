@@ -160,3 +160,9 @@ add_test(NAME slurm.sweep_job_array COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sw
   $<TARGET_FILE:solvo> ${studies}/four.yaml ${CMAKE_CURRENT_BINARY_DIR}/slurm)
 set_tests_properties(slurm.sweep_job_array PROPERTIES LABELS "slurm" SKIP_RETURN_CODE 77
   TIMEOUT 600 RUN_SERIAL TRUE)
+# The reduced Fig. 13 study (about 2.5 minutes on 2 cores): 15 members through the local pool,
+# areas from the shapes, Eq. 5 fitted (tests/apps/check_eq5.py; docs/batch.md).
+add_test(NAME app.sweep_eq5_small COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_eq5.py
+  $<TARGET_FILE:solvo> ${CMAKE_SOURCE_DIR}/data/studies/eq5_small.yaml ${CMAKE_CURRENT_BINARY_DIR}/eq5_small)
+set_tests_properties(app.sweep_eq5_small PROPERTIES TIMEOUT 900
+  ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
