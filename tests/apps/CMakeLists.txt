@@ -166,3 +166,5 @@ add_test(NAME app.sweep_eq5_small COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURC
   $<TARGET_FILE:solvo> ${CMAKE_SOURCE_DIR}/data/studies/eq5_small.yaml ${CMAKE_CURRENT_BINARY_DIR}/eq5_small)
 set_tests_properties(app.sweep_eq5_small PROPERTIES TIMEOUT 900
   ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
+solvo_add_test(test_sweep SOURCES test_sweep.cpp LIBS solvo_app)
+target_compile_definitions(test_sweep PRIVATE SOLVO_STUDIES_DIR="${studies}")

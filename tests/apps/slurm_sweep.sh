@@ -21,6 +21,7 @@ cleanup() {
   for p in "${pids[@]}"; do wait "$p" 2>/dev/null; done
 }
 trap cleanup EXIT
+trap "exit 1" INT TERM
 
 # munge: a key of its own and a socket in the work folder.
 dd if=/dev/urandom of="$work/munge/munge.key" bs=1024 count=1 status=none
