@@ -2,7 +2,9 @@
 # sphere, a cube and a spiky cube of equal volume (33.5 cm^3; surface areas 4.83 : 6.00 : 8.20
 # at unit volume) at five activation energies each, in water kept moving by the forcing
 # plugin (data/scenes/eq5_agitated_small.yaml). `solvo calibrate results.csv` fits Eq. 5 to
-# the table. The full study is data/studies/eq5.yaml.
+# the table. It tests the tool chain, not the paper's area term: the fluid's kernel support
+# (24 mm) exceeds the sphere's radius (20 mm), so the whole solid is excited at once and the
+# fit finds no area effect (docs/batch.md). The full study is data/studies/eq5.yaml.
 scene: ../scenes/eq5_agitated_small.yaml
 member_folder: "{shape}_e{activation_energy}"
 axes:
