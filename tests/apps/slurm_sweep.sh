@@ -2,8 +2,9 @@
 # slurm_sweep.sh SOLVO STUDY WORKDIR: `solvo sweep --launcher slurm` on a real single-node
 # Slurm cluster started here (Debian's munge and slurm-wlm): munged with a fresh key,
 # slurmctld and slurmd with a slurm.conf in WORKDIR, running as the current user. Submits the
-# study as a job array, collects the table while tasks run and after they end, runs the same
-# study on the local pool and compares the two tables (every column but the timings). The
+# study as a job array, collects the table while tasks run and after they end, resubmits one
+# member with --resume, runs the same study on the local pool and compares the two tables
+# (every column but the timings). The
 # daemons it started are stopped on exit. Exit 77 (CTest: skipped) with the reason when a
 # daemon cannot start.
 set -u
@@ -90,6 +91,16 @@ for _ in $(seq 600); do
 done
 [ -z "$(squeue -h -j "$job" 2>/dev/null)" ] && echo "job $job finished" || fail "job $job still queued after 5 minutes"
 "$solvo" sweep collect "$work/slurm" || { cat "$work"/slurm/slurm-*.out; fail "collect after the job failed"; }
+# --resume on Slurm: only the member whose result is gone is submitted again.
+rm "$work/slurm/members/$(ls "$work/slurm/members" | head -1)/result.json"
+"$solvo" sweep "$study" --launcher slurm --partition solvo --resume --out "$work/slurm" || fail "resubmission failed"
+grep -q "^#SBATCH --array=0-0$" "$work/slurm/sweep.sbatch" || fail "--resume submitted more than the one member"
+job=$(cat "$work/slurm/slurm_job")
+for _ in $(seq 600); do
+  [ -z "$(squeue -h -j "$job" 2>/dev/null)" ] && break
+  sleep 0.5
+done
+"$solvo" sweep collect "$work/slurm" || fail "collect after --resume failed"
 "$solvo" sweep "$study" --out "$work/local" -j 2 || fail "the local pool failed"
 /usr/bin/python3 - "$work/slurm/results.csv" "$work/local/results.csv" <<'PY' || fail "tables differ"
 import csv, sys
