@@ -12,7 +12,7 @@ solvo=$1 study=$2 work=$3
 skip() { echo "SKIPPED: $*"; exit 77; }
 fail() { echo "FAILED: $*"; exit 1; }
 for p in munged slurmctld slurmd sbatch squeue sinfo; do
-  command -v "$p" >/dev/null || skip "$p is not installed (Debian: munge, slurm-wlm)"
+  command -v "$p" >/dev/null || skip "$p is not in PATH (Debian: munge, slurm-wlm; the daemons are in /usr/sbin)"
 done
 rm -rf "$work" && mkdir -p "$work"/{munge,state,spool,log} || fail "cannot create $work"
 chmod 700 "$work/munge"
