@@ -83,13 +83,20 @@ json read_json(const fs::path& path) {
   }
 }
 
-/// Each solid's surface area, from its shape (geometry::surface_area).
+/// Each solid's surface area, from its shape (geometry::surface_area, which needs CGAL: a
+/// build without meshes records none).
 json surface_areas(const std::string& scene_path, const std::vector<std::string>& sets) {
   json areas = json::object();
+#ifdef SOLVO_WITH_MESHES
   const Scene scene = load_scene(scene_path, sets);
   for (const auto& p : scene.plugins)
     if (const auto* s = dynamic_cast<const solids::Solids*>(p.plugin.get()))
       for (const auto& spec : s->specs()) areas[spec.name] = geometry::surface_area(*spec.shape);
+#else
+  (void)scene_path;
+  (void)sets;
+  spdlog::warn("surface areas: not computed in a build without meshes (SOLVO_WITH_MESHES)");
+#endif
   return areas;
 }
 

@@ -3,7 +3,7 @@
 // the shape's zero level set meshed by CGAL's Mesh_3 (an implicit mesh domain on the signed
 // distance) and the triangles' area summed by CGAL::Polygon_mesh_processing::area. Works for
 // every shape (primitives, CSG, meshes); sharp edges are cut by at most about the facet
-// distance, so the area is a little low there.
+// distance, so the area is a little low there. Built with SOLVO_WITH_MESHES (CGAL) only.
 #include "solvo/geometry/shape.hpp"
 
 namespace solvo::geometry {
