@@ -7,7 +7,8 @@ find_package(HDF5 REQUIRED COMPONENTS C)  # checkpoints
 
 # Everything of the command but main(), so that tests can load scenes as the command does.
 add_library(solvo_app STATIC scene.cpp yaml_source.cpp shape_yaml.cpp run.cpp sample.cpp progress.cpp
-  reference.cpp calibrate.cpp checkpoint.cpp scene_diff.cpp)
+  reference.cpp calibrate.cpp checkpoint.cpp scene_diff.cpp sweep.cpp sweep_study.cpp
+  sweep_member.cpp sweep_pool.cpp sweep_results.cpp sweep_slurm.cpp)
 target_link_libraries(solvo_app PUBLIC solvo_sdk solvo_plugins solvo_solids Eigen3::Eigen Boost::headers yaml-cpp
   spdlog::spdlog nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES})
 target_include_directories(solvo_app PRIVATE ${HDF5_INCLUDE_DIRS})

@@ -246,6 +246,12 @@ int run_scene(const RunOptions& options) {
   sim.set_profiling(o.profile);
   Progress progress(Progress::detect(o.quiet));
   const auto start = std::chrono::steady_clock::now();
+  auto summarise = [&] {
+    if (o.summary)
+      *o.summary = {
+          sim.step(), sim.time(),
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+  };
   try {
     sim.run(
         [&](const Simulation& s) {
@@ -256,6 +262,7 @@ int run_scene(const RunOptions& options) {
     checkpoints.write(sim);  // the end, or where Ctrl-C stopped the run: --resume goes on
   } catch (const DivergenceError& e) {
     progress.done(sim);
+    summarise();
     sim.finish(false);
     spdlog::error("the simulation diverged: {}", e.what());
     spdlog::error("output up to t = {} s ({} outputs) in {} stays valid", sim.time(),
@@ -264,12 +271,14 @@ int run_scene(const RunOptions& options) {
   } catch (const Error& e) {
     // An I/O failure (a full disk): what was written before stays valid.
     progress.done(sim);
+    summarise();
     spdlog::error("{}", e.what());
     spdlog::error("stopped at step {} (t = {} s); the {} outputs before in {} stay valid",
                   sim.step(), sim.time(), sim.outputs_written(), folder);
     return exit_runtime_error;
   }
   progress.done(sim);
+  summarise();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (g_stop) {
