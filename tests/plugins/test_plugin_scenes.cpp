@@ -76,7 +76,8 @@ double largest_distance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) 
 }
 
 /// The scene on the test's backend against the one-thread reference: the same particles and
-/// steps, positions within `cuda_tolerance` (m) on CUDA and bit for bit on OpenMP, where
+/// steps, positions (of the particles in the same phase in both) within `cuda_tolerance` (m)
+/// on CUDA and bit for bit on OpenMP, where
 /// every primitive gives the same bits for any thread count (exec.hpp: fixed partitions,
 /// a stable counting sort, and the only thread-dependent reductions are maxima). Skipped,
 /// with a warning, where the backend is the reference.
@@ -88,10 +89,18 @@ void compare_with_reference(const Run& r, const std::string& scene_file, double 
   }
   const Run ref = run(test::reference(), scene_file);
   REQUIRE(r.end.x.size() == ref.end.x.size());
-  const double worst = largest_distance(r.end.x, ref.end.x);
+  // A particle that changed phase in one run only (counted below, up to
+  // `cuda_phase_changes`) left its solid there and flows off: its position is no measure of
+  // the agreement of the two runs.
+  double worst = 0;
   int phase_changes = 0;
-  for (std::size_t i = 0; i < r.end.phase.size(); ++i)
-    phase_changes += r.end.phase[i] != ref.end.phase[i];
+  for (std::size_t i = 0; i < r.end.phase.size(); ++i) {
+    if (r.end.phase[i] != ref.end.phase[i]) {
+      ++phase_changes;
+      continue;
+    }
+    worst = std::max(worst, double(norm(r.end.x[i] - ref.end.x[i])));
+  }
   INFO(scene_file << ": " << r.steps << " steps (reference " << ref.steps
                   << "), largest position difference " << worst << " m, " << phase_changes
                   << " particles in another phase");
