@@ -35,6 +35,42 @@ HostSnapshot snapshot_exported(const ParticleSet& particles, const std::vector<s
   return s;
 }
 
+HostSnapshot select_particles(const HostSnapshot& snapshot, const std::vector<char>& keep) {
+  HostSnapshot out;
+  for (const char k : keep) out.size += k ? 1 : 0;
+  for (const HostColumn& c : snapshot.columns) {
+    const std::size_t elem = element_size(c.info.type);
+    HostColumn d{c.info, std::vector<unsigned char>(elem * std::size_t(out.size))};
+    std::size_t to = 0;
+    for (std::size_t i = 0; i < keep.size(); ++i)
+      if (keep[i]) std::copy_n(c.bytes.data() + i * elem, elem, d.bytes.data() + (to++) * elem);
+    out.columns.push_back(std::move(d));
+  }
+  return out;
+}
+
+std::vector<std::pair<std::string, HostSnapshot>> FieldSelection::snapshot_blocks(
+    const ParticleSet& particles, const OutputBlocks* blocks) const {
+  std::vector<std::pair<std::string, HostSnapshot>> out;
+  if (!blocks || blocks->blocks.empty()) {
+    out.emplace_back("particles", snapshot(particles));
+    return out;
+  }
+  const auto phase = particles.download<std::int32_t>("phase");
+  std::vector<char> main(phase.size(), 1);
+  for (const OutputBlock& b : blocks->blocks)
+    for (std::size_t i = 0; i < phase.size(); ++i)
+      if (phase[i] == b.phase) main[i] = 0;
+  out.emplace_back("particles", select_particles(snapshot(particles), main));
+  for (const OutputBlock& b : blocks->blocks) {
+    std::vector<char> mine(phase.size());
+    for (std::size_t i = 0; i < phase.size(); ++i) mine[i] = phase[i] == b.phase;
+    out.emplace_back(b.name,
+                     select_particles(snapshot_exported(particles, b.columns, b.name), mine));
+  }
+  return out;
+}
+
 namespace {
 
 std::vector<std::string> field_list(const std::string& text) {

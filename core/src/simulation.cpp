@@ -62,6 +62,13 @@ void Simulation::schedule(Stage stage, const std::string& who, Work work, Access
   stages_[int(stage)].push_back({who, std::move(work), std::move(access)});
 }
 
+void Simulation::schedule_resize(const std::string& who, Work work, Access access) {
+  auto& works = stages_[int(Stage::neighbours)];
+  // After the resize works already scheduled, before every other neighbours work.
+  auto at = std::find_if(works.begin(), works.end(), [](const Scheduled& w) { return !w.resize; });
+  works.insert(at, Scheduled{who, std::move(work), std::move(access), true});
+}
+
 void Simulation::limit_time_step(const std::string& who,
                                  std::function<double(const Simulation&)> limit) {
   limits_.push_back({who, std::move(limit)});
@@ -129,15 +136,19 @@ std::string Simulation::explain() const {
   for (const auto& l : limits_) out += "    limit by " + l.who + "\n";
   for (int st = 0; st < stage_count; ++st) {
     out += std::string("  ") + to_string(Stage(st)) + ":\n";
-    if (st == int(Stage::neighbours) && requested_radius_ > 0)
-      out += "    neighbour grid (sorts every column; reads position)\n";
-    if (stages_[st].empty() && !(st == int(Stage::neighbours) && requested_radius_ > 0))
-      out += "    (nothing)\n";
+    const bool grid = st == int(Stage::neighbours) && requested_radius_ > 0;
+    bool grid_shown = false;
+    if (stages_[st].empty() && !grid) out += "    (nothing)\n";
     for (const auto& w : stages_[st]) {
+      if (grid && !w.resize && !grid_shown) {
+        out += "    neighbour grid (sorts every column; reads position)\n";
+        grid_shown = true;
+      }
       out += "    " + w.who + "\n";
       if (!w.access.reads.empty() || !w.access.writes.empty())
         out += "      reads " + list(w.access.reads) + "; writes " + list(w.access.writes) + "\n";
     }
+    if (grid && !grid_shown) out += "    neighbour grid (sorts every column; reads position)\n";
   }
   if (!extension_points_.empty()) {
     out += "  extension points (terms added to another plugin's pass):\n";
@@ -164,8 +175,9 @@ void Simulation::initialise() {
           "(a boundary plugin sets it from its container)");
     grid_ = std::make_unique<NeighbourGrid>(*backend_, domain_min_, domain_max_, requested_radius_,
                                             requested_cells_per_radius_);
-    stages_[int(Stage::neighbours)].insert(
-        stages_[int(Stage::neighbours)].begin(),
+    auto& works = stages_[int(Stage::neighbours)];
+    works.insert(
+        std::find_if(works.begin(), works.end(), [](const Scheduled& w) { return !w.resize; }),
         Scheduled{"neighbour grid",
                   [](Simulation& s) { s.guard_grid([&] { s.grid_->build(s.particles_, false); }); },
                   {{"position"}, {"every column (sorted by cell)"}}});

@@ -9,12 +9,16 @@
 //     /<column>            one dataset per exported column: (N) or (N, 3); attributes
 //                          unit, doc. Always includes id (stable) and phase (0 fluid,
 //                          1 boundary, 2 solid, 3 bubble).
+//   /<block>/step_000000 ...  a block of its own (bubbles: OutputBlocks in
+//                          solvo/host_snapshot.hpp), laid out as a step; its particles are
+//                          not in /step_N. The XDMF has one temporal grid per block.
 // Crash safety: the metadata cache keeps dirty metadata in memory between steps
 // (evictions off) and each step ends with H5Fflush, so the file on disk only changes
 // during the flush; the XDMF is rewritten (temporary file + rename) after the flush and
 // lists only completed steps.
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <vector>
@@ -116,12 +120,41 @@ class Hdf5Writer final : public Plugin {
 
  private:
   void write_step(Simulation& sim) {
-    const HostSnapshot snap = fields_.snapshot(sim.particles());
-    grow_polyvertex(hsize_t(snap.size));
-    char group_name[32];
-    std::snprintf(group_name, sizeof group_name, "/step_%06zu", steps_.size());
-    const hid_t group = H5Gcreate2(file_, group_name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    if (group < 0) throw Error("hdf5 writer: cannot create group " + std::string(group_name));
+    const auto blocks = fields_.snapshot_blocks(sim.particles(), sim.shared<OutputBlocks>());
+    hsize_t largest = 0;
+    for (const auto& [name, snap] : blocks) largest = std::max(largest, hsize_t(snap.size));
+    grow_polyvertex(largest);
+    char step_name[32];
+    std::snprintf(step_name, sizeof step_name, "step_%06zu",
+                  steps_.empty() ? 0 : steps_[0].second.size());
+    if (steps_.size() < blocks.size()) steps_.resize(blocks.size());
+    for (std::size_t k = 0; k < blocks.size(); ++k) {
+      const auto& [name, snap] = blocks[k];
+      // The particles in /step_N, a block of its own in /<block>/step_N.
+      std::string group_name = "/" + std::string(step_name);
+      if (k > 0) {
+        const std::string parent = "/" + name;
+        if (H5Lexists(file_, parent.c_str(), H5P_DEFAULT) <= 0) {
+          const hid_t g = H5Gcreate2(file_, parent.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+          if (g < 0) throw Error("hdf5 writer: cannot create group " + parent);
+          H5Gclose(g);
+        }
+        group_name = parent + group_name;
+      }
+      steps_[k].first = name;
+      steps_[k].second.push_back(write_group(group_name, snap, sim));
+    }
+    check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flushing", h5_path_);
+    write_file_atomically(xdmf_path_,
+                          xdmf_document(std::filesystem::path(h5_path_).filename().string(), steps_,
+                                        (long long)polyvertex_size_));
+  }
+
+  XdmfStep write_group(const std::string& group_name, const HostSnapshot& snap,
+                       const Simulation& sim) {
+    const hid_t group =
+        H5Gcreate2(file_, group_name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (group < 0) throw Error("hdf5 writer: cannot create group " + group_name);
     number_attribute(group, "time", H5T_NATIVE_DOUBLE, sim.time());
     number_attribute(group, "step", H5T_NATIVE_INT64, std::int64_t(sim.step()));
     number_attribute(group, "particles", H5T_NATIVE_INT64, std::int64_t(snap.size));
@@ -152,11 +185,7 @@ class Hdf5Writer final : public Plugin {
       step.columns.push_back(c.info);
     }
     H5Gclose(group);
-    check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flushing", h5_path_);
-    steps_.push_back(std::move(step));
-    write_file_atomically(xdmf_path_,
-                          xdmf_document(std::filesystem::path(h5_path_).filename().string(), steps_,
-                                        (long long)polyvertex_size_));
+    return step;
   }
 
   /// Extends /polyvertex (chunked, unlimited) to 0, 1, ..., n - 1 if it is shorter.
@@ -204,7 +233,8 @@ class Hdf5Writer final : public Plugin {
   hid_t file_ = -1;
   hid_t polyvertex_ = -1;
   hsize_t polyvertex_size_ = 0;
-  std::vector<XdmfStep> steps_;
+  /// Per block (the particles first): its name and its steps written so far.
+  std::vector<std::pair<std::string, std::vector<XdmfStep>>> steps_;
 };
 
 }  // namespace solvo::writer_hdf5

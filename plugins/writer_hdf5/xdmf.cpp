@@ -38,30 +38,41 @@ void topology(std::ostringstream& x, const std::string& h5, long long particles,
 
 std::string xdmf_document(const std::string& h5_name, const std::vector<XdmfStep>& steps,
                           long long polyvertex) {
+  return xdmf_document(h5_name, {{"particles", steps}}, polyvertex);
+}
+
+std::string xdmf_document(
+    const std::string& h5_name,
+    const std::vector<std::pair<std::string, std::vector<XdmfStep>>>& collections,
+    long long polyvertex) {
   std::ostringstream x;
   x.precision(17);
-  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-    << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (const auto& s : steps) {
-    x << "   <Grid Name=\"" << s.group.substr(1) << "\" GridType=\"Uniform\">\n"
-      << "    <Time Value=\"" << s.time << "\"/>\n";
-    topology(x, h5_name, s.particles, polyvertex);
-    for (const auto& c : s.columns) {
-      if (c.name != "position") continue;
-      x << "    <Geometry GeometryType=\"XYZ\">";
-      data_item(x, h5_name, s, c);
-      x << "</Geometry>\n";
+  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n";
+  for (const auto& [name, steps] : collections) {
+    x << "  <Grid Name=\"" << name << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (const auto& s : steps) {
+      x << "   <Grid Name=\"" << s.group.substr(s.group.rfind('/') + 1)
+        << "\" GridType=\"Uniform\">\n"
+        << "    <Time Value=\"" << s.time << "\"/>\n";
+      topology(x, h5_name, s.particles, polyvertex);
+      for (const auto& c : s.columns) {
+        if (c.name != "position") continue;
+        x << "    <Geometry GeometryType=\"XYZ\">";
+        data_item(x, h5_name, s, c);
+        x << "</Geometry>\n";
+      }
+      for (const auto& c : s.columns) {
+        if (c.name == "position") continue;
+        x << "    <Attribute Name=\"" << c.name << "\" AttributeType=\""
+          << (c.type == FieldType::vec3 ? "Vector" : "Scalar") << "\" Center=\"Node\">";
+        data_item(x, h5_name, s, c);
+        x << "</Attribute>\n";
+      }
+      x << "   </Grid>\n";
     }
-    for (const auto& c : s.columns) {
-      if (c.name == "position") continue;
-      x << "    <Attribute Name=\"" << c.name << "\" AttributeType=\""
-        << (c.type == FieldType::vec3 ? "Vector" : "Scalar") << "\" Center=\"Node\">";
-      data_item(x, h5_name, s, c);
-      x << "</Attribute>\n";
-    }
-    x << "   </Grid>\n";
+    x << "  </Grid>\n";
   }
-  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  x << " </Domain>\n</Xdmf>\n";
   return x.str();
 }
 

@@ -4,6 +4,7 @@
 // The Polyvertex cells (one per particle, so that ParaView draws the points) take their
 // connectivity from the file's /polyvertex dataset (0, 1, 2, ...), shared by all steps.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "solvo/field.hpp"
@@ -21,5 +22,12 @@ struct XdmfStep {
 /// `polyvertex` is the length of its /polyvertex dataset, at least every step's particles.
 std::string xdmf_document(const std::string& h5_name, const std::vector<XdmfStep>& steps,
                           long long polyvertex);
+
+/// The same with several temporal collections side by side in the domain (the particles, then
+/// each block of its own, e.g. bubbles), each named: ParaView opens them as one multiblock.
+std::string xdmf_document(
+    const std::string& h5_name,
+    const std::vector<std::pair<std::string, std::vector<XdmfStep>>>& collections,
+    long long polyvertex);
 
 }  // namespace solvo::writer_hdf5

@@ -2,7 +2,9 @@
 // and a ParaView collection (.pvd) listing them with their times. Every file is written to
 // a temporary name and renamed into place, so ParaView never reads half a file.
 // Point data holds every exported column (position is the points); field data holds
-// TimeValue and the units ("name: unit" strings).
+// TimeValue and the units ("name: unit" strings). A block of its own (bubbles: OutputBlocks
+// in solvo/host_snapshot.hpp) is a series of its own, NAME_<block>_000000.vtp, listed as part
+// 1, 2, ... of each time step in the .pvd (ParaView opens them as one multiblock).
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -83,7 +85,22 @@ class VtkWriter final : public Plugin {
 
  private:
   void write_step(Simulation& sim) {
-    const HostSnapshot snap = fields_.snapshot(sim.particles());
+    // The particles, then each block of its own (bubbles: OutputBlocks) as a series of its
+    // own: NAME_000000.vtp, NAME_bubbles_000000.vtp, ..., parts 0, 1, ... of the .pvd.
+    std::vector<std::string> files;
+    for (const auto& [block, snap] :
+         fields_.snapshot_blocks(sim.particles(), sim.shared<OutputBlocks>())) {
+      char file[256];
+      const std::string base = files.empty() ? name_ : name_ + "_" + block;
+      std::snprintf(file, sizeof file, "%s_%06zu.vtp", base.c_str(), times_.size());
+      write_poly(snap, sim.time(), (std::filesystem::path(folder_) / file).string());
+      files.emplace_back(file);
+    }
+    times_.emplace_back(sim.time(), std::move(files));
+    write_collection();
+  }
+
+  void write_poly(const HostSnapshot& snap, double t, const std::string& path) const {
     vtkNew<vtkPolyData> poly;
     vtkNew<vtkPoints> points;
     points->SetDataType(sizeof(Real) == 4 ? VTK_FLOAT : VTK_DOUBLE);
@@ -104,13 +121,10 @@ class VtkWriter final : public Plugin {
     }
     vtkNew<vtkDoubleArray> time;
     time->SetName("TimeValue");
-    time->InsertNextValue(sim.time());
+    time->InsertNextValue(t);
     poly->GetFieldData()->AddArray(time);
     poly->GetFieldData()->AddArray(units);
 
-    char file[256];
-    std::snprintf(file, sizeof file, "%s_%06zu.vtp", name_.c_str(), times_.size());
-    const std::string path = (std::filesystem::path(folder_) / file).string();
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetFileName((path + ".tmp").c_str());
     writer->SetInputData(poly);
@@ -125,8 +139,6 @@ class VtkWriter final : public Plugin {
     }
     if (writer->Write() != 1) throw Error("vtk writer: cannot write '" + path + ".tmp'");
     replace_file(path + ".tmp", path);
-    times_.emplace_back(sim.time(), file);
-    write_collection();
   }
 
   void write_collection() {
@@ -135,8 +147,10 @@ class VtkWriter final : public Plugin {
     pvd << "<?xml version=\"1.0\"?>\n"
         << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
         << "  <Collection>\n";
-    for (const auto& [t, f] : times_)
-      pvd << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << f << "\"/>\n";
+    for (const auto& [t, files] : times_)
+      for (std::size_t part = 0; part < files.size(); ++part)
+        pvd << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"" << part << "\" file=\""
+            << files[part] << "\"/>\n";
     pvd << "  </Collection>\n</VTKFile>\n";
     write_file_atomically((std::filesystem::path(folder_) / (name_ + ".pvd")).string(), pvd.str());
   }
@@ -145,7 +159,7 @@ class VtkWriter final : public Plugin {
   std::string compression_;
   FieldSelection fields_;
   std::string folder_;
-  std::vector<std::pair<double, std::string>> times_;
+  std::vector<std::pair<double, std::vector<std::string>>> times_;  ///< files by part
 };
 
 }  // namespace solvo::writer_vtk

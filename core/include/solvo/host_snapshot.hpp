@@ -2,6 +2,7 @@
 // Every exported column of a particle set (or a writer's selection) copied to the host.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "solvo/parameters.hpp"
@@ -34,6 +35,22 @@ HostSnapshot snapshot_exported(const ParticleSet& particles,
                                const std::vector<std::string>& only = {},
                                const std::string& what = "fields");
 
+/// A group of particles that writers put in a block of its own (a .vtp series of its own in
+/// VTK, a grid of its own in XDMF): the particles of one phase, with their own columns.
+/// A plugin that owns such a group publishes the scene's blocks (Simulation::share, adding to
+/// what is there); writers then leave those particles out of the main block.
+struct OutputBlock {
+  std::string name;                  ///< "bubbles": names files and groups
+  std::int32_t phase;                ///< solvo/phase.hpp
+  std::vector<std::string> columns;  ///< exported columns of the block (position always)
+};
+struct OutputBlocks {
+  std::vector<OutputBlock> blocks;
+};
+
+/// The particles of `keep` (phase[i] != 0) of a snapshot, all its columns.
+HostSnapshot select_particles(const HostSnapshot& snapshot, const std::vector<char>& keep);
+
 /// A writer's `fields` key, declared and read here for every writer: column names separated
 /// by commas or spaces ("phase, velocity"); empty: every exported column.
 class FieldSelection {
@@ -45,6 +62,10 @@ class FieldSelection {
   HostSnapshot snapshot(const ParticleSet& particles) const {
     return snapshot_exported(particles, names_, what_);
   }
+  /// The main block (the selection, without the particles of any block in `blocks`) first,
+  /// then each block with its own columns; only the main one when `blocks` is null or empty.
+  std::vector<std::pair<std::string, HostSnapshot>> snapshot_blocks(
+      const ParticleSet& particles, const OutputBlocks* blocks) const;
 
  private:
   std::vector<std::string> names_;

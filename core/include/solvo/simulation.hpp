@@ -75,6 +75,11 @@ class Simulation {
   };
   /// Runs `work` every step in `stage` (output work: at every output time).
   void schedule(Stage stage, const std::string& who, Work work, Access access = {});
+  /// Runs `work` every step at the start of the neighbours stage, before the neighbour grid is
+  /// rebuilt: the place for work that adds or removes particles (ParticleSet::append, remove),
+  /// which invalidates the grid of the step before. The build that follows sorts the new set,
+  /// so every pass of the step sees a valid grid. Also run once in initialise().
+  void schedule_resize(const std::string& who, Work work, Access access = {});
   /// Adds a bound on the time step (CFL, force condition, ...), evaluated every step.
   void limit_time_step(const std::string& who, std::function<double(const Simulation&)> limit);
 
@@ -187,6 +192,7 @@ class Simulation {
     std::string who;
     Work work;
     Access access;
+    bool resize = false;  ///< schedule_resize(): before the grid build
   };
   struct Subscriber {
     std::string who;

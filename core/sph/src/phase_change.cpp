@@ -30,6 +30,11 @@ void PhaseChange::setup(Simulation& sim, Options options) {
   ps.add_field(columns::exposure_support, "m", false, "h_e of the exposure rule's kernel");
   ps.add_field(columns::exposure_volume, "m^3", false, "V_e of the exposure rule");
   ps.upload(options_.changed_at, std::vector<Real>(ps.size(), Real(-1)));
+  Detachments detachments = sim.shared<Detachments>() ? *sim.shared<Detachments>() : Detachments{};
+  if (std::find(detachments.changed_at.begin(), detachments.changed_at.end(),
+                options_.changed_at) == detachments.changed_at.end())
+    detachments.changed_at.push_back(options_.changed_at);
+  sim.share(detachments);
   if (rule_.solid_support) {
     // h_e = exposure_support x the solid's own spacing (V / N)^(1/3), at most the fluid's h
     // (the neighbour grid's reach); `origin` is the solid's index + 1.

@@ -42,6 +42,15 @@ struct SolidSpacings {
   std::vector<double> spacing;
 };
 
+/// Published by every PhaseChange in its setup() (each adds its column): the columns in which
+/// the phase changes of the scene record when a particle changed phase (-1 before). A plugin
+/// fed by detachments (bubbles) reads them after set-up and so meets every phenomenon's
+/// (dissolution, erosion, melting), in any scene order: a particle of phase fluid with a time
+/// >= 0 in any of them has detached.
+struct Detachments {
+  std::vector<std::string> changed_at;
+};
+
 class PhaseChange {
  public:
   struct Options {

@@ -1,0 +1,250 @@
+// bubbles: gas bubbles where solids detach (paper section 8.1, Fig. 14: antacid pills), moved by
+// the fluid, their buoyant rise and basic Brownian motion (Kim et al. 2010).
+//
+// Bubbles are particles of phase `bubble` in the particle set, with columns radius and age
+// (and the core velocity). They take part in no SPH sum of the fluid, walls or solids (those
+// passes skip phase bubble) and carry no mass.
+//
+// Spawning. Every particle that a phase change detached (solid -> fluid, sph::PhaseChange:
+// dissolution today, erosion and melting by the same path; sph::Detachments lists their
+// changed_at columns) gives N ~ Poisson(mean_count) bubbles, uniform in the ball of the
+// fluid's support radius h around it, with its velocity and a radius from the scene's law.
+// Motion, each step, for a bubble at x with radius r:
+//   v_f = sum_j (m_j / rho_j) v_j W(x - x_j, h) / S,  S = sum_j (m_j / rho_j) W(x - x_j, h)
+//         over the fluid neighbours j (Shepard-normalised SPH interpolation, poly6 kernel),
+//   v   = v_f + v_t(r) up,   x += v dt + sqrt(2 D dt) xi,  xi ~ N(0, 1) per axis,
+// with the terminal rise v_t from a drag law: stokes, v_t = 2/9 (rho_l - rho_g) g r^2 / mu
+// (a rigid sphere), hadamard, v_t = 1/3 (rho_l - rho_g) g r^2 / mu (Hadamard-Rybczynski, a
+// clean bubble), constant, v_t = rise_velocity, or none. Removal: where S < surface_shepard
+// (S is about 1 inside the fluid, 1/2 at a flat free surface, 0 above it) or outside the
+// domain. The random numbers are Philox4x32-10 streams (bubbles_kernels.hpp) keyed by seed
+// with counter (particle id, step, purpose, draw): the same bubbles for any thread count and
+// backend.
+//
+// Bubbles change the number of particles, so this runs at the start of each step before the
+// neighbour grid is rebuilt (Simulation::schedule_resize): move, flag and remove the bubbles
+// (with the grid of the step before, as the phenomena stage uses it), then spawn those of the
+// particles that detached in the step before.
+#include <cmath>
+#include <iostream>
+
+#include "bubbles_kernels.hpp"
+#include "solvo/buffer.hpp"
+#include "solvo/columns.hpp"
+#include "solvo/host_snapshot.hpp"
+#include "solvo/phase.hpp"
+#include "solvo/registry.hpp"
+#include "solvo/simulation.hpp"
+#include "solvo/sph/columns.hpp"
+#include "solvo/sph/phase_change.hpp"
+#include "solvo/sph/settings.hpp"
+
+namespace solvo::bubbles {
+
+class Bubbles final : public Plugin {
+ public:
+  static constexpr const char* doc =
+      "gas bubbles born where solids detach, carried by the fluid, rising and in Brownian motion";
+  static void declare(Schema& s) {
+    s.integer("seed", 1, "key of the random streams: the same seed gives the same bubbles")
+        .range(0, 4294967295LL);
+    s.real("mean_count", 1.0, "1",
+           "mean number of bubbles per detached particle (each draws a Poisson count)")
+        .range(0, 50);
+    s.choice("radius_distribution", {"constant", "uniform", "lognormal"}, "constant",
+             "bubble radii: constant (radius), uniform in [radius_min, radius_max], or lognormal "
+             "with median radius and radius_spread the standard deviation of ln r");
+    s.real("radius", 1e-4, "m", "bubble radius (constant) or median radius (lognormal)").positive();
+    s.real("radius_min", 0.0, "m", "smallest radius of the uniform law").at_least(0);
+    s.real("radius_max", 0.0, "m", "largest radius of the uniform law").at_least(0);
+    s.real("radius_spread", 0.3, "1", "standard deviation of ln r of the lognormal law")
+        .at_least(0);
+    s.real("diffusion", 1e-7, "m^2/s",
+           "D of the Brownian displacement sqrt(2 D dt) xi per axis (0: none)")
+        .at_least(0);
+    s.choice("drag_law", {"stokes", "hadamard", "constant", "none"}, "stokes",
+             "terminal rise speed: stokes 2/9 (rho_l - rho_g) g r^2 / mu (rigid sphere, Re < 1), "
+             "hadamard 1/3 (rho_l - rho_g) g r^2 / mu (clean bubble), constant rise_velocity, "
+             "none");
+    s.real("rise_velocity", 0.0, "m/s", "rise speed of drag_law: constant").at_least(0);
+    s.real("liquid_viscosity", 1e-3, "Pa s", "dynamic viscosity mu of the drag laws").positive();
+    s.real("gas_density", 1.2, "kg/m^3", "rho_g of the drag laws (rho_l: the fluid's rest density)")
+        .at_least(0);
+    s.real("surface_shepard", 0.5, "1",
+           "a bubble is removed where the Shepard sum S = sum_j (m_j / rho_j) W_j of the fluid "
+           "around it is below this (about 1 inside, 1/2 at a flat free surface, 0 above)")
+        .range(0.01, 1);
+  }
+
+  explicit Bubbles(const Parameters& p)
+      : seed_(std::uint64_t(p.integer("seed"))),
+        mean_(p.real("mean_count")),
+        radius_law_(p.string("radius_distribution")),
+        radius_(p.real("radius")),
+        radius_min_(p.real("radius_min")),
+        radius_max_(p.real("radius_max")),
+        spread_(p.real("radius_spread")),
+        diffusion_(p.real("diffusion")),
+        drag_law_(p.string("drag_law")),
+        rise_velocity_(p.real("rise_velocity")),
+        mu_(p.real("liquid_viscosity")),
+        gas_density_(p.real("gas_density")),
+        surface_(p.real("surface_shepard")),
+        location_(p.location("mean_count")) {
+    if (radius_law_ == "uniform" && !(radius_min_ > 0 && radius_min_ <= radius_max_))
+      throw Error("bubbles: radius_distribution uniform needs 0 < radius_min <= radius_max (" +
+                  p.location("radius_min") + ")");
+    if (drag_law_ == "constant" && !(rise_velocity_ > 0))
+      throw Error("bubbles: drag_law constant needs a rise_velocity above 0 (" +
+                  p.location("rise_velocity") + ")");
+  }
+
+  void setup(Simulation& sim) override {
+    const auto* fluid = sim.shared<sph::Settings>();
+    if (!fluid) throw Error("bubbles: needs a fluid (fluid: {plugin: wcsph, ...}) to move in");
+    h_ = fluid->support_radius;
+    rest_density_ = fluid->rest_density;
+    if (const auto* hydro = sim.shared<sph::HydrostaticState>()) {
+      up_ = hydro->up;
+      gravity_ = hydro->gravity;
+    }
+    ParticleSet& ps = sim.particles();
+    ps.add_field<Real>("radius", "m", true, "bubble radius (0: not a bubble)");
+    ps.add_field<Real>("age", "s", true, "time since the bubble was born");
+    ps.add_field<std::int32_t>("bubble_seen", "1", false,
+                               "1: a detached particle that already fed bubbles, or a bubble");
+    OutputBlocks blocks = sim.shared<OutputBlocks>() ? *sim.shared<OutputBlocks>() : OutputBlocks{};
+    blocks.blocks.push_back({"bubbles", phase::bubble, {"id", "velocity", "radius", "age"}});
+    sim.share(blocks);
+    sim.request_neighbours(h_);
+    sim.schedule_resize(
+        "bubbles", [this](Simulation& s) { step(s); },
+        {{"position", "velocity", "phase", "id", "mass", "density", "radius", "changed_at"},
+         {"position", "velocity", "radius", "age", "bubble_seen", "particles (adds, removes)"}});
+  }
+
+  void finish(Simulation&) override {
+    if (born_ > 0 || removed_ > 0)
+      std::cout << "bubbles: " << born_ << " born, " << removed_ << " removed, " << count_
+                << " left\n";
+  }
+
+  // For tests and benchmarks.
+  std::int64_t count() const { return count_; }
+  std::int64_t born() const { return born_; }
+
+ private:
+  Views views(ParticleSet& ps) const {
+    return {ps.field(columns::position).data,
+            ps.field(columns::velocity).data,
+            ps.field(columns::phase).data,
+            ps.field(columns::id).data,
+            ps.field<Real>("radius").data,
+            ps.field<Real>("age").data,
+            ps.field<std::int32_t>("bubble_seen").data,
+            ps.field(sph::columns::mass).data,
+            ps.field(sph::columns::density).data,
+            ps.size()};
+  }
+  Stream stream() const { return {std::uint32_t(seed_ & 0xffffffffu), std::uint32_t(seed_ >> 32)}; }
+  Birth birth() const {
+    const RadiusLaw law = radius_law_ == "uniform"     ? RadiusLaw::uniform
+                          : radius_law_ == "lognormal" ? RadiusLaw::lognormal
+                                                       : RadiusLaw::constant;
+    return {h_,
+            Real(mean_),
+            law,
+            Real(radius_),
+            Real(radius_min_),
+            Real(radius_max_),
+            Real(spread_),
+            std::exp(-mean_),
+            stream()};
+  }
+  Motion motion(const Simulation& sim) const {
+    RiseLaw law = RiseLaw::none;
+    double factor = 0;  // v_t = factor r^2
+    const double buoyancy = (double(rest_density_) - gas_density_) * gravity_ / mu_;
+    if (drag_law_ == "stokes") {
+      law = RiseLaw::stokes;
+      factor = 2.0 / 9.0 * buoyancy;
+    } else if (drag_law_ == "hadamard") {
+      law = RiseLaw::hadamard;
+      factor = 1.0 / 3.0 * buoyancy;
+    } else if (drag_law_ == "constant") {
+      law = RiseLaw::constant;
+    }
+    return {h_,
+            law,
+            Real(rise_velocity_),
+            Real(factor),
+            up_,
+            Real(diffusion_),
+            Real(surface_),
+            sim.domain_min(),
+            sim.domain_max(),
+            stream()};
+  }
+
+  void step(Simulation& sim) {
+    if (!checked_) {  // after every plugin's setup: which phase changes feed us
+      checked_ = true;
+      if (const auto* d = sim.shared<sph::Detachments>()) detached_columns_ = d->changed_at;
+      if (detached_columns_.empty())
+        std::cerr << "warning: " << location_
+                  << ": bubbles: no phenomenon of the scene detaches particles (dissolution, "
+                     "...): no bubble will be born\n";
+      if (detached_columns_.size() > 4)
+        throw Error("bubbles: more than 4 phase changes detach particles; bubbles read 4");
+    }
+    ParticleSet& ps = sim.particles();
+    const auto step = std::uint32_t(std::uint64_t(sim.step()) & 0xffffffffu);
+    if (count_ > 0 && sim.neighbour_grid()) {
+      const Index n = ps.size();
+      remove_.resize(sim.backend(), n);
+      const Index flagged =
+          SOLVO_RUN_KERNEL(sim.backend(), bubbles_move, sim.grid().view(), views(ps), motion(sim),
+                           step, Real(sim.dt()), remove_.data());
+      if (flagged > 0) {
+        const Index removed = ps.remove(View<const std::int32_t>{remove_.data(), n});
+        count_ -= removed;
+        removed_ += removed;
+      }
+    }
+    if (detached_columns_.empty() || mean_ <= 0) return;
+    Detached d{{nullptr, nullptr, nullptr, nullptr}, int(detached_columns_.size())};
+    for (std::size_t c = 0; c < detached_columns_.size(); ++c)
+      d.changed_at[c] = ps.field<Real>(detached_columns_[c]).data;
+    const Index n = ps.size();
+    counts_.resize(sim.backend(), n + 1);
+    offsets_.resize(sim.backend(), n + 1);
+    const Index total = SOLVO_RUN_KERNEL(sim.backend(), bubbles_count, views(ps), d, birth(), step,
+                                         counts_.data(), offsets_.data());
+    if (total == 0) return;
+    const Index first = ps.append(total);
+    SOLVO_RUN_KERNEL(sim.backend(), bubbles_birth, views(ps), counts_.data(), offsets_.data(), n,
+                     first, birth(), step);
+    count_ += total;
+    born_ += total;
+  }
+
+  std::uint64_t seed_;
+  double mean_;
+  std::string radius_law_;
+  double radius_, radius_min_, radius_max_, spread_, diffusion_;
+  std::string drag_law_;
+  double rise_velocity_, mu_, gas_density_, surface_;
+  std::string location_;
+  Real h_ = 0, rest_density_ = 1000;
+  Vec3 up_{0, 1, 0};
+  double gravity_ = 0;
+  bool checked_ = false;
+  std::vector<std::string> detached_columns_;
+  std::int64_t count_ = 0, born_ = 0, removed_ = 0;
+  Buffer<std::int32_t> remove_;
+  Buffer<Index> counts_, offsets_;
+};
+
+}  // namespace solvo::bubbles
+
+SOLVO_REGISTER_PLUGIN(phenomenon, bubbles, solvo::bubbles::Bubbles)

@@ -1,0 +1,130 @@
+// Compiled once per backend by solvo_add_kernels(); see bubbles_kernels.hpp.
+#include "bubbles_kernels.hpp"
+#include "solvo/functional.hpp"
+#include "solvo/phase.hpp"
+#include "solvo/sph/kernels.hpp"
+
+SOLVO_KERNELS_BEGIN
+
+Index bubbles_count(Backend& b, bubbles::Views v, bubbles::Detached d, bubbles::Birth birth,
+                    std::uint32_t step, Index* counts, Index* offsets) {
+  const double exp_minus_mean = birth.exp_minus_mean;
+  parallel_for(
+      b, v.n + 1, SOLVO_LAMBDA(Index i) {
+        if (i == v.n) {
+          counts[i] = 0;
+          return;
+        }
+        counts[i] = 0;
+        if (v.phase[i] != phase::fluid || v.seen[i]) return;
+        bool detached = false;
+        for (int c = 0; c < d.count; ++c) detached = detached || d.changed_at[c][i] >= Real(0);
+        if (!detached) return;
+        v.seen[i] = 1;
+        // Poisson(lambda) by Knuth's product of uniforms: the count k with
+        // u_1 ... u_k > exp(-lambda) >= u_1 ... u_{k+1}; four uniforms per Philox call.
+        const std::uint32_t who = std::uint32_t(v.id[i]);
+        double p = 1;
+        Index k = 0;
+        for (std::uint32_t call = 0; call < 1024; ++call) {
+          const auto r = birth.stream.draw(who, step, bubbles::count_draw, call);
+          bool done = false;
+          for (int w = 0; w < 4 && !done; ++w) {
+            p *= double(r123::u01<float>(r.v[w]));
+            if (p <= exp_minus_mean)
+              done = true;
+            else
+              ++k;
+          }
+          if (done) break;
+        }
+        counts[i] = k;
+      });
+  exclusive_scan(b, counts, offsets, v.n + 1);
+  Index total = 0;
+  b.copy_to_host(&total, offsets + v.n, sizeof(Index));
+  return total;
+}
+
+void bubbles_birth(Backend& b, bubbles::Views v, const Index* counts, const Index* offsets,
+                   Index n_old, Index first, bubbles::Birth birth, std::uint32_t step) {
+  parallel_for(
+      b, n_old, SOLVO_LAMBDA(Index i) {
+        const Index count = counts[i];
+        if (count == 0) return;
+        const bubbles::Birth B = birth;
+        const std::uint32_t who = std::uint32_t(v.id[i]);
+        const Vec3 xi = v.x[i], vi = v.v[i];
+        for (Index k = 0; k < count; ++k) {
+          const Index j = first + offsets[i] + k;
+          const auto r = B.stream.draw(who, step, bubbles::birth_draw, 2 * std::uint32_t(k));
+          // Uniform in the ball of radius h: r = h u^(1/3), cos(theta) uniform in [-1, 1].
+          const Real rho = B.h * std::cbrt(bubbles::uniform(r.v[0]));
+          const Real cos_t = Real(2) * bubbles::uniform(r.v[1]) - Real(1);
+          const Real sin_t =
+              std::sqrt(Real(1) - cos_t * cos_t > Real(0) ? Real(1) - cos_t * cos_t : Real(0));
+          const Real phi = Real(2) * sph::pi * bubbles::uniform(r.v[2]);
+          v.x[j] = xi + Vec3{rho * sin_t * std::cos(phi), rho * sin_t * std::sin(phi), rho * cos_t};
+          v.v[j] = vi;
+          v.phase[j] = phase::bubble;
+          v.seen[j] = 1;
+          v.age[j] = 0;
+          Real radius = B.radius;
+          if (B.law == bubbles::RadiusLaw::uniform) {
+            radius = B.radius_min + (B.radius_max - B.radius_min) * bubbles::uniform(r.v[3]);
+          } else if (B.law == bubbles::RadiusLaw::lognormal) {
+            const auto s = B.stream.draw(who, step, bubbles::birth_draw, 2 * std::uint32_t(k) + 1);
+            const r123::float2 n = r123::boxmuller(s.v[0], s.v[1]);
+            radius = B.radius * std::exp(B.spread * Real(n.x));
+          }
+          v.radius[j] = radius;
+        }
+      });
+}
+
+Index bubbles_move(Backend& b, GridView grid, bubbles::Views v, bubbles::Motion m,
+                   std::uint32_t step, Real dt, std::int32_t* remove) {
+  const Real brownian = std::sqrt(Real(2) * m.diffusion * dt);  // sqrt(2 D dt)
+  return transform_reduce(
+      b, v.n, Index(0),
+      SOLVO_LAMBDA(Index i)->Index {
+        remove[i] = 0;
+        if (v.phase[i] != phase::bubble) return 0;
+        const bubbles::Views vv = v;
+        const sph::Poly6 W(m.h);
+        const Vec3 xi = vv.x[i];
+        // The fluid's velocity at the bubble, Shepard-normalised:
+        // v_f = sum_j (m_j / rho_j) v_j W_ij / sum_j (m_j / rho_j) W_ij over fluid j.
+        Real shepard = 0;
+        Vec3 sum{0, 0, 0};
+        for_each_neighbour(grid, vv.x, xi, [&](Index j, Vec3, Real r2) {
+          if (vv.phase[j] != phase::fluid) return;
+          const Real w = vv.mass[j] / vv.density[j] * W.W(r2);
+          shepard += w;
+          sum += w * vv.v[j];
+        });
+        if (!(shepard >= m.surface)) {  // at or above the free surface (or in no fluid)
+          remove[i] = 1;
+          return 1;
+        }
+        const Vec3 u = (Real(1) / shepard) * sum + bubbles::rise_speed(m, vv.radius[i]) * m.up;
+        const auto r = m.stream.draw(std::uint32_t(vv.id[i]), step, bubbles::motion_draw, 0);
+        const r123::float2 n01 = r123::boxmuller(r.v[0], r.v[1]);
+        const r123::float2 n23 = r123::boxmuller(r.v[2], r.v[3]);
+        const Vec3 xi_n{Real(n01.x), Real(n01.y), Real(n23.x)};
+        const Vec3 x = xi + dt * u + brownian * xi_n;
+        vv.v[i] = u;
+        vv.x[i] = x;
+        vv.age[i] += dt;
+        const bool inside = x.x >= m.lo.x && x.y >= m.lo.y && x.z >= m.lo.z && x.x <= m.hi.x &&
+                            x.y <= m.hi.y && x.z <= m.hi.z;
+        if (!inside) {
+          remove[i] = 1;
+          return 1;
+        }
+        return 0;
+      },
+      Plus{});
+}
+
+SOLVO_KERNELS_END

@@ -1,0 +1,106 @@
+#pragma once
+// The bubbles' kernels, once for every backend (bubbles.kernels.inl), and their random
+// streams: Philox4x32-10 (Salmon et al. 2011, Random123) with counter (who, step, purpose,
+// draw) and key (seed), so that every number depends on those alone, not on the thread that
+// draws it: a run gives the same bubbles with any thread count and on CUDA.
+#include <Random123/philox.h>
+#include <Random123/boxmuller.hpp>
+#include <Random123/uniform.hpp>
+#include <cstdint>
+
+#include "solvo/kernel.hpp"
+#include "solvo/neighbour_grid.hpp"
+
+namespace solvo::bubbles {
+
+/// What the draws are for: the third counter word.
+enum Purpose : std::uint32_t { count_draw = 0, birth_draw = 1, motion_draw = 2 };
+
+/// A counter-based stream: four 32-bit words for (who, step, purpose, draw) under key seed.
+struct Stream {
+  std::uint32_t key0, key1;
+  SOLVO_HD r123::Philox4x32::ctr_type draw(std::uint32_t who, std::uint32_t step,
+                                           std::uint32_t purpose, std::uint32_t k) const {
+    const r123::Philox4x32::ctr_type c = {{who, step, purpose, k}};
+    const r123::Philox4x32::key_type key = {{key0, key1}};
+    return r123::Philox4x32()(c, key);
+  }
+};
+
+/// Uniform in (0, 1] from one word.
+SOLVO_HD inline Real uniform(std::uint32_t u) {
+  return Real(r123::u01<float>(u));
+}
+
+enum class RadiusLaw : int { constant, uniform, lognormal };
+enum class RiseLaw : int { none, constant, stokes, hadamard };
+
+/// Spawning: mean count per detached particle (Poisson), birth within h, radius law.
+struct Birth {
+  Real h;           ///< the fluid's support radius: bubbles are born within it
+  Real mean_count;  ///< lambda of the Poisson draw per detached particle
+  RadiusLaw law;
+  Real radius, radius_min, radius_max, spread;  ///< constant / median; uniform range; ln sigma
+  double exp_minus_mean;  ///< exp(-lambda), computed on the host (the same bits everywhere)
+  Stream stream;
+};
+
+/// Motion: v = v_f (Shepard-interpolated fluid velocity) + v_t(r) up, then
+/// x += v dt + sqrt(2 D dt) xi; removal below the free-surface Shepard sum or outside.
+struct Motion {
+  Real h;
+  RiseLaw law;
+  Real rise_velocity;  ///< constant law: v_t
+  Real rise_factor;    ///< stokes / hadamard: v_t = rise_factor r^2
+  Vec3 up;             ///< against gravity
+  Real diffusion;      ///< D
+  Real surface;        ///< removed where the Shepard sum is below this
+  Vec3 lo, hi;         ///< the domain
+  Stream stream;
+};
+
+/// The columns the bubbles read and write.
+struct Views {
+  Vec3* x;
+  Vec3* v;
+  std::int32_t* phase;
+  const std::int32_t* id;
+  Real* radius;
+  Real* age;
+  std::int32_t* seen;  ///< 1 once a detached particle fed bubbles (or is a bubble)
+  const Real* mass;
+  const Real* density;
+  Index n;
+};
+
+/// Up to four detaching phase changes' changed_at columns (sph::Detachments).
+struct Detached {
+  const Real* changed_at[4];
+  int count;
+};
+
+/// v_t of a bubble of radius r.
+SOLVO_HD inline Real rise_speed(const Motion& m, Real r) {
+  if (m.law == RiseLaw::constant) return m.rise_velocity;
+  if (m.law == RiseLaw::none) return Real(0);
+  return m.rise_factor * r * r;
+}
+
+}  // namespace solvo::bubbles
+
+/// counts[i] = the Poisson draw of bubbles for each fluid particle that detached since the last
+/// call (a time >= 0 in a changed_at column, not yet seen; marks it seen), 0 for the others;
+/// counts[n] = 0; offsets = their exclusive scan (n + 1 entries). Returns the total.
+SOLVO_DECLARE_KERNEL(Index, bubbles_count,
+                     (Backend & b, bubbles::Views v, bubbles::Detached d, bubbles::Birth birth,
+                      std::uint32_t step, Index* counts, Index* offsets))
+/// The new bubbles of particle i at first + offsets[i] + k, k < counts[i], i < n_old: uniform in
+/// the ball of radius h around it, its velocity, phase bubble, the radius law, age 0.
+SOLVO_DECLARE_KERNEL(void, bubbles_birth,
+                     (Backend & b, bubbles::Views v, const Index* counts, const Index* offsets,
+                      Index n_old, Index first, bubbles::Birth birth, std::uint32_t step))
+/// Moves every bubble over dt and flags (remove[i] = 1) those at or above the free surface or
+/// outside the domain; returns how many are flagged.
+SOLVO_DECLARE_KERNEL(Index, bubbles_move,
+                     (Backend & b, GridView grid, bubbles::Views v, bubbles::Motion m,
+                      std::uint32_t step, Real dt, std::int32_t* remove))
