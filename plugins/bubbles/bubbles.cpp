@@ -125,13 +125,8 @@ class Bubbles final : public Plugin {
 
   void finish(Simulation&) override {
     if (born_ > 0 || removed_ > 0)
-      std::cout << "bubbles: " << born_ << " born, " << removed_ << " removed, " << count_
-                << " left\n";
+      std::cout << "bubbles: " << born_ << " born, " << removed_ << " removed\n";
   }
-
-  // For tests and benchmarks.
-  std::int64_t count() const { return count_; }
-  std::int64_t born() const { return born_; }
 
  private:
   Views views(ParticleSet& ps) const {
@@ -199,7 +194,8 @@ class Bubbles final : public Plugin {
     }
     ParticleSet& ps = sim.particles();
     const auto step = std::uint32_t(std::uint64_t(sim.step()) & 0xffffffffu);
-    if (count_ > 0 && sim.neighbour_grid()) {
+    // The grid of the step before (none before the first build, in initialise()).
+    if (started_ && sim.neighbour_grid()) {
       const Index n = ps.size();
       remove_.resize(sim.backend(), n);
       const Index flagged =
@@ -207,10 +203,10 @@ class Bubbles final : public Plugin {
                            step, Real(sim.dt()), remove_.data());
       if (flagged > 0) {
         const Index removed = ps.remove(View<const std::int32_t>{remove_.data(), n});
-        count_ -= removed;
         removed_ += removed;
       }
     }
+    started_ = true;
     if (detached_columns_.empty() || mean_ <= 0) return;
     Detached d{{nullptr, nullptr, nullptr, nullptr}, int(detached_columns_.size())};
     for (std::size_t c = 0; c < detached_columns_.size(); ++c)
@@ -222,9 +218,10 @@ class Bubbles final : public Plugin {
                                          counts_.data(), offsets_.data());
     if (total == 0) return;
     const Index first = ps.append(total);
-    SOLVO_RUN_KERNEL(sim.backend(), bubbles_birth, views(ps), counts_.data(), offsets_.data(), n,
+    for (std::size_t c = 0; c < detached_columns_.size(); ++c)  // after append: moved
+      d.changed_at[c] = ps.field<Real>(detached_columns_[c]).data;
+    SOLVO_RUN_KERNEL(sim.backend(), bubbles_birth, views(ps), d, counts_.data(), offsets_.data(), n,
                      first, birth(), step);
-    count_ += total;
     born_ += total;
   }
 
@@ -238,9 +235,9 @@ class Bubbles final : public Plugin {
   Real h_ = 0, rest_density_ = 1000;
   Vec3 up_{0, 1, 0};
   double gravity_ = 0;
-  bool checked_ = false;
+  bool checked_ = false, started_ = false;
   std::vector<std::string> detached_columns_;
-  std::int64_t count_ = 0, born_ = 0, removed_ = 0;
+  std::int64_t born_ = 0, removed_ = 0;
   Buffer<std::int32_t> remove_;
   Buffer<Index> counts_, offsets_;
 };

@@ -46,8 +46,9 @@ Index bubbles_count(Backend& b, bubbles::Views v, bubbles::Detached d, bubbles::
   return total;
 }
 
-void bubbles_birth(Backend& b, bubbles::Views v, const Index* counts, const Index* offsets,
-                   Index n_old, Index first, bubbles::Birth birth, std::uint32_t step) {
+void bubbles_birth(Backend& b, bubbles::Views v, bubbles::Detached d, const Index* counts,
+                   const Index* offsets, Index n_old, Index first, bubbles::Birth birth,
+                   std::uint32_t step) {
   parallel_for(
       b, n_old, SOLVO_LAMBDA(Index i) {
         const Index count = counts[i];
@@ -69,6 +70,7 @@ void bubbles_birth(Backend& b, bubbles::Views v, const Index* counts, const Inde
           v.phase[j] = phase::bubble;
           v.seen[j] = 1;
           v.age[j] = 0;
+          for (int c = 0; c < d.count; ++c) d.changed_at[c][j] = Real(-1);  // never detached
           Real radius = B.radius;
           if (B.law == bubbles::RadiusLaw::uniform) {
             radius = B.radius_min + (B.radius_max - B.radius_min) * bubbles::uniform(r.v[3]);

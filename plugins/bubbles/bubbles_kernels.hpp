@@ -75,7 +75,7 @@ struct Views {
 
 /// Up to four detaching phase changes' changed_at columns (sph::Detachments).
 struct Detached {
-  const Real* changed_at[4];
+  Real* changed_at[4];
   int count;
 };
 
@@ -95,10 +95,12 @@ SOLVO_DECLARE_KERNEL(Index, bubbles_count,
                      (Backend & b, bubbles::Views v, bubbles::Detached d, bubbles::Birth birth,
                       std::uint32_t step, Index* counts, Index* offsets))
 /// The new bubbles of particle i at first + offsets[i] + k, k < counts[i], i < n_old: uniform in
-/// the ball of radius h around it, its velocity, phase bubble, the radius law, age 0.
+/// the ball of radius h around it, its velocity, phase bubble, the radius law, age 0, and -1 in
+/// the changed_at columns (appended particles start at 0: "changed at t = 0").
 SOLVO_DECLARE_KERNEL(void, bubbles_birth,
-                     (Backend & b, bubbles::Views v, const Index* counts, const Index* offsets,
-                      Index n_old, Index first, bubbles::Birth birth, std::uint32_t step))
+                     (Backend & b, bubbles::Views v, bubbles::Detached d, const Index* counts,
+                      const Index* offsets, Index n_old, Index first, bubbles::Birth birth,
+                      std::uint32_t step))
 /// Moves every bubble over dt and flags (remove[i] = 1) those at or above the free surface or
 /// outside the domain; returns how many are flagged.
 SOLVO_DECLARE_KERNEL(Index, bubbles_move,

@@ -21,3 +21,6 @@ if(SOLVO_BUILD_APPS AND TARGET rigid_bodies)
   target_compile_definitions(test_plugin_scenes PRIVATE
     SOLVO_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 endif()
+if(TARGET bubbles)
+  solvo_add_backend_test(test_bubbles SOURCES test_bubbles.cpp LIBS solvo_plugins solvo_sph)
+endif()
