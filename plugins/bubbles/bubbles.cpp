@@ -22,16 +22,20 @@
 // backend.
 //
 // Bubbles change the number of particles, so this runs at the start of each step before the
-// neighbour grid is rebuilt (Simulation::schedule_resize): move, flag and remove the bubbles
-// (with the grid of the step before, as the phenomena stage uses it), then spawn those of the
-// particles that detached in the step before.
+// neighbour grid is rebuilt (Simulation::schedule_resize): move, flag and remove the bubbles,
+// then spawn those of the particles that detached in the step before. The sums over the fluid
+// use a copy of the fluid particles (position, velocity, m / rho) in a set and grid of the
+// bubbles' own, so that a million bubbles in the fluid's cells cost their loops nothing.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <memory>
 
 #include "bubbles_kernels.hpp"
 #include "solvo/buffer.hpp"
 #include "solvo/columns.hpp"
 #include "solvo/host_snapshot.hpp"
+#include "solvo/neighbour_grid.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
@@ -197,10 +201,11 @@ class Bubbles final : public Plugin {
     // The grid of the step before (none before the first build, in initialise()).
     if (started_ && sim.neighbour_grid()) {
       const Index n = ps.size();
+      const FluidViews fluid = gather_fluid(sim);
       remove_.resize(sim.backend(), n);
       const Index flagged =
-          SOLVO_RUN_KERNEL(sim.backend(), bubbles_move, sim.grid().view(), views(ps), motion(sim),
-                           step, Real(sim.dt()), remove_.data());
+          SOLVO_RUN_KERNEL(sim.backend(), bubbles_move, fluid_grid_->view(), fluid, views(ps),
+                           motion(sim), step, Real(sim.dt()), remove_.data());
       if (flagged > 0) {
         const Index removed = ps.remove(View<const std::int32_t>{remove_.data(), n});
         removed_ += removed;
@@ -225,6 +230,39 @@ class Bubbles final : public Plugin {
     born_ += total;
   }
 
+  /// The fluid particles' position, velocity and m / rho in the bubbles' own set, sorted into
+  /// their own grid (cells of h over the domain): the bubbles' sums meet no bubble.
+  FluidViews gather_fluid(Simulation& sim) {
+    ParticleSet& ps = sim.particles();
+    if (!fluid_) {
+      fluid_ = std::make_unique<ParticleSet>(sim.backend());
+      fluid_->add_field<Real>("volume", "m^3", false);
+      fluid_grid_ =
+          std::make_unique<NeighbourGrid>(sim.backend(), sim.domain_min(), sim.domain_max(), h_);
+    }
+    const Index n = ps.size();
+    counts_.resize(sim.backend(), n + 1);
+    offsets_.resize(sim.backend(), n + 1);
+    const Index nf = SOLVO_RUN_KERNEL(sim.backend(), bubbles_fluid_offsets, views(ps),
+                                      counts_.data(), offsets_.data());
+    if (fluid_->size() < nf) {
+      fluid_->append(nf - fluid_->size());
+    } else if (fluid_->size() > nf) {
+      std::vector<std::int32_t> drop(std::size_t(fluid_->size()), 0);
+      std::fill(drop.begin() + nf, drop.end(), 1);
+      Buffer<std::int32_t> flags(sim.backend(), drop);
+      fluid_->remove(View<const std::int32_t>{flags.data(), flags.size()});
+    }
+    const FluidViews out{fluid_->field(columns::position).data,
+                         fluid_->field(columns::velocity).data, fluid_->field<Real>("volume").data,
+                         nf};
+    SOLVO_RUN_KERNEL(sim.backend(), bubbles_gather_fluid, views(ps), counts_.data(),
+                     offsets_.data(), out);
+    fluid_grid_->build(*fluid_);
+    return {fluid_->field(columns::position).data, fluid_->field(columns::velocity).data,
+            fluid_->field<Real>("volume").data, nf};
+  }
+
   std::uint64_t seed_;
   double mean_;
   std::string radius_law_;
@@ -240,6 +278,8 @@ class Bubbles final : public Plugin {
   std::int64_t born_ = 0, removed_ = 0;
   Buffer<std::int32_t> remove_;
   Buffer<Index> counts_, offsets_;
+  std::unique_ptr<ParticleSet> fluid_;
+  std::unique_ptr<NeighbourGrid> fluid_grid_;
 };
 
 }  // namespace solvo::bubbles

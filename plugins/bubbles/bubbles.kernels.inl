@@ -84,8 +84,30 @@ void bubbles_birth(Backend& b, bubbles::Views v, bubbles::Detached d, const Inde
       });
 }
 
-Index bubbles_move(Backend& b, GridView grid, bubbles::Views v, bubbles::Motion m,
-                   std::uint32_t step, Real dt, std::int32_t* remove) {
+Index bubbles_fluid_offsets(Backend& b, bubbles::Views v, Index* flags, Index* offsets) {
+  parallel_for(
+      b, v.n + 1,
+      SOLVO_LAMBDA(Index i) { flags[i] = i < v.n && v.phase[i] == phase::fluid ? 1 : 0; });
+  exclusive_scan(b, flags, offsets, v.n + 1);
+  Index total = 0;
+  b.copy_to_host(&total, offsets + v.n, sizeof(Index));
+  return total;
+}
+
+void bubbles_gather_fluid(Backend& b, bubbles::Views v, const Index* flags, const Index* offsets,
+                          bubbles::FluidViews fluid) {
+  parallel_for(
+      b, v.n, SOLVO_LAMBDA(Index i) {
+        if (!flags[i]) return;
+        const Index k = offsets[i];
+        fluid.x[k] = v.x[i];
+        fluid.v[k] = v.v[i];
+        fluid.volume[k] = v.mass[i] / v.density[i];
+      });
+}
+
+Index bubbles_move(Backend& b, GridView grid, bubbles::FluidViews fluid, bubbles::Views v,
+                   bubbles::Motion m, std::uint32_t step, Real dt, std::int32_t* remove) {
   const Real brownian = std::sqrt(Real(2) * m.diffusion * dt);  // sqrt(2 D dt)
   return transform_reduce(
       b, v.n, Index(0),
@@ -93,17 +115,17 @@ Index bubbles_move(Backend& b, GridView grid, bubbles::Views v, bubbles::Motion 
         remove[i] = 0;
         if (v.phase[i] != phase::bubble) return 0;
         const bubbles::Views vv = v;
+        const bubbles::FluidViews f = fluid;
         const sph::Poly6 W(m.h);
         const Vec3 xi = vv.x[i];
         // The fluid's velocity at the bubble, Shepard-normalised:
         // v_f = sum_j (m_j / rho_j) v_j W_ij / sum_j (m_j / rho_j) W_ij over fluid j.
         Real shepard = 0;
         Vec3 sum{0, 0, 0};
-        for_each_neighbour(grid, vv.x, xi, [&](Index j, Vec3, Real r2) {
-          if (vv.phase[j] != phase::fluid) return;
-          const Real w = vv.mass[j] / vv.density[j] * W.W(r2);
+        for_each_neighbour(grid, f.x, xi, [&](Index j, Vec3, Real r2) {
+          const Real w = f.volume[j] * W.W(r2);
           shepard += w;
-          sum += w * vv.v[j];
+          sum += w * f.v[j];
         });
         if (!(shepard >= m.surface)) {  // at or above the free surface (or in no fluid)
           remove[i] = 1;

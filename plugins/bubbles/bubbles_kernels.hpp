@@ -73,6 +73,15 @@ struct Views {
   Index n;
 };
 
+/// The fluid alone, in a set and grid of the bubbles' own: the bubbles' neighbour loops meet
+/// fluid particles only, however many bubbles share the fluid's cells.
+struct FluidViews {
+  Vec3* x;
+  Vec3* v;
+  Real* volume;  ///< m / rho
+  Index n;
+};
+
 /// Up to four detaching phase changes' changed_at columns (sph::Detachments).
 struct Detached {
   Real* changed_at[4];
@@ -101,8 +110,17 @@ SOLVO_DECLARE_KERNEL(void, bubbles_birth,
                      (Backend & b, bubbles::Views v, bubbles::Detached d, const Index* counts,
                       const Index* offsets, Index n_old, Index first, bubbles::Birth birth,
                       std::uint32_t step))
-/// Moves every bubble over dt and flags (remove[i] = 1) those at or above the free surface or
-/// outside the domain; returns how many are flagged.
+/// The fluid the bubbles see: flags[i] = 1 for fluid particles, offsets = their exclusive scan
+/// (n + 1 entries); returns the fluid count.
+SOLVO_DECLARE_KERNEL(Index, bubbles_fluid_offsets,
+                     (Backend & b, bubbles::Views v, Index* flags, Index* offsets))
+/// Copies the fluid particles' position, velocity and volume m / rho to fluid slot offsets[i].
+SOLVO_DECLARE_KERNEL(void, bubbles_gather_fluid,
+                     (Backend & b, bubbles::Views v, const Index* flags, const Index* offsets,
+                      bubbles::FluidViews fluid))
+/// Moves every bubble over dt with the fluid of `fluid` (sorted into `grid`) and flags
+/// (remove[i] = 1) those at or above the free surface or outside the domain; returns how many
+/// are flagged.
 SOLVO_DECLARE_KERNEL(Index, bubbles_move,
-                     (Backend & b, GridView grid, bubbles::Views v, bubbles::Motion m,
-                      std::uint32_t step, Real dt, std::int32_t* remove))
+                     (Backend & b, GridView grid, bubbles::FluidViews fluid, bubbles::Views v,
+                      bubbles::Motion m, std::uint32_t step, Real dt, std::int32_t* remove))
