@@ -1,8 +1,10 @@
 # Two antacid pills dropped into a glass of water (paper Fig. 14): dynamic rigid bodies that
 # fall, splash in, sink (density 2000 kg/m^3), land on each other and the floor (contact
-# between bodies and with the walls) and dissolve from their surfaces. The bubbles of the
-# paper's figure come with the bubbles plugin. dissolution.csv holds each pill's remaining
-# volume over time.
+# between bodies and with the walls) and dissolve from their surfaces, releasing bubbles where
+# they dissolve (the bubbles plugin: carried by the water, rising, in Brownian motion; written
+# as a block of their own, particles_bubbles_*.vtp and the XDMF's `bubbles` grid).
+# dissolution.csv holds each pill's remaining volume over time. antacid_pills_small.yaml is a
+# coarse, short variant for CI.
 time:
   end: 2.0
   dt_max: 1.0e-3
@@ -38,6 +40,14 @@ phenomena:
     surface_tension: 0.5
   - plugin: dissolution
     specific_activation_energy: 5
+  - plugin: bubbles
+    seed: 14
+    mean_count: 2
+    radius_distribution: lognormal
+    radius: 1.5e-4         # median; Hadamard rise 7 cm/s
+    radius_spread: 0.4
+    drag_law: hadamard
+    diffusion: 1.0e-6      # visual Brownian motion (Kim et al. 2010), not Stokes-Einstein
 writers:
   - plugin: hdf5
   - plugin: vtk

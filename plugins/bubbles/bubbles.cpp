@@ -118,7 +118,8 @@ class Bubbles final : public Plugin {
     ps.add_field<std::int32_t>("bubble_seen", "1", false,
                                "1: a detached particle that already fed bubbles, or a bubble");
     OutputBlocks blocks = sim.shared<OutputBlocks>() ? *sim.shared<OutputBlocks>() : OutputBlocks{};
-    blocks.blocks.push_back({"bubbles", phase::bubble, {"id", "velocity", "radius", "age"}});
+    blocks.blocks.push_back(
+        {"bubbles", phase::bubble, {"id", "phase", "velocity", "radius", "age"}});
     sim.share(blocks);
     sim.request_neighbours(h_);
     sim.schedule_resize(
@@ -230,8 +231,9 @@ class Bubbles final : public Plugin {
     born_ += total;
   }
 
-  /// The fluid particles' position, velocity and m / rho in the bubbles' own set, sorted into
-  /// their own grid (cells of h over the domain): the bubbles' sums meet no bubble.
+  /// The fluid, wall and solid particles' position, velocity, phase and volume in the bubbles'
+  /// own set, sorted into their own grid (cells of h over the domain): the bubbles' sums meet no
+  /// bubble.
   FluidViews gather_fluid(Simulation& sim) {
     ParticleSet& ps = sim.particles();
     if (!fluid_) {
@@ -253,14 +255,14 @@ class Bubbles final : public Plugin {
       Buffer<std::int32_t> flags(sim.backend(), drop);
       fluid_->remove(View<const std::int32_t>{flags.data(), flags.size()});
     }
-    const FluidViews out{fluid_->field(columns::position).data,
-                         fluid_->field(columns::velocity).data, fluid_->field<Real>("volume").data,
-                         nf};
     SOLVO_RUN_KERNEL(sim.backend(), bubbles_gather_fluid, views(ps), counts_.data(),
-                     offsets_.data(), out);
-    fluid_grid_->build(*fluid_);
+                     offsets_.data(), fluid_views(), rest_density_);
+    fluid_grid_->build(*fluid_);  // sorts: the views after it
+    return fluid_views();
+  }
+  FluidViews fluid_views() const {
     return {fluid_->field(columns::position).data, fluid_->field(columns::velocity).data,
-            fluid_->field<Real>("volume").data, nf};
+            fluid_->field<Real>("volume").data, fluid_->field(columns::phase).data, fluid_->size()};
   }
 
   std::uint64_t seed_;

@@ -87,7 +87,7 @@ void bubbles_birth(Backend& b, bubbles::Views v, bubbles::Detached d, const Inde
 Index bubbles_fluid_offsets(Backend& b, bubbles::Views v, Index* flags, Index* offsets) {
   parallel_for(
       b, v.n + 1,
-      SOLVO_LAMBDA(Index i) { flags[i] = i < v.n && v.phase[i] == phase::fluid ? 1 : 0; });
+      SOLVO_LAMBDA(Index i) { flags[i] = i < v.n && v.phase[i] != phase::bubble ? 1 : 0; });
   exclusive_scan(b, flags, offsets, v.n + 1);
   Index total = 0;
   b.copy_to_host(&total, offsets + v.n, sizeof(Index));
@@ -95,14 +95,16 @@ Index bubbles_fluid_offsets(Backend& b, bubbles::Views v, Index* flags, Index* o
 }
 
 void bubbles_gather_fluid(Backend& b, bubbles::Views v, const Index* flags, const Index* offsets,
-                          bubbles::FluidViews fluid) {
+                          bubbles::FluidViews fluid, Real rest_density) {
   parallel_for(
       b, v.n, SOLVO_LAMBDA(Index i) {
         if (!flags[i]) return;
         const Index k = offsets[i];
+        const std::int32_t p = v.phase[i];
         fluid.x[k] = v.x[i];
         fluid.v[k] = v.v[i];
-        fluid.volume[k] = v.mass[i] / v.density[i];
+        fluid.phase[k] = p;
+        fluid.volume[k] = v.mass[i] / (p == phase::fluid ? v.density[i] : rest_density);
       });
 }
 
@@ -119,19 +121,23 @@ Index bubbles_move(Backend& b, GridView grid, bubbles::FluidViews fluid, bubbles
         const sph::Poly6 W(m.h);
         const Vec3 xi = vv.x[i];
         // The fluid's velocity at the bubble, Shepard-normalised:
-        // v_f = sum_j (m_j / rho_j) v_j W_ij / sum_j (m_j / rho_j) W_ij over fluid j.
-        Real shepard = 0;
+        // v_f = sum_j (m_j / rho_j) v_j W_ij / S_f, S_f = sum_j (m_j / rho_j) W_ij over fluid j;
+        // how full its kernel is: S = S_f + sum_b (Psi_b / rho0) W_ib over walls and solids b.
+        Real shepard = 0, full = 0;
         Vec3 sum{0, 0, 0};
         for_each_neighbour(grid, f.x, xi, [&](Index j, Vec3, Real r2) {
           const Real w = f.volume[j] * W.W(r2);
+          full += w;
+          if (f.phase[j] != phase::fluid) return;
           shepard += w;
           sum += w * f.v[j];
         });
-        if (!(shepard >= m.surface)) {  // at or above the free surface (or in no fluid)
+        if (!(full >= m.surface)) {  // at or above the free surface, or out of the fluid
           remove[i] = 1;
           return 1;
         }
-        const Vec3 u = (Real(1) / shepard) * sum + bubbles::rise_speed(m, vv.radius[i]) * m.up;
+        const Vec3 vf = shepard > Real(0) ? (Real(1) / shepard) * sum : Vec3{0, 0, 0};
+        const Vec3 u = vf + bubbles::rise_speed(m, vv.radius[i]) * m.up;
         const auto r = m.stream.draw(std::uint32_t(vv.id[i]), step, bubbles::motion_draw, 0);
         const r123::float2 n01 = r123::boxmuller(r.v[0], r.v[1]);
         const r123::float2 n23 = r123::boxmuller(r.v[2], r.v[3]);

@@ -54,7 +54,7 @@ struct Motion {
   Real rise_factor;    ///< stokes / hadamard: v_t = rise_factor r^2
   Vec3 up;             ///< against gravity
   Real diffusion;      ///< D
-  Real surface;        ///< removed where the Shepard sum is below this
+  Real surface;        ///< removed where fluid, walls and solids fill less of the kernel
   Vec3 lo, hi;         ///< the domain
   Stream stream;
 };
@@ -73,12 +73,13 @@ struct Views {
   Index n;
 };
 
-/// The fluid alone, in a set and grid of the bubbles' own: the bubbles' neighbour loops meet
-/// fluid particles only, however many bubbles share the fluid's cells.
+/// The fluid, walls and solids without the bubbles, in a set and grid of the bubbles' own: the
+/// bubbles' neighbour loops meet no bubble, however many share the fluid's cells.
 struct FluidViews {
   Vec3* x;
   Vec3* v;
-  Real* volume;  ///< m / rho
+  Real* volume;         ///< fluid: m / rho; walls and solids: Psi / rho0 (Akinci 2012)
+  std::int32_t* phase;  ///< fluid, boundary or solid
   Index n;
 };
 
@@ -110,14 +111,15 @@ SOLVO_DECLARE_KERNEL(void, bubbles_birth,
                      (Backend & b, bubbles::Views v, bubbles::Detached d, const Index* counts,
                       const Index* offsets, Index n_old, Index first, bubbles::Birth birth,
                       std::uint32_t step))
-/// The fluid the bubbles see: flags[i] = 1 for fluid particles, offsets = their exclusive scan
-/// (n + 1 entries); returns the fluid count.
+/// What the bubbles see: flags[i] = 1 for fluid, wall and solid particles, offsets = their
+/// exclusive scan (n + 1 entries); returns their count.
 SOLVO_DECLARE_KERNEL(Index, bubbles_fluid_offsets,
                      (Backend & b, bubbles::Views v, Index* flags, Index* offsets))
-/// Copies the fluid particles' position, velocity and volume m / rho to fluid slot offsets[i].
+/// Copies their position, velocity, phase and volume (fluid m / rho, else m / rest_density)
+/// to slot offsets[i] of `fluid`.
 SOLVO_DECLARE_KERNEL(void, bubbles_gather_fluid,
                      (Backend & b, bubbles::Views v, const Index* flags, const Index* offsets,
-                      bubbles::FluidViews fluid))
+                      bubbles::FluidViews fluid, Real rest_density))
 /// Moves every bubble over dt with the fluid of `fluid` (sorted into `grid`) and flags
 /// (remove[i] = 1) those at or above the free surface or outside the domain; returns how many
 /// are flagged.

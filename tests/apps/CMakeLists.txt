@@ -80,6 +80,17 @@ foreach(scene sphere_pour sphere_pour_fine sphere_samplers bunny_resolutions
     ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
 endforeach()
 
+# Bubbles (Fig. 14, reduced): the CI variant of the antacid pills to its end (0.3 s, about
+# 10 s on 2 CPU cores), opened in ParaView; the bubbles are a block of their own in the .pvd
+# and the .xdmf, with radius, velocity and age.
+add_test(NAME app.antacid_bubbles COMMAND sh -c
+  "\"$1\" \"$2\" \"$3\" \"$4\" full && \"$5\" \"$6\" \"$4\""
+  sh ${CMAKE_CURRENT_SOURCE_DIR}/scene_opens.sh $<TARGET_FILE:solvo>
+  ${scenes}/antacid_pills_small.yaml ${CMAKE_CURRENT_BINARY_DIR}/scenes/antacid_pills_small
+  ${CMAKE_SOURCE_DIR}/scripts/pvpython ${CMAKE_CURRENT_SOURCE_DIR}/check_bubbles.py)
+set_tests_properties(app.antacid_bubbles PROPERTIES TIMEOUT 600
+  ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
+
 # The demo's scene (scripts/demo.sh) to its end, as a user runs it, opened in ParaView: a run
 # that diverges (the open tank did, at t = 0.65 s) fails here. About 2.5 minutes.
 add_test(NAME app.demo_dam_break_full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene_opens.sh

@@ -2,7 +2,9 @@
 
 usage: scripts/pvpython open_scene_output.py FOLDER PARTICLES [SOLIDS]
 Each must load, have at least two time steps (t = 0 and the last), PARTICLES points at the
-last one, and, unless SOLIDS is 0, solid particles (phase 2) in its phase array.
+last one, and, unless SOLIDS is 0, solid particles (phase 2) in its phase array. Where a run
+writes blocks of their own (bubbles), the file opens as a multiblock whose first block holds
+the particles: the counts are taken there.
 """
 import glob
 import sys
@@ -25,7 +27,12 @@ for path in files:
         failures.append(f"{path}: {len(times)} time steps, expected at least 2")
         continue
     UpdatePipeline(time=times[-1], proxy=reader)
-    data = dsa.WrapDataObject(servermanager.Fetch(reader))
+    fetched = servermanager.Fetch(reader)
+    if fetched.IsA("vtkCompositeDataSet"):  # the particles, then blocks of their own
+        it = fetched.NewIterator()
+        it.InitTraversal()
+        fetched = it.GetCurrentDataObject()
+    data = dsa.WrapDataObject(fetched)
     n = data.GetNumberOfPoints()
     if n != particles:
         failures.append(f"{path}: {n} points at t = {times[-1]}, expected {particles}")
