@@ -24,3 +24,11 @@ if(TARGET rigid_bodies)
     nlohmann_json::nlohmann_json)
   solvo_target_settings(bench_rigid_bodies)
 endif()
+
+if(TARGET bubbles AND SOLVO_BUILD_APPS)
+  find_package(CLI11 REQUIRED)
+  add_executable(bench_bubbles bench_bubbles.cpp)
+  target_link_libraries(bench_bubbles PRIVATE solvo_plugins solvo_sph solvo_backends
+    CLI11::CLI11 nlohmann_json::nlohmann_json)
+  solvo_target_settings(bench_bubbles)
+endif()

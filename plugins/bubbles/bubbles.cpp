@@ -19,7 +19,9 @@
 // (S is about 1 inside the fluid, 1/2 at a flat free surface, 0 above it) or outside the
 // domain. The random numbers are Philox4x32-10 streams (bubbles_kernels.hpp) keyed by seed
 // with counter (particle id, step, purpose, draw): the same bubbles for any thread count and
-// backend.
+// backend. With `interpolation: nodes` the sums are taken at the nodes of a lattice of
+// spacing h / 2 over the domain and interpolated trilinearly to the bubbles (for many more
+// bubbles than nodes: the benchmark's million in 100 000 fluid particles).
 //
 // Bubbles change the number of particles, so this runs at the start of each step before the
 // neighbour grid is rebuilt (Simulation::schedule_resize): move, flag and remove the bubbles,
@@ -74,6 +76,10 @@ class Bubbles final : public Plugin {
     s.real("liquid_viscosity", 1e-3, "Pa s", "dynamic viscosity mu of the drag laws").positive();
     s.real("gas_density", 1.2, "kg/m^3", "rho_g of the drag laws (rho_l: the fluid's rest density)")
         .at_least(0);
+    s.choice("interpolation", {"sph", "nodes"}, "sph",
+             "the fluid's velocity at a bubble: sph, the Shepard-normalised sum over its "
+             "neighbours; nodes, the same sums at the nodes of a lattice of spacing h / 2 over "
+             "the domain, trilinear between them (cheaper with many more bubbles than nodes)");
     s.real("surface_shepard", 0.5, "1",
            "a bubble is removed where the Shepard sum S = sum_j (m_j / rho_j) W_j of the fluid "
            "around it is below this (about 1 inside, 1/2 at a flat free surface, 0 above)")
@@ -94,6 +100,7 @@ class Bubbles final : public Plugin {
         mu_(p.real("liquid_viscosity")),
         gas_density_(p.real("gas_density")),
         surface_(p.real("surface_shepard")),
+        nodes_mode_(p.string("interpolation") == "nodes"),
         location_(p.location("mean_count")) {
     if (radius_law_ == "uniform" && !(radius_min_ > 0 && radius_min_ <= radius_max_))
       throw Error("bubbles: radius_distribution uniform needs 0 < radius_min <= radius_max (" +
@@ -203,10 +210,11 @@ class Bubbles final : public Plugin {
     if (started_ && sim.neighbour_grid()) {
       const Index n = ps.size();
       const FluidViews fluid = gather_fluid(sim);
+      const Nodes nodes = node_values(sim, fluid);
       remove_.resize(sim.backend(), n);
       const Index flagged =
-          SOLVO_RUN_KERNEL(sim.backend(), bubbles_move, fluid_grid_->view(), fluid, views(ps),
-                           motion(sim), step, Real(sim.dt()), remove_.data());
+          SOLVO_RUN_KERNEL(sim.backend(), bubbles_move, fluid_grid_->view(), fluid, nodes,
+                           views(ps), motion(sim), step, Real(sim.dt()), remove_.data());
       if (flagged > 0) {
         const Index removed = ps.remove(View<const std::int32_t>{remove_.data(), n});
         removed_ += removed;
@@ -240,7 +248,7 @@ class Bubbles final : public Plugin {
       fluid_ = std::make_unique<ParticleSet>(sim.backend());
       fluid_->add_field<Real>("volume", "m^3", false);
       fluid_grid_ =
-          std::make_unique<NeighbourGrid>(sim.backend(), sim.domain_min(), sim.domain_max(), h_);
+          std::make_unique<NeighbourGrid>(sim.backend(), sim.domain_min(), sim.domain_max(), h_, 2);
     }
     const Index n = ps.size();
     counts_.resize(sim.backend(), n + 1);
@@ -260,6 +268,23 @@ class Bubbles final : public Plugin {
     fluid_grid_->build(*fluid_);  // sorts: the views after it
     return fluid_views();
   }
+  /// With interpolation nodes: the SPH sums at the nodes of a lattice of spacing h / 2 over
+  /// the domain; else no nodes (v null).
+  Nodes node_values(Simulation& sim, const FluidViews& fluid) {
+    Nodes n{sim.domain_min(), h_ / 2, 0, 0, 0, nullptr, nullptr};
+    if (!nodes_mode_) return n;
+    const Vec3 extent = sim.domain_max() - sim.domain_min();
+    n.nx = int(std::ceil(extent.x / n.spacing)) + 1;
+    n.ny = int(std::ceil(extent.y / n.spacing)) + 1;
+    n.nz = int(std::ceil(extent.z / n.spacing)) + 1;
+    const Index count = Index(n.nx) * n.ny * n.nz;
+    node_v_.resize(sim.backend(), count);
+    node_full_.resize(sim.backend(), count);
+    n.v = node_v_.data();
+    n.full = node_full_.data();
+    SOLVO_RUN_KERNEL(sim.backend(), bubbles_nodes, fluid_grid_->view(), fluid, n, h_);
+    return n;
+  }
   FluidViews fluid_views() const {
     return {fluid_->field(columns::position).data, fluid_->field(columns::velocity).data,
             fluid_->field<Real>("volume").data, fluid_->field(columns::phase).data, fluid_->size()};
@@ -271,6 +296,9 @@ class Bubbles final : public Plugin {
   double radius_, radius_min_, radius_max_, spread_, diffusion_;
   std::string drag_law_;
   double rise_velocity_, mu_, gas_density_, surface_;
+  bool nodes_mode_;
+  Buffer<Vec3> node_v_;
+  Buffer<Real> node_full_;
   std::string location_;
   Real h_ = 0, rest_density_ = 1000;
   Vec3 up_{0, 1, 0};

@@ -2,7 +2,6 @@
 #include "bubbles_kernels.hpp"
 #include "solvo/functional.hpp"
 #include "solvo/phase.hpp"
-#include "solvo/sph/kernels.hpp"
 
 SOLVO_KERNELS_BEGIN
 
@@ -108,8 +107,19 @@ void bubbles_gather_fluid(Backend& b, bubbles::Views v, const Index* flags, cons
       });
 }
 
-Index bubbles_move(Backend& b, GridView grid, bubbles::FluidViews fluid, bubbles::Views v,
-                   bubbles::Motion m, std::uint32_t step, Real dt, std::int32_t* remove) {
+void bubbles_nodes(Backend& b, GridView grid, bubbles::FluidViews fluid, bubbles::Nodes nodes,
+                   Real h) {
+  parallel_for(
+      b, Index(nodes.nx) * nodes.ny * nodes.nz, SOLVO_LAMBDA(Index c) {
+        const bubbles::Sums s = bubbles::sph_sums(grid, fluid, h, nodes.at(c));
+        nodes.v[c] = s.v;
+        nodes.full[c] = s.full;
+      });
+}
+
+Index bubbles_move(Backend& b, GridView grid, bubbles::FluidViews fluid, bubbles::Nodes nodes,
+                   bubbles::Views v, bubbles::Motion m, std::uint32_t step, Real dt,
+                   std::int32_t* remove) {
   const Real brownian = std::sqrt(Real(2) * m.diffusion * dt);  // sqrt(2 D dt)
   return transform_reduce(
       b, v.n, Index(0),
@@ -117,27 +127,15 @@ Index bubbles_move(Backend& b, GridView grid, bubbles::FluidViews fluid, bubbles
         remove[i] = 0;
         if (v.phase[i] != phase::bubble) return 0;
         const bubbles::Views vv = v;
-        const bubbles::FluidViews f = fluid;
-        const sph::Poly6 W(m.h);
         const Vec3 xi = vv.x[i];
-        // The fluid's velocity at the bubble, Shepard-normalised:
-        // v_f = sum_j (m_j / rho_j) v_j W_ij / S_f, S_f = sum_j (m_j / rho_j) W_ij over fluid j;
-        // how full its kernel is: S = S_f + sum_b (Psi_b / rho0) W_ib over walls and solids b.
-        Real shepard = 0, full = 0;
-        Vec3 sum{0, 0, 0};
-        for_each_neighbour(grid, f.x, xi, [&](Index j, Vec3, Real r2) {
-          const Real w = f.volume[j] * W.W(r2);
-          full += w;
-          if (f.phase[j] != phase::fluid) return;
-          shepard += w;
-          sum += w * f.v[j];
-        });
-        if (!(full >= m.surface)) {  // at or above the free surface, or out of the fluid
+        // The fluid's velocity at the bubble and how full its kernel is (bubbles_kernels.hpp).
+        const bubbles::Sums s =
+            nodes.v ? bubbles::node_sums(nodes, xi) : bubbles::sph_sums(grid, fluid, m.h, xi);
+        if (!(s.full >= m.surface)) {  // at or above the free surface, or out of the fluid
           remove[i] = 1;
           return 1;
         }
-        const Vec3 vf = shepard > Real(0) ? (Real(1) / shepard) * sum : Vec3{0, 0, 0};
-        const Vec3 u = vf + bubbles::rise_speed(m, vv.radius[i]) * m.up;
+        const Vec3 u = s.v + bubbles::rise_speed(m, vv.radius[i]) * m.up;
         const auto r = m.stream.draw(std::uint32_t(vv.id[i]), step, bubbles::motion_draw, 0);
         const r123::float2 n01 = r123::boxmuller(r.v[0], r.v[1]);
         const r123::float2 n23 = r123::boxmuller(r.v[2], r.v[3]);

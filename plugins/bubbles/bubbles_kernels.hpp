@@ -10,6 +10,8 @@
 
 #include "solvo/kernel.hpp"
 #include "solvo/neighbour_grid.hpp"
+#include "solvo/phase.hpp"
+#include "solvo/sph/kernels.hpp"
 
 namespace solvo::bubbles {
 
@@ -59,6 +61,21 @@ struct Motion {
   Stream stream;
 };
 
+/// The interpolation `nodes`: the same SPH sums at the nodes of a lattice over the domain
+/// (spacing h / 2), then trilinear between the 8 nodes around each bubble.
+struct Nodes {
+  Vec3 origin;
+  Real spacing;
+  int nx, ny, nz;
+  Vec3* v;     ///< Shepard-normalised fluid velocity at each node (0 where no fluid)
+  Real* full;  ///< how full the kernel is (fluid, walls and solids) at each node
+  SOLVO_HD Index index(int i, int j, int k) const { return (Index(k) * ny + j) * nx + i; }
+  SOLVO_HD Vec3 at(Index c) const {
+    const int i = int(c % nx), j = int((c / nx) % ny), k = int(c / (Index(nx) * ny));
+    return origin + spacing * Vec3{Real(i), Real(j), Real(k)};
+  }
+};
+
 /// The columns the bubbles read and write.
 struct Views {
   Vec3* x;
@@ -88,6 +105,55 @@ struct Detached {
   Real* changed_at[4];
   int count;
 };
+
+/// The SPH sums at x: the fluid's velocity
+///   v_f = sum_j (m_j / rho_j) v_j W_j / S_f,  S_f = sum_j (m_j / rho_j) W_j over fluid j,
+/// and how full the kernel is, S = S_f + sum_b (Psi_b / rho0) W_b over walls and solids b.
+struct Sums {
+  Vec3 v;
+  Real full;
+};
+SOLVO_HD inline Sums sph_sums(const GridView& grid, const FluidViews& f, Real h, Vec3 x) {
+  const sph::Poly6 W(h);
+  Real shepard = 0, full = 0;
+  Vec3 sum{0, 0, 0};
+  for_each_neighbour(grid, f.x, x, [&](Index j, Vec3, Real r2) {
+    const Real w = f.volume[j] * W.W(r2);
+    full += w;
+    if (f.phase[j] != phase::fluid) return;
+    shepard += w;
+    sum += w * f.v[j];
+  });
+  return {shepard > Real(0) ? (Real(1) / shepard) * sum : Vec3{0, 0, 0}, full};
+}
+
+/// Trilinear interpolation of the node values at x (clamped to the lattice).
+SOLVO_HD inline Sums node_sums(const Nodes& n, Vec3 x) {
+  const Vec3 q = (Real(1) / n.spacing) * (x - n.origin);
+  const Real c[3] = {q.x, q.y, q.z};
+  const int dims[3] = {n.nx, n.ny, n.nz};
+  int i0[3];
+  Real t[3];
+  for (int a = 0; a < 3; ++a) {
+    Real f = c[a] > Real(0) ? c[a] : Real(0);
+    f = f < Real(dims[a] - 1) ? f : Real(dims[a] - 1);
+    int i = int(f);
+    i = i < dims[a] - 2 ? i : dims[a] - 2;
+    i0[a] = i;
+    t[a] = f - Real(i);
+  }
+  Sums s{{0, 0, 0}, 0};
+  for (int dk = 0; dk < 2; ++dk)
+    for (int dj = 0; dj < 2; ++dj)
+      for (int di = 0; di < 2; ++di) {
+        const Real w = (di ? t[0] : Real(1) - t[0]) * (dj ? t[1] : Real(1) - t[1]) *
+                       (dk ? t[2] : Real(1) - t[2]);
+        const Index k = n.index(i0[0] + di, i0[1] + dj, i0[2] + dk);
+        s.v += w * n.v[k];
+        s.full += w * n.full[k];
+      }
+  return s;
+}
 
 /// v_t of a bubble of radius r.
 SOLVO_HD inline Real rise_speed(const Motion& m, Real r) {
@@ -120,9 +186,15 @@ SOLVO_DECLARE_KERNEL(Index, bubbles_fluid_offsets,
 SOLVO_DECLARE_KERNEL(void, bubbles_gather_fluid,
                      (Backend & b, bubbles::Views v, const Index* flags, const Index* offsets,
                       bubbles::FluidViews fluid, Real rest_density))
-/// Moves every bubble over dt with the fluid of `fluid` (sorted into `grid`) and flags
+/// The SPH sums at every node of `nodes` (its v and full).
+SOLVO_DECLARE_KERNEL(void, bubbles_nodes,
+                     (Backend & b, GridView grid, bubbles::FluidViews fluid, bubbles::Nodes nodes,
+                      Real h))
+/// Moves every bubble over dt with the fluid of `fluid` (sorted into `grid`), or with the
+/// node values of `nodes` where nodes.v is not null, and flags
 /// (remove[i] = 1) those at or above the free surface or outside the domain; returns how many
 /// are flagged.
 SOLVO_DECLARE_KERNEL(Index, bubbles_move,
-                     (Backend & b, GridView grid, bubbles::FluidViews fluid, bubbles::Views v,
-                      bubbles::Motion m, std::uint32_t step, Real dt, std::int32_t* remove))
+                     (Backend & b, GridView grid, bubbles::FluidViews fluid, bubbles::Nodes nodes,
+                      bubbles::Views v, bubbles::Motion m, std::uint32_t step, Real dt,
+                      std::int32_t* remove))

@@ -30,8 +30,8 @@ constexpr double g = 9.81;
 /// solid until the detacher turns it fluid. The domain reaches `headroom` above the top.
 class StillTank final : public Plugin {
  public:
-  StillTank(int n, int solid_every, double headroom)
-      : n_(n), solid_every_(solid_every), headroom_(headroom) {}
+  StillTank(int n, int solid_every, double headroom, double shear = 0)
+      : n_(n), solid_every_(solid_every), headroom_(headroom), shear_(shear) {}
   void setup(Simulation& sim) override {
     ParticleSet& ps = sim.particles();
     ps.add_field(sph::columns::mass, "kg");
@@ -50,6 +50,9 @@ class StillTank final : public Plugin {
     ps.upload(columns::phase, phase, first);
     ps.upload(sph::columns::mass, std::vector<Real>(x.size(), Real(rho0 * dx * dx * dx)), first);
     ps.upload(sph::columns::density, std::vector<Real>(x.size(), Real(rho0)), first);
+    std::vector<Vec3> v(x.size(), Vec3{0, 0, 0});
+    for (std::size_t i = 0; i < x.size(); ++i) v[i].x = Real(shear_ * double(x[i].z));
+    ps.upload(columns::velocity, v, first);  // a velocity field that never moves the fluid
     const double top = n_ * dx;
     sim.set_domain({0, 0, 0}, {Real(top), Real(top), Real(top + headroom_)}, "tank");
     sim.request_neighbours(Real(h));
@@ -59,7 +62,7 @@ class StillTank final : public Plugin {
 
  private:
   int n_, solid_every_;
-  double headroom_;
+  double headroom_, shear_;
 };
 
 /// A phase change of its own (not dissolution's): at step `at`, every solid particle turns
@@ -95,12 +98,12 @@ class Detacher final : public Plugin {
 
 std::unique_ptr<Simulation> make(Backend& b, std::map<std::string, std::string> keys, int n,
                                  double dt, int solid_every = 0, std::int64_t detach_at = -1,
-                                 double headroom = 0.05) {
+                                 double headroom = 0.05, double shear = 0) {
   TimeSettings t;
   t.end_time = 1e9;
   t.dt_max = dt;
   auto sim = std::make_unique<Simulation>(b, t);
-  sim->add_plugin("tank", std::make_unique<StillTank>(n, solid_every, headroom));
+  sim->add_plugin("tank", std::make_unique<StillTank>(n, solid_every, headroom, shear));
   if (detach_at >= 0) sim->add_plugin("detacher", std::make_unique<Detacher>(detach_at));
   sim->add_plugin("bubbles", test::create_plugin(PluginKind::phenomenon, "bubbles", keys));
   sim->initialise();
@@ -205,6 +208,31 @@ TEST_CASE("bubbles rise at the terminal velocity of the drag law", "[bubbles]") 
     for (int s = 0; s < steps; ++s) sim->advance();
     for (const auto& [id, b] : bubbles_of(*sim))
       REQUIRE(double(b.x.z - start.at(id).x.z) == Approx(0.05 * double(b.age)).epsilon(0.02));
+  }
+}
+
+TEST_CASE("bubbles move with the fluid's velocity interpolated at them", "[bubbles]") {
+  // A shear v = (a z, 0, 0) held on the lattice (the fluid never moves): interpolated at a
+  // bubble deeper than h inside, v_f = a z up to the lattice's weighted centroid (measured
+  // within 0.3 % of a z for both; 1 % here). Both interpolations, one step, no rise, no
+  // Brownian motion.
+  const double a = 2.0, dt = 1e-3;
+  for (const char* mode : {"sph", "nodes"}) {
+    auto sim =
+        make(test::backend(), {{"diffusion", "0"}, {"drag_law", "none"}, {"interpolation", mode}},
+             20, dt, 0, -1, 0.05, a);
+    seed(*sim, cloud(400, {0.05f, 0.05f, 0.05f}, {0.15f, 0.15f, 0.15f}), Real(1e-4));
+    const auto start = bubbles_of(*sim);
+    sim->advance();
+    const auto now = bubbles_of(*sim);
+    REQUIRE(now.size() == start.size());
+    for (const auto& [id, b] : now) {
+      const double z = double(start.at(id).x.z);
+      INFO(mode << ": bubble at z = " << z);
+      REQUIRE(double(b.v.x) == Approx(a * z).epsilon(0.01));
+      REQUIRE(double(b.x.x - start.at(id).x.x) == Approx(a * z * dt).epsilon(0.01));
+      REQUIRE(std::abs(double(b.v.z)) < 0.01 * a * z);
+    }
   }
 }
 
