@@ -1,7 +1,7 @@
 # Two antacid pills dropped into a glass of water (paper Fig. 14): dynamic rigid bodies that
 # fall, splash in, sink (density 2000 kg/m^3), land on each other and the floor (contact
 # between bodies and with the walls) and dissolve from their surfaces, releasing bubbles where
-# they dissolve (the bubbles plugin: carried by the water, rising, in Brownian motion; written
+# they dissolve (bubbles, carried by the water, rising, in Brownian motion; written
 # as a block of their own, particles_bubbles_*.vtp and the XDMF's `bubbles` grid).
 # dissolution.csv holds each pill's remaining volume over time. antacid_pills_small.yaml is a
 # coarse, short variant for CI.

@@ -14,7 +14,7 @@ scene_error(out_of_range out_of_range.yaml
 scene_error(missing_required missing_required.yaml
   "missing_required.yaml:4:5: plugin 'gravity_box': missing required key 'spacing'")
 scene_error(unknown_plugin unknown_plugin.yaml
-  "unknown_plugin.yaml:4:13: unknown phenomenon plugin 'gravity_bx' \\(did you mean 'gravity_box'\\?\\); registered phenomenon plugins: akinci2013, dissolution, forcing, gravity_box")
+  "unknown_plugin.yaml:4:13: unknown phenomenon plugin 'gravity_bx' \\(did you mean 'gravity_box'\\?\\); registered phenomenon plugins: akinci2013, bubbles, dissolution, forcing, gravity_box")
 scene_error(duplicate_key duplicate_key.yaml
   "duplicate_key.yaml:8:5: duplicate key 'spacing' \\(first at line 7\\)")
 scene_error(malformed malformed.yaml "malformed.yaml:[0-9]+:[0-9]+: malformed YAML")
@@ -87,3 +87,17 @@ scene_error(solid_material_out_of_range solid_material_out_of_range.yaml
 # A shape parameter of a plugin is read like a solid's shape, with the same errors.
 scene_error(forcing_bad_region forcing_bad_region.yaml
   "forcing_bad_region.yaml:6:20: unknown shape type 'sphre' \\(did you mean 'sphere'\\?\\)")
+# bubbles: negative radius, diffusion and mean count and an unknown drag law, all at once;
+# a uniform radius law with its range upside down; no phenomenon that detaches: a warning.
+scene_error(bubbles_bad_values bubbles_bad.yaml
+  "bubbles_bad.yaml:6:5: plugin 'bubbles': value -0.0001 of 'radius' is out of range")
+scene_error(bubbles_bad_drag_law bubbles_bad.yaml
+  "bubbles_bad.yaml:9:5: plugin 'bubbles': 'drag_law' must be one of: stokes, hadamard, constant, none; got 'oseen'")
+scene_error(bubbles_bad_all bubbles_bad.yaml "4 errors")
+scene_error(bubbles_uniform_range bubbles_uniform_range.yaml
+  "bubbles: radius_distribution uniform needs 0 < radius_min <= radius_max \\(.*bubbles_uniform_range.yaml:7:5\\)")
+add_test(NAME scene_warning.bubbles_without_detachment COMMAND sh -c
+  "\"$1\" run \"$2\" --quiet --out \"$3\" 2>&1 | grep -q 'bubbles_no_detachment.yaml:8:5: bubbles: no phenomenon of the scene detaches particles'"
+  sh $<TARGET_FILE:solvo> ${CMAKE_CURRENT_SOURCE_DIR}/bubbles_no_detachment.yaml
+  ${CMAKE_CURRENT_BINARY_DIR}/bubbles_no_detachment)
+set_tests_properties(scene_warning.bubbles_without_detachment PROPERTIES LABELS "scene")
