@@ -121,11 +121,12 @@ Index bubbles_move(Backend& b, GridView grid, bubbles::FluidViews fluid, bubbles
                    bubbles::Views v, bubbles::Motion m, std::uint32_t step, Real dt,
                    std::int32_t* remove) {
   const Real brownian = std::sqrt(Real(2) * m.diffusion * dt);  // sqrt(2 D dt)
-  return transform_reduce(
-      b, v.n, Index(0),
-      SOLVO_LAMBDA(Index i)->Index {
+  // The move has side effects, so it is a parallel_for (a reduction may evaluate its map more
+  // than once per element); the count of flagged bubbles is a reduction after it.
+  parallel_for(
+      b, v.n, SOLVO_LAMBDA(Index i) {
         remove[i] = 0;
-        if (v.phase[i] != phase::bubble) return 0;
+        if (v.phase[i] != phase::bubble) return;
         const bubbles::Views vv = v;
         const Vec3 xi = vv.x[i];
         // The fluid's velocity at the bubble and how full its kernel is (bubbles_kernels.hpp).
@@ -133,7 +134,7 @@ Index bubbles_move(Backend& b, GridView grid, bubbles::FluidViews fluid, bubbles
             nodes.v ? bubbles::node_sums(nodes, xi) : bubbles::sph_sums(grid, fluid, m.h, xi);
         if (!(s.full >= m.surface)) {  // at or above the free surface, or out of the fluid
           remove[i] = 1;
-          return 1;
+          return;
         }
         const Vec3 u = s.v + bubbles::rise_speed(m, vv.radius[i]) * m.up;
         const auto r = m.stream.draw(std::uint32_t(vv.id[i]), step, bubbles::motion_draw, 0);
@@ -146,13 +147,10 @@ Index bubbles_move(Backend& b, GridView grid, bubbles::FluidViews fluid, bubbles
         vv.age[i] += dt;
         const bool inside = x.x >= m.lo.x && x.y >= m.lo.y && x.z >= m.lo.z && x.x <= m.hi.x &&
                             x.y <= m.hi.y && x.z <= m.hi.z;
-        if (!inside) {
-          remove[i] = 1;
-          return 1;
-        }
-        return 0;
-      },
-      Plus{});
+        if (!inside) remove[i] = 1;
+      });
+  return transform_reduce(
+      b, v.n, Index(0), SOLVO_LAMBDA(Index i)->Index { return remove[i]; }, Plus{});
 }
 
 SOLVO_KERNELS_END
