@@ -176,3 +176,50 @@ TEST_CASE("extension points: every request has an offer, none replaces another",
     REQUIRE_THROWS_WITH(sim.prepare(), Catch::Contains("no plugin of this scene offers"));
   }
 }
+
+namespace {
+/// Appends one particle every step from a resize work; a neighbours work then checks that
+/// the grid it sees holds every particle (the last cell's end is the particle count).
+struct Grower final : Plugin {
+  std::vector<std::string>* log;
+  explicit Grower(std::vector<std::string>* l) : log(l) {}
+  void setup(Simulation& sim) override {
+    sim.set_domain({0, 0, 0}, {1, 1, 1}, "grower");
+    sim.request_neighbours(Real(0.25));
+    sim.schedule(Stage::neighbours, "probe", [this](Simulation& s) {
+      const GridView g = s.grid().view();
+      Index sorted = 0;
+      s.backend().copy_to_host(&sorted, g.cell_start + std::size_t(g.nx) * g.ny * g.nz,
+                               sizeof(Index));
+      log->push_back("probe " + std::to_string(sorted) + " of " +
+                     std::to_string(s.particles().size()));
+    });
+    sim.schedule_resize("grower", [this](Simulation& s) {
+      ParticleSet& ps = s.particles();
+      const Index first = ps.append(1);
+      const Real c = Real(0.1 + 0.05 * double(first % 10));
+      ps.upload("position", std::vector<Vec3>{{c, c, c}}, first);
+      log->push_back("grow");
+    });
+  }
+};
+}  // namespace
+
+TEST_CASE("resize work runs before the grid build, which sees every particle", "[simulation]") {
+  TimeSettings t;
+  t.end_time = 1;
+  t.dt_max = 0.1;
+  Simulation sim(test::backend(), t);
+  std::vector<std::string> log;
+  sim.add_plugin("grower", std::make_unique<Grower>(&log));
+  sim.prepare();
+  const std::string pipeline = sim.explain();
+  REQUIRE(pipeline.find("grower") < pipeline.find("neighbour grid"));
+  REQUIRE(pipeline.find("neighbour grid") < pipeline.find("probe"));
+  sim.initialise();
+  sim.advance();
+  sim.advance();
+  REQUIRE(log == std::vector<std::string>{"grow", "probe 1 of 1", "grow", "probe 2 of 2", "grow",
+                                          "probe 3 of 3"});
+  REQUIRE(sim.particles().size() == 3);
+}
