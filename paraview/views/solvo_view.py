@@ -4,7 +4,8 @@ The per-scene scripts beside this module (dam_break.py, sphere_pour.py, ...) eac
 one shipped scene with a `View` (times, camera direction, how solids are coloured) and call
 `main`. The picture: fluid particles (phase 0) as points coloured by speed |v|, solid
 particles (phase 2) coloured by their excitation E_s (Eq. 2) where the run has that column,
-else in one colour; walls (phase 1) only as the outline of their box; one panel per time,
+else in one colour; bubbles (phase 3) in green; walls (phase 1) only as the outline of their
+box; one panel per time,
 in a grid in one PNG. Usage of every script:
 
     scripts/pvpython paraview/views/SCENE.py RUN_FOLDER [--out FILE.png] [--source xdmf|pvd]
@@ -37,6 +38,7 @@ BACKGROUND = (1.0, 1.0, 1.0)  # white: a pixel of any other colour is drawn by s
 SPEED_COLOURS = ((0.62, 0.79, 0.96), (0.02, 0.12, 0.40))
 EXCITATION_COLOURS = ((1.0, 0.85, 0.30), (0.60, 0.0, 0.05))
 SOLID_COLOUR = (0.85, 0.45, 0.15)
+BUBBLE_COLOUR = (0.05, 0.70, 0.35)  # bubbles (phase 3, their own block) in green
 OUTLINE_COLOUR = (0.35, 0.35, 0.35)
 
 
@@ -75,8 +77,10 @@ def open_run(folder: str, source: Optional[str] = None):
 def _dataset(reader, t):
     reader.UpdatePipeline(t)  # the proxy's method: 0.0 is a time here, not "no time"
     data = servermanager.Fetch(reader)
-    if data.IsA("vtkMultiBlockDataSet"):
-        data = data.GetBlock(0)
+    if data.IsA("vtkCompositeDataSet"):  # the particles first, then blocks of their own
+        it = data.NewIterator()
+        it.InitTraversal()
+        data = it.GetCurrentDataObject()
     return data
 
 
@@ -238,6 +242,11 @@ def render(reader, view: View, times, annotate=True):
     else:
         solid.ColorArrayName = ["POINTS", ""]
         solid.AmbientColor = solid.DiffuseColor = SOLID_COLOUR
+
+    bubbles = pv.Show(_phase(reader, BUBBLE), rv)  # nothing where the run has none
+    _points(bubbles, size(FLUID, 0.8))
+    bubbles.ColorArrayName = ["POINTS", ""]
+    bubbles.AmbientColor = bubbles.DiffuseColor = BUBBLE_COLOUR
 
     if view.outline:
         _outline(*(walls if walls else (lo, hi)), rv)
