@@ -21,7 +21,9 @@
 // with counter (particle id, step, purpose, draw): the same bubbles for any thread count and
 // backend. With `interpolation: nodes` the sums are taken at the nodes of a lattice of
 // spacing h / 2 over the domain and interpolated trilinearly to the bubbles (for many more
-// bubbles than nodes: the benchmark's million in 100 000 fluid particles).
+// bubbles than nodes: the benchmark's million in 100 000 fluid particles). With `two_way`
+// each bubble's buoyancy F_b = (rho_l - rho_g) 4/3 pi r^3 g up is spread over the fluid around
+// it, v_j += dt / rho_j sum_b F_b W_jb / S_f(b), before the bubbles move.
 //
 // Bubbles change the number of particles, so this runs at the start of each step before the
 // neighbour grid is rebuilt (Simulation::schedule_resize): move, flag and remove the bubbles,
@@ -80,6 +82,9 @@ class Bubbles final : public Plugin {
              "the fluid's velocity at a bubble: sph, the Shepard-normalised sum over its "
              "neighbours; nodes, the same sums at the nodes of a lattice of spacing h / 2 over "
              "the domain, trilinear between them (cheaper with many more bubbles than nodes)");
+    s.boolean("two_way", false,
+              "add each bubble's buoyancy (rho_l - rho_g) V g to the fluid around it (spread with "
+              "the SPH weights of its fluid neighbours): dispersed bubbles lift the fluid");
     s.real("surface_shepard", 0.5, "1",
            "a bubble is removed where the Shepard sum S = sum_j (m_j / rho_j) W_j of the fluid "
            "around it is below this (about 1 inside, 1/2 at a flat free surface, 0 above)")
@@ -101,6 +106,7 @@ class Bubbles final : public Plugin {
         gas_density_(p.real("gas_density")),
         surface_(p.real("surface_shepard")),
         nodes_mode_(p.string("interpolation") == "nodes"),
+        two_way_(p.boolean("two_way")),
         location_(p.location("mean_count")) {
     if (radius_law_ == "uniform" && !(radius_min_ > 0 && radius_min_ <= radius_max_))
       throw Error("bubbles: radius_distribution uniform needs 0 < radius_min <= radius_max (" +
@@ -210,6 +216,7 @@ class Bubbles final : public Plugin {
     if (started_ && sim.neighbour_grid()) {
       const Index n = ps.size();
       const FluidViews fluid = gather_fluid(sim);
+      if (two_way_) push_fluid(sim, fluid);
       const Nodes nodes = node_values(sim, fluid);
       remove_.resize(sim.backend(), n);
       const Index flagged =
@@ -268,6 +275,19 @@ class Bubbles final : public Plugin {
     fluid_grid_->build(*fluid_);  // sorts: the views after it
     return fluid_views();
   }
+  /// Two-way coupling: each bubble's buoyancy, spread over the fluid around it, added to the
+  /// fluid's velocity as the impulse of this step (the simulation's grid of the step before
+  /// finds the bubbles around each fluid particle).
+  void push_fluid(Simulation& sim, const FluidViews& fluid) {
+    ParticleSet& ps = sim.particles();
+    share_.resize(sim.backend(), ps.size());
+    const Vec3 per_volume = Real((double(rest_density_) - gas_density_) * gravity_) * up_;  // N/m^3
+    SOLVO_RUN_KERNEL(sim.backend(), bubbles_buoyancy_share, fluid_grid_->view(), fluid, views(ps),
+                     h_, per_volume, share_.data());
+    SOLVO_RUN_KERNEL(sim.backend(), bubbles_push_fluid, sim.grid().view(), views(ps), share_.data(),
+                     h_, Real(sim.dt()));
+  }
+
   /// With interpolation nodes: the SPH sums at the nodes of a lattice of spacing h / 2 over
   /// the domain; else no nodes (v null).
   Nodes node_values(Simulation& sim, const FluidViews& fluid) {
@@ -296,7 +316,8 @@ class Bubbles final : public Plugin {
   double radius_, radius_min_, radius_max_, spread_, diffusion_;
   std::string drag_law_;
   double rise_velocity_, mu_, gas_density_, surface_;
-  bool nodes_mode_;
+  bool nodes_mode_, two_way_;
+  Buffer<Vec3> share_;
   Buffer<Vec3> node_v_;
   Buffer<Real> node_full_;
   std::string location_;

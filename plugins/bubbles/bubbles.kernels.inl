@@ -107,6 +107,35 @@ void bubbles_gather_fluid(Backend& b, bubbles::Views v, const Index* flags, cons
       });
 }
 
+void bubbles_buoyancy_share(Backend& b, GridView grid, bubbles::FluidViews fluid, bubbles::Views v,
+                            Real h, Vec3 force_per_volume, Vec3* share) {
+  parallel_for(
+      b, v.n, SOLVO_LAMBDA(Index i) {
+        share[i] = Vec3{0, 0, 0};
+        if (v.phase[i] != phase::bubble) return;
+        const bubbles::Sums s = bubbles::sph_sums(grid, fluid, h, v.x[i]);
+        if (!(s.fluid > Real(0))) return;
+        const Real r = v.radius[i];
+        const Real volume = Real(4) / Real(3) * sph::pi * r * r * r;
+        share[i] = (volume / s.fluid) * force_per_volume;
+      });
+}
+
+void bubbles_push_fluid(Backend& b, GridView grid, bubbles::Views v, const Vec3* share, Real h,
+                        Real dt) {
+  parallel_for(
+      b, v.n, SOLVO_LAMBDA(Index j) {
+        if (v.phase[j] != phase::fluid) return;
+        const bubbles::Views vv = v;
+        const sph::Poly6 W(h);
+        Vec3 sum{0, 0, 0};
+        for_each_neighbour(grid, vv.x, vv.x[j], [&](Index k, Vec3, Real r2) {
+          if (vv.phase[k] == phase::bubble) sum += W.W(r2) * share[k];
+        });
+        v.v[j] += (dt / vv.density[j]) * sum;
+      });
+}
+
 void bubbles_nodes(Backend& b, GridView grid, bubbles::FluidViews fluid, bubbles::Nodes nodes,
                    Real h) {
   parallel_for(

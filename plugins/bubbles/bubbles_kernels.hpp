@@ -112,6 +112,7 @@ struct Detached {
 struct Sums {
   Vec3 v;
   Real full;
+  Real fluid;  ///< S_f
 };
 SOLVO_HD inline Sums sph_sums(const GridView& grid, const FluidViews& f, Real h, Vec3 x) {
   const sph::Poly6 W(h);
@@ -124,7 +125,7 @@ SOLVO_HD inline Sums sph_sums(const GridView& grid, const FluidViews& f, Real h,
     shepard += w;
     sum += w * f.v[j];
   });
-  return {shepard > Real(0) ? (Real(1) / shepard) * sum : Vec3{0, 0, 0}, full};
+  return {shepard > Real(0) ? (Real(1) / shepard) * sum : Vec3{0, 0, 0}, full, shepard};
 }
 
 /// Trilinear interpolation of the node values at x (clamped to the lattice).
@@ -142,7 +143,7 @@ SOLVO_HD inline Sums node_sums(const Nodes& n, Vec3 x) {
     i0[a] = i;
     t[a] = f - Real(i);
   }
-  Sums s{{0, 0, 0}, 0};
+  Sums s{{0, 0, 0}, 0, 0};
   for (int dk = 0; dk < 2; ++dk)
     for (int dj = 0; dj < 2; ++dj)
       for (int di = 0; di < 2; ++di) {
@@ -150,7 +151,7 @@ SOLVO_HD inline Sums node_sums(const Nodes& n, Vec3 x) {
                        (dk ? t[2] : Real(1) - t[2]);
         const Index k = n.index(i0[0] + di, i0[1] + dj, i0[2] + dk);
         s.v += w * n.v[k];
-        s.full += w * n.full[k];
+        s.full += w * n.full[k];  // (S_f is not kept at the nodes)
       }
   return s;
 }
@@ -186,6 +187,20 @@ SOLVO_DECLARE_KERNEL(Index, bubbles_fluid_offsets,
 SOLVO_DECLARE_KERNEL(void, bubbles_gather_fluid,
                      (Backend & b, bubbles::Views v, const Index* flags, const Index* offsets,
                       bubbles::FluidViews fluid, Real rest_density))
+/// Two-way coupling, the share of each bubble: share[i] = F_b / S_f(b), with the buoyancy
+/// F_b = (rho_l - rho_g) 4/3 pi r^3 |g| up = force_per_volume 4/3 pi r^3 and S_f its fluid
+/// Shepard sum (0 for other particles and for bubbles with no fluid around).
+SOLVO_DECLARE_KERNEL(void, bubbles_buoyancy_share,
+                     (Backend & b, GridView grid, bubbles::FluidViews fluid, bubbles::Views v,
+                      Real h, Vec3 force_per_volume, Vec3* share))
+/// Two-way coupling, the push: every fluid particle j gets
+///   v_j += dt / rho_j sum_b share_b W(x_j - x_b, h)
+/// over the bubbles b of `grid` (the simulation's grid), i.e. F_b spread over the fluid around
+/// each bubble with the weights (m_j / rho_j) W_jb / S_f(b), which sum to 1: the fluid gains
+/// dt sum_b F_b of momentum.
+SOLVO_DECLARE_KERNEL(void, bubbles_push_fluid,
+                     (Backend & b, GridView grid, bubbles::Views v, const Vec3* share, Real h,
+                      Real dt))
 /// The SPH sums at every node of `nodes` (its v and full).
 SOLVO_DECLARE_KERNEL(void, bubbles_nodes,
                      (Backend & b, GridView grid, bubbles::FluidViews fluid, bubbles::Nodes nodes,

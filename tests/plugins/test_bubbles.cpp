@@ -358,6 +358,50 @@ TEST_CASE("the same seed gives the same bubbles with 1 and 2 OpenMP threads", "[
   }
 }
 
+TEST_CASE("two-way bubbles give the fluid their buoyancy, one-way ones nothing", "[bubbles]") {
+  // The fluid's momentum after a step: dt sum_b (rho_l - rho_g) 4/3 pi r^3 g up, the weights
+  // (m_j / rho_j) W_jb / S_f(b) of each bubble summing to 1 (only rounding, float sums of
+  // some 30 terms); without two_way the fluid keeps v = 0 exactly. The bubbles seeded after
+  // set-up enter the simulation's grid at the first step's build, so the second step pushes.
+  const double r = 2e-3, dt = 1e-3, rho_g = 1.2;
+  for (const bool two_way : {true, false}) {
+    auto sim = make(test::backend(),
+                    {{"diffusion", "0"},
+                     {"drag_law", "none"},
+                     {"gas_density", "1.2"},
+                     {"two_way", two_way ? "true" : "false"}},
+                    20, dt);
+    const auto x = cloud(300, {0.05f, 0.05f, 0.05f}, {0.15f, 0.15f, 0.15f});
+    seed(*sim, x, Real(r));
+    sim->advance();
+    sim->advance();
+    const ParticleSet& ps = sim->particles();
+    const auto phase = ps.download(columns::phase);
+    const auto v = ps.download(columns::velocity);
+    const auto m = ps.download(sph::columns::mass);
+    double p[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (phase[i] == phase::fluid) {
+        p[0] += double(m[i]) * double(v[i].x);
+        p[1] += double(m[i]) * double(v[i].y);
+        p[2] += double(m[i]) * double(v[i].z);
+      }
+    const double expected =
+        dt * 300 * (rho0 - rho_g) * 4.0 / 3.0 * 3.14159265358979 * r * r * r * g;
+    INFO("two_way " << two_way << ": fluid momentum " << p[0] << " " << p[1] << " " << p[2]
+                    << " kg m/s, expected " << (two_way ? expected : 0.0));
+    if (two_way) {
+      REQUIRE(p[2] == Approx(expected).epsilon(1e-4));
+      REQUIRE(std::abs(p[0]) < 1e-4 * expected);
+      REQUIRE(std::abs(p[1]) < 1e-4 * expected);
+    } else {
+      REQUIRE(p[0] == 0);
+      REQUIRE(p[1] == 0);
+      REQUIRE(p[2] == 0);
+    }
+  }
+}
+
 TEST_CASE("bubbles: bad input is named", "[bubbles]") {
   const auto bad = [](std::map<std::string, std::string> keys) {
     REQUIRE_THROWS(test::create_plugin(PluginKind::phenomenon, "bubbles", keys));
