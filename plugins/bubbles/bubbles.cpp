@@ -289,19 +289,17 @@ class Bubbles final : public Plugin {
   }
 
   /// With interpolation nodes: the SPH sums at the nodes of a lattice of spacing h / 2 over
-  /// the domain; else no nodes (v null).
+  /// the domain; else no nodes (values null).
   Nodes node_values(Simulation& sim, const FluidViews& fluid) {
-    Nodes n{sim.domain_min(), h_ / 2, 0, 0, 0, nullptr, nullptr};
+    Nodes n{sim.domain_min(), h_ / 2, 0, 0, 0, nullptr};
     if (!nodes_mode_) return n;
     const Vec3 extent = sim.domain_max() - sim.domain_min();
     n.nx = int(std::ceil(extent.x / n.spacing)) + 1;
     n.ny = int(std::ceil(extent.y / n.spacing)) + 1;
     n.nz = int(std::ceil(extent.z / n.spacing)) + 1;
     const Index count = Index(n.nx) * n.ny * n.nz;
-    node_v_.resize(sim.backend(), count);
-    node_full_.resize(sim.backend(), count);
-    n.v = node_v_.data();
-    n.full = node_full_.data();
+    node_values_.resize(sim.backend(), count);
+    n.values = node_values_.data();
     SOLVO_RUN_KERNEL(sim.backend(), bubbles_nodes, fluid_grid_->view(), fluid, n, h_);
     return n;
   }
@@ -318,8 +316,7 @@ class Bubbles final : public Plugin {
   double rise_velocity_, mu_, gas_density_, surface_;
   bool nodes_mode_, two_way_;
   Buffer<Vec3> share_;
-  Buffer<Vec3> node_v_;
-  Buffer<Real> node_full_;
+  Buffer<NodeValue> node_values_;
   std::string location_;
   Real h_ = 0, rest_density_ = 1000;
   Vec3 up_{0, 1, 0};

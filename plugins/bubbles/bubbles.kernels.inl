@@ -141,8 +141,7 @@ void bubbles_nodes(Backend& b, GridView grid, bubbles::FluidViews fluid, bubbles
   parallel_for(
       b, Index(nodes.nx) * nodes.ny * nodes.nz, SOLVO_LAMBDA(Index c) {
         const bubbles::Sums s = bubbles::sph_sums(grid, fluid, h, nodes.at(c));
-        nodes.v[c] = s.v;
-        nodes.full[c] = s.full;
+        nodes.values[c] = bubbles::NodeValue{s.v, s.full};
       });
 }
 
@@ -160,7 +159,7 @@ Index bubbles_move(Backend& b, GridView grid, bubbles::FluidViews fluid, bubbles
         const Vec3 xi = vv.x[i];
         // The fluid's velocity at the bubble and how full its kernel is (bubbles_kernels.hpp).
         const bubbles::Sums s =
-            nodes.v ? bubbles::node_sums(nodes, xi) : bubbles::sph_sums(grid, fluid, m.h, xi);
+            nodes.values ? bubbles::node_sums(nodes, xi) : bubbles::sph_sums(grid, fluid, m.h, xi);
         if (!(s.full >= m.surface)) {  // at or above the free surface, or out of the fluid
           remove[i] = 1;
           return;

@@ -63,12 +63,16 @@ struct Motion {
 
 /// The interpolation `nodes`: the same SPH sums at the nodes of a lattice over the domain
 /// (spacing h / 2), then trilinear between the 8 nodes around each bubble.
+/// The sums at one node, side by side: one read per node in the trilinear interpolation.
+struct NodeValue {
+  Vec3 v;     ///< Shepard-normalised fluid velocity (0 where no fluid)
+  Real full;  ///< how full the kernel is (fluid, walls and solids)
+};
 struct Nodes {
   Vec3 origin;
   Real spacing;
   int nx, ny, nz;
-  Vec3* v;     ///< Shepard-normalised fluid velocity at each node (0 where no fluid)
-  Real* full;  ///< how full the kernel is (fluid, walls and solids) at each node
+  NodeValue* values;  ///< per node
   SOLVO_HD Index index(int i, int j, int k) const { return (Index(k) * ny + j) * nx + i; }
   SOLVO_HD Vec3 at(Index c) const {
     const int i = int(c % nx), j = int((c / nx) % ny), k = int(c / (Index(nx) * ny));
@@ -150,8 +154,9 @@ SOLVO_HD inline Sums node_sums(const Nodes& n, Vec3 x) {
         const Real w = (di ? t[0] : Real(1) - t[0]) * (dj ? t[1] : Real(1) - t[1]) *
                        (dk ? t[2] : Real(1) - t[2]);
         const Index k = n.index(i0[0] + di, i0[1] + dj, i0[2] + dk);
-        s.v += w * n.v[k];
-        s.full += w * n.full[k];  // (S_f is not kept at the nodes)
+        const NodeValue value = n.values[k];
+        s.v += w * value.v;
+        s.full += w * value.full;  // (S_f is not kept at the nodes)
       }
   return s;
 }
@@ -206,7 +211,7 @@ SOLVO_DECLARE_KERNEL(void, bubbles_nodes,
                      (Backend & b, GridView grid, bubbles::FluidViews fluid, bubbles::Nodes nodes,
                       Real h))
 /// Moves every bubble over dt with the fluid of `fluid` (sorted into `grid`), or with the
-/// node values of `nodes` where nodes.v is not null, and flags
+/// node values of `nodes` where nodes.values is not null, and flags
 /// (remove[i] = 1) those at or above the free surface or outside the domain; returns how many
 /// are flagged.
 SOLVO_DECLARE_KERNEL(Index, bubbles_move,
