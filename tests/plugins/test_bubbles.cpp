@@ -3,6 +3,7 @@
 // particles with the scene's mean count, removal at the free surface, and the same bubbles for
 // 1 and 2 OpenMP threads. The fluid is a still lattice published as the fluid solver would
 // (sph::Settings, sph::HydrostaticState) and never moves, so v_f = 0 exactly.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
@@ -315,9 +316,13 @@ TEST_CASE("bubbles above a still tank's free surface are removed within one step
   REQUIRE(seen_above < 300);          // most were removed before they got that high
 }
 
-TEST_CASE("the same seed gives the same bubbles with 1 and 2 OpenMP threads", "[bubbles]") {
-  // Spawning and 60 steps of motion. On OpenMP, bit for bit; on CUDA (the same streams, other
-  // rounding in cbrt, sin, cos, exp and the neighbour sums), the same bubbles to float tolerance.
+TEST_CASE("the same seed gives the same bubbles with 1 and 2 OpenMP threads, and on CUDA",
+          "[bubbles]") {
+  // Spawning and 100 steps of motion. On OpenMP, bit for bit. On CUDA the same streams draw the
+  // same numbers, but cbrt, sin, cos, exp and the neighbour sums round differently: the same
+  // bubbles are born (the Poisson counts use no such function) and, after 100 steps, agree to
+  // 1e-5 m; a bubble at the removal threshold may go one step earlier or later, so 1 % of
+  // them may be missing on either side.
   const std::map<std::string, std::string> keys = {{"mean_count", "1.5"},
                                                    {"seed", "2026"},
                                                    {"diffusion", "1e-6"},
@@ -325,7 +330,7 @@ TEST_CASE("the same seed gives the same bubbles with 1 and 2 OpenMP threads", "[
                                                    {"radius", "2e-4"}};
   const auto run = [&](Backend& b) {
     auto sim = make(b, keys, 16, 1e-3, 4, 2);
-    for (int s = 0; s < 60; ++s) sim->advance();
+    for (int s = 0; s < 100; ++s) sim->advance();
     return bubbles_of(*sim);
   };
   const bool cuda = test::backend().kind() == BackendKind::cuda;
@@ -339,9 +344,14 @@ TEST_CASE("the same seed gives the same bubbles with 1 and 2 OpenMP threads", "[
     auto two = make_backend("openmp", BackendOptions{2});
     other = run(*two);
   }
-  REQUIRE(other.size() == reference.size());
+  if (!cuda) REQUIRE(other.size() == reference.size());
+  std::size_t common = 0;
   for (const auto& [id, b] : reference) {
-    REQUIRE(other.count(id) == 1);
+    if (!other.count(id)) {
+      REQUIRE(cuda);
+      continue;
+    }
+    ++common;
     const Bubble& o = other.at(id);
     if (cuda) {
       REQUIRE(norm(o.x - b.x) < 1e-5f);
@@ -351,11 +361,13 @@ TEST_CASE("the same seed gives the same bubbles with 1 and 2 OpenMP threads", "[
       REQUIRE(o.x.y == b.x.y);
       REQUIRE(o.x.z == b.x.z);
       REQUIRE(o.v.x == b.v.x);
+      REQUIRE(o.v.y == b.v.y);
       REQUIRE(o.v.z == b.v.z);
       REQUIRE(o.radius == b.radius);
       REQUIRE(o.age == b.age);
     }
   }
+  REQUIRE(double(common) >= 0.99 * double(std::max(reference.size(), other.size())));
 }
 
 TEST_CASE("two-way bubbles give the fluid their buoyancy, one-way ones nothing", "[bubbles]") {
