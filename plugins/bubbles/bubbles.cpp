@@ -212,8 +212,10 @@ class Bubbles final : public Plugin {
     }
     ParticleSet& ps = sim.particles();
     const auto step = std::uint32_t(std::uint64_t(sim.step()) & 0xffffffffu);
-    // The grid of the step before (none before the first build, in initialise()).
-    if (started_ && sim.neighbour_grid()) {
+    // The grid of the step before (none before the first build, in initialise()); nothing to
+    // gather while there is no bubble.
+    if (started_ && sim.neighbour_grid() &&
+        SOLVO_RUN_KERNEL(sim.backend(), bubbles_present, views(ps)) > 0) {
       const Index n = ps.size();
       const FluidViews fluid = gather_fluid(sim);
       if (two_way_) push_fluid(sim, fluid);
@@ -247,8 +249,8 @@ class Bubbles final : public Plugin {
   }
 
   /// The fluid, wall and solid particles' position, velocity, phase and volume in the bubbles'
-  /// own set, sorted into their own grid (cells of h over the domain): the bubbles' sums meet no
-  /// bubble.
+  /// own set, sorted into their own grid (cells of h / 2 over the domain): the bubbles' sums meet
+  /// no bubble.
   FluidViews gather_fluid(Simulation& sim) {
     ParticleSet& ps = sim.particles();
     if (!fluid_) {

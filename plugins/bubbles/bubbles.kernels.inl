@@ -83,6 +83,12 @@ void bubbles_birth(Backend& b, bubbles::Views v, bubbles::Detached d, const Inde
       });
 }
 
+Index bubbles_present(Backend& b, bubbles::Views v) {
+  return transform_reduce(
+      b, v.n, Index(0), SOLVO_LAMBDA(Index i)->Index { return v.phase[i] == phase::bubble; },
+      Plus{});
+}
+
 Index bubbles_fluid_offsets(Backend& b, bubbles::Views v, Index* flags, Index* offsets) {
   parallel_for(
       b, v.n + 1,

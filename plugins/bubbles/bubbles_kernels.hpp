@@ -183,6 +183,8 @@ SOLVO_DECLARE_KERNEL(void, bubbles_birth,
                      (Backend & b, bubbles::Views v, bubbles::Detached d, const Index* counts,
                       const Index* offsets, Index n_old, Index first, bubbles::Birth birth,
                       std::uint32_t step))
+/// The number of bubbles in the set.
+SOLVO_DECLARE_KERNEL(Index, bubbles_present, (Backend & b, bubbles::Views v))
 /// What the bubbles see: flags[i] = 1 for fluid, wall and solid particles, offsets = their
 /// exclusive scan (n + 1 entries); returns their count.
 SOLVO_DECLARE_KERNEL(Index, bubbles_fluid_offsets,
