@@ -80,8 +80,8 @@ foreach(scene sphere_pour sphere_pour_fine sphere_samplers bunny_resolutions
     ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
 endforeach()
 
-# Bubbles (Fig. 14, reduced): the CI variant of the antacid pills to its end (0.3 s, about
-# 10 s on 2 CPU cores), opened in ParaView; the bubbles are a block of their own in the .pvd
+# Bubbles (Fig. 14, reduced): the CI variant of the antacid pills to its end (0.3 s: 9 s on
+# the 2 CPU cores, 80 s while they were busy with other builds), opened in ParaView; the bubbles are a block of their own in the .pvd
 # and the .xdmf, with radius, velocity and age.
 add_test(NAME app.antacid_bubbles COMMAND sh -c
   "\"$1\" \"$2\" \"$3\" \"$4\" full && \"$5\" \"$6\" \"$4\""
