@@ -65,8 +65,20 @@ std::vector<std::pair<std::string, HostSnapshot>> FieldSelection::snapshot_block
   for (const OutputBlock& b : blocks->blocks) {
     std::vector<char> mine(phase.size());
     for (std::size_t i = 0; i < phase.size(); ++i) mine[i] = phase[i] == b.phase;
-    out.emplace_back(b.name,
-                     select_particles(snapshot_exported(particles, b.columns, b.name), mine));
+    // The block's own columns, exported or not (position always): its particles' columns
+    // need not clutter the main block.
+    HostSnapshot own;
+    own.size = particles.size();
+    for (const FieldInfo& info : particles.fields()) {
+      if (info.name != "position" &&
+          std::find(b.columns.begin(), b.columns.end(), info.name) == b.columns.end())
+        continue;
+      HostColumn c{info,
+                   std::vector<unsigned char>(element_size(info.type) * std::size_t(own.size))};
+      particles.download_raw(info.name, c.bytes.data());
+      own.columns.push_back(std::move(c));
+    }
+    out.emplace_back(b.name, select_particles(own, mine));
   }
   return out;
 }

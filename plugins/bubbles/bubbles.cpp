@@ -126,8 +126,9 @@ class Bubbles final : public Plugin {
       gravity_ = hydro->gravity;
     }
     ParticleSet& ps = sim.particles();
-    ps.add_field<Real>("radius", "m", true, "bubble radius (0: not a bubble)");
-    ps.add_field<Real>("age", "s", true, "time since the bubble was born");
+    // Written in the bubbles' block only (OutputBlocks), not with every particle.
+    ps.add_field<Real>("radius", "m", false, "bubble radius");
+    ps.add_field<Real>("age", "s", false, "time since the bubble was born");
     ps.add_field<std::int32_t>("bubble_seen", "1", false,
                                "1: a detached particle that already fed bubbles, or a bubble");
     OutputBlocks blocks = sim.shared<OutputBlocks>() ? *sim.shared<OutputBlocks>() : OutputBlocks{};

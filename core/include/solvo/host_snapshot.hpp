@@ -42,7 +42,7 @@ HostSnapshot snapshot_exported(const ParticleSet& particles,
 struct OutputBlock {
   std::string name;                  ///< "bubbles": names files and groups
   std::int32_t phase;                ///< solvo/phase.hpp
-  std::vector<std::string> columns;  ///< exported columns of the block (position always)
+  std::vector<std::string> columns;  ///< the block's columns, exported or not (position always)
 };
 struct OutputBlocks {
   std::vector<OutputBlock> blocks;
