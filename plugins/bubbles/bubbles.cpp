@@ -292,14 +292,30 @@ class Bubbles final : public Plugin {
   }
 
   /// With interpolation nodes: the SPH sums at the nodes of a lattice of spacing h / 2 over
-  /// the domain; else no nodes (values null).
+  /// the domain, the part of it around the bubbles (whole nodes of the one lattice, so that a
+  /// node's value does not depend on where the other bubbles are); else no nodes (values null).
   Nodes node_values(Simulation& sim, const FluidViews& fluid) {
     Nodes n{sim.domain_min(), h_ / 2, 0, 0, 0, nullptr};
     if (!nodes_mode_) return n;
-    const Vec3 extent = sim.domain_max() - sim.domain_min();
-    n.nx = int(std::ceil(extent.x / n.spacing)) + 1;
-    n.ny = int(std::ceil(extent.y / n.spacing)) + 1;
-    n.nz = int(std::ceil(extent.z / n.spacing)) + 1;
+    const Box box = SOLVO_RUN_KERNEL(sim.backend(), bubbles_box, views(sim.particles()));
+    const Vec3 lo = sim.domain_min(), hi = sim.domain_max();
+    int first[3], dims[3];
+    for (int a = 0; a < 3; ++a) {
+      const double s = double(n.spacing);
+      const int last = int(std::ceil(double(at(hi, a) - at(lo, a)) / s));  // nodes 0 .. last
+      const double b0 = std::clamp(double(at(box.lo, a) - at(lo, a)) / s, 0.0, double(last));
+      const double b1 = std::clamp(double(at(box.hi, a) - at(lo, a)) / s, 0.0, double(last));
+      first[a] = std::max(0, int(std::floor(b0)) - 1);
+      dims[a] = std::min(last, int(std::ceil(b1)) + 1) - first[a] + 1;
+      if (dims[a] < 2) {  // trilinear needs two nodes per axis
+        first[a] = std::max(0, std::min(first[a], last - 1));
+        dims[a] = 2;
+      }
+    }
+    n.origin = lo + n.spacing * Vec3{Real(first[0]), Real(first[1]), Real(first[2])};
+    n.nx = dims[0];
+    n.ny = dims[1];
+    n.nz = dims[2];
     const Index count = Index(n.nx) * n.ny * n.nz;
     node_values_.resize(sim.backend(), count);
     n.values = node_values_.data();

@@ -89,6 +89,17 @@ Index bubbles_present(Backend& b, bubbles::Views v) {
       Plus{});
 }
 
+bubbles::Box bubbles_box(Backend& b, bubbles::Views v) {
+  const Real big = Real(3.0e38);
+  const bubbles::Box none{Vec3{big, big, big}, Vec3{-big, -big, -big}};
+  return transform_reduce(
+      b, v.n, none,
+      SOLVO_LAMBDA(Index i)->bubbles::Box {
+        return v.phase[i] == phase::bubble ? bubbles::Box{v.x[i], v.x[i]} : none;
+      },
+      bubbles::CombineBoxes{});
+}
+
 Index bubbles_fluid_offsets(Backend& b, bubbles::Views v, Index* flags, Index* offsets) {
   parallel_for(
       b, v.n + 1,

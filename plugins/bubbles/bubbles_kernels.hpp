@@ -62,7 +62,21 @@ struct Motion {
 };
 
 /// The interpolation `nodes`: the same SPH sums at the nodes of a lattice over the domain
-/// (spacing h / 2), then trilinear between the 8 nodes around each bubble.
+/// (spacing h / 2; the part of it around the bubbles), then trilinear between the 8 nodes
+/// around each bubble.
+/// An axis-aligned box.
+struct Box {
+  Vec3 lo, hi;
+};
+struct CombineBoxes {
+  SOLVO_HD Box operator()(Box a, Box b) const {
+    return {Vec3{a.lo.x < b.lo.x ? a.lo.x : b.lo.x, a.lo.y < b.lo.y ? a.lo.y : b.lo.y,
+                 a.lo.z < b.lo.z ? a.lo.z : b.lo.z},
+            Vec3{a.hi.x > b.hi.x ? a.hi.x : b.hi.x, a.hi.y > b.hi.y ? a.hi.y : b.hi.y,
+                 a.hi.z > b.hi.z ? a.hi.z : b.hi.z}};
+  }
+};
+
 /// The sums at one node, side by side: one read per node in the trilinear interpolation.
 struct NodeValue {
   Vec3 v;     ///< Shepard-normalised fluid velocity (0 where no fluid)
@@ -185,6 +199,8 @@ SOLVO_DECLARE_KERNEL(void, bubbles_birth,
                       std::uint32_t step))
 /// The number of bubbles in the set.
 SOLVO_DECLARE_KERNEL(Index, bubbles_present, (Backend & b, bubbles::Views v))
+/// The box around every bubble (lo > hi where there is none).
+SOLVO_DECLARE_KERNEL(bubbles::Box, bubbles_box, (Backend & b, bubbles::Views v))
 /// What the bubbles see: flags[i] = 1 for fluid, wall and solid particles, offsets = their
 /// exclusive scan (n + 1 entries); returns their count.
 SOLVO_DECLARE_KERNEL(Index, bubbles_fluid_offsets,
