@@ -1,5 +1,7 @@
 #include "solvo/neighbour_grid.hpp"
 
+#include "solvo/state.hpp"
+
 #include <cmath>
 #include <sstream>
 
@@ -73,6 +75,28 @@ void NeighbourGrid::build(ParticleSet& particles, bool check_now) {
   unchecked_ = true;
   built_size_ = n;
   if (check_now) check(particles);
+}
+
+void NeighbourGrid::save_state(State& state) const {
+  state.put("built_size", std::int64_t(built_size_));
+  if (built_size_ == 0) return;
+  state.put("cell_start", cell_start_.to_host());
+  const auto cells = cells_.to_host();  // below 2^30 + 1: int32 holds them
+  state.put("cells", std::vector<std::int32_t>(cells.begin(), cells.end()));
+}
+
+void NeighbourGrid::restore_state(const State& state) {
+  built_size_ = Index(state.get_one<std::int64_t>("built_size"));
+  unchecked_ = false;
+  if (built_size_ == 0) return;
+  const auto start = state.get<Index>("cell_start");
+  const auto stored = state.get<std::int32_t>("cells");
+  const std::vector<std::uint32_t> cells(stored.begin(), stored.end());
+  if (start.size() != std::size_t(cell_count()) + 2 || cells.size() != std::size_t(built_size_))
+    throw Error("checkpoint: the neighbour grid does not match this scene's domain and radius");
+  cell_start_.upload(*backend_, start);
+  cells_.upload(*backend_, cells);
+  order_.resize(*backend_, built_size_);
 }
 
 void NeighbourGrid::check(const ParticleSet& particles) {

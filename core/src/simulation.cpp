@@ -62,6 +62,13 @@ void Simulation::schedule(Stage stage, const std::string& who, Work work, Access
   stages_[int(stage)].push_back({who, std::move(work), std::move(access)});
 }
 
+void Simulation::schedule_resize(const std::string& who, Work work, Access access) {
+  auto& works = stages_[int(Stage::neighbours)];
+  // After the resize works already scheduled, before every other neighbours work.
+  auto at = std::find_if(works.begin(), works.end(), [](const Scheduled& w) { return !w.resize; });
+  works.insert(at, Scheduled{who, std::move(work), std::move(access), true});
+}
+
 void Simulation::limit_time_step(const std::string& who,
                                  std::function<double(const Simulation&)> limit) {
   limits_.push_back({who, std::move(limit)});
@@ -129,15 +136,19 @@ std::string Simulation::explain() const {
   for (const auto& l : limits_) out += "    limit by " + l.who + "\n";
   for (int st = 0; st < stage_count; ++st) {
     out += std::string("  ") + to_string(Stage(st)) + ":\n";
-    if (st == int(Stage::neighbours) && requested_radius_ > 0)
-      out += "    neighbour grid (sorts every column; reads position)\n";
-    if (stages_[st].empty() && !(st == int(Stage::neighbours) && requested_radius_ > 0))
-      out += "    (nothing)\n";
+    const bool grid = st == int(Stage::neighbours) && requested_radius_ > 0;
+    bool grid_shown = false;
+    if (stages_[st].empty() && !grid) out += "    (nothing)\n";
     for (const auto& w : stages_[st]) {
+      if (grid && !w.resize && !grid_shown) {
+        out += "    neighbour grid (sorts every column; reads position)\n";
+        grid_shown = true;
+      }
       out += "    " + w.who + "\n";
       if (!w.access.reads.empty() || !w.access.writes.empty())
         out += "      reads " + list(w.access.reads) + "; writes " + list(w.access.writes) + "\n";
     }
+    if (grid && !grid_shown) out += "    neighbour grid (sorts every column; reads position)\n";
   }
   if (!extension_points_.empty()) {
     out += "  extension points (terms added to another plugin's pass):\n";
@@ -162,8 +173,10 @@ void Simulation::create_grid() {
         "(a boundary plugin sets it from its container)");
   grid_ = std::make_unique<NeighbourGrid>(*backend_, domain_min_, domain_max_, requested_radius_,
                                           requested_cells_per_radius_);
-  stages_[int(Stage::neighbours)].insert(
-      stages_[int(Stage::neighbours)].begin(),
+  // After the work that adds or removes particles (schedule_resize), before the rest.
+  auto& works = stages_[int(Stage::neighbours)];
+  works.insert(
+      std::find_if(works.begin(), works.end(), [](const Scheduled& w) { return !w.resize; }),
       Scheduled{"neighbour grid",
                 [](Simulation& s) { s.guard_grid([&] { s.grid_->build(s.particles_, false); }); },
                 {{"position"}, {"every column (sorted by cell)"}}});
@@ -212,6 +225,11 @@ State Simulation::save_state() const {
     s.put_raw("particles/columns/" + f.name, state_type(f.type), std::uint64_t(particles_.size()),
               f.type == FieldType::vec3 ? 3 : 1, bytes.data(), bytes.size());
   }
+  if (grid_) {
+    State grid;
+    grid_->save_state(grid);
+    s.graft("grid", grid);
+  }
   for (const auto& [name, plugin] : plugins_) {
     State own;
     plugin->save_state(*this, own);
@@ -249,6 +267,7 @@ void Simulation::resume(const State& s) {
                   to_string(state_type(f.type)));
     particles_.upload_raw(f.name, e.bytes.data());
   }
+  if (grid_ && s.has("grid/built_size")) grid_->restore_state(s.subtree("grid"));
   for (auto& [name, plugin] : plugins_) plugin->restore_state(*this, s.subtree("plugins/" + name));
   initialised_ = true;
 }

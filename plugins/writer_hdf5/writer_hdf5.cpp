@@ -12,6 +12,10 @@
 //                          unit, doc. Always includes id (stable) and phase (0 fluid,
 //                          1 boundary, 2 solid, 3 bubble).
 //     /polyvertex          (N) int32 0, 1, ..., N - 1: the XDMF's Polyvertex connectivity
+//     /<block>             a block of its own (bubbles: OutputBlocks in solvo/host_snapshot.hpp),
+//                          laid out as the step; its particles are not in the step's root.
+//   NAME.h5 /<block>/step_000003  an external link to NAME_000003.h5:/<block>.
+// The XDMF has a temporal grid per block: "particles", then each block by its name.
 // Crash safety: every file is written under a temporary name and renamed into place, step
 // file first, then the index and the XDMF, which list only completed steps: a run killed at
 // any moment (or stopped by a full disk) leaves every step before readable.
@@ -19,8 +23,10 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <sstream>
 #include <vector>
 
 #include "solvo/atomic_file.hpp"
@@ -106,51 +112,63 @@ class Hdf5Writer final : public Plugin {
                  {{"every exported column"}, {}});
   }
 
+  /// The steps written so far, a line each per block: block, step index, time, particles,
+  /// columns (name:type,...), tab-separated.
   void save_state(const Simulation&, State& state) const override {
-    std::vector<double> times;
-    std::vector<std::int64_t> particles;
-    std::string columns;  // a line a step: name:type,name:type,...
-    for (const auto& st : steps_) {
-      times.push_back(st.time);
-      particles.push_back(st.particles);
-      for (const auto& c : st.columns) columns += c.name + ":" + to_string(c.type) + ",";
-      columns += "\n";
-    }
-    state.put("times", times);
-    state.put("particles", particles);
-    state.put_text("columns", columns);
+    std::ostringstream out;
+    out.precision(17);
+    for (const auto& [block, steps] : series_)
+      for (std::size_t i = 0; i < steps.size(); ++i) {
+        out << block << '\t' << i << '\t' << steps[i].time << '\t' << steps[i].particles << '\t';
+        for (const auto& c : steps[i].columns) out << c.name << ':' << to_string(c.type) << ',';
+        out << '\n';
+      }
+    state.put("steps", std::int64_t(steps_written_));
+    state.put_text("series", out.str());
   }
 
   /// A restart keeps the steps written up to the checkpoint and removes later ones.
   void restore_state(Simulation&, const State& state) override {
-    const auto times = state.get<double>("times");
-    const auto particles = state.get<std::int64_t>("particles");
-    const std::string columns = state.get_text("columns");
-    if (particles.size() != times.size()) throw Error("hdf5 writer: inconsistent checkpoint");
-    steps_.clear();
-    std::size_t at = 0;
-    for (std::size_t i = 0; i < times.size(); ++i) {
-      const std::size_t end = columns.find('\n', at);
-      if (end == std::string::npos) throw Error("hdf5 writer: checkpoint lists too few steps");
-      XdmfStep step{step_group(i), times[i], particles[i],
-                    parse_columns(columns.substr(at, end - at))};
-      steps_.push_back(std::move(step));
-      at = end + 1;
+    steps_written_ = std::size_t(state.get_one<std::int64_t>("steps"));
+    series_.clear();
+    std::istringstream in(state.get_text("series"));
+    for (std::string line; std::getline(in, line);) {
+      std::istringstream cells(line);
+      std::string block, index, time, particles, columns;
+      std::getline(cells, block, '\t');
+      std::getline(cells, index, '\t');
+      std::getline(cells, time, '\t');
+      std::getline(cells, particles, '\t');
+      std::getline(cells, columns, '\t');
+      auto& steps = collection(block);
+      const std::size_t i = std::stoul(index);
+      steps.push_back(XdmfStep{step_file(i), block_group(block), std::strtod(time.c_str(), nullptr),
+                               std::stoll(particles), parse_columns(columns)});
     }
-    remove_numbered_files(folder_, name_ + "_", ".h5", steps_.size());
+    remove_numbered_files(folder_, name_ + "_", ".h5", steps_written_);
     write_indexes();
   }
 
  private:
-  static std::string step_group(std::size_t i) {
-    char name[32];
-    std::snprintf(name, sizeof name, "/step_%06zu", i);
-    return name;
-  }
   std::string step_file(std::size_t i) const {
     char name[32];
     std::snprintf(name, sizeof name, "_%06zu.h5", i);
     return name_ + name;
+  }
+  static std::string step_link(std::size_t i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "step_%06zu", i);
+    return name;
+  }
+  /// The group of a block in a step file: the main one at the root.
+  static std::string block_group(const std::string& block) {
+    return block == "particles" ? "/" : "/" + block;
+  }
+  std::vector<XdmfStep>& collection(const std::string& block) {
+    for (auto& [name, steps] : series_)
+      if (name == block) return steps;
+    series_.emplace_back(block, std::vector<XdmfStep>{});
+    return series_.back().second;
   }
   static std::vector<FieldInfo> parse_columns(const std::string& line) {
     std::vector<FieldInfo> out;
@@ -200,28 +218,48 @@ class Hdf5Writer final : public Plugin {
     }
   }
 
+  /// One step file: the particles at its root, each block of its own in /<block>.
   void write_step(Simulation& sim) {
-    const HostSnapshot snap = fields_.snapshot(sim.particles());
-    const std::size_t index = steps_.size();
+    const auto blocks = fields_.snapshot_blocks(sim.particles(), sim.shared<OutputBlocks>());
+    const std::size_t index = steps_written_;
     const std::string path = (std::filesystem::path(folder_) / step_file(index)).string();
-    XdmfStep step{step_group(index), sim.time(), snap.size, {}};
+    std::vector<std::pair<std::string, XdmfStep>> written;
     write_file(path + ".tmp", [&](hid_t file) {
-      number_attribute(file, "time", H5T_NATIVE_DOUBLE, sim.time());
-      number_attribute(file, "step", H5T_NATIVE_INT64, std::int64_t(sim.step()));
-      number_attribute(file, "particles", H5T_NATIVE_INT64, std::int64_t(snap.size));
-      for (const HostColumn& c : snap.columns) {
-        write_dataset(file, c.info.name, memory_type(c.info.type), c.components(), snap.size,
-                      c.bytes.data(), c.info.unit, c.info.doc, path);
-        step.columns.push_back(c.info);
+      for (std::size_t k = 0; k < blocks.size(); ++k) {
+        const auto& [name, snap] = blocks[k];
+        const std::string block = k == 0 ? std::string("particles") : name;
+        hid_t group = file;
+        if (k > 0) {
+          group =
+              H5Gcreate2(file, block_group(block).c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+          check(group < 0 ? -1 : 0, "creating group " + block_group(block), path);
+        }
+        XdmfStep step{step_file(index), block_group(block), sim.time(), snap.size, {}};
+        write_group(group, snap, sim, step, path);
+        if (k > 0) H5Gclose(group);
+        written.emplace_back(block, std::move(step));
       }
-      std::vector<std::int32_t> rows(std::size_t(snap.size));
-      for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = std::int32_t(i);
-      write_dataset(file, "polyvertex", H5T_NATIVE_INT32, 1, snap.size, rows.data(), "1",
-                    "0, 1, 2, ...: the XDMF's Polyvertex connectivity", path);
     });
     replace_file(path + ".tmp", path);
-    steps_.push_back(std::move(step));
+    for (auto& [block, step] : written) collection(block).push_back(std::move(step));
+    ++steps_written_;
     write_indexes();
+  }
+
+  void write_group(hid_t group, const HostSnapshot& snap, const Simulation& sim, XdmfStep& step,
+                   const std::string& path) {
+    number_attribute(group, "time", H5T_NATIVE_DOUBLE, sim.time());
+    number_attribute(group, "step", H5T_NATIVE_INT64, std::int64_t(sim.step()));
+    number_attribute(group, "particles", H5T_NATIVE_INT64, std::int64_t(snap.size));
+    for (const HostColumn& c : snap.columns) {
+      write_dataset(group, c.info.name, memory_type(c.info.type), c.components(), snap.size,
+                    c.bytes.data(), c.info.unit, c.info.doc, path);
+      step.columns.push_back(c.info);
+    }
+    std::vector<std::int32_t> rows(std::size_t(snap.size));
+    for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = std::int32_t(i);
+    write_dataset(group, "polyvertex", H5T_NATIVE_INT32, 1, snap.size, rows.data(), "1",
+                  "0, 1, 2, ...: the XDMF's Polyvertex connectivity", path);
   }
 
   void write_dataset(hid_t file, const std::string& name, hid_t type, int components, Index n,
@@ -248,7 +286,8 @@ class Hdf5Writer final : public Plugin {
     check(written, "writing " + name, path);
   }
 
-  /// The index file (links to every step file) and the XDMF, each replaced atomically.
+  /// The index file (links to every step file and block) and the XDMF, each replaced
+  /// atomically.
   void write_indexes() {
     const std::string h5 = (std::filesystem::path(folder_) / (name_ + ".h5")).string();
     write_file(h5 + ".tmp", [&](hid_t file) {
@@ -257,23 +296,33 @@ class Hdf5Writer final : public Plugin {
       string_attribute(file, "solvo_version", version());
       string_attribute(file, "git_revision", git_revision());
       string_attribute(file, "phase_values", "0 fluid, 1 boundary, 2 solid, 3 bubble");
-      for (std::size_t i = 0; i < steps_.size(); ++i)
-        check(H5Lcreate_external(step_file(i).c_str(), "/", file, steps_[i].group.c_str(),
-                                 H5P_DEFAULT, H5P_DEFAULT),
-              "linking " + steps_[i].group, h5);
+      for (const auto& [block, steps] : series_) {
+        std::string prefix = "/";
+        if (block != "particles") {
+          prefix = "/" + block + "/";
+          const hid_t g =
+              H5Gcreate2(file, ("/" + block).c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+          check(g < 0 ? -1 : 0, "creating group /" + block, h5);
+          H5Gclose(g);
+        }
+        for (std::size_t i = 0; i < steps.size(); ++i)
+          check(H5Lcreate_external(steps[i].file.c_str(), steps[i].group.c_str(), file,
+                                   (prefix + step_link(i)).c_str(), H5P_DEFAULT, H5P_DEFAULT),
+                "linking " + prefix + step_link(i), h5);
+      }
     });
     replace_file(h5 + ".tmp", h5);
-    std::vector<std::string> files;
-    for (std::size_t i = 0; i < steps_.size(); ++i) files.push_back(step_file(i));
     write_file_atomically((std::filesystem::path(folder_) / (name_ + ".xdmf")).string(),
-                          xdmf_document(files, steps_));
+                          xdmf_document(series_));
   }
 
   std::string name_;
   int compression_;
   FieldSelection fields_;
   std::string folder_, scene_, scene_path_;
-  std::vector<XdmfStep> steps_;
+  std::size_t steps_written_ = 0;
+  /// By block ("particles" first, then each block of its own), the steps written.
+  std::vector<std::pair<std::string, std::vector<XdmfStep>>> series_;
 };
 
 }  // namespace solvo::writer_hdf5

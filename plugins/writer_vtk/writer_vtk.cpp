@@ -2,7 +2,9 @@
 // and a ParaView collection (.pvd) listing them with their times. Every file is written to
 // a temporary name and renamed into place, so ParaView never reads half a file.
 // Point data holds every exported column (position is the points); field data holds
-// TimeValue and the units ("name: unit" strings).
+// TimeValue and the units ("name: unit" strings). A block of its own (bubbles: OutputBlocks
+// in solvo/host_snapshot.hpp) is a series of its own, NAME_<block>_000000.vtp, listed as part
+// 1, 2, ... of each time step in the .pvd (ParaView opens them as one multiblock).
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkErrorCode.h>
@@ -20,6 +22,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -83,12 +86,15 @@ class VtkWriter final : public Plugin {
                  {{"every exported column"}, {}});
   }
 
+  /// The steps written so far: their times and, a line a step, their files (one per part,
+  /// tab-separated).
   void save_state(const Simulation&, State& state) const override {
     std::vector<double> times;
     std::string files;
-    for (const auto& [t, f] : times_) {
+    for (const auto& [t, parts] : times_) {
       times.push_back(t);
-      files += f + "\n";
+      for (std::size_t k = 0; k < parts.size(); ++k) files += (k ? "\t" : "") + parts[k];
+      files += "\n";
     }
     state.put("times", times);
     state.put_text("files", files);
@@ -97,22 +103,43 @@ class VtkWriter final : public Plugin {
   /// A restart keeps the steps written up to the checkpoint and removes later ones.
   void restore_state(Simulation&, const State& state) override {
     const auto times = state.get<double>("times");
-    const std::string files = state.get_text("files");
+    std::istringstream lines(state.get_text("files"));
     times_.clear();
-    std::size_t at = 0;
+    std::set<std::string> bases{name_};  // NAME and NAME_<block>: each a numbered series
     for (double t : times) {
-      const std::size_t end = files.find('\n', at);
-      if (end == std::string::npos) throw Error("vtk writer: checkpoint lists too few files");
-      times_.emplace_back(t, files.substr(at, end - at));
-      at = end + 1;
+      std::string line;
+      if (!std::getline(lines, line)) throw Error("vtk writer: checkpoint lists too few files");
+      std::vector<std::string> parts;
+      std::istringstream cells(line);
+      for (std::string f; std::getline(cells, f, '\t');) {
+        parts.push_back(f);
+        if (f.size() > 11) bases.insert(f.substr(0, f.size() - 11));  // less "_000000.vtp"
+      }
+      times_.emplace_back(t, std::move(parts));
     }
-    remove_numbered_files(folder_, name_ + "_", ".vtp", times_.size());
+    for (const auto& base : bases)
+      remove_numbered_files(folder_, base + "_", ".vtp", times_.size());
     write_collection();
   }
 
  private:
   void write_step(Simulation& sim) {
-    const HostSnapshot snap = fields_.snapshot(sim.particles());
+    // The particles, then each block of its own (bubbles: OutputBlocks) as a series of its
+    // own: NAME_000000.vtp, NAME_bubbles_000000.vtp, ..., parts 0, 1, ... of the .pvd.
+    std::vector<std::string> files;
+    for (const auto& [block, snap] :
+         fields_.snapshot_blocks(sim.particles(), sim.shared<OutputBlocks>())) {
+      char file[256];
+      const std::string base = files.empty() ? name_ : name_ + "_" + block;
+      std::snprintf(file, sizeof file, "%s_%06zu.vtp", base.c_str(), times_.size());
+      write_poly(snap, sim.time(), (std::filesystem::path(folder_) / file).string());
+      files.emplace_back(file);
+    }
+    times_.emplace_back(sim.time(), std::move(files));
+    write_collection();
+  }
+
+  void write_poly(const HostSnapshot& snap, double t, const std::string& path) const {
     vtkNew<vtkPolyData> poly;
     vtkNew<vtkPoints> points;
     points->SetDataType(sizeof(Real) == 4 ? VTK_FLOAT : VTK_DOUBLE);
@@ -133,13 +160,10 @@ class VtkWriter final : public Plugin {
     }
     vtkNew<vtkDoubleArray> time;
     time->SetName("TimeValue");
-    time->InsertNextValue(sim.time());
+    time->InsertNextValue(t);
     poly->GetFieldData()->AddArray(time);
     poly->GetFieldData()->AddArray(units);
 
-    char file[256];
-    std::snprintf(file, sizeof file, "%s_%06zu.vtp", name_.c_str(), times_.size());
-    const std::string path = (std::filesystem::path(folder_) / file).string();
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetFileName((path + ".tmp").c_str());
     writer->SetInputData(poly);
@@ -159,8 +183,6 @@ class VtkWriter final : public Plugin {
                   vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode()) + ")");
     }
     replace_file(path + ".tmp", path);
-    times_.emplace_back(sim.time(), file);
-    write_collection();
   }
 
   void write_collection() {
@@ -169,8 +191,10 @@ class VtkWriter final : public Plugin {
     pvd << "<?xml version=\"1.0\"?>\n"
         << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
         << "  <Collection>\n";
-    for (const auto& [t, f] : times_)
-      pvd << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << f << "\"/>\n";
+    for (const auto& [t, files] : times_)
+      for (std::size_t part = 0; part < files.size(); ++part)
+        pvd << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"" << part << "\" file=\""
+            << files[part] << "\"/>\n";
     pvd << "  </Collection>\n</VTKFile>\n";
     write_file_atomically((std::filesystem::path(folder_) / (name_ + ".pvd")).string(), pvd.str());
   }
@@ -179,7 +203,7 @@ class VtkWriter final : public Plugin {
   std::string compression_;
   FieldSelection fields_;
   std::string folder_;
-  std::vector<std::pair<double, std::string>> times_;
+  std::vector<std::pair<double, std::vector<std::string>>> times_;  ///< files by part
 };
 
 }  // namespace solvo::writer_vtk

@@ -112,6 +112,8 @@ SOLVO_HD SOLVO_INLINE void for_each_neighbour_in(const GridView& g, const std::u
       f);
 }
 
+class State;
+
 class NeighbourGrid {
  public:
   /// Largest number of cells a grid may have.
@@ -132,6 +134,10 @@ class NeighbourGrid {
   void build(ParticleSet& particles, bool check_now = true);
   /// Throws for a non-finite position the last build found, if not checked yet.
   void check(const ParticleSet& particles);
+  /// For checkpoints: the cell table of the last build (work that runs before this step's
+  /// build, such as adding particles, still reads it), and its restoration on a restart.
+  void save_state(State& state) const;
+  void restore_state(const State& state);
 
   /// Valid after build() until the particle set changes.
   GridView view() const;
