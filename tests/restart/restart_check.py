@@ -1,7 +1,8 @@
 """Checkpoint and restart tests of `solvo run` (docs/checkpoints.md).
 
 usage: python3 restart_check.py SOLVO WORKDIR CASE
-  bit_exact THREADS  a run from 0 to 2T and a run from 0 to T resumed to 2T end with every
+  bit_exact THREADS [SCENE]
+                     a run from 0 to 2T and a run from 0 to T resumed to 2T end with every
                      checkpointed array (every particle column, exported or not, and every
                      plugin's state) equal bit for bit, and with the same output series
   scene_changed      --resume refuses a scene changed since the checkpoint, naming the key,
@@ -70,12 +71,20 @@ def same_series(a, b):
     bad = []
     with h5py.File(os.path.join(a, "particles.h5"), "r") as fa, \
             h5py.File(os.path.join(b, "particles.h5"), "r") as fb:
-        if sorted(fa.keys()) != sorted(fb.keys()):
-            return [f"steps {sorted(fa.keys())} vs {sorted(fb.keys())}"]
-        for step in fa.keys():
+        def steps(f):  # step_N, and <block>/step_N of blocks of their own (bubbles)
+            out = [k for k in f.keys() if k.startswith("step_")]
+            for k in f.keys():
+                if not k.startswith("step_"):
+                    out += [k + "/" + j for j in f[k].keys()]
+            return sorted(out)
+        if steps(fa) != steps(fb):
+            return [f"steps {steps(fa)} vs {steps(fb)}"]
+        for step in steps(fa):
             if fa[step].attrs["time"] != fb[step].attrs["time"]:
                 bad.append(f"{step}: time")
             for k, v in fa[step].items():
+                if isinstance(v, h5py.Group):
+                    continue  # a block of its own, compared as <block>/step_N
                 if v[()].tobytes() != fb[step][k][()].tobytes():
                     bad.append(f"{step}/{k}")
     for name in ("particles.pvd", "dissolution.csv"):
@@ -91,13 +100,13 @@ def same_series(a, b):
     return bad
 
 
-def bit_exact(solvo, work, threads):
+def bit_exact(solvo, work, threads, scene=SCENE):
     full, half = os.path.join(work, "full"), os.path.join(work, "half")
     for d in (full, half):
         shutil.rmtree(d, ignore_errors=True)
     t = ["--threads", threads, "--checkpoint-every", "0.05"]
-    run(solvo, SCENE, "--out", full, *t)
-    run(solvo, SCENE, "--out", half, *t, "--set", "time.end=0.1")
+    run(solvo, scene, "--out", full, *t, "--set", "time.end=0.2")
+    run(solvo, scene, "--out", half, *t, "--set", "time.end=0.1")
     run(solvo, "--resume", half, "--threads", threads, "--set", "time.end=0.2")
     bad, n = same_checkpoint(newest(full), newest(half))
     bad += same_series(full, half)
@@ -219,7 +228,7 @@ def kill(solvo, work):
 if __name__ == "__main__":
     solvo, work, case = sys.argv[1], sys.argv[2], sys.argv[3]
     os.makedirs(work, exist_ok=True)
-    ok = {"bit_exact": lambda: bit_exact(solvo, work, sys.argv[4]),
+    ok = {"bit_exact": lambda: bit_exact(solvo, work, *sys.argv[4:6]),
           "scene_changed": lambda: scene_changed(solvo, work),
           "no_checkpoint": lambda: no_checkpoint(solvo, work),
           "cuda_compare": lambda: cuda_compare(*sys.argv[4:7]),
