@@ -34,7 +34,7 @@ TEST_CASE("unknown plugin names list the registered ones", "[registry]") {
       Registry::instance().get(PluginKind::phenomenon, "gravity_bx"),
       Catch::Contains("unknown phenomenon plugin 'gravity_bx'") &&
           Catch::Contains("did you mean 'gravity_box'?") &&
-          Catch::Contains("registered phenomenon plugins: akinci2013, dissolution, forcing, gravity_box"));
+          Catch::Contains("registered phenomenon plugins: akinci2013, dissolution, forcing, gravity_box, melting"));
   REQUIRE_THROWS_WITH(Registry::instance().get(PluginKind::writer, "gravity_box"),
                       Catch::Contains("is a phenomenon plugin"));
 }

@@ -21,3 +21,6 @@ if(SOLVO_BUILD_APPS AND TARGET rigid_bodies)
   target_compile_definitions(test_plugin_scenes PRIVATE
     SOLVO_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 endif()
+solvo_add_backend_test(test_melting SOURCES test_melting.cpp
+  LIBS solvo_plugins solvo_sph)
+target_include_directories(test_melting PRIVATE ${CMAKE_SOURCE_DIR}/plugins/melting)

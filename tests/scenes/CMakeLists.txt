@@ -14,7 +14,7 @@ scene_error(out_of_range out_of_range.yaml
 scene_error(missing_required missing_required.yaml
   "missing_required.yaml:4:5: plugin 'gravity_box': missing required key 'spacing'")
 scene_error(unknown_plugin unknown_plugin.yaml
-  "unknown_plugin.yaml:4:13: unknown phenomenon plugin 'gravity_bx' \\(did you mean 'gravity_box'\\?\\); registered phenomenon plugins: akinci2013, dissolution, forcing, gravity_box")
+  "unknown_plugin.yaml:4:13: unknown phenomenon plugin 'gravity_bx' \\(did you mean 'gravity_box'\\?\\); registered phenomenon plugins: akinci2013, dissolution, forcing, gravity_box, melting")
 scene_error(duplicate_key duplicate_key.yaml
   "duplicate_key.yaml:8:5: duplicate key 'spacing' \\(first at line 7\\)")
 scene_error(malformed malformed.yaml "malformed.yaml:[0-9]+:[0-9]+: malformed YAML")

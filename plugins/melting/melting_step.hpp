@@ -1,0 +1,21 @@
+#pragma once
+// One step of Eq. 6 on the melting's views, the kernels in their order: the heaters'
+// temperature now, the cells that hold heaters, the gather over the solid. The plugin runs
+// it and then sph::PhaseChange::detach(); the tests call it on hand-made states.
+#include <cstdint>
+
+#include "melting_kernels.hpp"
+#include "solvo/buffer.hpp"
+
+namespace solvo::melting {
+
+inline void heat(Backend& b, const NeighbourGrid& grid, const Views& v, const HeaterField& f,
+                 const Settings& s, Real dt, Buffer<std::uint8_t>& heater_cells) {
+  SOLVO_RUN_KERNEL(b, melting_heater_temperature, v, f);
+  heater_cells.resize(b, Index(grid.cell_count()));
+  SOLVO_RUN_KERNEL(b, melting_heater_cells, grid.view(), v, heater_cells.data());
+  SOLVO_RUN_KERNEL(b, melting_heat, grid.view(),
+                   static_cast<const std::uint8_t*>(heater_cells.data()), v, s, dt);
+}
+
+}  // namespace solvo::melting
