@@ -41,6 +41,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,14 @@
 #include "solvo/state.hpp"
 
 namespace solvo::melting {
+
+namespace {
+std::string number(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+}  // namespace
 
 class Melting final : public Plugin {
  public:
@@ -173,8 +182,7 @@ class Melting final : public Plugin {
     const std::vector<Vec3> heaters = sample_heater(d);
     if (heaters.empty())
       throw Error("melting: the heater shape holds no heater particle on a lattice of spacing " +
-                  std::to_string(d) + " m (a shape thinner than the spacing?) (" + heater_where_ +
-                  ")");
+                  number(d) + " m (a shape thinner than the spacing?) (" + heater_where_ + ")");
     if (sim.has_domain())
       for (const Vec3& x : heaters)
         for (int a = 0; a < 3; ++a)
@@ -189,7 +197,7 @@ class Melting final : public Plugin {
     for (const Vec3& x : heaters) lowest = std::min(lowest, double(dot(gradient_, x - centre_)));
     if (table_.min() + lowest < 0)
       throw Error("melting: with this temperature_gradient the pan's temperature falls to " +
-                  std::to_string(table_.min() + lowest) +
+                  number(table_.min() + lowest) +
                   " K on its cold side; theta must be at least 0 on every heater particle (" +
                   gradient_where_ + ")");
 

@@ -20,7 +20,7 @@ void MeltingLog::record(const ParticleSet& ps, double time) {
   std::int64_t solid = 0;
   for (std::size_t i = 0; i < phase.size(); ++i) {
     if (phase[i] == phase::solid) ++solid;
-    if (at[i] < 0 || double(at[i]) <= last_time_) continue;
+    if (at[i] < 0 || at[i] < Real(last_time_)) continue;
     // Melted since the previous row (or, for the first row, at all).
     ++melted_;
     sum_[0] += double(x[i].x);

@@ -123,3 +123,14 @@ add_test(NAME app.forcing_momentum COMMAND /usr/bin/python3
 # solvo calibrate (Eq. 5) on tables made from known coefficients, its inverse, bad tables.
 add_test(NAME app.calibrate_eq5 COMMAND /usr/bin/python3
   ${CMAKE_CURRENT_SOURCE_DIR}/check_calibrate.py $<TARGET_FILE:solvo> ${CMAKE_CURRENT_BINARY_DIR}/calibrate)
+
+# Melting (paper 8.3; tests/apps/check_melting.py): the reduced Fig. 17 scenes, the hot pan
+# melts half the bunny sooner than the cold one (ratio printed), the gradient pan's melt lies
+# on its hot side; Fig. 18, grid sampling pops more than SPH sampling (figures printed and in
+# melting.json). Seconds each on 2 idle cores.
+add_test(NAME app.melting_fig17_fig18 COMMAND sh -c
+  "set -e; for s in hot cold gradient grid; do \"$1\" run \"$2/bunny_melting_\${s}_ci.yaml\" --quiet --force --out \"$3/\$s\"; done; /usr/bin/python3 \"$4\" \"$3/hot\" \"$3/cold\" \"$3/gradient\" \"$3/grid\" --json \"$3/melting.json\""
+  sh $<TARGET_FILE:solvo> ${scenes} ${CMAKE_CURRENT_BINARY_DIR}/melting
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_melting.py)
+set_tests_properties(app.melting_fig17_fig18 PROPERTIES TIMEOUT 900
+  ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)

@@ -87,3 +87,21 @@ scene_error(solid_material_out_of_range solid_material_out_of_range.yaml
 # A shape parameter of a plugin is read like a solid's shape, with the same errors.
 scene_error(forcing_bad_region forcing_bad_region.yaml
   "forcing_bad_region.yaml:6:20: unknown shape type 'sphre' \\(did you mean 'sphere'\\?\\)")
+# melting: a pan with no heater particles, a temperature table not increasing in time,
+# negative temperatures (a constant, a table entry, a gradient that takes the pan below 0),
+# a melting temperature with heat_model eq6.
+scene_error(melting_no_heater melting_no_heater.yaml
+  "melting: the heater shape holds no heater particle .*melting_no_heater.yaml:11:5")
+scene_error(melting_table_not_increasing melting_table.yaml
+  "melting_table.yaml:10:13: melting: temperature_table entry 2 '1 80': times must increase strictly.*melting_table.yaml:13:5")
+scene_error(melting_table_negative melting_table.yaml
+  "temperature_table entry 1 '1 -3': the temperature -3 K is negative.*--set phenomena.0.temperature_table"
+  --set "phenomena.0.temperature_table=0 20, 1 -3")
+scene_error(melting_temperature_negative melting_table.yaml
+  "--set phenomena.0.temperature: plugin 'melting': value -5 of 'temperature' is out of range"
+  --set phenomena.0.temperature_table= --set phenomena.0.temperature=-5)
+scene_error(melting_gradient_negative melting_table.yaml
+  "melting: with this temperature_gradient the pan's temperature falls to -[0-9.]+ K.*--set phenomena.0.temperature_gradient"
+  --set phenomena.0.temperature_table= "--set" "phenomena.0.temperature_gradient=[3000, 0, 0]")
+scene_error(melting_eq6_temperature melting_eq6_temperature.yaml
+  "melting_eq6_temperature.yaml:10:13: melting: melting_temperature has no meaning with heat_model eq6.*melting_eq6_temperature.yaml:13:5")
