@@ -117,12 +117,36 @@ class Melting final : public Plugin {
            "this fraction of the particle's kernel; above 1.5 off (the default: a solid melts "
            "where it touches the pan, where walls and the solid fill its kernel)")
         .range(0.05, 2);
-    s.choice("heat_model", {"eq6"}, "eq6",
-             "eq6: the paper's model, heat only from the pan, no temperature in the solid");
-    s.real("melting_temperature", 0.0, "K",
-           "a temperature at which solids melt: meaningless for eq6, which melts by energy "
-           "threshold (an error there)")
+    s.choice("heat_model", {"eq6", "conduction"}, "eq6",
+             "eq6: the paper's model, heat only from the pan, no temperature in the solid; "
+             "conduction: temperature on fluid, solids and heaters, the SPH heat equation "
+             "(Cleary & Monaghan 1999), melting by enthalpy (docs/melting.md)");
+    s.real("melting_temperature", 273.15, "K",
+           "conduction: T_m of the solids that do not set their own; meaningless for eq6, "
+           "which melts by energy threshold (an error there)")
         .at_least(0);
+    s.real("latent_heat", 334e3, "J/kg",
+           "conduction: latent heat L of the solids that do not set their own (ice: 334 kJ/kg)")
+        .at_least(0);
+    s.real("conductivity", 2.2, "W/(m K)",
+           "conduction: thermal conductivity k of the solids that do not set their own (ice)")
+        .positive();
+    s.real("heat_capacity", 2100.0, "J/(kg K)",
+           "conduction: specific heat capacity c of the solids that do not set their own (ice)")
+        .positive();
+    s.real("initial_temperature", 263.15, "K",
+           "conduction: start temperature of the solids that do not set their own, at most "
+           "their melting temperature")
+        .at_least(0);
+    s.real("fluid_conductivity", 0.6, "W/(m K)", "conduction: k of the fluid (water)").positive();
+    s.real("fluid_heat_capacity", 4186.0, "J/(kg K)", "conduction: c of the fluid (water)")
+        .positive();
+    s.real("fluid_temperature", 293.15, "K", "conduction: start temperature of the fluid")
+        .at_least(0);
+    s.real("heater_conductivity", 50.0, "W/(m K)",
+           "conduction: k of the heater particles, in the harmonic mean with their neighbours' "
+           "(a steel pan: about 50)")
+        .positive();
     s.string("log", "melting",
              "file name (no folder) of the melt log: NAME.csv in the output folder, one row per "
              "output time (solid left, melted, centroid of the melting places); empty: none");
@@ -130,11 +154,21 @@ class Melting final : public Plugin {
   /// Material data of each solid (its `solids:` entry).
   static void declare_solid(Schema& s) {
     s.real("melting_energy", 0.0, "J",
-           "threshold E0 of this solid's particles; 0: the melting plugin's")
+           "eq6: threshold E0 of this solid's particles; 0: the melting plugin's")
         .at_least(0);
     s.real("specific_melting_energy", 0.0, "J/kg",
-           "threshold of this solid per kilogram of volume mass, E0 = e0 m_vs; 0: the "
+           "eq6: threshold of this solid per kilogram of volume mass, E0 = e0 m_vs; 0: the "
            "melting plugin's")
+        .at_least(0);
+    s.real("melting_temperature", 0.0, "K", "conduction: T_m of this solid; 0: the plugin's")
+        .at_least(0);
+    s.real("latent_heat", 0.0, "J/kg", "conduction: L of this solid; 0: the plugin's").at_least(0);
+    s.real("conductivity", 0.0, "W/(m K)", "conduction: k of this solid; 0: the plugin's")
+        .at_least(0);
+    s.real("heat_capacity", 0.0, "J/(kg K)", "conduction: c of this solid; 0: the plugin's")
+        .at_least(0);
+    s.real("initial_temperature", 0.0, "K",
+           "conduction: start temperature of this solid; 0: the plugin's")
         .at_least(0);
   }
 
@@ -149,6 +183,13 @@ class Melting final : public Plugin {
         energy_(p.real("melting_energy")),
         specific_(p.real("specific_melting_energy")),
         exposure_(p.real("exposure")),
+        conduction_(p.string("heat_model") == "conduction"),
+        material_{p.real("conductivity"), p.real("heat_capacity"), p.real("latent_heat"),
+                  p.real("melting_temperature"), p.real("initial_temperature")},
+        fluid_k_(p.real("fluid_conductivity")),
+        fluid_c_(p.real("fluid_heat_capacity")),
+        fluid_t_(p.real("fluid_temperature")),
+        heater_k_(p.real("heater_conductivity")),
         gradient_where_(p.location("temperature_gradient")),
         log_name_(p.string("log").empty() ? "" : plain_file_name(p, "log") + ".csv") {
     if (p.location("melting_temperature") != "default" && p.string("heat_model") == "eq6")
@@ -163,7 +204,12 @@ class Melting final : public Plugin {
       table_ =
           TemperatureTable::parse(p.string("temperature_table"), p.location("temperature_table"));
     }
-    if ((energy_ > 0) == (specific_ > 0))
+    if (conduction_ && material_.initial_temperature > material_.melting_temperature)
+      throw Error(
+          "melting: initial_temperature lies above melting_temperature: the solid "
+          "would start melted (" +
+          p.location("initial_temperature") + ")");
+    if (!conduction_ && (energy_ > 0) == (specific_ > 0))
       throw Error(
           "melting: give exactly one of melting_energy (J per particle) and "
           "specific_melting_energy (J/kg) (" +
@@ -203,9 +249,8 @@ class Melting final : public Plugin {
 
     ParticleSet& ps = sim.particles();
     ps.add_field<std::int32_t>("heater", "1", true, "1: a heater particle (the pan)");
-    ps.add_field<Real>("temperature", "K", true, "theta of a heater particle (Eq. 6); 0 elsewhere");
-    ps.add_field<Real>("heat_energy", "J", true, "heat energy E_s of a solid particle (Eq. 6)");
-    ps.add_field<Real>("melting_energy", "J", true, "threshold E0 of a solid particle");
+    ps.add_field<Real>("temperature", "K", true,
+                       "eq6: theta of a heater particle, 0 elsewhere; conduction: T");
     const Index first = ps.append(Index(heaters.size()));
     const std::size_t n = heaters.size();
     ps.upload(columns::position, heaters, first);
@@ -218,13 +263,36 @@ class Melting final : public Plugin {
     if (ps.has_field(sph::columns::boundary_viscosity.name))
       ps.upload(sph::columns::boundary_viscosity, std::vector<Real>(n, 0), first);
 
+    if (conduction_)
+      setup_conduction(sim, *fluid, *solids, d);
+    else
+      setup_eq6(sim, *solids);
+    log_ = MeltingLog(
+        log_name_.empty()
+            ? ""
+            : (std::filesystem::path(sim.run_info().output_folder) / log_name_).string());
+    sim.schedule(Stage::output, "melting",
+                 [this](Simulation& s) {
+                   phase_change_.update_solid_fraction(s);
+                   // The heaters' temperature at the output time, for the exported column.
+                   SOLVO_RUN_KERNEL(s.backend(), melting_heater_temperature, views(s.particles()),
+                                    field(s.time()));
+                   log_.record(s.particles(), s.time());
+                 },
+                 {{"position", "phase", "melted_at", "heater"}, {"solid_fraction", "temperature"}});
+  }
+
+  void setup_eq6(Simulation& sim, const geometry::SolidSet& solids) {
+    ParticleSet& ps = sim.particles();
+    ps.add_field<Real>("heat_energy", "J", true, "heat energy E_s of a solid particle (Eq. 6)");
+    ps.add_field<Real>("melting_energy", "J", true, "threshold E0 of a solid particle");
     const auto body = ps.download(columns::body);
     const auto volume_mass = ps.download(sph::columns::volume_mass);
     const auto phase = ps.download(columns::phase);
     std::vector<Real> e0(body.size(), std::numeric_limits<Real>::infinity());
     for (std::size_t i = 0; i < body.size(); ++i) {
       if (phase[i] != phase::solid || body[i] < 0) continue;
-      const Parameters* m = solids->solids[std::size_t(body[i])].material_of("melting");
+      const Parameters* m = solids.solids[std::size_t(body[i])].material_of("melting");
       const double own = m ? m->real("melting_energy") : 0;
       const double own_specific = m ? m->real("specific_melting_energy") : 0;
       e0[i] = Real(own > 0            ? own
@@ -241,19 +309,98 @@ class Melting final : public Plugin {
         {{"position", "phase", "heater", "volume_mass", "body", "mass", "solid_mass",
           "melting_energy"},
          {"temperature", "heat_energy", "phase", "body", "mass", "melted_at", "solid_fraction"}});
-    log_ = MeltingLog(
-        log_name_.empty()
-            ? ""
-            : (std::filesystem::path(sim.run_info().output_folder) / log_name_).string());
-    sim.schedule(Stage::output, "melting",
-                 [this](Simulation& s) {
-                   phase_change_.update_solid_fraction(s);
-                   // The heaters' temperature at the output time, for the exported column.
-                   SOLVO_RUN_KERNEL(s.backend(), melting_heater_temperature, views(s.particles()),
-                                    field(s.time()));
-                   log_.record(s.particles(), s.time());
-                 },
-                 {{"position", "phase", "melted_at", "heater"}, {"solid_fraction", "temperature"}});
+  }
+
+  /// heat_model conduction: each particle's material, its start enthalpy and temperature.
+  void setup_conduction(Simulation& sim, const sph::Settings& fluid,
+                        const geometry::SolidSet& solids, double d) {
+    ParticleSet& ps = sim.particles();
+    ps.add_field<Real>("enthalpy", "J/kg", true, "specific enthalpy e (from 0 K)");
+    ps.add_field<Real>("melting_enthalpy", "J/kg", false,
+                       "e at which a solid particle has melted: c T_m + L");
+    ps.add_field<Real>("thermal_volume", "m^3", false, "V of a solid or heater particle");
+    ps.add_field<Real>("conductivity", "W/(m K)", false, "k of a solid or heater particle");
+    ps.add_field<Real>("heat_capacity", "J/(kg K)", false, "c of the particle's material");
+    ps.add_field<Real>("melting_temperature", "K", false, "T_m of the particle's material");
+    ps.add_field<Real>("latent_heat", "J/kg", false, "L of the particle's material");
+    ps.add_field<Real>("conduction_rate", "W/kg", false, "de/dt of the step");
+    const auto phase = ps.download(columns::phase);
+    const auto body = ps.download(columns::body);
+    const auto heater = ps.download<std::int32_t>("heater");
+    const std::size_t n = phase.size();
+    std::vector<Real> e(n, 0), t(n, 0), e_melt(n, std::numeric_limits<Real>::infinity()),
+        volume(n, 0), k(n, Real(heater_k_)), c(n, Real(fluid_c_)), tm(n, 0), latent(n, 0);
+    const Real vh = Real(d * d * d);
+    // The most restrictive rho c / k for the time-step limit.
+    min_rho_c_over_k_ = double(fluid.rest_density) * fluid_c_ / fluid_k_;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (heater[i]) {
+        volume[i] = vh;
+      } else if (phase[i] == phase::fluid) {
+        t[i] = Real(fluid_t_);
+        e[i] = Real(fluid_c_ * fluid_t_);
+      } else if (phase[i] == phase::solid && body[i] >= 0) {
+        const geometry::SolidInfo& solid = solids.solids[std::size_t(body[i])];
+        const Material m = material_of(solid);
+        volume[i] = Real(solid.volume / double(solid.count));
+        k[i] = Real(m.conductivity);
+        c[i] = Real(m.heat_capacity);
+        tm[i] = Real(m.melting_temperature);
+        latent[i] = Real(m.latent_heat);
+        t[i] = Real(m.initial_temperature);
+        e[i] = Real(m.heat_capacity * m.initial_temperature);
+        e_melt[i] = Real(m.heat_capacity * m.melting_temperature + m.latent_heat);
+        min_rho_c_over_k_ =
+            std::min(min_rho_c_over_k_, solid.density * m.heat_capacity / m.conductivity);
+      }
+    }
+    ps.upload("enthalpy", e);
+    ps.upload("temperature", t);
+    ps.upload("melting_enthalpy", e_melt);
+    ps.upload("thermal_volume", volume);
+    ps.upload("conductivity", k);
+    ps.upload("heat_capacity", c);
+    ps.upload("melting_temperature", tm);
+    ps.upload("latent_heat", latent);
+    conduction_settings_ = {fluid.support_radius,
+                            Real(0.01) * fluid.support_radius * fluid.support_radius,
+                            Real(fluid_k_), Real(fluid_c_)};
+    // Melting by enthalpy: a solid particle past c T_m + L has absorbed its latent heat.
+    phase_change_.setup(sim, {"enthalpy", "melting_enthalpy", "melted_at",
+                              "time a particle melted; -1: never", exposure_, 0});
+    sim.schedule(Stage::phenomena, "melting", [this](Simulation& s) { step(s); },
+                 {{"position", "phase", "heater", "mass", "density", "solid_mass", "thermal_volume",
+                   "conductivity", "heat_capacity", "melting_temperature", "latent_heat",
+                   "melting_enthalpy"},
+                  {"temperature", "enthalpy", "conduction_rate", "phase", "body", "mass",
+                   "melted_at", "solid_fraction"}});
+    // Explicit integration of the heat equation: dt <= 0.025 rho c h^2 / k (a tenth of
+    // rho c d^2 / k at h = 2 d; Cleary & Monaghan 1999 use 0.15 rho c h^2 / k).
+    const double h = double(fluid.support_radius);
+    sim.limit_time_step("melting conduction",
+                        [this, h](const Simulation&) { return 0.025 * min_rho_c_over_k_ * h * h; });
+  }
+
+  struct Material {
+    double conductivity, heat_capacity, latent_heat, melting_temperature, initial_temperature;
+  };
+  /// A solid's material: its own keys (declare_solid), else the plugin's.
+  Material material_of(const geometry::SolidInfo& solid) const {
+    Material m = material_;
+    if (const Parameters* p = solid.material_of("melting")) {
+      auto own = [&](const char* key, double& value) {
+        if (p->real(key) > 0) value = p->real(key);
+      };
+      own("conductivity", m.conductivity);
+      own("heat_capacity", m.heat_capacity);
+      own("latent_heat", m.latent_heat);
+      own("melting_temperature", m.melting_temperature);
+      own("initial_temperature", m.initial_temperature);
+    }
+    if (m.initial_temperature > m.melting_temperature)
+      throw Error("melting: solid '" + solid.name + "' starts at " + number(m.initial_temperature) +
+                  " K, above its melting temperature " + number(m.melting_temperature) + " K");
+    return m;
   }
 
   void save_state(const Simulation& sim, State& state) const override {
@@ -269,13 +416,30 @@ class Melting final : public Plugin {
   }
 
  private:
-  static Views views(ParticleSet& ps) {
+  Views views(ParticleSet& ps) const {
     return {ps.field(columns::position).data,
             ps.field(columns::phase).data,
             ps.field<std::int32_t>("heater").data,
-            ps.field(sph::columns::volume_mass).data,
+            conduction_ ? nullptr : ps.field(sph::columns::volume_mass).data,
             ps.field<Real>("temperature").data,
-            ps.field<Real>("heat_energy").data,
+            conduction_ ? nullptr : ps.field<Real>("heat_energy").data,
+            ps.size()};
+  }
+  static ConductionViews conduction_views(ParticleSet& ps) {
+    return {ps.field(columns::position).data,
+            ps.field(columns::phase).data,
+            ps.field<std::int32_t>("heater").data,
+            ps.field(sph::columns::mass).data,
+            ps.field(sph::columns::density).data,
+            ps.field(sph::columns::solid_mass).data,
+            ps.field<Real>("thermal_volume").data,
+            ps.field<Real>("conductivity").data,
+            ps.field<Real>("heat_capacity").data,
+            ps.field<Real>("melting_temperature").data,
+            ps.field<Real>("latent_heat").data,
+            ps.field<Real>("enthalpy").data,
+            ps.field<Real>("temperature").data,
+            ps.field<Real>("conduction_rate").data,
             ps.size()};
   }
   HeaterField field(double t) const { return {Real(table_.at(t)), gradient_, centre_}; }
@@ -302,8 +466,13 @@ class Melting final : public Plugin {
   void step(Simulation& sim) {
     // The step's heat over [t, t + dt] at the heaters' temperature at its start (the
     // phenomena stage runs before time advances).
-    heat(sim.backend(), sim.grid(), views(sim.particles()), field(sim.time()), settings_,
-         Real(sim.dt()), heater_cells_);
+    ParticleSet& ps = sim.particles();
+    if (conduction_)
+      conduct(sim.backend(), sim.grid(), views(ps), conduction_views(ps), field(sim.time()),
+              conduction_settings_, Real(sim.dt()));
+    else
+      heat(sim.backend(), sim.grid(), views(ps), field(sim.time()), settings_, Real(sim.dt()),
+           heater_cells_);
     phase_change_.detach(sim);
   }
 
@@ -314,6 +483,11 @@ class Melting final : public Plugin {
   TemperatureTable table_;
   Vec3 gradient_;
   double rate_, energy_, specific_, exposure_;
+  bool conduction_;
+  Material material_;
+  double fluid_k_, fluid_c_, fluid_t_, heater_k_;
+  double min_rho_c_over_k_ = 0;
+  ConductionSettings conduction_settings_{};
   std::string gradient_where_;
   std::string log_name_;
   Vec3 centre_{0, 0, 0};

@@ -40,4 +40,53 @@ void melting_heat(Backend& b, GridView grid, const std::uint8_t* heater_cells, m
       });
 }
 
+namespace {
+/// The conducting particles: fluid and solid (phase), and heaters.
+SOLVO_HD SOLVO_INLINE bool conducts(const melting::ConductionViews& v, Index i) {
+  return v.phase[i] == phase::fluid || v.phase[i] == phase::solid || v.heater[i];
+}
+SOLVO_HD SOLVO_INLINE Real volume_of(const melting::ConductionViews& v, Index i) {
+  return v.phase[i] == phase::fluid ? v.mass[i] / v.density[i] : v.volume[i];
+}
+SOLVO_HD SOLVO_INLINE Real conductivity_of(const melting::ConductionViews& v,
+                                           const melting::ConductionSettings& s, Index i) {
+  return v.phase[i] == phase::fluid ? s.fluid_conductivity : v.conductivity[i];
+}
+}  // namespace
+
+void melting_conduction_rate(Backend& b, GridView grid, melting::ConductionViews v,
+                             melting::ConductionSettings s) {
+  const sph::CubicSpline kernel(s.h);
+  parallel_for(
+      b, v.n, SOLVO_LAMBDA(Index i) {
+        const std::int32_t ph = v.phase[i];
+        if (ph != phase::fluid && ph != phase::solid) return;
+        const melting::ConductionViews vv = v;
+        const Real ka = conductivity_of(vv, s, i), ta = vv.temperature[i];
+        const Real ma = ph == phase::fluid ? vv.mass[i] : vv.solid_mass[i];
+        Real sum = 0;
+        for_each_neighbour(grid, vv.x, vv.x[i], [&](Index j, Vec3 r, Real r2) {
+          if (j == i || !conducts(vv, j)) return;
+          const Real kb = conductivity_of(vv, s, j);
+          const Real kab = Real(4) * ka * kb / (ka + kb);
+          const Real f = dot(r, kernel.grad(r, sqrt(r2))) / (r2 + s.eta2);
+          sum += volume_of(vv, j) * kab * (ta - vv.temperature[j]) * f;
+        });
+        v.rate[i] = volume_of(vv, i) / ma * sum;
+      });
+}
+
+void melting_conduction_update(Backend& b, melting::ConductionViews v,
+                               melting::ConductionSettings s, Real dt) {
+  parallel_for(
+      b, v.n, SOLVO_LAMBDA(Index i) {
+        const std::int32_t ph = v.phase[i];
+        if (ph != phase::fluid && ph != phase::solid) return;
+        const Real e = v.enthalpy[i] + dt * v.rate[i];
+        v.enthalpy[i] = e;
+        v.temperature[i] = melting::temperature_of(e, v.heat_capacity[i], v.melting_temperature[i],
+                                                   v.latent_heat[i], s.fluid_heat_capacity);
+      });
+}
+
 SOLVO_KERNELS_END

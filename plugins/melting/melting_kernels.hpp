@@ -30,6 +30,45 @@ struct Settings {
   Real rate;           ///< c, heat_rate (J / (kg K s))
 };
 
+/// heat_model conduction (Cleary & Monaghan 1999): the columns of the heat equation.
+struct ConductionViews {
+  const Vec3* x;
+  const std::int32_t* phase;
+  const std::int32_t* heater;
+  const Real* mass;                 ///< fluid: its mass
+  const Real* density;              ///< fluid: rho
+  const Real* solid_mass;           ///< solid: m_s = rho_s V / N (the mass it melts into)
+  const Real* volume;               ///< solid: V / N of its solid; heater: d_h^3 (m^3)
+  const Real* conductivity;         ///< solid and heater: k (W / (m K)); fluid: the fluid's
+  const Real* heat_capacity;        ///< c of the material the particle started as (J / (kg K))
+  const Real* melting_temperature;  ///< T_m of that material (K); fluid from the start: 0
+  const Real* latent_heat;          ///< L of that material (J/kg); fluid from the start: 0
+  Real* enthalpy;                   ///< e (J/kg)
+  Real* temperature;                ///< T (K)
+  Real* rate;                       ///< de/dt of this step (W/kg)
+  Index n;
+};
+
+struct ConductionSettings {
+  Real h;                    ///< support of the cubic spline kernel (the fluid's)
+  Real eta2;                 ///< eta^2 = 0.01 h^2, keeps 1 / (r^2 + eta^2) finite
+  Real fluid_conductivity;   ///< k_l (W / (m K))
+  Real fluid_heat_capacity;  ///< c_l (J / (kg K))
+};
+
+/// T(e) of a particle that started as a material of heat capacity c, melting temperature
+/// T_m and latent heat L, melting into fluid of heat capacity c_l (enthalpy from 0 K):
+///   e <= c T_m:          T = e / c                       (solid)
+///   c T_m < e < c T_m + L: T = T_m                       (melting: absorbing L)
+///   e >= c T_m + L:      T = T_m + (e - c T_m - L) / c_l (melted)
+/// A fluid from the start has T_m = L = 0 and c = c_l: T = e / c_l.
+SOLVO_HD SOLVO_INLINE Real temperature_of(Real e, Real c, Real tm, Real latent, Real cl) {
+  const Real solidus = c * tm;
+  if (e <= solidus) return e / c;
+  if (e < solidus + latent) return tm;
+  return tm + (e - solidus - latent) / cl;
+}
+
 }  // namespace solvo::melting
 
 /// theta = f.theta0 + f.gradient . (x - f.centre) on every heater particle.
@@ -44,3 +83,14 @@ SOLVO_DECLARE_KERNEL(void, melting_heater_cells,
 SOLVO_DECLARE_KERNEL(void, melting_heat,
                      (Backend & b, GridView grid, const std::uint8_t* heater_cells,
                       melting::Views v, melting::Settings s, Real dt))
+/// heat_model conduction, Cleary & Monaghan 1999 (eq. 8): for every fluid and solid particle
+///   de_a/dt = (V_a / m_a) sum_b V_b K_ab (T_a - T_b) r_ab . grad_a W_ab / (r_ab^2 + eta^2)
+/// over the fluid, solid and heater particles b within h, K_ab = 4 k_a k_b / (k_a + k_b) (twice
+/// the harmonic mean), V = m / rho. Walls that are not heaters take no part (adiabatic).
+SOLVO_DECLARE_KERNEL(void, melting_conduction_rate,
+                     (Backend & b, GridView grid, melting::ConductionViews v,
+                      melting::ConductionSettings s))
+/// e += dt de/dt and T = T(e) on every fluid and solid particle; heaters keep theta (Dirichlet).
+SOLVO_DECLARE_KERNEL(void, melting_conduction_update,
+                     (Backend & b, melting::ConductionViews v, melting::ConductionSettings s,
+                      Real dt))

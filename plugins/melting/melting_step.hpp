@@ -19,3 +19,17 @@ inline void heat(Backend& b, const NeighbourGrid& grid, const Views& v, const He
 }
 
 }  // namespace solvo::melting
+
+namespace solvo::melting {
+
+/// One step of heat_model conduction: the heaters' temperature now (Dirichlet), the rates of
+/// the heat equation, then e and T. `v` gives the heaters' columns (x, heater, temperature).
+inline void conduct(Backend& b, const NeighbourGrid& grid, const Views& v,
+                    const ConductionViews& cv, const HeaterField& f, const ConductionSettings& s,
+                    Real dt) {
+  SOLVO_RUN_KERNEL(b, melting_heater_temperature, v, f);
+  SOLVO_RUN_KERNEL(b, melting_conduction_rate, grid.view(), cv, s);
+  SOLVO_RUN_KERNEL(b, melting_conduction_update, cv, s, dt);
+}
+
+}  // namespace solvo::melting

@@ -2,8 +2,12 @@
 // a few heater particles against hand-computed sums, with a constant pan and a pan whose
 // temperature varies across it; the temperature table and its bad input (the plugin's bad
 // input, with file and line: tests/scenes/bad/melting_*.yaml).
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <map>
+#include <memory>
+#include <tuple>
 #include <vector>
 
 #include "backend_fixture.hpp"
@@ -12,6 +16,7 @@
 #include "melting_step.hpp"
 #include "solvo/buffer.hpp"
 #include "solvo/error.hpp"
+#include "solvo/neighbour_grid.hpp"
 #include "solvo/particle_set.hpp"
 #include "solvo/phase.hpp"
 
@@ -151,4 +156,279 @@ TEST_CASE("temperature table: bad tables are errors naming the entry and the pla
   CHECK_THROWS_WITH(melting::TemperatureTable::parse("0 20; 1 30", "x"), Contains("not a pair"));
   CHECK_THROWS_WITH(melting::TemperatureTable::parse("0 nan", "x"), Contains("not a pair"));
   CHECK_THROWS_WITH(melting::TemperatureTable::parse("0 20,", "x"), Contains("entry 1 ''"));
+}
+
+// ---------------------------------------------------------------------------------------
+// heat_model conduction (Cleary & Monaghan 1999) on static particle lattices.
+
+namespace {
+
+/// A lattice of spacing d, h = 2 d, for the heat equation: per particle its material, e and
+/// T. A 1D problem along x is laterally uniform: the lattice is three particles wide in y
+/// and z (h reaches only the next lateral neighbours), and after every step the outer rows
+/// take the values of the middle one, as the neighbours of an infinitely wide slab would.
+struct Material {
+  double rho, c, k, tm, latent, t0;
+};
+struct HeatLattice {
+  ParticleSet ps;
+  double d;
+  std::vector<int> ix;  ///< x index of each particle, in the set's order after the grid build
+  std::vector<bool> centre;
+  std::unique_ptr<NeighbourGrid> grid;
+  melting::ConductionSettings settings;
+  bool lateral_sync;
+
+  /// Particles at x = (i + 1/2) d for i in [i0, i1), heaters where heater(i), of material(i).
+  template <class Heater, class Mat>
+  HeatLattice(Backend& b, double d_, int i0, int i1, int lateral, Heater heater, Mat material,
+              double fluid_c, bool sync)
+      : ps(b), d(d_), lateral_sync(sync) {
+    std::vector<Vec3> x;
+    std::vector<std::int32_t> phase, is_heater;
+    std::vector<Real> vol, k, c, tm, latent, e, t, m;
+    for (int i = i0; i < i1; ++i)
+      for (int j = -lateral; j <= lateral; ++j)
+        for (int l = -lateral; l <= lateral; ++l) {
+          x.push_back(Vec3{Real((i + 0.5) * d), Real(j * d), Real(l * d)});
+          const bool hot = heater(i);
+          const Material mat = material(i);
+          phase.push_back(hot ? phase::boundary : phase::solid);
+          is_heater.push_back(hot ? 1 : 0);
+          vol.push_back(Real(d * d * d));
+          m.push_back(Real(mat.rho * d * d * d));
+          k.push_back(Real(mat.k));
+          c.push_back(Real(mat.c));
+          tm.push_back(Real(mat.tm));
+          latent.push_back(Real(mat.latent));
+          t.push_back(Real(mat.t0));
+          e.push_back(Real(mat.c * mat.t0));
+        }
+    const Index n = Index(x.size());
+    ps.append(n);
+    ps.upload("position", x);
+    ps.upload("phase", phase);
+    ps.add_field<std::int32_t>("heater", "", false);
+    ps.upload("heater", is_heater);
+    for (const char* f :
+         {"mass", "density", "solid_mass", "thermal_volume", "conductivity", "heat_capacity",
+          "melting_temperature", "latent_heat", "enthalpy", "temperature", "conduction_rate"})
+      ps.add_field<Real>(f, "", false);
+    ps.upload("solid_mass", m);
+    ps.upload("thermal_volume", vol);
+    ps.upload("conductivity", k);
+    ps.upload("heat_capacity", c);
+    ps.upload("melting_temperature", tm);
+    ps.upload("latent_heat", latent);
+    ps.upload("enthalpy", e);
+    ps.upload("temperature", t);
+    const Real h = Real(2 * d);
+    settings = {h, Real(0.01) * h * h, 1, Real(fluid_c)};
+    const Real lo = Real((i0 - 1) * d), hi = Real((i1 + 1) * d), w = Real((lateral + 1) * d);
+    grid = std::make_unique<NeighbourGrid>(b, Vec3{lo, -w, -w}, Vec3{hi, w, w}, h);
+    grid->build(ps);  // sorts the set once; the lattice does not move
+    const auto xs = ps.download<Vec3>("position");
+    for (const Vec3& p : xs) {
+      ix.push_back(int(std::lround(double(p.x) / d - 0.5)));
+      centre.push_back(std::abs(double(p.y)) < 0.1 * d && std::abs(double(p.z)) < 0.1 * d);
+    }
+  }
+  melting::ConductionViews views() {
+    return {ps.field<Vec3>("position").data,
+            ps.field<std::int32_t>("phase").data,
+            ps.field<std::int32_t>("heater").data,
+            ps.field<Real>("mass").data,
+            ps.field<Real>("density").data,
+            ps.field<Real>("solid_mass").data,
+            ps.field<Real>("thermal_volume").data,
+            ps.field<Real>("conductivity").data,
+            ps.field<Real>("heat_capacity").data,
+            ps.field<Real>("melting_temperature").data,
+            ps.field<Real>("latent_heat").data,
+            ps.field<Real>("enthalpy").data,
+            ps.field<Real>("temperature").data,
+            ps.field<Real>("conduction_rate").data,
+            ps.size()};
+  }
+  melting::Views heater_views() {
+    return {ps.field<Vec3>("position").data,
+            ps.field<std::int32_t>("phase").data,
+            ps.field<std::int32_t>("heater").data,
+            nullptr,
+            ps.field<Real>("temperature").data,
+            nullptr,
+            ps.size()};
+  }
+  void step(Backend& b, double theta, double dt) {
+    melting::conduct(b, *grid, heater_views(), views(), {Real(theta), {0, 0, 0}, {0, 0, 0}},
+                     settings, Real(dt));
+    if (!lateral_sync) return;
+    auto e = ps.download<Real>("enthalpy");
+    auto t = ps.download<Real>("temperature");
+    std::map<int, std::pair<Real, Real>> mid;
+    for (std::size_t i = 0; i < e.size(); ++i)
+      if (centre[i]) mid[ix[i]] = {e[i], t[i]};
+    for (std::size_t i = 0; i < e.size(); ++i) std::tie(e[i], t[i]) = mid[ix[i]];
+    ps.upload("enthalpy", e);
+    ps.upload("temperature", t);
+  }
+  /// (x, value) along the middle row, sorted by x.
+  std::vector<std::pair<double, double>> profile(const char* column) {
+    const auto v = ps.download<Real>(column);
+    std::vector<std::pair<double, double>> out;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (centre[i]) out.emplace_back((ix[i] + 0.5) * d, double(v[i]));
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("conduction into a semi-infinite slab follows the erf solution within 1 %") {
+  // A slab at T0 = 300 K from x = 0, heaters at T1 = 400 K below it (two layers). rho = 1000,
+  // c = 1000, k = 1: alpha = 1e-6 m^2/s; d = 1 mm, h = 2 d. At t = 100 s the profile reaches
+  // about 3 sqrt(alpha t) = 30 d into the slab of 80 d. The Dirichlet boundary lies on the
+  // heater row nearest the slab, x_b = -d / 2, as on a finite-difference grid.
+  Backend& b = test::backend();
+  const double d = 1e-3, alpha = 1e-6, t_end = 100, dt = 0.1 * d * d / alpha;
+  const Material slab{1000, 1000, 1, 1e6, 0, 300};
+  HeatLattice lat(
+      b, d, -2, 80, 1, [](int i) { return i < 0; },
+      [&](int i) { return i < 0 ? Material{1000, 1000, 1, 1e6, 0, 400} : slab; }, 1000, true);
+  const int steps = int(std::lround(t_end / dt));
+  for (int s = 0; s < steps; ++s) lat.step(b, 400, dt);
+  double worst = 0;
+  for (const auto& [x, t] : lat.profile("temperature")) {
+    if (x < 0) continue;
+    const double exact = 400 - 100 * std::erf((x + 0.5 * d) / (2 * std::sqrt(alpha * t_end)));
+    worst = std::max(worst, std::abs(t - exact) / 100);
+  }
+  INFO("max error relative to the temperature jump: " << worst);
+  WARN("erf profile: max error " << worst * 100 << " % of the jump after " << steps << " steps");
+  CHECK(worst < 0.01);
+}
+
+namespace {
+/// The root of lambda exp(lambda^2) erf(lambda) = St / sqrt(pi) (one-phase Stefan problem).
+double stefan_lambda(double stefan) {
+  double lo = 1e-9, hi = 5;
+  for (int i = 0; i < 200; ++i) {
+    const double m = 0.5 * (lo + hi);
+    (m * std::exp(m * m) * std::erf(m) > stefan / std::sqrt(pi) ? hi : lo) = m;
+  }
+  return 0.5 * (lo + hi);
+}
+/// Worst relative error of the melting front against 2 lambda sqrt(alpha t) at six times in
+/// [t_end / 2, t_end], on a lattice of n particles per centimetre.
+double stefan_front_error(Backend& b, int n) {
+  // A solid at its melting temperature T_m = 300 K heated from x_b = -d / 2 at 400 K:
+  // rho = 1000, c = 1000 (solid and melt), k = 1, L = 1e5 J/kg: Stefan number
+  // c (T1 - T_m) / L = 1, lambda = 0.6201. The front is the melted enthalpy along the row,
+  // sum of min(max((e - c T_m) / L, 0), 1) d, from x_b.
+  const double length = 0.01, d = length / n, alpha = 1e-6, latent = 1e5;
+  const double lambda = stefan_lambda(1000 * 100 / latent);
+  const Material ice{1000, 1000, 1, 300, latent, 300};
+  HeatLattice lat(
+      b, d, -2, n, 1, [](int i) { return i < 0; },
+      [&](int i) { return i < 0 ? Material{1000, 1000, 1, 1e6, 0, 400} : ice; }, 1000, true);
+  const double t_end = 0.04 * length * length / alpha, dt0 = 0.1 * d * d / alpha;
+  double worst = 0, t = 0;
+  for (int k = 1; k <= 6; ++k) {
+    const double t_k = t_end * (0.5 + 0.1 * (k - 1));
+    const int steps = int(std::ceil((t_k - t) / dt0));
+    const double dt = (t_k - t) / steps;
+    for (int s = 0; s < steps; ++s) lat.step(b, 400, dt);
+    t = t_k;
+    double front = 0.5 * d;
+    for (const auto& [x, e] : lat.profile("enthalpy"))
+      if (x > 0) front += std::min(std::max((e - 1000 * 300) / latent, 0.0), 1.0) * d;
+    const double exact = 2 * lambda * std::sqrt(alpha * t);
+    worst = std::max(worst, std::abs(front - exact) / exact);
+  }
+  return worst;
+}
+}  // namespace
+
+TEST_CASE("one-phase Stefan problem: the front follows 2 lambda sqrt(alpha t) within 5 %") {
+  Backend& b = test::backend();
+  const double coarse = stefan_front_error(b, 16), fine = stefan_front_error(b, 32);
+  WARN("Stefan front: worst error " << coarse * 100 << " % at 16 particles/cm, " << fine * 100
+                                    << " % at 32");
+  CHECK(coarse < 0.05);
+  CHECK(fine < 0.05);
+  CHECK(fine < coarse);
+}
+
+TEST_CASE("two materials in contact: the two-slab solution within 2 % (harmonic mean k)") {
+  // A (x < 0): rho 1000, c 1000, k 1 at 400 K; B (x > 0): rho 2000, c 500, k 4 at 300 K.
+  // The contact temperature is T_i = (b_A T_A + b_B T_B) / (b_A + b_B), b = sqrt(k rho c),
+  // and each side an erf profile of its own diffusivity about it.
+  Backend& b = test::backend();
+  const double d = 1e-3, t_end = 25;
+  const Material A{1000, 1000, 1, 1e6, 0, 400}, B{2000, 500, 4, 1e6, 0, 300};
+  const double alpha_a = A.k / (A.rho * A.c), alpha_b = B.k / (B.rho * B.c);
+  const double dt = 0.1 * d * d / std::max(alpha_a, alpha_b);
+  HeatLattice lat(
+      b, d, -60, 60, 1, [](int) { return false; }, [&](int i) { return i < 0 ? A : B; }, 1000,
+      true);
+  const int steps = int(std::lround(t_end / dt));
+  for (int s = 0; s < steps; ++s) lat.step(b, 0, dt);
+  const double ba = std::sqrt(A.k * A.rho * A.c), bb = std::sqrt(B.k * B.rho * B.c);
+  const double ti = (ba * 400 + bb * 300) / (ba + bb);
+  double worst = 0;
+  for (const auto& [x, t] : lat.profile("temperature")) {
+    const double exact = x < 0 ? ti + (400 - ti) * std::erf(-x / (2 * std::sqrt(alpha_a * t_end)))
+                               : ti + (300 - ti) * std::erf(x / (2 * std::sqrt(alpha_b * t_end)));
+    worst = std::max(worst, std::abs(t - exact) / 100);
+  }
+  WARN("two slabs: max error " << worst * 100 << " % of the jump, contact at " << ti << " K");
+  CHECK(worst < 0.02);
+}
+
+TEST_CASE("conduction with adiabatic walls conserves the enthalpy to 1e-6 per 1000 steps") {
+  // An 8 x 8 x 8 block, half of material A at 350 K, half of B at 300 K, inside a wall layer
+  // (boundary particles that are not heaters take no part: adiabatic). Sum of m e in double.
+  Backend& b = test::backend();
+  const double d = 1e-3;
+  const Material A{1000, 1000, 1, 1e6, 0, 350}, B{500, 2000, 3, 1e6, 0, 300};
+  // The block: x in [0, 8), lateral 3.5 either side (8 rows); walls are rows outside.
+  HeatLattice lat(
+      b, d, -1, 9, 4, [](int) { return false; }, [&](int i) { return i < 4 ? A : B; }, 1000, false);
+  {
+    // The outer shell: walls (phase boundary, not heaters).
+    auto x = lat.ps.download<Vec3>("position");
+    auto phase = lat.ps.download<std::int32_t>("phase");
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (lat.ix[i] < 0 || lat.ix[i] > 7 || std::abs(x[i].y) > 3.5f * float(d) ||
+          std::abs(x[i].z) > 3.5f * float(d))
+        phase[i] = phase::boundary;
+    lat.ps.upload("phase", phase);
+  }
+  auto total = [&] {
+    const auto e = lat.ps.download<Real>("enthalpy");
+    const auto m = lat.ps.download<Real>("solid_mass");
+    const auto phase = lat.ps.download<std::int32_t>("phase");
+    double h = 0;
+    for (std::size_t i = 0; i < e.size(); ++i)
+      if (phase[i] == phase::solid) h += double(m[i]) * double(e[i]);
+    return h;
+  };
+  auto spread = [&] {
+    const auto t = lat.ps.download<Real>("temperature");
+    const auto phase = lat.ps.download<std::int32_t>("phase");
+    double lo = 1e30, hi = -1e30;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (phase[i] == phase::solid)
+        lo = std::min(lo, double(t[i])), hi = std::max(hi, double(t[i]));
+    return hi - lo;
+  };
+  const double h0 = total();
+  const double dt = 0.1 * d * d * std::min(A.rho * A.c / A.k, B.rho * B.c / B.k);
+  for (int s = 0; s < 1000; ++s) lat.step(b, 0, dt);
+  const double drift = std::abs(total() - h0) / h0;
+  WARN("enthalpy drift over 1000 steps: " << drift << " relative; temperature spread " << spread()
+                                          << " K (50 K at the start)");
+  CHECK(drift < 1e-6);
+  CHECK(spread() < 25);  // heat did flow
 }
