@@ -134,3 +134,12 @@ add_test(NAME app.melting_fig17_fig18 COMMAND sh -c
   ${CMAKE_CURRENT_SOURCE_DIR}/check_melting.py)
 set_tests_properties(app.melting_fig17_fig18 PROPERTIES TIMEOUT 900
   ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
+# heat_model conduction on the reduced ice block (tests/apps/check_melting_conduction.py):
+# temperatures within the start range at every output, no solid above 273.15 K, the block
+# melts into fluid.
+add_test(NAME app.melting_conduction_ice_block COMMAND sh -c
+  "set -e; \"$1\" run \"$2/ice_block_hot_plate_ci.yaml\" --quiet --force --out \"$3\"; /usr/bin/python3 \"$4\" \"$3\" 263.15 373.15 273.15"
+  sh $<TARGET_FILE:solvo> ${scenes} ${CMAKE_CURRENT_BINARY_DIR}/melting_ice_block
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_melting_conduction.py)
+set_tests_properties(app.melting_conduction_ice_block PROPERTIES TIMEOUT 600
+  ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)

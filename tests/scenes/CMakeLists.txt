@@ -105,3 +105,16 @@ scene_error(melting_gradient_negative melting_table.yaml
   --set phenomena.0.temperature_table= "--set" "phenomena.0.temperature_gradient=[3000, 0, 0]")
 scene_error(melting_eq6_temperature melting_eq6_temperature.yaml
   "melting_eq6_temperature.yaml:10:13: melting: melting_temperature has no meaning with heat_model eq6.*melting_eq6_temperature.yaml:13:5")
+# heat_model conduction: negative conductivity, heat capacity, latent heat (plugin and solid).
+scene_error(melting_negative_conductivity melting_table.yaml
+  "--set phenomena.0.conductivity: plugin 'melting': value -1 of 'conductivity' is out of range"
+  --set phenomena.0.temperature_table= --set phenomena.0.heat_model=conduction --set phenomena.0.conductivity=-1)
+scene_error(melting_negative_heat_capacity melting_table.yaml
+  "value -5 of 'fluid_heat_capacity' is out of range"
+  --set phenomena.0.temperature_table= --set phenomena.0.heat_model=conduction --set phenomena.0.fluid_heat_capacity=-5)
+scene_error(melting_negative_latent_heat melting_table.yaml
+  "solid \\(plugin 'melting'\\): value -3 of 'latent_heat' is out of range"
+  --set phenomena.0.temperature_table= --set phenomena.0.heat_model=conduction --set solids.0.latent_heat=-3)
+scene_error(melting_start_above_melting melting_table.yaml
+  "melting: initial_temperature lies above melting_temperature"
+  --set phenomena.0.temperature_table= --set phenomena.0.heat_model=conduction --set phenomena.0.initial_temperature=300)
