@@ -24,3 +24,11 @@ if(TARGET rigid_bodies)
     nlohmann_json::nlohmann_json)
   solvo_target_settings(bench_rigid_bodies)
 endif()
+
+# The melting plugin's cost per step (scenes loaded as `solvo run` loads them).
+if(SOLVO_BUILD_APPS AND TARGET solvo_app)
+  find_package(CLI11 REQUIRED)
+  add_executable(bench_melting bench_melting.cpp)
+  target_link_libraries(bench_melting PRIVATE solvo_app CLI11::CLI11 nlohmann_json::nlohmann_json)
+  solvo_target_settings(bench_melting)
+endif()
