@@ -141,11 +141,13 @@ int main(int argc, char** argv) {
         }
       }
     }
-    if (getenv("BENCH_MELTING_PROFILE"))
-      for (const auto& w : with->profile())
-        std::printf("  %-40s %10.3f ms/call %8lld calls\n", w.what.c_str(),
-                    1e3 * w.seconds / double(std::max<std::int64_t>(w.calls, 1)),
-                    static_cast<long long>(w.calls));
+    if (getenv("BENCH_MELTING_PROFILE"))  // mean ms per call of every work, both runs
+      for (const Simulation* sim : {with.get(), without.get()})
+        for (const auto& w : sim->profile())
+          std::printf("  %-8s %-36s %10.3f ms/call %8lld calls\n",
+                      sim == with.get() ? "with" : "without", w.what.c_str(),
+                      1e3 * w.seconds / double(std::max<std::int64_t>(w.calls, 1)),
+                      static_cast<long long>(w.calls));
     const double mw = median(a), mo = median(c), melt_ms = median(melt), rest_ms = median(rest);
     const double share = melt_ms / rest_ms;
     const std::string name = fs::path(path).filename().string();
