@@ -2,7 +2,8 @@
 // scene) on the test's backend: a physics check that holds on every backend, then the final
 // state against the same scene run on the one-thread reference, particle by particle (by
 // id). Under [openmp1] the backend is the reference, so only the physics checks run there.
-// gravity_box, wcsph, akinci2012, akinci2013, dissolution, rigid_bodies and the sph sampler
+// gravity_box, wcsph, akinci2012, akinci2013, dissolution, melting, rigid_bodies and the sph
+// sampler
 // (the one sampler that runs on the backend) each run in one scene at least; the writers
 // are host code and have tests of their own (tests/output).
 #include <algorithm>
@@ -45,7 +46,8 @@ State state_of(const ParticleSet& ps) {
 struct Run {
   State start, end;
   std::int64_t steps = 0;
-  std::vector<Real> solid_mass, dissolved_at;  ///< by id; dissolution scenes only
+  std::vector<Real> solid_mass, dissolved_at;  ///< by id; dissolution and melting scenes
+  std::vector<Real> temperature;               ///< by id; melting scenes only
 };
 
 Run run(Backend& b, const std::string& scene_file) {
@@ -65,6 +67,11 @@ Run run(Backend& b, const std::string& scene_file) {
   if (sim.particles().has_field("dissolved_at")) {
     r.solid_mass = by_id<Real>(sim.particles(), "solid_mass");
     r.dissolved_at = by_id<Real>(sim.particles(), "dissolved_at");
+  }
+  if (sim.particles().has_field("melted_at")) {
+    r.solid_mass = by_id<Real>(sim.particles(), "solid_mass");
+    r.dissolved_at = by_id<Real>(sim.particles(), "melted_at");
+    r.temperature = by_id<Real>(sim.particles(), "temperature");
   }
   return r;
 }
@@ -233,4 +240,66 @@ TEST_CASE("rigid_bodies' scene: two cubes dropped into water stay rigid", "[scen
   // As the dam break's: the water's sums round otherwise on CUDA; the bodies' loads are
   // summed in double and add nothing to that.
   compare_with_reference(r, "rigid_bodies.yaml", 1e-4);
+}
+
+namespace {
+/// The melting scenes' checks: melted particles are fluid with their solid mass and a melt
+/// time, they lay in the block's lowest layers (within h of the pan), and some solid is left.
+void check_melted(const Run& r, const char* scene, int& melted) {
+  int solid0 = 0;
+  melted = 0;
+  for (std::size_t i = 0; i < r.end.x.size(); ++i) {
+    const bool was = r.start.phase[i] == phase::solid, is = r.end.phase[i] == phase::solid;
+    solid0 += was;
+    if (was && !is) {
+      ++melted;
+      CHECK(r.end.phase[i] == phase::fluid);
+      CHECK(r.end.mass[i] == r.solid_mass[i]);
+      CHECK(r.dissolved_at[i] >= 0);
+      CHECK(r.start.x[i].y < 0.02f);  // the fluid's h above the pan's top at y = 0
+    }
+    if (r.dissolved_at[i] >= 0) CHECK((was && !is));
+    CHECK(std::isfinite(double(norm(r.end.x[i]))));
+  }
+  INFO(scene << ": " << melted << " of " << solid0 << " solid particles melted");
+  REQUIRE(solid0 == 343);  // 7 x 7 x 7 on the grid
+  REQUIRE(melted > 0);
+  REQUIRE(melted < solid0);
+}
+}  // namespace
+
+TEST_CASE("melting's scene (Eq. 6): the block's bottom melts, the hot side first", "[scenes]") {
+  const Run r = run(test::backend(), "melting.yaml");
+  int melted = 0;
+  check_melted(r, "melting.yaml", melted);
+  // The pan is hotter towards +x (500 K/m): that side melts first.
+  double hot = 0, cold = 0;
+  int n_hot = 0, n_cold = 0;
+  for (std::size_t i = 0; i < r.end.x.size(); ++i) {
+    if (r.dissolved_at[i] < 0) continue;
+    if (r.start.x[i].x > 0.055f) hot += r.dissolved_at[i], ++n_hot;
+    if (r.start.x[i].x < 0.045f) cold += r.dissolved_at[i], ++n_cold;
+  }
+  REQUIRE(n_hot > 0);
+  REQUIRE(n_cold > 0);
+  INFO("mean melt time: hot side " << hot / n_hot << " s (" << n_hot << "), cold side "
+                                   << cold / n_cold << " s (" << n_cold << ")");
+  CHECK(hot / n_hot < cold / n_cold);
+  compare_with_reference(r, "melting.yaml", 1e-3, std::max(2, melted / 10));
+}
+
+TEST_CASE("melting's scene (conduction): heat melts the block's bottom, temperatures bounded",
+          "[scenes]") {
+  const Run r = run(test::backend(), "melting_conduction.yaml");
+  int melted = 0;
+  check_melted(r, "melting_conduction.yaml", melted);
+  // The maximum principle: every fluid and solid temperature between the ice's start and
+  // the plate's; no solid above its melting temperature.
+  for (std::size_t i = 0; i < r.end.x.size(); ++i) {
+    if (r.end.phase[i] != phase::fluid && r.end.phase[i] != phase::solid) continue;
+    CHECK(r.temperature[i] >= Real(263.15 - 0.01));
+    CHECK(r.temperature[i] <= Real(373.15 + 0.01));
+    if (r.end.phase[i] == phase::solid) CHECK(r.temperature[i] <= Real(273.15 + 0.01));
+  }
+  compare_with_reference(r, "melting_conduction.yaml", 1e-3, std::max(2, melted / 10));
 }
