@@ -22,3 +22,9 @@ set_tests_properties(restart.bit_exact_threads_1 restart.bit_exact_threads_0
 # Each kills or fills a run of its own folder; the kill test's timing wants a quiet machine.
 set_tests_properties(restart.sigkill_then_resume PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
 solvo_add_test(test_state SOURCES test_state.cpp LIBS solvo_app LABELS restart)
+# The melting plugin's state (its melt log) and columns across a restart.
+add_test(NAME restart.melting
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/melting_restart.sh $<TARGET_FILE:solvo>
+  ${CMAKE_SOURCE_DIR}/tests/plugins/scenes/melting.yaml ${work}/melting)
+set_tests_properties(restart.melting PROPERTIES LABELS "restart"
+  ENVIRONMENT SOLVO_PYTHON=${CMAKE_SOURCE_DIR}/python)
