@@ -22,6 +22,12 @@
 // theta(x, t) = theta0(t) + g . (x - c_h): theta0 the `temperature` or the `temperature_table`
 // at time t, g the `temperature_gradient`, c_h the middle of the heater's bounding box.
 //
+// heat_model conduction (beyond the paper; docs/melting.md): temperature on fluid, solids and
+// heaters, the SPH heat equation of Cleary & Monaghan 1999 with K_ab = 4 k_a k_b / (k_a + k_b),
+//   de_a/dt = (V_a / m_a) sum_b V_b K_ab (T_a - T_b) r_ab . grad W_ab / (r_ab^2 + eta^2),
+// heaters Dirichlet at theta(x, t), other walls adiabatic; melting by enthalpy: a solid
+// particle reaches T_m, absorbs its latent heat L there, and changes phase past c T_m + L.
+//
 // | key                     | type   | default | unit         | doc                         |
 // |-------------------------|--------|---------|--------------|-----------------------------|
 // | heater                  | shape  | (req.)  |              | the pan                     |
@@ -30,12 +36,20 @@
 // | temperature             | real   | 100     | K            | theta0, constant            |
 // | temperature_table       | string | ""      |              | "t theta, ...": theta0(t)   |
 // | temperature_gradient    | vec3   | 0 0 0   | K/m          | g                           |
-// | heat_rate               | real   | 1       | J/(kg K s)   | c                           |
-// | melting_energy          | real   | 0       | J            | E0 per particle             |
-// | specific_melting_energy | real   | 0       | J/kg         | E0 = e0 m_vs                |
+// | heat_rate               | real   | 1       | J/(kg K s)   | eq6: c                      |
+// | melting_energy          | real   | 0       | J            | eq6: E0 per particle        |
+// | specific_melting_energy | real   | 0       | J/kg         | eq6: E0 = e0 m_vs           |
 // | exposure                | real   | 2       | 1            | the phase change's rule     |
-// | heat_model              | choice | eq6     |              | the paper's model           |
-// | melting_temperature     | real   | 0       | K            | not with eq6                |
+// | heat_model              | choice | eq6     |              | eq6 or conduction           |
+// | melting_temperature     | real   | 273.15  | K            | conduction (error with eq6) |
+// | latent_heat             | real   | 334e3   | J/kg         | conduction: L of solids     |
+// | conductivity            | real   | 2.2     | W/(m K)      | conduction: k of solids     |
+// | heat_capacity           | real   | 2100    | J/(kg K)     | conduction: c of solids     |
+// | initial_temperature     | real   | 263.15  | K            | conduction: solids' start   |
+// | fluid_conductivity      | real   | 0.6     | W/(m K)      | conduction: k_l             |
+// | fluid_heat_capacity     | real   | 4186    | J/(kg K)     | conduction: c_l             |
+// | fluid_temperature       | real   | 293.15  | K            | conduction: fluid's start   |
+// | heater_conductivity     | real   | 50      | W/(m K)      | conduction: k of heaters    |
 // | log                     | string | melting |              | NAME.csv of the melt        |
 #include <algorithm>
 #include <cmath>
@@ -282,6 +296,7 @@ class Melting final : public Plugin {
                  {{"position", "phase", "melted_at", "heater"}, {"solid_fraction", "temperature"}});
   }
 
+ private:
   void setup_eq6(Simulation& sim, const geometry::SolidSet& solids) {
     ParticleSet& ps = sim.particles();
     ps.add_field<Real>("heat_energy", "J", true, "heat energy E_s of a solid particle (Eq. 6)");
@@ -403,6 +418,7 @@ class Melting final : public Plugin {
     return m;
   }
 
+ public:
   void save_state(const Simulation& sim, State& state) const override {
     State log, change;
     log_.save(log);
