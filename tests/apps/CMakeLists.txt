@@ -179,3 +179,22 @@ set_tests_properties(app.sweep_eq5_small PROPERTIES TIMEOUT 900
   ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
 solvo_add_test(test_sweep SOURCES test_sweep.cpp LIBS solvo_app)
 target_compile_definitions(test_sweep PRIVATE SOLVO_STUDIES_DIR="${studies}")
+# Melting (paper 8.3; tests/apps/check_melting.py): the reduced Fig. 17 scenes, the hot pan
+# melts half the bunny sooner than the cold one (ratio printed), the gradient pan's melt lies
+# on its hot side; Fig. 18, grid sampling pops more than SPH sampling (figures printed and in
+# melting.json). Seconds each on 2 idle cores.
+add_test(NAME app.melting_fig17_fig18 COMMAND sh -c
+  "set -e; for s in hot cold gradient grid; do \"$1\" run \"$2/bunny_melting_\${s}_ci.yaml\" --quiet --force --out \"$3/\$s\"; done; /usr/bin/python3 \"$4\" \"$3/hot\" \"$3/cold\" \"$3/gradient\" \"$3/grid\" --json \"$3/melting.json\""
+  sh $<TARGET_FILE:solvo> ${scenes} ${CMAKE_CURRENT_BINARY_DIR}/melting
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_melting.py)
+set_tests_properties(app.melting_fig17_fig18 PROPERTIES TIMEOUT 900
+  ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
+# heat_model conduction on the reduced ice block (tests/apps/check_melting_conduction.py):
+# temperatures within the start range at every output, no solid above 273.15 K, the block
+# melts into fluid.
+add_test(NAME app.melting_conduction_ice_block COMMAND sh -c
+  "set -e; \"$1\" run \"$2/ice_block_hot_plate_ci.yaml\" --quiet --force --out \"$3\"; /usr/bin/python3 \"$4\" \"$3\" 263.15 373.15 273.15"
+  sh $<TARGET_FILE:solvo> ${scenes} ${CMAKE_CURRENT_BINARY_DIR}/melting_ice_block
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_melting_conduction.py)
+set_tests_properties(app.melting_conduction_ice_block PROPERTIES TIMEOUT 600
+  ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)

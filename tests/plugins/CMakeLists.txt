@@ -24,3 +24,6 @@ endif()
 if(TARGET bubbles)
   solvo_add_backend_test(test_bubbles SOURCES test_bubbles.cpp LIBS solvo_plugins solvo_sph)
 endif()
+solvo_add_backend_test(test_melting SOURCES test_melting.cpp
+  LIBS solvo_plugins solvo_sph)
+target_include_directories(test_melting PRIVATE ${CMAKE_SOURCE_DIR}/plugins/melting)

@@ -14,7 +14,7 @@ scene_error(out_of_range out_of_range.yaml
 scene_error(missing_required missing_required.yaml
   "missing_required.yaml:4:5: plugin 'gravity_box': missing required key 'spacing'")
 scene_error(unknown_plugin unknown_plugin.yaml
-  "unknown_plugin.yaml:4:13: unknown phenomenon plugin 'gravity_bx' \\(did you mean 'gravity_box'\\?\\); registered phenomenon plugins: akinci2013, bubbles, dissolution, forcing, gravity_box")
+  "unknown_plugin.yaml:4:13: unknown phenomenon plugin 'gravity_bx' \\(did you mean 'gravity_box'\\?\\); registered phenomenon plugins: akinci2013, bubbles, dissolution, forcing, gravity_box, melting")
 scene_error(duplicate_key duplicate_key.yaml
   "duplicate_key.yaml:8:5: duplicate key 'spacing' \\(first at line 7\\)")
 scene_error(malformed malformed.yaml "malformed.yaml:[0-9]+:[0-9]+: malformed YAML")
@@ -101,3 +101,34 @@ add_test(NAME scene_warning.bubbles_without_detachment COMMAND sh -c
   sh $<TARGET_FILE:solvo> ${CMAKE_CURRENT_SOURCE_DIR}/bubbles_no_detachment.yaml
   ${CMAKE_CURRENT_BINARY_DIR}/bubbles_no_detachment)
 set_tests_properties(scene_warning.bubbles_without_detachment PROPERTIES LABELS "scene")
+# melting: a pan with no heater particles, a temperature table not increasing in time,
+# negative temperatures (a constant, a table entry, a gradient that takes the pan below 0),
+# a melting temperature with heat_model eq6.
+scene_error(melting_no_heater melting_no_heater.yaml
+  "melting: the heater shape holds no heater particle .*melting_no_heater.yaml:11:5")
+scene_error(melting_table_not_increasing melting_table.yaml
+  "melting_table.yaml:10:13: melting: temperature_table entry 2 '1 80': times must increase strictly.*melting_table.yaml:13:5")
+scene_error(melting_table_negative melting_table.yaml
+  "temperature_table entry 1 '1 -3': the temperature -3 K is negative.*--set phenomena.0.temperature_table"
+  --set "phenomena.0.temperature_table=0 20, 1 -3")
+scene_error(melting_temperature_negative melting_table.yaml
+  "--set phenomena.0.temperature: plugin 'melting': value -5 of 'temperature' is out of range"
+  --set phenomena.0.temperature_table= --set phenomena.0.temperature=-5)
+scene_error(melting_gradient_negative melting_table.yaml
+  "melting: with this temperature_gradient the pan's temperature falls to -[0-9.]+ K.*--set phenomena.0.temperature_gradient"
+  --set phenomena.0.temperature_table= "--set" "phenomena.0.temperature_gradient=[3000, 0, 0]")
+scene_error(melting_eq6_temperature melting_eq6_temperature.yaml
+  "melting_eq6_temperature.yaml:10:13: melting: melting_temperature has no meaning with heat_model eq6.*melting_eq6_temperature.yaml:13:5")
+# heat_model conduction: negative conductivity, heat capacity, latent heat (plugin and solid).
+scene_error(melting_negative_conductivity melting_table.yaml
+  "--set phenomena.0.conductivity: plugin 'melting': value -1 of 'conductivity' is out of range"
+  --set phenomena.0.temperature_table= --set phenomena.0.heat_model=conduction --set phenomena.0.conductivity=-1)
+scene_error(melting_negative_heat_capacity melting_table.yaml
+  "value -5 of 'fluid_heat_capacity' is out of range"
+  --set phenomena.0.temperature_table= --set phenomena.0.heat_model=conduction --set phenomena.0.fluid_heat_capacity=-5)
+scene_error(melting_negative_latent_heat melting_table.yaml
+  "solid \\(plugin 'melting'\\): value -3 of 'latent_heat' is out of range"
+  --set phenomena.0.temperature_table= --set phenomena.0.heat_model=conduction --set solids.0.latent_heat=-3)
+scene_error(melting_start_above_melting melting_table.yaml
+  "melting: initial_temperature lies above melting_temperature"
+  --set phenomena.0.temperature_table= --set phenomena.0.heat_model=conduction --set phenomena.0.initial_temperature=300)

@@ -1,0 +1,35 @@
+#pragma once
+// One step of Eq. 6 on the melting's views, the kernels in their order: the heaters'
+// temperature now, the cells that hold heaters, the gather over the solid. The plugin runs
+// it and then sph::PhaseChange::detach(); the tests call it on hand-made states.
+#include <cstdint>
+
+#include "melting_kernels.hpp"
+#include "solvo/buffer.hpp"
+
+namespace solvo::melting {
+
+inline void heat(Backend& b, const NeighbourGrid& grid, const Views& v, const HeaterField& f,
+                 const Settings& s, Real dt, Buffer<std::uint8_t>& heater_cells) {
+  SOLVO_RUN_KERNEL(b, melting_heater_temperature, v, f);
+  heater_cells.resize(b, Index(grid.cell_count()));
+  SOLVO_RUN_KERNEL(b, melting_heater_cells, grid.view(), v, heater_cells.data());
+  SOLVO_RUN_KERNEL(b, melting_heat, grid.view(),
+                   static_cast<const std::uint8_t*>(heater_cells.data()), v, s, dt);
+}
+
+}  // namespace solvo::melting
+
+namespace solvo::melting {
+
+/// One step of heat_model conduction: the heaters' temperature now (Dirichlet), the rates of
+/// the heat equation, then e and T. `v` gives the heaters' columns (x, heater, temperature).
+inline void conduct(Backend& b, const NeighbourGrid& grid, const Views& v,
+                    const ConductionViews& cv, const HeaterField& f, const ConductionSettings& s,
+                    Real dt) {
+  SOLVO_RUN_KERNEL(b, melting_heater_temperature, v, f);
+  SOLVO_RUN_KERNEL(b, melting_conduction_rate, grid.view(), cv, s);
+  SOLVO_RUN_KERNEL(b, melting_conduction_update, cv, s, dt);
+}
+
+}  // namespace solvo::melting
