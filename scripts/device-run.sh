@@ -45,8 +45,11 @@ kernel_table() {
 if [ "$mode" = cuda ]; then
   export SOLVO_BUNNY="$PWD/.device/meshes/bunny00.off" SOLVO_CACHE_DIR="$PWD/device-cache"
   export SOLVO_TEST_SCENES_DIR="$PWD/tests/plugins/scenes"
+  # Scenes name the bunny at build/cpu/data/meshes (tests and the melting benchmark).
+  mkdir -p build/cpu/data/meshes && cp .device/meshes/bunny00.off build/cpu/data/meshes/
   for t in test_core_backend test_gravity_box test_wcsph test_sph_sampler test_samplers \
-      test_dissolution test_rigid_bodies test_solid_boundaries test_plugin_scenes; do
+      test_dissolution test_rigid_bodies test_solid_boundaries test_plugin_scenes test_bubbles \
+      test_melting; do
     echo "== $t [cuda]" | tee -a "$out/tests.txt"
     SOLVO_TEST_BACKEND=cuda timeout 150 "$bin/$t" 2>&1 | tail -4 | tee -a "$out/tests.txt"
   done
@@ -66,6 +69,12 @@ if [ "$mode" = cuda ]; then
   done
   timeout 90 "$bin/bench_rigid_bodies" --backend cuda --out "$out/bench_rigid_bodies_cuda.json" |
     tee "$out/bench.txt"
+  # A million bubbles in 100k fluid particles (#26's goal: 1 ms a step on an H100).
+  timeout 90 "$bin/bench_bubbles" --backend cuda --interpolation both \
+    --out "$out/bench_bubbles_cuda.json" | tee -a "$out/bench.txt"
+  # The melting pass's share of the step, Eq. 6 and conduction (reduced scenes).
+  timeout 90 "$bin/bench_melting" --backend cuda --machine gpu \
+    --out "$out/bench_melting_cuda.json" | tee -a "$out/bench.txt"
   timeout 120 bash bench/sphere_pour.sh "$bin/solvo" cuda 2000 "$out/sphere_pour_cuda.json" |
     tee -a "$out/bench.txt"
   exit 0
