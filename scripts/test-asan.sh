@@ -5,7 +5,8 @@
 # runs (they test physics, which the plain suite does; under ASan each takes 3 to 10 times
 # as long), the Python analysis package and ParaView renders (no solvo code of their own),
 # the out-of-tree plugin build and the SIGKILL trials (timing-based; the plain suite runs
-# them). Extra arguments go to ctest.
+# them), and the one-thread variants of the backend tests (the same code as their [openmp]
+# runs, which the sanitizers see with threads). Extra arguments go to ctest.
 source "$(dirname "$0")/prepare.sh"
 cmake --preset asan >/dev/null
 cmake --build --preset asan
@@ -15,5 +16,5 @@ export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp
 ctest --preset asan -j "$(nproc)" \
-  -E '^(validation\.|app\.(sphere_pour_dissolves|demo_dam_break_full|hydrostatic_tank|scene_opens\.|explain_every_scene|forcing_momentum|calibrate_eq5|sweep_eq5_small)|analysis\.|sdk\.|output\.views|restart\.sigkill|sample\.bunny_with_every)' \
+  -E '^(validation\.|app\.(sphere_pour_dissolves|demo_dam_break_full|hydrostatic_tank|scene_opens\.|explain_every_scene|forcing_momentum|calibrate_eq5|sweep_eq5_small)|analysis\.|sdk\.|output\.views|restart\.sigkill|sample\.bunny_with_every|.*\[openmp1\]$)' \
   "$@"
