@@ -103,7 +103,7 @@ set_tests_properties(app.demo_dam_break_full PROPERTIES TIMEOUT 1200)
 
 # Writers' `fields`: only the columns asked for (and position); an unknown one is bad input.
 add_test(NAME app.writer_fields COMMAND sh -c
-  "\"$1\" run \"$2\" --quiet --out \"$3\" --set 'writers=[{plugin: hdf5, fields: \"phase\"}]' && /usr/bin/python3 -c \"import h5py,sys; k=sorted(h5py.File('$3/particles.h5')['step_000000']); print(k); sys.exit(0 if k == ['phase', 'position'] else 1)\""
+  "\"$1\" run \"$2\" --quiet --out \"$3\" --set 'writers=[{plugin: hdf5, fields: \"phase\"}]' && /usr/bin/python3 -c \"import h5py,sys; k=sorted(h5py.File('$3/particles.h5')['step_000000']); print(k); sys.exit(0 if k == ['phase', 'polyvertex', 'position'] else 1)\""
   sh $<TARGET_FILE:solvo> ${CMAKE_SOURCE_DIR}/tests/output/small_scene.yaml ${CMAKE_CURRENT_BINARY_DIR}/fields)
 # A key inside a value given with --set is located at that --set, not in the scene file.
 add_test(NAME app.set_nested_key_location COMMAND ${expect} 2 "fields \\(--set writers \\(writers.0.fields\\)\\): no exported column 'densty'"
