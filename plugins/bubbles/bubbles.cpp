@@ -257,9 +257,27 @@ class Bubbles final : public Plugin {
     const Index first = ps.append(total);
     for (std::size_t c = 0; c < detached_columns_.size(); ++c)  // after append: moved
       d.changed_at[c] = ps.field<Real>(detached_columns_[c]).data;
+    birth_keys_.resize(sim.backend(), total);
     SOLVO_RUN_KERNEL(sim.backend(), bubbles_birth, views(ps), d, counts_.data(), offsets_.data(), n,
-                     first, birth(), step);
+                     first, birth(), step, birth_keys_.data());
+    give_ids_in_birth_order(ps, first, total);
     born_ += total;
+  }
+
+  /// The new bubbles' ids (fresh from append, in the order of the rows, which follows the
+  /// particles' order: on CUDA the order of a cell's particles is the atomics') given again in
+  /// the order of (parent id, k), so that a bubble has the same id, hence the same random
+  /// streams, on every backend and thread count.
+  void give_ids_in_birth_order(ParticleSet& ps, Index first, Index total) {
+    const std::vector<std::uint64_t> keys = birth_keys_.to_host();
+    std::vector<Index> rank(keys.size());
+    for (std::size_t i = 0; i < rank.size(); ++i) rank[i] = Index(i);
+    std::sort(rank.begin(), rank.end(), [&](Index a, Index b) { return keys[a] < keys[b]; });
+    const std::int32_t base = ps.next_id() - std::int32_t(total);
+    std::vector<std::int32_t> ids(keys.size());
+    for (std::size_t r = 0; r < rank.size(); ++r)
+      ids[std::size_t(rank[r])] = base + std::int32_t(r);
+    ps.upload(columns::id, ids, first);
   }
 
   /// The fluid, wall and solid particles' position, velocity, phase and volume in the bubbles'
@@ -358,6 +376,7 @@ class Bubbles final : public Plugin {
   std::int64_t born_ = 0, removed_ = 0;
   Buffer<std::int32_t> remove_;
   Buffer<Index> counts_, offsets_;
+  Buffer<std::uint64_t> birth_keys_;  ///< (parent id << 24) + k of this step's births
   std::unique_ptr<ParticleSet> fluid_;
   std::unique_ptr<NeighbourGrid> fluid_grid_;
 };

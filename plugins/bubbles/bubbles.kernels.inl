@@ -47,7 +47,7 @@ Index bubbles_count(Backend& b, bubbles::Views v, bubbles::Detached d, bubbles::
 
 void bubbles_birth(Backend& b, bubbles::Views v, bubbles::Detached d, const Index* counts,
                    const Index* offsets, Index n_old, Index first, bubbles::Birth birth,
-                   std::uint32_t step) {
+                   std::uint32_t step, std::uint64_t* keys) {
   parallel_for(
       b, n_old, SOLVO_LAMBDA(Index i) {
         const Index count = counts[i];
@@ -57,6 +57,7 @@ void bubbles_birth(Backend& b, bubbles::Views v, bubbles::Detached d, const Inde
         const Vec3 xi = v.x[i], vi = v.v[i];
         for (Index k = 0; k < count; ++k) {
           const Index j = first + offsets[i] + k;
+          keys[j - first] = (std::uint64_t(who) << 24) + std::uint64_t(k);
           const auto r = B.stream.draw(who, step, bubbles::birth_draw, 2 * std::uint32_t(k));
           // Uniform in the ball of radius h: r = h u^(1/3), cos(theta) uniform in [-1, 1].
           const Real rho = B.h * std::cbrt(bubbles::uniform(r.v[0]));

@@ -192,11 +192,13 @@ SOLVO_DECLARE_KERNEL(Index, bubbles_count,
                       std::uint32_t step, Index* counts, Index* offsets))
 /// The new bubbles of particle i at first + offsets[i] + k, k < counts[i], i < n_old: uniform in
 /// the ball of radius h around it, its velocity, phase bubble, the radius law, age 0, and -1 in
-/// the changed_at columns (appended particles start at 0: "changed at t = 0").
+/// the changed_at columns (appended particles start at 0: "changed at t = 0"); keys[j - first]
+/// = (parent id << 24) + k of new bubble j, the k-th of its parent, which orders the births
+/// whatever order the particles are in (bubbles.cpp gives the ids in that order).
 SOLVO_DECLARE_KERNEL(void, bubbles_birth,
                      (Backend & b, bubbles::Views v, bubbles::Detached d, const Index* counts,
                       const Index* offsets, Index n_old, Index first, bubbles::Birth birth,
-                      std::uint32_t step))
+                      std::uint32_t step, std::uint64_t* keys))
 /// The number of bubbles in the set.
 SOLVO_DECLARE_KERNEL(Index, bubbles_present, (Backend & b, bubbles::Views v))
 /// The box around every bubble (lo > hi where there is none).

@@ -96,16 +96,18 @@ void compare_with_reference(const Run& r, const std::string& scene_file, double 
   }
   const Run ref = run(test::reference(), scene_file);
   REQUIRE(r.end.x.size() == ref.end.x.size());
-  // A particle that changed phase in one run only (counted below, up to
-  // `cuda_phase_changes`) left its solid there and flows off: its position is no measure of
-  // the agreement of the two runs.
+  // On CUDA a particle that detached a step earlier or later flows off from another place,
+  // so there the positions measured are those of the particles that kept their phase in both
+  // runs (what is left of the solid, and the fluid).
+  const bool cuda = test::backend().kind() == BackendKind::cuda;
   double worst = 0;
   int phase_changes = 0;
   for (std::size_t i = 0; i < r.end.phase.size(); ++i) {
-    if (r.end.phase[i] != ref.end.phase[i]) {
-      ++phase_changes;
-      continue;
-    }
+    const bool differs = r.end.phase[i] != ref.end.phase[i];
+    phase_changes += differs;
+    const bool detached =
+        r.end.phase[i] != r.start.phase[i] || ref.end.phase[i] != r.start.phase[i];
+    if (cuda && (differs || detached)) continue;
     worst = std::max(worst, double(norm(r.end.x[i] - ref.end.x[i])));
   }
   INFO(scene_file << ": " << r.steps << " steps (reference " << ref.steps
