@@ -225,7 +225,8 @@ int main(int argc, char** argv) {
   sweep_cmd->add_flag("--resume", wo.resume,
                       "continue a sweep: skip members whose result is complete, rerun the rest");
   sweep_cmd->add_option("--partition", wo.partition, "Slurm partition (default: the study's)");
-  sweep_cmd->add_option("--time-limit", wo.time_limit, "Slurm time limit per member, e.g. 02:00:00");
+  sweep_cmd->add_option("--time-limit", wo.time_limit,
+                        "Slurm time limit per member, e.g. 02:00:00");
   sweep_cmd->add_option("--cpus-per-task", wo.cpus_per_task, "Slurm CPUs per member")
       ->check(CLI::Range(1, 4096));
   sweep_cmd->add_option("--gpus", wo.gpus, "Slurm GPUs per member")->check(CLI::Range(0, 64));

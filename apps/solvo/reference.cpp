@@ -1,9 +1,9 @@
 #include "reference.hpp"
 
 #include "scene.hpp"
-#include "sweep_study.hpp"
 #include "solvo/geometry/shape_catalog.hpp"
 #include "solvo/solids/solids.hpp"
+#include "sweep_study.hpp"
 
 namespace solvo::app {
 

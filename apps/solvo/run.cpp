@@ -248,9 +248,9 @@ int run_scene(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   auto summarise = [&] {
     if (o.summary)
-      *o.summary = {
-          sim.step(), sim.time(),
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+      *o.summary = {sim.step(), sim.time(),
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                    sim.measures()};
   };
   try {
     sim.run(

@@ -1,6 +1,7 @@
 #pragma once
 // `solvo run`: load the scene, create the output folder, run with progress, stop cleanly on
 // Ctrl-C, and report a divergence without writing the diverged state.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@ struct RunSummary {
   long long steps = 0;
   double time = 0;  ///< simulated time reached (s)
   double wall = 0;  ///< wall time of the time loop (s)
+  std::map<std::string, double> measures;  ///< the plugins' (Simulation::measures)
 };
 
 struct RunOptions {

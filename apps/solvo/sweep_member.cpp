@@ -164,6 +164,7 @@ int run_member(const std::string& folder) {
   result["steps"] = summary.steps;
   result["simulated_time_s"] = summary.time;
   result["steps_per_s"] = summary.wall > 0 ? double(summary.steps) / summary.wall : 0.0;
+  if (!summary.measures.empty()) result["plugin_measures"] = summary.measures;
   try {
     const fs::path log = dir / "output" / (measures.at("log").get<std::string>() + ".csv");
     if (code != exit_bad_input && fs::exists(log)) {

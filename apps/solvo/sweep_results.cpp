@@ -47,7 +47,7 @@ ResultCounts collect_results(const std::string& dir, const json& extra) {
   std::vector<std::string> remaining;
   for (double t : sweep.at("measures").at("remaining_at").get<std::vector<double>>())
     remaining.push_back(fmt::format("{:g}", t));
-  std::set<std::string> solids;
+  std::set<std::string> solids, plugin_measures;
   ResultCounts counts;
   json rows = json::array();
   for (const auto& m : sweep.at("members")) {
@@ -65,6 +65,8 @@ ResultCounts collect_results(const std::string& dir, const json& extra) {
         if (k != "member" && k != "folder" && k != "parameters") row[k] = v;
       if (r.contains("surface_areas"))
         for (const auto& [name, a] : r["surface_areas"].items()) solids.insert(name);
+      if (r.contains("plugin_measures"))
+        for (const auto& [name, v] : r["plugin_measures"].items()) plugin_measures.insert(name);
       (r.value("status", "") == "ok" ? counts.ok : counts.failed)++;
     }
     ++counts.members;
@@ -78,6 +80,8 @@ ResultCounts collect_results(const std::string& dir, const json& extra) {
   header.push_back("surface_area");
   if (solids.size() > 1)
     for (const auto& s : solids) header.push_back("surface_area_" + s);
+  // The plugins' own measures (Plugin::measure), "<plugin>.<name>".
+  for (const auto& m : plugin_measures) header.push_back(m);
   for (const char* k : {"wall_s", "steps", "steps_per_s", "simulated_time_s", "exit_code",
                         "solvo_version", "error"})
     header.push_back(k);
@@ -95,6 +99,8 @@ ResultCounts collect_results(const std::string& dir, const json& extra) {
         v = row["remaining_at"].value(h.substr(13), json());
       else if (h.rfind("surface_area_", 0) == 0 && row.contains("surface_areas"))
         v = row["surface_areas"].value(h.substr(13), json());
+      else if (plugin_measures.count(h) && row.contains("plugin_measures"))
+        v = row["plugin_measures"].value(h, json());
       else if (row.contains(h))
         v = row[h];
       cells.push_back(csv_cell(cell(v)));

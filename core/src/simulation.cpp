@@ -402,6 +402,16 @@ void Simulation::finish(bool write_final) {
   for (auto& [name, plugin] : plugins_) plugin->finish(*this);
 }
 
+std::map<std::string, double> Simulation::measures() const {
+  std::map<std::string, double> out;
+  for (const auto& [name, plugin] : plugins_) {
+    std::map<std::string, double> own;
+    plugin->measure(*this, own);
+    for (const auto& [key, value] : own) out[name + "." + key] = value;
+  }
+  return out;
+}
+
 const char* version() {
   return SOLVO_VERSION;
 }

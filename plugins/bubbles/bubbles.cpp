@@ -154,6 +154,10 @@ class Bubbles final : public Plugin {
     state.put("born", born_);
     state.put("removed", removed_);
   }
+  void measure(const Simulation&, std::map<std::string, double>& out) const override {
+    out["born"] = double(born_);
+    out["removed"] = double(removed_);
+  }
   void restore_state(Simulation&, const State& state) override {
     started_ = state.get_one<std::int32_t>("started") != 0;
     born_ = state.get_one<std::int64_t>("born");

@@ -194,6 +194,9 @@ class Dissolution final : public Plugin {
     state.graft("log", log);
     state.graft("phase_change", change);
   }
+  void measure(const Simulation& sim, std::map<std::string, double>& out) const override {
+    out["remaining_fraction"] = phase_change_.remaining_solid_fraction(sim);
+  }
   void restore_state(Simulation& sim, const State& state) override {
     log_.restore(state.subtree("log"));
     phase_change_.restore_state(sim, state.subtree("phase_change"));

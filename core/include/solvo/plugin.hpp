@@ -15,6 +15,7 @@
 // the files it has written) saves it for checkpoints with save_state and takes it back on
 // a restart with restore_state (solvo/state.hpp); columns are checkpointed by the core.
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,6 +46,10 @@ class Plugin {
   /// Restart: called once after setup(), with what save_state stored, in place of the
   /// initial output; the particle columns, time and step are restored already.
   virtual void restore_state(Simulation&, const State&) {}
+  /// Figures of the run that a batch study records (`solvo sweep` adds a column
+  /// "<plugin>.<name>" to its results), read once the run has ended: e.g. dissolution's
+  /// remaining solid fraction.
+  virtual void measure(const Simulation&, std::map<std::string, double>&) const {}
 };
 
 }  // namespace solvo

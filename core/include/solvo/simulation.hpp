@@ -194,6 +194,8 @@ class Simulation {
   };
   /// Seconds per scheduled work and limit so far (empty unless profiling), in pipeline order.
   const std::vector<WorkTime>& profile() const { return profile_; }
+  /// Every plugin's measure(), as "<plugin>.<name>" -> value.
+  std::map<std::string, double> measures() const;
   /// Number of outputs written so far (the initial state included).
   std::int64_t outputs_written() const { return outputs_written_; }
 

@@ -12,6 +12,13 @@
 
 namespace solvo::sph {
 
+namespace {
+std::int64_t solid_particles(const ParticleSet& ps) {
+  const auto phase = ps.download(columns::phase);
+  return std::count(phase.begin(), phase.end(), phase::solid);
+}
+}  // namespace
+
 void PhaseChange::setup(Simulation& sim, Options options) {
   options_ = std::move(options);
   const auto* fluid = sim.shared<Settings>();
@@ -31,6 +38,7 @@ void PhaseChange::setup(Simulation& sim, Options options) {
   ps.add_field(columns::exposure_support, "m", false, "h_e of the exposure rule's kernel");
   ps.add_field(columns::exposure_volume, "m^3", false, "V_e of the exposure rule");
   ps.upload(options_.changed_at, std::vector<Real>(ps.size(), Real(-1)));
+  solid_start_ = solid_particles(ps);
   Detachments detachments = sim.shared<Detachments>() ? *sim.shared<Detachments>() : Detachments{};
   if (std::find(detachments.changed_at.begin(), detachments.changed_at.end(),
                 options_.changed_at) == detachments.changed_at.end())
@@ -53,6 +61,11 @@ void PhaseChange::setup(Simulation& sim, Options options) {
     ps.upload(columns::exposure_support, support);
     exposure_stale_.upload(sim.backend(), std::vector<Index>{1});
   }
+}
+
+double PhaseChange::remaining_solid_fraction(const Simulation& sim) const {
+  if (solid_start_ == 0) return 0;
+  return double(solid_particles(sim.particles())) / double(solid_start_);
 }
 
 void PhaseChange::save_state(const Simulation& sim, State& state) const {

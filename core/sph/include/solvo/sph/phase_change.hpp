@@ -76,6 +76,9 @@ class PhaseChange {
   /// phi_s of every solid particle (the exported `solid_fraction` column); for outputs.
   void update_solid_fraction(Simulation& sim);
 
+  /// The solid particles left, as a fraction of those at setup() (a batch study's measure).
+  double remaining_solid_fraction(const Simulation& sim) const;
+
   /// For checkpoints: whether the exposure volumes are due for recomputation.
   void save_state(const Simulation& sim, State& state) const;
   void restore_state(Simulation& sim, const State& state);
@@ -89,6 +92,7 @@ class PhaseChange {
   Options options_;
   PhaseChangeRule rule_{};
   Buffer<Index> exposure_stale_;
+  std::int64_t solid_start_ = 0;  ///< solid particles at setup()
 };
 
 }  // namespace solvo::sph
