@@ -28,6 +28,15 @@
 // heaters Dirichlet at theta(x, t), other walls adiabatic; melting by enthalpy: a solid
 // particle reaches T_m, absorbs its latent heat L there, and changes phase past c T_m + L.
 //
+// Fixed-flux heaters (`heater_flux` q, conduction only): the heaters take no part in the sum
+// above; each heater particle h of the pan's surface (a lattice neighbour across one of its
+// six faces lies outside the shape) emits q A_h, A_h = d_h^2, into its receivers: the fluid
+// and solid particles a within h in the pyramid of an exposed face (x_a - x_h no less along
+// the face's normal than along the other axes), split by kernel weight,
+//   de_a/dt += (1 / m_a) sum_h q A_h V_a W_ah / S_h,   S_h = sum_a V_a W_ah,
+// so the particles touching the pan take q A in all, A = d_h^2 times the surface heaters with
+// a receiver (a pan face of n x n lattice points in contact: A = n^2 d_h^2, its area).
+//
 // | key                     | type   | default | unit         | doc                         |
 // |-------------------------|--------|---------|--------------|-----------------------------|
 // | heater                  | shape  | (req.)  |              | the pan                     |
@@ -50,6 +59,7 @@
 // | fluid_heat_capacity     | real   | 4186    | J/(kg K)     | conduction: c_l             |
 // | fluid_temperature       | real   | 293.15  | K            | conduction: fluid's start   |
 // | heater_conductivity     | real   | 50      | W/(m K)      | conduction: k of heaters    |
+// | heater_flux             | real   | 0       | W/m^2        | conduction: q, fixed flux   |
 // | log                     | string | melting |              | NAME.csv of the melt        |
 #include <algorithm>
 #include <cmath>
@@ -161,6 +171,12 @@ class Melting final : public Plugin {
            "conduction: k of the heater particles, in the harmonic mean with their neighbours' "
            "(a steel pan: about 50)")
         .positive();
+    s.real("heater_flux", 0.0, "W/m^2",
+           "conduction: given, the heaters are fixed-flux instead of fixed-temperature: each "
+           "surface heater particle emits q d_h^2 into the fluid and solid particles it touches "
+           "(docs/melting.md); no temperature, temperature_table or temperature_gradient then; "
+           "meaningless for eq6 (an error there)")
+        .at_least(0);
     s.string("log", "melting",
              "file name (no folder) of the melt log: NAME.csv in the output folder, one row per "
              "output time (solid left, melted, centroid of the melting places); empty: none");
@@ -204,6 +220,8 @@ class Melting final : public Plugin {
         fluid_c_(p.real("fluid_heat_capacity")),
         fluid_t_(p.real("fluid_temperature")),
         heater_k_(p.real("heater_conductivity")),
+        flux_(p.location("heater_flux") != "default"),
+        heat_flux_(p.real("heater_flux")),
         gradient_where_(p.location("temperature_gradient")),
         log_name_(p.string("log").empty() ? "" : plain_file_name(p, "log") + ".csv") {
     if (p.location("melting_temperature") != "default" && p.string("heat_model") == "eq6")
@@ -211,6 +229,18 @@ class Melting final : public Plugin {
           "melting: melting_temperature has no meaning with heat_model eq6, which melts a "
           "particle when its energy passes melting_energy (" +
           p.location("melting_temperature") + ")");
+    if (flux_ && !conduction_)
+      throw Error(
+          "melting: heater_flux has no meaning with heat_model eq6, whose heaters are "
+          "temperatures (Eq. 6's theta); fixed-flux heaters need heat_model: conduction (" +
+          p.location("heater_flux") + ")");
+    if (flux_)
+      for (const char* key : {"temperature", "temperature_table", "temperature_gradient"})
+        if (p.location(key) != "default")
+          throw Error(std::string("melting: ") + key +
+                      " has no meaning with heater_flux: a fixed-flux heater has no set "
+                      "temperature (" +
+                      p.location(key) + ")");
     if (!p.string("temperature_table").empty()) {
       if (p.location("temperature") != "default")
         throw Error("melting: give temperature or temperature_table, not both (" +
@@ -277,6 +307,13 @@ class Melting final : public Plugin {
     if (ps.has_field(sph::columns::boundary_viscosity.name))
       ps.upload(sph::columns::boundary_viscosity, std::vector<Real>(n, 0), first);
 
+    if (conduction_) {
+      ps.add_field<std::int32_t>("heater_faces", "1", false,
+                                 "fixed-flux heaters: bits of the faces that emit (+x -x +y -y "
+                                 "+z -z); 0 elsewhere");
+      ps.upload("heater_faces", flux_ ? exposed_faces(heaters, d) : std::vector<std::int32_t>(n, 0),
+                first);
+    }
     if (conduction_)
       setup_conduction(sim, *fluid, *solids, d);
     else
@@ -288,9 +325,11 @@ class Melting final : public Plugin {
     sim.schedule(Stage::output, "melting",
                  [this](Simulation& s) {
                    phase_change_.update_solid_fraction(s);
-                   // The heaters' temperature at the output time, for the exported column.
-                   SOLVO_RUN_KERNEL(s.backend(), melting_heater_temperature, views(s.particles()),
-                                    field(s.time()));
+                   // The heaters' temperature at the output time, for the exported column
+                   // (fixed-flux heaters have none: 0).
+                   if (!flux_)
+                     SOLVO_RUN_KERNEL(s.backend(), melting_heater_temperature, views(s.particles()),
+                                      field(s.time()));
                    log_.record(s.particles(), s.time());
                  },
                  {{"position", "phase", "melted_at", "heater"}, {"solid_fraction", "temperature"}});
@@ -339,6 +378,8 @@ class Melting final : public Plugin {
     ps.add_field<Real>("melting_temperature", "K", false, "T_m of the particle's material");
     ps.add_field<Real>("latent_heat", "J/kg", false, "L of the particle's material");
     ps.add_field<Real>("conduction_rate", "W/kg", false, "de/dt of the step");
+    ps.add_field<Real>("heater_weight", "1", false,
+                       "fixed-flux heaters: S_h = sum_a V_a W_ah over their receivers");
     const auto phase = ps.download(columns::phase);
     const auto body = ps.download(columns::body);
     const auto heater = ps.download<std::int32_t>("heater");
@@ -377,18 +418,20 @@ class Melting final : public Plugin {
     ps.upload("heat_capacity", c);
     ps.upload("melting_temperature", tm);
     ps.upload("latent_heat", latent);
-    conduction_settings_ = {fluid.support_radius,
-                            Real(0.01) * fluid.support_radius * fluid.support_radius,
-                            Real(fluid_k_), Real(fluid_c_)};
+    conduction_settings_ = {
+        fluid.support_radius, Real(0.01) * fluid.support_radius * fluid.support_radius,
+        Real(fluid_k_),       Real(fluid_c_),
+        flux_ ? 1 : 0,        Real(heat_flux_),
+        Real(d * d)};
     // Melting by enthalpy: a solid particle past c T_m + L has absorbed its latent heat.
     phase_change_.setup(sim, {"enthalpy", "melting_enthalpy", "melted_at",
                               "time a particle melted; -1: never", exposure_, 0});
     sim.schedule(Stage::phenomena, "melting", [this](Simulation& s) { step(s); },
                  {{"position", "phase", "heater", "mass", "density", "solid_mass", "thermal_volume",
                    "conductivity", "heat_capacity", "melting_temperature", "latent_heat",
-                   "melting_enthalpy"},
-                  {"temperature", "enthalpy", "conduction_rate", "phase", "body", "mass",
-                   "melted_at", "solid_fraction"}});
+                   "melting_enthalpy", "heater_faces"},
+                  {"temperature", "enthalpy", "conduction_rate", "heater_weight", "phase", "body",
+                   "mass", "melted_at", "solid_fraction"}});
     // Explicit integration of the heat equation: dt <= 0.025 rho c h^2 / k (a tenth of
     // rho c d^2 / k at h = 2 d; Cleary & Monaghan 1999 use 0.15 rho c h^2 / k).
     const double h = double(fluid.support_radius);
@@ -456,6 +499,8 @@ class Melting final : public Plugin {
             ps.field<Real>("enthalpy").data,
             ps.field<Real>("temperature").data,
             ps.field<Real>("conduction_rate").data,
+            ps.field<std::int32_t>("heater_faces").data,
+            ps.field<Real>("heater_weight").data,
             ps.size()};
   }
   HeaterField field(double t) const { return {Real(table_.at(t)), gradient_, centre_}; }
@@ -476,6 +521,26 @@ class Melting final : public Plugin {
           const geometry::Vec3d p{start[0] + i * d, start[1] + j * d, start[2] + k * d};
           if (shape_->distance(p) < 0) out.push_back(Vec3{Real(p.x), Real(p.y), Real(p.z)});
         }
+    return out;
+  }
+
+  /// Per heater lattice point the bits of its six faces whose lattice neighbour lies outside
+  /// the heater shape (bit 2 a: +e_a, 2 a + 1: -e_a): the pan's surface, where a fixed-flux
+  /// heater emits.
+  std::vector<std::int32_t> exposed_faces(const std::vector<Vec3>& heaters, double d) const {
+    std::vector<std::int32_t> out;
+    out.reserve(heaters.size());
+    for (const Vec3& x : heaters) {
+      std::int32_t bits = 0;
+      for (int a = 0; a < 3; ++a)
+        for (int sign = 0; sign < 2; ++sign) {
+          geometry::Vec3d p{double(x.x), double(x.y), double(x.z)};
+          const double step = sign == 0 ? d : -d;
+          (a == 0 ? p.x : a == 1 ? p.y : p.z) += step;
+          if (shape_->distance(p) >= 0) bits |= 1 << (2 * a + sign);
+        }
+      out.push_back(bits);
+    }
     return out;
   }
 
@@ -502,6 +567,8 @@ class Melting final : public Plugin {
   bool conduction_;
   Material material_;
   double fluid_k_, fluid_c_, fluid_t_, heater_k_;
+  bool flux_;
+  double heat_flux_;
   double min_rho_c_over_k_ = 0;
   ConductionSettings conduction_settings_{};
   std::string gradient_where_;

@@ -45,6 +45,9 @@ namespace {
 SOLVO_HD SOLVO_INLINE bool conducts(const melting::ConductionViews& v, Index i) {
   return v.phase[i] == phase::fluid || v.phase[i] == phase::solid || v.heater[i];
 }
+SOLVO_HD SOLVO_INLINE bool receives(const melting::ConductionViews& v, Index i) {
+  return v.phase[i] == phase::fluid || v.phase[i] == phase::solid;
+}
 SOLVO_HD SOLVO_INLINE Real volume_of(const melting::ConductionViews& v, Index i) {
   return v.phase[i] == phase::fluid ? v.mass[i] / v.density[i] : v.volume[i];
 }
@@ -66,13 +69,53 @@ void melting_conduction_rate(Backend& b, GridView grid, melting::ConductionViews
         const Real ma = ph == phase::fluid ? vv.mass[i] : vv.solid_mass[i];
         Real sum = 0;
         for_each_neighbour(grid, vv.x, vv.x[i], [&](Index j, Vec3 r, Real r2) {
-          if (j == i || !conducts(vv, j)) return;
+          if (j == i || !conducts(vv, j) || (s.flux && vv.heater[j])) return;
           const Real kb = conductivity_of(vv, s, j);
           const Real kab = Real(4) * ka * kb / (ka + kb);
           const Real f = dot(r, kernel.grad(r, sqrt(r2))) / (r2 + s.eta2);
           sum += volume_of(vv, j) * kab * (ta - vv.temperature[j]) * f;
         });
         v.rate[i] = volume_of(vv, i) / ma * sum;
+      });
+}
+
+void melting_flux_weights(Backend& b, GridView grid, melting::ConductionViews v,
+                          melting::ConductionSettings s) {
+  const sph::CubicSpline kernel(s.h);
+  parallel_for(
+      b, v.n, SOLVO_LAMBDA(Index i) {
+        if (!v.heater[i]) return;
+        const melting::ConductionViews vv = v;
+        const std::int32_t faces = vv.heater_faces[i];
+        Real sum = 0;
+        if (faces)
+          for_each_neighbour(grid, vv.x, vv.x[i], [&](Index j, Vec3, Real r2) {
+            if (receives(vv, j) && melting::faces_towards(faces, vv.x[j] - vv.x[i]))
+              sum += volume_of(vv, j) * kernel.W(r2);
+          });
+        v.heater_weight[i] = sum;
+      });
+}
+
+void melting_flux_source(Backend& b, GridView grid, melting::ConductionViews v,
+                         melting::ConductionSettings s) {
+  const sph::CubicSpline kernel(s.h);
+  const Real power = s.heat_flux * s.heater_area;  // q A_h (W)
+  parallel_for(
+      b, v.n, SOLVO_LAMBDA(Index i) {
+        const std::int32_t ph = v.phase[i];
+        if (ph != phase::fluid && ph != phase::solid) return;
+        const melting::ConductionViews vv = v;
+        Real sum = 0;
+        for_each_neighbour(grid, vv.x, vv.x[i], [&](Index j, Vec3, Real r2) {
+          if (!vv.heater[j] || !(vv.heater_weight[j] > 0)) return;
+          if (!melting::faces_towards(vv.heater_faces[j], vv.x[i] - vv.x[j])) return;
+          sum += kernel.W(r2) / vv.heater_weight[j];
+        });
+        if (sum > 0) {
+          const Real ma = ph == phase::fluid ? vv.mass[i] : vv.solid_mass[i];
+          v.rate[i] += power * volume_of(vv, i) / ma * sum;
+        }
       });
 }
 

@@ -22,13 +22,19 @@ inline void heat(Backend& b, const NeighbourGrid& grid, const Views& v, const He
 
 namespace solvo::melting {
 
-/// One step of heat_model conduction: the heaters' temperature now (Dirichlet), the rates of
-/// the heat equation, then e and T. `v` gives the heaters' columns (x, heater, temperature).
+/// One step of heat_model conduction: the heaters' temperature now (Dirichlet) or, with
+/// fixed-flux heaters (s.flux), their receivers' weights S_h; the rates of the heat equation
+/// plus the heaters' flux; then e and T. `v` gives the heaters' columns (x, heater,
+/// temperature).
 inline void conduct(Backend& b, const NeighbourGrid& grid, const Views& v,
                     const ConductionViews& cv, const HeaterField& f, const ConductionSettings& s,
                     Real dt) {
-  SOLVO_RUN_KERNEL(b, melting_heater_temperature, v, f);
+  if (s.flux)
+    SOLVO_RUN_KERNEL(b, melting_flux_weights, grid.view(), cv, s);
+  else
+    SOLVO_RUN_KERNEL(b, melting_heater_temperature, v, f);
   SOLVO_RUN_KERNEL(b, melting_conduction_rate, grid.view(), cv, s);
+  if (s.flux) SOLVO_RUN_KERNEL(b, melting_flux_source, grid.view(), cv, s);
   SOLVO_RUN_KERNEL(b, melting_conduction_update, cv, s, dt);
 }
 

@@ -210,10 +210,12 @@ struct HeatLattice {
     ps.upload("phase", phase);
     ps.add_field<std::int32_t>("heater", "", false);
     ps.upload("heater", is_heater);
-    for (const char* f :
-         {"mass", "density", "solid_mass", "thermal_volume", "conductivity", "heat_capacity",
-          "melting_temperature", "latent_heat", "enthalpy", "temperature", "conduction_rate"})
+    for (const char* f : {"mass", "density", "solid_mass", "thermal_volume", "conductivity",
+                          "heat_capacity", "melting_temperature", "latent_heat", "enthalpy",
+                          "temperature", "conduction_rate", "heater_weight"})
       ps.add_field<Real>(f, "", false);
+    ps.add_field<std::int32_t>("heater_faces", "", false);
+    ps.upload("heater_faces", std::vector<std::int32_t>(x.size(), 0));
     ps.upload("solid_mass", m);
     ps.upload("thermal_volume", vol);
     ps.upload("conductivity", k);
@@ -223,7 +225,7 @@ struct HeatLattice {
     ps.upload("enthalpy", e);
     ps.upload("temperature", t);
     const Real h = Real(2 * d);
-    settings = {h, Real(0.01) * h * h, 1, Real(fluid_c)};
+    settings = {h, Real(0.01) * h * h, 1, Real(fluid_c), 0, 0, Real(d * d)};
     const Real lo = Real((i0 - 1) * d), hi = Real((i1 + 1) * d), w = Real((lateral + 1) * d);
     grid = std::make_unique<NeighbourGrid>(b, Vec3{lo, -w, -w}, Vec3{hi, w, w}, h);
     grid->build(ps);  // sorts the set once; the lattice does not move
@@ -248,6 +250,8 @@ struct HeatLattice {
             ps.field<Real>("enthalpy").data,
             ps.field<Real>("temperature").data,
             ps.field<Real>("conduction_rate").data,
+            ps.field<std::int32_t>("heater_faces").data,
+            ps.field<Real>("heater_weight").data,
             ps.size()};
   }
   melting::Views heater_views() {
@@ -258,6 +262,15 @@ struct HeatLattice {
             ps.field<Real>("temperature").data,
             nullptr,
             ps.size()};
+  }
+  /// Fixed-flux heaters of q W/m^2: every heater particle emits q d^2 through its +x face.
+  void flux_heaters(double q) {
+    settings.flux = 1;
+    settings.heat_flux = Real(q);
+    const auto heater = ps.download<std::int32_t>("heater");
+    std::vector<std::int32_t> faces(heater.size(), 0);
+    for (std::size_t i = 0; i < faces.size(); ++i) faces[i] = heater[i] ? 1 : 0;  // +x
+    ps.upload("heater_faces", faces);
   }
   void step(Backend& b, double theta, double dt) {
     melting::conduct(b, *grid, heater_views(), views(), {Real(theta), {0, 0, 0}, {0, 0, 0}},
@@ -431,4 +444,109 @@ TEST_CASE("conduction with adiabatic walls conserves the enthalpy to 1e-6 per 10
                                           << " K (50 K at the start)");
   CHECK(drift < 1e-6);
   CHECK(spread() < 25);  // heat did flow
+}
+
+TEST_CASE("a fixed-flux heater: the surface temperature of a semi-infinite slab within 2 %") {
+  // The slab of the erf case (rho = 1000, c = 1000, k = 1, alpha = 1e-6 m^2/s, d = 1 mm,
+  // h = 2 d) at T0 = 300 K from x = 0, one layer of heaters at x = -d / 2 emitting q = 1e4 W/m^2
+  // through their +x face (nothing else conducts there: adiabatic but for the flux). Constant
+  // flux into a half-space (Carslaw & Jaeger 1959, 2.9):
+  //   T(x, t) = T0 + (2 q / k) sqrt(alpha t / pi) exp(-x^2 / (4 alpha t))
+  //                - (q x / k) erfc(x / (2 sqrt(alpha t))),
+  //   T(0, t) = T0 + 2 q sqrt(t / pi) / sqrt(k rho c)   (112.8 K above T0 at t = 100 s).
+  // The surface temperature from the two rows nearest it, extrapolated linearly to x = 0.
+  // Five particles wide: every heater next to the middle row has its full set of receivers.
+  Backend& b = test::backend();
+  const double d = 1e-3, alpha = 1e-6, k = 1, rho = 1000, c = 1000, q = 1e4, t_end = 100;
+  const double dt = 0.1 * d * d / alpha;
+  const Material slab{rho, c, k, 1e6, 0, 300};
+  HeatLattice lat(
+      b, d, -1, 80, 2, [](int i) { return i < 0; }, [&](int) { return slab; }, 1000, true);
+  lat.flux_heaters(q);
+  const int steps = int(std::lround(t_end / dt));
+  for (int s = 0; s < steps; ++s) lat.step(b, 0, dt);
+  const auto profile = lat.profile("temperature");
+  auto exact = [&](double x) {
+    const double s = std::sqrt(alpha * t_end);
+    return 300 + 2 * q / k * std::sqrt(alpha * t_end / pi) * std::exp(-x * x / (4 * s * s)) -
+           q * x / k * std::erfc(x / (2 * s));
+  };
+  const double rise = exact(0) - 300;
+  REQUIRE(std::abs(rise - 2 * q * std::sqrt(t_end / pi) / std::sqrt(k * rho * c)) < 1e-9 * rise);
+  double t1 = 0, t2 = 0, worst = 0;
+  for (const auto& [x, t] : profile) {
+    if (x < 0) continue;
+    if (std::abs(x - 0.5 * d) < 0.1 * d) t1 = t;
+    if (std::abs(x - 1.5 * d) < 0.1 * d) t2 = t;
+    worst = std::max(worst, std::abs(t - exact(x)) / rise);
+  }
+  const double surface = 1.5 * t1 - 0.5 * t2;
+  const double surface_error = std::abs(surface - exact(0)) / rise;
+  WARN("fixed flux: surface " << surface << " K vs " << exact(0) << " K, error "
+                              << surface_error * 100 << " % of the rise; profile max error "
+                              << worst * 100 << " % after " << steps << " steps");
+  CHECK(surface_error < 0.02);
+  CHECK(worst < 0.02);
+}
+
+TEST_CASE("fixed-flux heaters with adiabatic walls: the enthalpy grows by q A t to 1e-6") {
+  // The two-material block of the conservation case inside its wall shell, the shell's face
+  // at x = -d / 2 (its 7 x 7 points facing the block) made heaters emitting q = 1.5e4 W/m^2
+  // through +x: A = 49 d^2.
+  // Over 1000 steps the block gains q A t (about a fifth of its enthalpy); the other walls
+  // are adiabatic. Sum of m e in double.
+  Backend& b = test::backend();
+  const double d = 1e-3, q = 1.5e4;
+  const Material A{1000, 1000, 1, 1e6, 0, 350}, B{500, 2000, 3, 1e6, 0, 300};
+  HeatLattice lat(
+      b, d, -1, 9, 4, [](int) { return false; }, [&](int i) { return i < 4 ? A : B; }, 1000, false);
+  int heaters = 0;
+  {
+    auto x = lat.ps.download<Vec3>("position");
+    auto phase = lat.ps.download<std::int32_t>("phase");
+    auto heater = lat.ps.download<std::int32_t>("heater");
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const bool inside = std::abs(x[i].y) < 3.5f * float(d) && std::abs(x[i].z) < 3.5f * float(d);
+      if (lat.ix[i] < 0 || lat.ix[i] > 7 || !inside) phase[i] = phase::boundary;
+      if (lat.ix[i] == -1 && inside) heater[i] = 1, ++heaters;
+    }
+    lat.ps.upload("phase", phase);
+    lat.ps.upload("heater", heater);
+  }
+  REQUIRE(heaters == 49);
+  lat.flux_heaters(q);
+  auto total = [&] {
+    const auto e = lat.ps.download<Real>("enthalpy");
+    const auto m = lat.ps.download<Real>("solid_mass");
+    const auto phase = lat.ps.download<std::int32_t>("phase");
+    double h = 0;
+    for (std::size_t i = 0; i < e.size(); ++i)
+      if (phase[i] == phase::solid) h += double(m[i]) * double(e[i]);
+    return h;
+  };
+  const double h0 = total();
+  const double dt = 0.1 * d * d * std::min(A.rho * A.c / A.k, B.rho * B.c / B.k);
+  const int steps = 1000;
+  for (int s = 0; s < steps; ++s) lat.step(b, 0, dt);
+  const double gain = total() - h0, expected = q * heaters * d * d * steps * dt;
+  // The heaters' power in the last step's rates: sum_a m_a de_a/dt (the conduction part
+  // cancels pairwise) against q A.
+  double power = 0;
+  {
+    const auto rate = lat.ps.download<Real>("conduction_rate");
+    const auto m = lat.ps.download<Real>("solid_mass");
+    const auto phase = lat.ps.download<std::int32_t>("phase");
+    for (std::size_t i = 0; i < rate.size(); ++i)
+      if (phase[i] == phase::solid) power += double(m[i]) * double(rate[i]);
+  }
+  const double power_error = std::abs(power - q * heaters * d * d) / (q * heaters * d * d);
+  // Against the enthalpy, as the conservation case: float e accumulates its rounding over
+  // the steps (that case drifts 6e-7 of the enthalpy with no flux at all).
+  const double error = std::abs(gain - expected) / (h0 + expected);
+  WARN("fixed flux: enthalpy gain " << gain << " J vs q A t = " << expected << " J ("
+                                    << expected / h0 * 100 << " % of the start), error " << error
+                                    << " of the enthalpy, " << std::abs(gain - expected) / expected
+                                    << " of q A t; last step's power off q A by " << power_error);
+  CHECK(error < 1e-6);
+  CHECK(power_error < 1e-6);
 }
