@@ -198,3 +198,12 @@ add_test(NAME app.melting_conduction_ice_block COMMAND sh -c
   ${CMAKE_CURRENT_SOURCE_DIR}/check_melting_conduction.py)
 set_tests_properties(app.melting_conduction_ice_block PROPERTIES TIMEOUT 600
   ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
+# A fixed-flux heater (heater_flux) under an ice block that covers it
+# (tests/apps/check_melting_flux.py): the enthalpy grows by q A t, A = 4 x 4 heater
+# particles of d_h^2 = 1 cm^2, no solid above 273.15 K, the block melts into fluid.
+add_test(NAME app.melting_flux_ice_block COMMAND sh -c
+  "set -e; \"$1\" run \"$2/ice_block_flux_plate.yaml\" --quiet --force --out \"$3\"; /usr/bin/python3 \"$4\" \"$3\" 1.0e7 0.0016 273.15"
+  sh $<TARGET_FILE:solvo> ${scenes} ${CMAKE_CURRENT_BINARY_DIR}/melting_flux_ice_block
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_melting_flux.py)
+set_tests_properties(app.melting_flux_ice_block PROPERTIES TIMEOUT 600
+  ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)

@@ -132,3 +132,12 @@ scene_error(melting_negative_latent_heat melting_table.yaml
 scene_error(melting_start_above_melting melting_table.yaml
   "melting: initial_temperature lies above melting_temperature"
   --set phenomena.0.temperature_table= --set phenomena.0.heat_model=conduction --set phenomena.0.initial_temperature=300)
+# Fixed-flux heaters: a negative heater_flux, heater_flux with heat_model eq6, heater_flux
+# with a set temperature (here the file's temperature_table).
+scene_error(melting_flux_negative melting_flux_negative.yaml
+  "melting_flux_negative.yaml:15:5: plugin 'melting': value -5 of 'heater_flux' is out of range")
+scene_error(melting_eq6_flux melting_eq6_flux.yaml
+  "melting_eq6_flux.yaml:11:13: melting: heater_flux has no meaning with heat_model eq6.*melting_eq6_flux.yaml:14:5")
+scene_error(melting_flux_with_temperature melting_table.yaml
+  "melting_table.yaml:10:13: melting: temperature_table has no meaning with heater_flux.*melting_table.yaml:13:5"
+  --set phenomena.0.heat_model=conduction --set phenomena.0.heater_flux=1000)

@@ -1,0 +1,15 @@
+# heater_flux (a fixed-flux heater) with heat_model eq6, which has no flux: an error naming the key.
+time: {end: 0.01}
+fluid: {plugin: wcsph, spacing: 0.01, block_min: [0, 0, 0], block_max: [0.03, 0.03, 0.03]}
+boundary: {plugin: akinci2012, box_min: [0, 0, 0], box_max: [0.2, 0.2, 0.2]}
+solids:
+  - name: ice
+    shape: {type: sphere, radius: 0.03, translate: [0.1, 0.05, 0.1]}
+    sampler: grid
+    spacing: 0.01
+phenomena:
+  - plugin: melting
+    heater: {type: cylinder, radius: 0.05, height: 0.02, translate: [0.1, -0.01, 0.1]}
+    heater_walls: false
+    heater_flux: 5000
+    specific_melting_energy: 1
