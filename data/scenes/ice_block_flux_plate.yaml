@@ -1,10 +1,12 @@
 # An ice block on a fixed-flux heater (plugin melting, heat_model conduction, heater_flux;
 # docs/melting.md). A 6 cm block of ice at -10 C (263.15 K) rests on the container's floor,
-# over a 4 x 4 cm plate set into it that feeds a fixed heat flux of 50 kW/m^2 into whatever
-# touches it (80 W over its 16 cm^2) instead of holding a temperature; the other walls are
-# adiabatic. The block covers the plate, so the plate's whole top face is in contact: the
-# enthalpy of ice and melt water grows by q A t exactly (tests/apps/check_melting_flux.py).
-# Time-lapse as ice_block_hot_plate.yaml: every conductivity is 1000 times the real one.
+# over a plate set into it that feeds a fixed heat flux q = 10 MW/m^2 into whatever touches
+# it instead of holding a temperature; the other walls are adiabatic. The plate holds 4 x 2 x 4
+# heater particles at the fluid's 1 cm (the lattice takes floor(size / d_h) points per axis):
+# its top face emits over A = 16 d_h^2 = 16 cm^2, q A = 16 kW. The block covers the plate, so
+# the whole top face stays in contact: the enthalpy of ice and melt water grows by q A t
+# (tests/apps/check_melting_flux.py). Time-lapse as ice_block_hot_plate.yaml (every
+# conductivity 1000 times the real one), and a flux to melt the bottom rows in half a second.
 time:
   end: 0.5
   dt_max: 1.0e-3
