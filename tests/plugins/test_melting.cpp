@@ -1,7 +1,8 @@
 // Melting, paper Eq. 6 as a rate (plugins/melting): the heat a solid particle gathers from
 // a few heater particles against hand-computed sums, with a constant pan and a pan whose
 // temperature varies across it; the temperature table and its bad input (the plugin's bad
-// input, with file and line: tests/scenes/bad/melting_*.yaml).
+// input, with file and line: tests/scenes/bad/melting_*.yaml); heat_model conduction against
+// analytic solutions, with Dirichlet and with fixed-flux heaters.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -444,6 +445,24 @@ TEST_CASE("conduction with adiabatic walls conserves the enthalpy to 1e-6 per 10
                                           << " K (50 K at the start)");
   CHECK(drift < 1e-6);
   CHECK(spread() < 25);  // heat did flow
+}
+
+TEST_CASE("fixed-flux heaters emit into the pyramids of their exposed faces") {
+  using melting::faces_towards;
+  const std::int32_t top = 4, top_and_plus_x = 4 | 1, bottom = 8;  // +y; +y and +x; -y
+  CHECK(faces_towards(top, {0, 1, 0}));
+  CHECK(faces_towards(top, {0.9f, 1, -0.9f}));    // inside the pyramid
+  CHECK(faces_towards(top, {1, 1, 0}));           // on its edge
+  CHECK_FALSE(faces_towards(top, {1.1f, 1, 0}));  // beside: the +x face's pyramid
+  CHECK_FALSE(faces_towards(top, {0, -1, 0}));    // below
+  CHECK_FALSE(faces_towards(top, {0, 0, 0}));
+  CHECK(faces_towards(top_and_plus_x, {1.1f, 1, 0}));
+  CHECK_FALSE(faces_towards(top_and_plus_x, {-1.1f, 1, 0}));
+  // A pan's bottom row emits nothing upwards, however close.
+  CHECK_FALSE(faces_towards(bottom, {0.2f, 1, 0}));
+  CHECK(faces_towards(bottom, {0.2f, -1, 0}));
+  CHECK(faces_towards(16 | 32, {0, 0.5f, -1}));
+  CHECK_FALSE(faces_towards(16, {0, 0.5f, -1}));
 }
 
 TEST_CASE("a fixed-flux heater: the surface temperature of a semi-infinite slab within 2 %") {
