@@ -313,11 +313,10 @@ class Melting final : public Plugin {
                                  "+z -z); 0 elsewhere");
       ps.upload("heater_faces", flux_ ? exposed_faces(heaters, d) : std::vector<std::int32_t>(n, 0),
                 first);
-    }
-    if (conduction_)
       setup_conduction(sim, *fluid, *solids, d);
-    else
+    } else {
       setup_eq6(sim, *solids);
+    }
     log_ = MeltingLog(
         log_name_.empty()
             ? ""
