@@ -35,6 +35,11 @@ rows = list(csv.DictReader(open(os.path.join(folder, "results.csv"))))
 expect(len(rows) == 15 and all(r["status"] == "ok" for r in rows), "15 members ok")
 reached = [r for r in rows if r["dissolution_time"] not in ("", "not reached")]
 expect(len(reached) == 15, f"{len(reached)} of 15 solids dissolve to 1 %")
+# The dissolution plugin's own measure (Plugin::measure): what is left when the run ends,
+# at most the 1 % the dissolution time is taken at.
+left = [float(r.get("dissolution.remaining_fraction") or "nan") for r in rows]
+expect(all(0 <= f <= 0.01 for f in left),
+       f"dissolution.remaining_fraction in [0, 0.01] for every member ({min(left)} .. {max(left)})")
 area = {r["shape"]: float(r["surface_area"]) for r in rows}
 for shape, ratio in (("sphere", 4.83 / 6.0), ("spiky_cube", 8.2 / 6.0)):
     got = area[shape] / area["cube"]

@@ -223,3 +223,32 @@ TEST_CASE("resize work runs before the grid build, which sees every particle", "
                                           "probe 3 of 3"});
   REQUIRE(sim.particles().size() == 3);
 }
+
+namespace {
+/// Counts its steps and reports them as a measure.
+struct Counter final : Plugin {
+  int steps = 0;
+  void setup(Simulation& sim) override {
+    sim.schedule(Stage::phenomena, "counter", [this](Simulation&) { ++steps; });
+  }
+  void measure(const Simulation& sim, std::map<std::string, double>& out) const override {
+    out["steps"] = steps;
+    out["time"] = sim.time();
+  }
+};
+}  // namespace
+
+TEST_CASE("plugins' measures are named after the plugin", "[simulation]") {
+  TimeSettings t;
+  t.end_time = 0.05;
+  t.dt_max = 0.01;
+  Simulation sim(test::backend(), t);
+  sim.add_plugin("first", std::make_unique<Counter>());
+  sim.add_plugin("second", std::make_unique<Counter>());
+  sim.run();
+  const auto m = sim.measures();
+  REQUIRE(m.size() == 4);
+  REQUIRE(m.at("first.steps") == 5);
+  REQUIRE(m.at("second.steps") == 5);
+  REQUIRE(m.at("first.time") == Approx(0.05));
+}
