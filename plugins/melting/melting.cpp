@@ -513,7 +513,10 @@ class Melting final : public Plugin {
     std::vector<Vec3> out;
     if (box.empty()) return out;
     int n[3];
-    for (int a = 0; a < 3; ++a) n[a] = int(std::floor((box.hi[a] - box.lo[a]) / d + 1e-9));
+    // Shapes hold their sizes in single precision: a size that is a multiple of d may come
+    // out a few ulp short of it, and must not lose a row for that.
+    for (int a = 0; a < 3; ++a)
+      n[a] = int(std::floor((box.hi[a] - box.lo[a]) / d * (1 + 1e-6)));
     // The lattice centred in the box, so that a symmetric pan gets symmetric heaters.
     double start[3];
     for (int a = 0; a < 3; ++a) start[a] = 0.5 * (box.lo[a] + box.hi[a]) - 0.5 * (n[a] - 1) * d;
