@@ -301,7 +301,7 @@ class Bubbles final : public Plugin {
     SOLVO_RUN_KERNEL(sim.backend(), bubbles_buoyancy_share, fluid_grid_->view(), fluid, views(ps),
                      h_, per_volume, share_.data());
     SOLVO_RUN_KERNEL(sim.backend(), bubbles_push_fluid, sim.grid().view(), views(ps), share_.data(),
-                     h_, Real(sim.dt()));
+                     h_, Real(sim.dt()), rest_density_);
   }
 
   /// With interpolation nodes: the SPH sums at the nodes of a lattice of spacing h / 2 over

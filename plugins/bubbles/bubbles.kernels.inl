@@ -120,7 +120,9 @@ void bubbles_gather_fluid(Backend& b, bubbles::Views v, const Index* flags, cons
         fluid.x[k] = v.x[i];
         fluid.v[k] = v.v[i];
         fluid.phase[k] = p;
-        fluid.volume[k] = v.mass[i] / (p == phase::fluid ? v.density[i] : rest_density);
+        fluid.volume[k] =
+            v.mass[i] /
+            (p == phase::fluid ? bubbles::fluid_density(v.density[i], rest_density) : rest_density);
       });
 }
 
@@ -139,7 +141,7 @@ void bubbles_buoyancy_share(Backend& b, GridView grid, bubbles::FluidViews fluid
 }
 
 void bubbles_push_fluid(Backend& b, GridView grid, bubbles::Views v, const Vec3* share, Real h,
-                        Real dt) {
+                        Real dt, Real rest_density) {
   parallel_for(
       b, v.n, SOLVO_LAMBDA(Index j) {
         if (v.phase[j] != phase::fluid) return;
@@ -149,7 +151,9 @@ void bubbles_push_fluid(Backend& b, GridView grid, bubbles::Views v, const Vec3*
         for_each_neighbour(grid, vv.x, vv.x[j], [&](Index k, Vec3, Real r2) {
           if (vv.phase[k] == phase::bubble) sum += W.W(r2) * share[k];
         });
-        v.v[j] += (dt / vv.density[j]) * sum;
+        // The same rho_j as the volume m_j / rho_j of the gather (0 for a particle detached in
+        // the step before: dt / 0 times a zero sum was NaN).
+        v.v[j] += (dt / bubbles::fluid_density(vv.density[j], rest_density)) * sum;
       });
 }
 

@@ -94,6 +94,18 @@ struct Nodes {
   }
 };
 
+/// rho_j of a fluid particle as the bubbles read it: its density column, or the rest density
+/// where that is not above 0. The bubbles run at the start of a step, before the fluid's density
+/// pass, so they read the densities of the step before; a particle that a phase change turned
+/// fluid at the end of that step (dissolution, in the phenomena stage) has never been summed and
+/// still holds the solid's 0. The rest density gives it the volume m_j / rho0 that walls and
+/// solids have, where m_j / 0 was infinite (and made the sums around it NaN). The gather (its
+/// volume) and the two-way push (its velocity change) use the same value, so that each bubble's
+/// weights still sum to 1.
+SOLVO_HD inline Real fluid_density(Real rho, Real rest_density) {
+  return rho > Real(0) ? rho : rest_density;
+}
+
 /// The columns the bubbles read and write.
 struct Views {
   Vec3* x;
@@ -205,8 +217,8 @@ SOLVO_DECLARE_KERNEL(bubbles::Box, bubbles_box, (Backend & b, bubbles::Views v))
 /// exclusive scan (n + 1 entries); returns their count.
 SOLVO_DECLARE_KERNEL(Index, bubbles_fluid_offsets,
                      (Backend & b, bubbles::Views v, Index* flags, Index* offsets))
-/// Copies their position, velocity, phase and volume (fluid m / rho, else m / rest_density)
-/// to slot offsets[i] of `fluid`.
+/// Copies their position, velocity, phase and volume (fluid m / bubbles::fluid_density, else
+/// m / rest_density) to slot offsets[i] of `fluid`.
 SOLVO_DECLARE_KERNEL(void, bubbles_gather_fluid,
                      (Backend & b, bubbles::Views v, const Index* flags, const Index* offsets,
                       bubbles::FluidViews fluid, Real rest_density))
@@ -220,10 +232,11 @@ SOLVO_DECLARE_KERNEL(void, bubbles_buoyancy_share,
 ///   v_j += dt / rho_j sum_b share_b W(x_j - x_b, h)
 /// over the bubbles b of `grid` (the simulation's grid), i.e. F_b spread over the fluid around
 /// each bubble with the weights (m_j / rho_j) W_jb / S_f(b), which sum to 1: the fluid gains
-/// dt sum_b F_b of momentum.
+/// dt sum_b F_b of momentum. rho_j is bubbles::fluid_density (the rest density for a particle
+/// not summed yet), as in the gather's volumes.
 SOLVO_DECLARE_KERNEL(void, bubbles_push_fluid,
                      (Backend & b, GridView grid, bubbles::Views v, const Vec3* share, Real h,
-                      Real dt))
+                      Real dt, Real rest_density))
 /// The SPH sums at every node of `nodes` (its v and full).
 SOLVO_DECLARE_KERNEL(void, bubbles_nodes,
                      (Backend & b, GridView grid, bubbles::FluidViews fluid, bubbles::Nodes nodes,

@@ -28,11 +28,16 @@ constexpr double rho0 = 1000;
 constexpr double g = 9.81;
 
 /// n^3 fluid particles at rest, (i + 1/2) dx, z up; every `solid_every`-th particle (0: none) is
-/// solid until the detacher turns it fluid. The domain reaches `headroom` above the top.
+/// solid until the detacher turns it fluid, with density `solid_density` (0 as the solids leave
+/// it: no pass sums a solid's density). The domain reaches `headroom` above the top.
 class StillTank final : public Plugin {
  public:
-  StillTank(int n, int solid_every, double headroom, double shear = 0)
-      : n_(n), solid_every_(solid_every), headroom_(headroom), shear_(shear) {}
+  StillTank(int n, int solid_every, double headroom, double shear = 0, double solid_density = rho0)
+      : n_(n),
+        solid_every_(solid_every),
+        headroom_(headroom),
+        shear_(shear),
+        solid_density_(solid_density) {}
   void setup(Simulation& sim) override {
     ParticleSet& ps = sim.particles();
     ps.add_field(sph::columns::mass, "kg");
@@ -50,7 +55,10 @@ class StillTank final : public Plugin {
     ps.upload(columns::position, x, first);
     ps.upload(columns::phase, phase, first);
     ps.upload(sph::columns::mass, std::vector<Real>(x.size(), Real(rho0 * dx * dx * dx)), first);
-    ps.upload(sph::columns::density, std::vector<Real>(x.size(), Real(rho0)), first);
+    std::vector<Real> rho(x.size(), Real(rho0));
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (phase[i] == phase::solid) rho[i] = Real(solid_density_);
+    ps.upload(sph::columns::density, rho, first);
     std::vector<Vec3> v(x.size(), Vec3{0, 0, 0});
     for (std::size_t i = 0; i < x.size(); ++i) v[i].x = Real(shear_ * double(x[i].z));
     ps.upload(columns::velocity, v, first);  // a velocity field that never moves the fluid
@@ -63,7 +71,7 @@ class StillTank final : public Plugin {
 
  private:
   int n_, solid_every_;
-  double headroom_, shear_;
+  double headroom_, shear_, solid_density_;
 };
 
 /// A phase change of its own (not dissolution's): at step `at`, every solid particle turns
@@ -99,12 +107,14 @@ class Detacher final : public Plugin {
 
 std::unique_ptr<Simulation> make(Backend& b, std::map<std::string, std::string> keys, int n,
                                  double dt, int solid_every = 0, std::int64_t detach_at = -1,
-                                 double headroom = 0.05, double shear = 0) {
+                                 double headroom = 0.05, double shear = 0,
+                                 double solid_density = rho0) {
   TimeSettings t;
   t.end_time = 1e9;
   t.dt_max = dt;
   auto sim = std::make_unique<Simulation>(b, t);
-  sim->add_plugin("tank", std::make_unique<StillTank>(n, solid_every, headroom, shear));
+  sim->add_plugin("tank",
+                  std::make_unique<StillTank>(n, solid_every, headroom, shear, solid_density));
   if (detach_at >= 0) sim->add_plugin("detacher", std::make_unique<Detacher>(detach_at));
   sim->add_plugin("bubbles", test::create_plugin(PluginKind::phenomenon, "bubbles", keys));
   sim->initialise();
@@ -409,6 +419,65 @@ TEST_CASE("two-way bubbles give the fluid their buoyancy, one-way ones nothing",
     } else {
       REQUIRE(p[0] == 0);
       REQUIRE(p[1] == 0);
+      REQUIRE(p[2] == 0);
+    }
+  }
+}
+
+TEST_CASE("bubbles beside particles detached in the step before: no NaN and momentum kept",
+          "[bubbles]") {
+  // Every 5th particle is solid with density 0 (as the solids leave it) and turns fluid at the
+  // end of step 0; the bubbles run at the start of step 1, before any density pass, and meet
+  // those particles with density 0. Their volume m / 0 was infinite: the sums around them NaN
+  // (one-way: the bubbles there removed), and the two-way push dt / 0 times 0 a NaN velocity
+  // (the reduced antacid scene diverged so). With the rest density for them: every velocity
+  // finite, no bubble removed, and the fluid gains dt sum_b F_b (weights summing to 1).
+  const double r = 2e-3, dt = 1e-3, rho_g = 1.2;
+  for (const bool two_way : {true, false}) {
+    auto sim = make(test::backend(),
+                    {{"diffusion", "0"},
+                     {"drag_law", "none"},
+                     {"mean_count", "0"},
+                     {"gas_density", "1.2"},
+                     {"two_way", two_way ? "true" : "false"}},
+                    20, dt, 5, 0, 0.05, 0, 0.0);
+    const auto x = cloud(300, {0.05f, 0.05f, 0.05f}, {0.15f, 0.15f, 0.15f});
+    seed(*sim, x, Real(r));
+    sim->advance();  // step 0: the bubbles enter the grid; the detacher turns the solids fluid
+    sim->advance();  // step 1: the bubbles move (and push) beside the particles of density 0
+    const ParticleSet& ps = sim->particles();
+    const auto phase = ps.download(columns::phase);
+    const auto v = ps.download(columns::velocity);
+    const auto m = ps.download(sph::columns::mass);
+    const auto rho = ps.download(sph::columns::density);
+    double p[3] = {0, 0, 0};
+    std::size_t fluid = 0, unsummed = 0, bubbles = 0, finite = 0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (std::isfinite(double(v[i].x)) && std::isfinite(double(v[i].y)) &&
+          std::isfinite(double(v[i].z)))
+        ++finite;
+      if (phase[i] == phase::bubble) ++bubbles;
+      if (phase[i] != phase::fluid) continue;
+      ++fluid;
+      if (rho[i] == 0) ++unsummed;
+      p[0] += double(m[i]) * double(v[i].x);
+      p[1] += double(m[i]) * double(v[i].y);
+      p[2] += double(m[i]) * double(v[i].z);
+    }
+    const double expected =
+        dt * 300 * (rho0 - rho_g) * 4.0 / 3.0 * 3.14159265358979 * r * r * r * g;
+    INFO("two_way " << two_way << ": " << unsummed << " fluid particles of density 0, " << bubbles
+                    << " bubbles, fluid momentum " << p[0] << " " << p[1] << " " << p[2]
+                    << " kg m/s, expected " << (two_way ? expected : 0.0));
+    REQUIRE(fluid == 8000);
+    REQUIRE(unsummed == 1600);  // the test is about them: detached, never summed
+    REQUIRE(finite == v.size());
+    REQUIRE(bubbles == 300);  // all deep in the fluid: none removed
+    if (two_way) {
+      REQUIRE(p[2] == Approx(expected).epsilon(1e-4));
+      REQUIRE(std::abs(p[0]) < 1e-4 * expected);
+      REQUIRE(std::abs(p[1]) < 1e-4 * expected);
+    } else {
       REQUIRE(p[2] == 0);
     }
   }
