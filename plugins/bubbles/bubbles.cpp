@@ -121,7 +121,16 @@ class Bubbles final : public Plugin {
     if (!fluid) throw Error("bubbles: needs a fluid (fluid: {plugin: wcsph, ...}) to move in");
     h_ = fluid->support_radius;
     rest_density_ = fluid->rest_density;
-    if (const auto* hydro = sim.shared<sph::HydrostaticState>()) {
+    // g: the fluid's gravity, which wcsph publishes in sph::Settings (wall_pressure.gravity, set
+    // whatever the wall model). HydrostaticState's gravity is that of the initial state only: 0
+    // unless the fluid starts hydrostatic (its default is not), which left the drag laws' rise
+    // and the two-way buoyancy at 0. A fluid that publishes no gravity there: the hydrostatic
+    // state's, as before.
+    const Vec3 g = fluid->wall_pressure.gravity;
+    if (norm2(g) > Real(0)) {
+      gravity_ = double(norm(g));
+      up_ = Real(-1.0 / gravity_) * g;
+    } else if (const auto* hydro = sim.shared<sph::HydrostaticState>()) {
       up_ = hydro->up;
       gravity_ = hydro->gravity;
     }

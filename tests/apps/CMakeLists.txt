@@ -34,7 +34,7 @@ set_tests_properties(app.run_sampled_solids PROPERTIES ENVIRONMENT SOLVO_CACHE_D
 
 # The reduced sphere pour (docs/dissolution.md): a short run dissolves part of the sphere.
 add_test(NAME app.sphere_pour_dissolves COMMAND sh -c
-  "\"$1\" run \"$2\" --quiet --out \"$3\" --set time.end=0.25 --set time.output_interval=0.05 && /usr/bin/python3 \"$4\" \"$3\""
+  "mkdir -p \"$(dirname \"$3\")\" && \"$1\" run \"$2\" --quiet --out \"$3\" --set time.end=0.25 --set time.output_interval=0.05 && /usr/bin/python3 \"$4\" \"$3\""
   sh $<TARGET_FILE:solvo> ${scenes}/sphere_pour_small_coarse.yaml ${CMAKE_CURRENT_BINARY_DIR}/pour
   ${CMAKE_CURRENT_SOURCE_DIR}/check_pour.py)
 set_tests_properties(app.sphere_pour_dissolves PROPERTIES
@@ -94,6 +94,14 @@ add_test(NAME app.antacid_bubbles COMMAND sh -c
   ${CMAKE_SOURCE_DIR}/scripts/pvpython ${CMAKE_CURRENT_SOURCE_DIR}/check_bubbles.py)
 set_tests_properties(app.antacid_bubbles PROPERTIES TIMEOUT 600
   ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
+# The same with two_way to 0.1 s (5 to 30 s on the 2 CPU cores): it diverged at 0.058 s, a
+# particle detached in the step before (density 0) pushed by the bubbles with dt / 0.
+add_test(NAME app.antacid_bubbles_two_way COMMAND sh -c
+  "mkdir -p \"$(dirname \"$3\")\" && \"$1\" run \"$2\" --quiet --threads 2 --out \"$3\" --set time.end=0.1 --set phenomena.1.two_way=true >\"$3.log\" 2>&1; rc=$?; cat \"$3.log\"; test $rc = 0 && grep -q 'bubbles: [1-9][0-9]* born' \"$3.log\""
+  sh $<TARGET_FILE:solvo> ${scenes}/antacid_pills_small.yaml
+  ${CMAKE_CURRENT_BINARY_DIR}/scenes/antacid_pills_small_two_way)
+set_tests_properties(app.antacid_bubbles_two_way PROPERTIES TIMEOUT 600
+  ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
 
 # The demo's scene (scripts/demo.sh) to its end, as a user runs it, opened in ParaView: a run
 # that diverges (the open tank did, at t = 0.65 s) fails here. About 2.5 minutes.
@@ -103,7 +111,7 @@ set_tests_properties(app.demo_dam_break_full PROPERTIES TIMEOUT 1200)
 
 # Writers' `fields`: only the columns asked for (and position); an unknown one is bad input.
 add_test(NAME app.writer_fields COMMAND sh -c
-  "\"$1\" run \"$2\" --quiet --out \"$3\" --set 'writers=[{plugin: hdf5, fields: \"phase\"}]' && /usr/bin/python3 -c \"import h5py,sys; k=sorted(h5py.File('$3/particles.h5')['step_000000']); print(k); sys.exit(0 if k == ['phase', 'position'] else 1)\""
+  "mkdir -p \"$(dirname \"$3\")\" && \"$1\" run \"$2\" --quiet --out \"$3\" --set 'writers=[{plugin: hdf5, fields: \"phase\"}]' && /usr/bin/python3 -c \"import h5py,sys; k=sorted(h5py.File('$3/particles.h5')['step_000000']); print(k); sys.exit(0 if k == ['phase', 'position'] else 1)\""
   sh $<TARGET_FILE:solvo> ${CMAKE_SOURCE_DIR}/tests/output/small_scene.yaml ${CMAKE_CURRENT_BINARY_DIR}/fields)
 # A key inside a value given with --set is located at that --set, not in the scene file.
 add_test(NAME app.set_nested_key_location COMMAND ${expect} 2 "fields \\(--set writers \\(writers.0.fields\\)\\): no exported column 'densty'"
@@ -124,7 +132,7 @@ set_tests_properties(app.explain_every_scene PROPERTIES TIMEOUT 900
 # A solid's own activation_energy (dissolution's declare_solid) reaches its particles' E0,
 # which the writer exports: 0.5 J against specific_activation_energy's e0 m_vs (about 1e-4 J).
 add_test(NAME app.solid_material_key COMMAND sh -c
-  "\"$1\" run \"$2\" --quiet --out \"$3\" --set time.max_steps=1 --set solids.0.activation_energy=0.5 --set 'writers=[{plugin: hdf5, fields: \"phase,activation_energy\"}]' && /usr/bin/python3 -c \"import h5py,numpy as np,sys; g=h5py.File('$3/particles.h5')['step_000000']; e=g['activation_energy'][()][g['phase'][()]==2]; print(len(e), e.min(), e.max()); sys.exit(0 if len(e) > 0 and np.all(e == np.float32(0.5)) else 1)\""
+  "mkdir -p \"$(dirname \"$3\")\" && \"$1\" run \"$2\" --quiet --out \"$3\" --set time.max_steps=1 --set solids.0.activation_energy=0.5 --set 'writers=[{plugin: hdf5, fields: \"phase,activation_energy\"}]' && /usr/bin/python3 -c \"import h5py,numpy as np,sys; g=h5py.File('$3/particles.h5')['step_000000']; e=g['activation_energy'][()][g['phase'][()]==2]; print(len(e), e.min(), e.max()); sys.exit(0 if len(e) > 0 and np.all(e == np.float32(0.5)) else 1)\""
   sh $<TARGET_FILE:solvo> ${scenes}/sphere_pour_small_coarse.yaml ${CMAKE_CURRENT_BINARY_DIR}/solid_material)
 set_tests_properties(app.solid_material_key PROPERTIES
   ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)

@@ -29,15 +29,19 @@ constexpr double g = 9.81;
 
 /// n^3 fluid particles at rest, (i + 1/2) dx, z up; every `solid_every`-th particle (0: none) is
 /// solid until the detacher turns it fluid, with density `solid_density` (0 as the solids leave
-/// it: no pass sums a solid's density). The domain reaches `headroom` above the top.
+/// it: no pass sums a solid's density). The domain reaches `headroom` above the top. With
+/// `wcsph_gravity` the tank publishes gravity as wcsph does without hydrostatic_start: in
+/// sph::Settings (wall_pressure.gravity), the hydrostatic state's gravity 0.
 class StillTank final : public Plugin {
  public:
-  StillTank(int n, int solid_every, double headroom, double shear = 0, double solid_density = rho0)
+  StillTank(int n, int solid_every, double headroom, double shear = 0, double solid_density = rho0,
+            bool wcsph_gravity = false)
       : n_(n),
         solid_every_(solid_every),
         headroom_(headroom),
         shear_(shear),
-        solid_density_(solid_density) {}
+        solid_density_(solid_density),
+        wcsph_gravity_(wcsph_gravity) {}
   void setup(Simulation& sim) override {
     ParticleSet& ps = sim.particles();
     ps.add_field(sph::columns::mass, "kg");
@@ -65,13 +69,16 @@ class StillTank final : public Plugin {
     const double top = n_ * dx;
     sim.set_domain({0, 0, 0}, {Real(top), Real(top), Real(top + headroom_)}, "tank");
     sim.request_neighbours(Real(h));
-    sim.share(sph::Settings{Real(h), Real(rho0), 20, sph::Kernel::muller});
-    sim.share(sph::HydrostaticState{{0, 0, 1}, top, rho0, g, 1e5, 7});
+    sph::WallPressureModel walls;
+    if (wcsph_gravity_) walls.gravity = Vec3{0, 0, Real(-g)};
+    sim.share(sph::Settings{Real(h), Real(rho0), 20, sph::Kernel::muller, walls});
+    sim.share(sph::HydrostaticState{{0, 0, 1}, top, rho0, wcsph_gravity_ ? 0.0 : g, 1e5, 7});
   }
 
  private:
   int n_, solid_every_;
   double headroom_, shear_, solid_density_;
+  bool wcsph_gravity_;
 };
 
 /// A phase change of its own (not dissolution's): at step `at`, every solid particle turns
@@ -108,13 +115,13 @@ class Detacher final : public Plugin {
 std::unique_ptr<Simulation> make(Backend& b, std::map<std::string, std::string> keys, int n,
                                  double dt, int solid_every = 0, std::int64_t detach_at = -1,
                                  double headroom = 0.05, double shear = 0,
-                                 double solid_density = rho0) {
+                                 double solid_density = rho0, bool wcsph_gravity = false) {
   TimeSettings t;
   t.end_time = 1e9;
   t.dt_max = dt;
   auto sim = std::make_unique<Simulation>(b, t);
-  sim->add_plugin("tank",
-                  std::make_unique<StillTank>(n, solid_every, headroom, shear, solid_density));
+  sim->add_plugin("tank", std::make_unique<StillTank>(n, solid_every, headroom, shear,
+                                                      solid_density, wcsph_gravity));
   if (detach_at >= 0) sim->add_plugin("detacher", std::make_unique<Detacher>(detach_at));
   sim->add_plugin("bubbles", test::create_plugin(PluginKind::phenomenon, "bubbles", keys));
   sim->initialise();
@@ -192,24 +199,28 @@ TEST_CASE("Brownian bubbles in still fluid: mean squared displacement 6 D t", "[
 
 TEST_CASE("bubbles rise at the terminal velocity of the drag law", "[bubbles]") {
   const double dt = 1e-3, steps = 100;
-  SECTION("stokes: v_t = 2/9 (rho_l - rho_g) g r^2 / mu") {
-    const double r = 1e-4, mu = 1e-3, rho_g = 1.2;
-    const double vt = 2.0 / 9.0 * (rho0 - rho_g) * g * r * r / mu;  // 2.18 cm/s
-    auto sim =
-        make(test::backend(),
-             {{"diffusion", "0"}, {"drag_law", "stokes"}, {"liquid_viscosity", "1e-3"}}, 20, dt);
-    seed(*sim, cloud(500, {0.05f, 0.05f, 0.03f}, {0.15f, 0.15f, 0.1f}), Real(r));
-    const auto start = bubbles_of(*sim);
-    for (int s = 0; s < steps; ++s) sim->advance();
-    const auto now = bubbles_of(*sim);
-    REQUIRE(now.size() == start.size());
-    for (const auto& [id, b] : now) {
-      const double t = double(b.age);
-      REQUIRE(double(b.x.z - start.at(id).x.z) == Approx(vt * t).epsilon(0.02));
-      REQUIRE(double(b.v.z) == Approx(vt).epsilon(0.02));
-      REQUIRE(std::abs(double(b.x.x - start.at(id).x.x)) < 1e-6);  // still fluid: v_f = 0
+  // g from the fluid's gravity, also where the fluid did not start hydrostatic (wcsph's
+  // default: its hydrostatic state's gravity is 0, which the rise read before).
+  for (const bool wcsph_gravity : {false, true})
+    DYNAMIC_SECTION("stokes: v_t = 2/9 (rho_l - rho_g) g r^2 / mu, gravity in "
+                    << (wcsph_gravity ? "sph::Settings" : "sph::HydrostaticState")) {
+      const double r = 1e-4, mu = 1e-3, rho_g = 1.2;
+      const double vt = 2.0 / 9.0 * (rho0 - rho_g) * g * r * r / mu;  // 2.18 cm/s
+      auto sim = make(test::backend(),
+                      {{"diffusion", "0"}, {"drag_law", "stokes"}, {"liquid_viscosity", "1e-3"}},
+                      20, dt, 0, -1, 0.05, 0, rho0, wcsph_gravity);
+      seed(*sim, cloud(500, {0.05f, 0.05f, 0.03f}, {0.15f, 0.15f, 0.1f}), Real(r));
+      const auto start = bubbles_of(*sim);
+      for (int s = 0; s < steps; ++s) sim->advance();
+      const auto now = bubbles_of(*sim);
+      REQUIRE(now.size() == start.size());
+      for (const auto& [id, b] : now) {
+        const double t = double(b.age);
+        REQUIRE(double(b.x.z - start.at(id).x.z) == Approx(vt * t).epsilon(0.02));
+        REQUIRE(double(b.v.z) == Approx(vt).epsilon(0.02));
+        REQUIRE(std::abs(double(b.x.x - start.at(id).x.x)) < 1e-6);  // still fluid: v_f = 0
+      }
     }
-  }
   SECTION("constant: v_t = rise_velocity, whatever the radius") {
     auto sim =
         make(test::backend(),
