@@ -26,6 +26,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "solvo/builtin_plugins.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/registry.hpp"
@@ -67,34 +68,6 @@ class StillFluid final : public Plugin {
  private:
   int n_;
 };
-
-std::unique_ptr<Plugin> create(PluginKind kind, const std::string& name,
-                               const std::map<std::string, std::string>& keys) {
-  const PluginInfo& info = Registry::instance().get(kind, name);
-  Diagnostics errors;
-  const Parameters p = Parameters::bind(name, info.schema, MapSource(keys), errors);
-  errors.throw_if_any();
-  return info.create(p);
-}
-
-std::string machine(const Backend& b) {
-  std::string cpu = "unknown CPU";
-  std::ifstream info("/proc/cpuinfo");
-  for (std::string line; std::getline(info, line);)
-    if (line.rfind("model name", 0) == 0) {
-      cpu = line.substr(line.find(':') + 2);
-      break;
-    }
-  return std::to_string(std::thread::hardware_concurrency()) + " CPU cores (" + cpu + "), " +
-         b.description();
-}
-
-std::string utc_date() {
-  const std::time_t t = std::time(nullptr);
-  char s[16];
-  std::strftime(s, sizeof s, "%Y-%m-%d", std::gmtime(&t));
-  return s;
-}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -139,10 +112,10 @@ int main(int argc, char** argv) {
     t.dt_max = 1e-3;
     Simulation sim(*backend, t);
     sim.add_plugin("fluid", std::make_unique<StillFluid>(n));
-    sim.add_plugin(
-        "bubbles",
-        create(PluginKind::phenomenon, "bubbles",
-               {{"diffusion", "1e-6"}, {"drag_law", "stokes"}, {"interpolation", mode}}));
+    sim.add_plugin("bubbles",
+                   bench::make_plugin(
+                       PluginKind::phenomenon, "bubbles",
+                       {{"diffusion", "1e-6"}, {"drag_law", "stokes"}, {"interpolation", mode}}));
     sim.set_profiling(true);  // the bubbles' own work timed apart (the device waited for)
     sim.initialise();
     {  // bubbles uniform in the lower half of the fluid, radius 100 um (rise 2.2 cm/s)
@@ -198,8 +171,8 @@ int main(int argc, char** argv) {
                     {"whole_step_median_ms", s_med}});
   }
   nlohmann::json j = {{"benchmark", "bubbles"},
-                      {"machine", machine(*backend)},
-                      {"date", utc_date()},
+                      {"machine", bench::machine() + ", " + backend->description()},
+                      {"date", bench::utc("%Y-%m-%d")},
                       {"commit", git_revision()},
                       {"command", command},
                       {"summary", summary},

@@ -25,6 +25,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "scene.hpp"
 #include "solvo/builtin_backends.hpp"
 #include "solvo/builtin_plugins.hpp"
@@ -34,27 +35,6 @@ using namespace solvo;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string machine() {
-  utsname u{};
-  uname(&u);
-  std::string cpu = "unknown CPU";
-  std::ifstream info("/proc/cpuinfo");
-  for (std::string line; std::getline(info, line);)
-    if (line.rfind("model name", 0) == 0) {
-      cpu = line.substr(line.find(':') + 2);
-      break;
-    }
-  return std::string(u.nodename) + ", " + cpu + ", " +
-         std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
-}
-
-std::string utc(const char* format) {
-  const std::time_t t = std::time(nullptr);
-  char s[32];
-  std::strftime(s, sizeof s, format, std::gmtime(&t));
-  return s;
-}
 
 std::unique_ptr<Simulation> make(Backend& b, const std::string& path, bool melting,
                                  const fs::path& folder) {
@@ -95,7 +75,7 @@ int main(int argc, char** argv) {
   std::string command = argv[0];
   for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
   if (label.empty()) label = std::to_string(std::thread::hardware_concurrency()) + "cpu";
-  if (out.empty()) out = "bench/results/melting-" + label + "-" + utc("%Y-%m-%d") + ".json";
+  if (out.empty()) out = "bench/results/melting-" + label + "-" + bench::utc("%Y-%m-%d") + ".json";
 
   register_builtin_backends();
   register_builtin_plugins();
@@ -179,11 +159,11 @@ int main(int argc, char** argv) {
   const nlohmann::json doc{
       {"benchmark", "melting"},
       {"commit", commit},
-      {"date", utc("%Y-%m-%d")},
-      {"time", utc("%H:%M:%SZ")},
+      {"date", bench::utc("%Y-%m-%d")},
+      {"time", bench::utc("%H:%M:%SZ")},
       {"machine",
        std::to_string(std::thread::hardware_concurrency()) + " CPU cores, " + b.description()},
-      {"machine_detail", machine()},
+      {"machine_detail", bench::machine()},
       {"summary", summary},
       {"backend", b.description()},
       {"command", command},

@@ -24,29 +24,20 @@
 #include <thread>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "solvo/builtin_plugins.hpp"
 #include "solvo/geometry/shape_catalog.hpp"
+#include "solvo/registry.hpp"
+#include "solvo/simulation.hpp"
 #include "solvo/solids/solids.hpp"
 #include "solvo/sph/phase_change.hpp"
 #include "solvo/sph/rigid_contracts.hpp"
-#include "solvo/registry.hpp"
-#include "solvo/simulation.hpp"
 
 using namespace solvo;
 
 namespace {
 
 const double spacing = 0.01;  // m, the mean distance of the particles
-
-/// A plugin of `kind` from key/value text, as a scene block would give it.
-std::unique_ptr<Plugin> create(PluginKind kind, const std::string& name,
-                               const std::map<std::string, std::string>& keys) {
-  const PluginInfo& info = Registry::instance().get(kind, name);
-  Diagnostics errors;
-  const Parameters p = Parameters::bind(name, info.schema, MapSource(keys), errors);
-  errors.throw_if_any();
-  return info.create(p);
-}
 
 /// `bodies` dynamic cubes of particles / bodies random points each (the random sampler
 /// gives exactly the count asked for), side by side.
@@ -64,7 +55,8 @@ std::vector<solids::SolidSpec> cubes(int bodies, int particles) {
         geometry::make_box({edge, edge, edge}),
         {{(k % row) * pitch, 1, (k / row) * pitch}, geometry::Mat3d::identity(), 1});
     s.sampler_name = "random";
-    auto sampler = create(PluginKind::sampler, "random", {{"seed", std::to_string(k + 1)}});
+    auto sampler =
+        bench::make_plugin(PluginKind::sampler, "random", {{"seed", std::to_string(k + 1)}});
     s.sampler.reset(dynamic_cast<geometry::Sampler*>(sampler.release()));
     s.count = per_body;
     s.cache = false;
@@ -73,27 +65,6 @@ std::vector<solids::SolidSpec> cubes(int bodies, int particles) {
     specs.push_back(std::move(s));
   }
   return specs;
-}
-
-std::string machine() {
-  utsname u{};
-  uname(&u);
-  std::string cpu = "unknown CPU";
-  std::ifstream info("/proc/cpuinfo");
-  for (std::string line; std::getline(info, line);)
-    if (line.rfind("model name", 0) == 0) {
-      cpu = line.substr(line.find(':') + 2);
-      break;
-    }
-  return std::string(u.nodename) + ", " + cpu + ", " +
-         std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
-}
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  char s[32];
-  std::strftime(s, sizeof s, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return s;
 }
 
 }  // namespace
@@ -142,8 +113,9 @@ int main(int argc, char** argv) {
     auto sim = std::make_unique<Simulation>(b, t);
     sim->set_domain({-1, -1, -1}, {10, 3, 10}, "bench");
     sim->add_plugin("solids", std::make_unique<solids::Solids>(cubes(bodies, particles)));
-    sim->add_plugin("rigid_bodies", create(PluginKind::rigid, "rigid_bodies",
-                                           {{"split", "false"}, {"body_contact", "false"}}));
+    sim->add_plugin("rigid_bodies",
+                    bench::make_plugin(PluginKind::rigid, "rigid_bodies",
+                                       {{"split", "false"}, {"body_contact", "false"}}));
     sim->initialise();
     for (int k = 0; k < 5; ++k) sim->advance();  // warm-up: buffers sized, caches filled
     sims.push_back(std::move(sim));
@@ -173,8 +145,8 @@ int main(int argc, char** argv) {
   }
   const nlohmann::json doc{{"benchmark", "rigid_bodies"},
                            {"commit", git_revision()},
-                           {"date", utc_now()},
-                           {"machine", machine()},
+                           {"date", bench::utc("%Y-%m-%dT%H:%M:%SZ")},
+                           {"machine", bench::machine()},
                            {"backend", b.description()},
                            {"command", command},
                            {"results", rows}};
