@@ -96,20 +96,27 @@ void compare_with_reference(const Run& r, const std::string& scene_file, double 
   }
   const Run ref = run(test::reference(), scene_file);
   REQUIRE(r.end.x.size() == ref.end.x.size());
-  // On CUDA a particle that detached a step earlier or later flows off from another place,
-  // so there the positions measured are those of the particles that kept their phase in both
-  // runs (what is left of the solid, and the fluid).
+  // On CUDA, where phases change, a particle that detached a step earlier or later flows off
+  // from another place and pushes the fluid around it otherwise (by millimetres, on an H100):
+  // there the positions measured are those of what is left of the solid in both runs, and the
+  // fluid's largest difference is reported. The fluid's agreement itself is measured by the
+  // scenes without phase changes.
   const bool cuda = test::backend().kind() == BackendKind::cuda;
-  double worst = 0;
+  const bool changes = cuda && cuda_phase_changes > 0;
+  double worst = 0, fluid = 0;
   int phase_changes = 0;
   for (std::size_t i = 0; i < r.end.phase.size(); ++i) {
-    const bool differs = r.end.phase[i] != ref.end.phase[i];
-    phase_changes += differs;
-    const bool detached =
-        r.end.phase[i] != r.start.phase[i] || ref.end.phase[i] != r.start.phase[i];
-    if (cuda && (differs || detached)) continue;
-    worst = std::max(worst, double(norm(r.end.x[i] - ref.end.x[i])));
+    phase_changes += r.end.phase[i] != ref.end.phase[i];
+    const double d = double(norm(r.end.x[i] - ref.end.x[i]));
+    const bool left = r.end.phase[i] == phase::solid && ref.end.phase[i] == phase::solid;
+    const bool both_fluid = r.end.phase[i] == phase::fluid && ref.end.phase[i] == phase::fluid;
+    if (changes && !left) {
+      if (both_fluid) fluid = std::max(fluid, d);
+      continue;
+    }
+    worst = std::max(worst, d);
   }
+  if (changes) WARN(scene_file << ": the fluid's largest position difference " << fluid << " m");
   INFO(scene_file << ": " << r.steps << " steps (reference " << ref.steps
                   << "), largest position difference " << worst << " m, " << phase_changes
                   << " particles in another phase");
