@@ -143,12 +143,24 @@ int main(int argc, char** argv) {
                     {"min_ms_per_step", ms[s].front()},
                     {"max_ms_per_step", ms[s].back()}});
   }
+  std::string medians, bodies;
+  for (const auto& r : rows) {
+    char m[32];
+    std::snprintf(m, sizeof m, "%.3g", r["median_ms_per_step"].get<double>());
+    medians += (medians.empty() ? "" : "/") + std::string(m);
+    bodies += (bodies.empty() ? "" : "/") + std::to_string(r["bodies"].get<int>());
+  }
+  const std::string summary = std::to_string(rows.front()["particles"].get<long long>()) +
+                              " particles: median " + medians + " ms/step at " + bodies +
+                              " bodies (" + b.description() + ")";
   const nlohmann::json doc{{"benchmark", "rigid_bodies"},
                            {"commit", git_revision()},
-                           {"date", bench::utc("%Y-%m-%dT%H:%M:%SZ")},
+                           {"date", bench::utc("%Y-%m-%d")},
+                           {"time", bench::utc("%H:%M:%SZ")},
                            {"machine", bench::machine()},
                            {"backend", b.description()},
                            {"command", command},
+                           {"summary", summary},
                            {"results", rows}};
   std::ofstream(out) << doc.dump(2) << "\n";
   std::printf("wrote %s\n", out.c_str());

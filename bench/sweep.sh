@@ -44,8 +44,13 @@ n = o["members"]
 os_ = o["sweep"]
 member = os_["summed_member_wall_s"]
 res = {
+    "benchmark": "sweep",
     "machine": "2 shared CPU cores",
     "date": __import__("datetime").date.today().isoformat(),
+    "commit": __import__("subprocess").run(["git", "rev-parse", "--short", "HEAD"],
+                                           capture_output=True, text=True).stdout.strip()
+              or "unknown",
+    "command": "bash bench/sweep.sh",
     "load_average_1min_at_end": __import__("os").getloadavg()[0],
     "overhead": {
         "members": n,
@@ -67,6 +72,9 @@ res["pool"] = {
     "pool_over_ideal": bs["pool_wall_s"] / ideal,
 }
 ov = res["overhead"]
+res["summary"] = (f"{ov['command_s_per_member_beyond_member_wall'] * 1e3:.0f} ms overhead per member; "
+                  f"16 members on -j {res['pool']['jobs']}: {res['pool']['pool_over_ideal']:.3f} x "
+                  f"summed member time / jobs")
 print(f"overhead per member: resolution {ov['resolution_s_per_member'] * 1e3:.1f} ms, "
       f"process {ov['process_s_per_member'] * 1e3:.1f} ms, collection "
       f"{ov['collect_s_per_member'] * 1e3:.1f} ms; whole command beyond the members' wall: "
