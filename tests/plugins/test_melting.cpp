@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <tuple>
@@ -22,6 +24,23 @@
 #include "solvo/phase.hpp"
 
 using namespace solvo;
+
+namespace {
+/// With SOLVO_TEST_CSV_DIR set, a validation case writes its curves there as NAME.csv for
+/// the docs' plots (scripts/melting-plots.py); otherwise nothing.
+void write_csv(const std::string& name, const std::string& header,
+               const std::vector<std::vector<double>>& rows) {
+  const char* dir = std::getenv("SOLVO_TEST_CSV_DIR");
+  if (!dir || !*dir) return;
+  std::ofstream out(std::string(dir) + "/" + name + ".csv");
+  out.precision(9);
+  out << header << "\n";
+  for (const auto& r : rows) {
+    for (std::size_t k = 0; k < r.size(); ++k) out << (k ? "," : "") << r[k];
+    out << "\n";
+  }
+}
+}  // namespace
 
 namespace {
 
@@ -313,11 +332,14 @@ TEST_CASE("conduction into a semi-infinite slab follows the erf solution within 
   const int steps = int(std::lround(t_end / dt));
   for (int s = 0; s < steps; ++s) lat.step(b, 400, dt);
   double worst = 0;
+  std::vector<std::vector<double>> rows;
   for (const auto& [x, t] : lat.profile("temperature")) {
     if (x < 0) continue;
     const double exact = 400 - 100 * std::erf((x + 0.5 * d) / (2 * std::sqrt(alpha * t_end)));
     worst = std::max(worst, std::abs(t - exact) / 100);
+    rows.push_back({x, t, exact});
   }
+  write_csv("conduction_erf", "x_m,temperature_K,exact_K", rows);
   INFO("max error relative to the temperature jump: " << worst);
   WARN("erf profile: max error " << worst * 100 << " % of the jump after " << steps << " steps");
   CHECK(worst < 0.01);
@@ -348,6 +370,7 @@ double stefan_front_error(Backend& b, int n) {
       [&](int i) { return i < 0 ? Material{1000, 1000, 1, 1e6, 0, 400} : ice; }, 1000, true);
   const double t_end = 0.04 * length * length / alpha, dt0 = 0.1 * d * d / alpha;
   double worst = 0, t = 0;
+  std::vector<std::vector<double>> rows;
   for (int k = 1; k <= 6; ++k) {
     const double t_k = t_end * (0.5 + 0.1 * (k - 1));
     const int steps = int(std::ceil((t_k - t) / dt0));
@@ -359,7 +382,9 @@ double stefan_front_error(Backend& b, int n) {
       if (x > 0) front += std::min(std::max((e - 1000 * 300) / latent, 0.0), 1.0) * d;
     const double exact = 2 * lambda * std::sqrt(alpha * t);
     worst = std::max(worst, std::abs(front - exact) / exact);
+    rows.push_back({t, front, exact});
   }
+  write_csv("stefan_front_" + std::to_string(n), "t_s,front_m,exact_m", rows);
   return worst;
 }
 }  // namespace
