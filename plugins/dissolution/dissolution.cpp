@@ -188,18 +188,13 @@ class Dissolution final : public Plugin {
   }
 
   void save_state(const Simulation& sim, State& state) const override {
-    State log, change;
-    log_.save(log);
-    phase_change_.save_state(sim, change);
-    state.graft("log", log);
-    state.graft("phase_change", change);
+    sph::save_phenomenon_state(sim, phase_change_, log_, state);
   }
   void measure(const Simulation& sim, std::map<std::string, double>& out) const override {
     out["remaining_fraction"] = phase_change_.remaining_solid_fraction(sim);
   }
   void restore_state(Simulation& sim, const State& state) override {
-    log_.restore(state.subtree("log"));
-    phase_change_.restore_state(sim, state.subtree("phase_change"));
+    sph::restore_phenomenon_state(sim, phase_change_, log_, state);
     update_motion(sim);  // the next force pass sees the bodies' spin, as it would have
   }
 

@@ -462,18 +462,13 @@ class Melting final : public Plugin {
 
  public:
   void save_state(const Simulation& sim, State& state) const override {
-    State log, change;
-    log_.save(log);
-    phase_change_.save_state(sim, change);
-    state.graft("log", log);
-    state.graft("phase_change", change);
+    sph::save_phenomenon_state(sim, phase_change_, log_, state);
   }
   void measure(const Simulation& sim, std::map<std::string, double>& out) const override {
     out["remaining_fraction"] = phase_change_.remaining_solid_fraction(sim);
   }
   void restore_state(Simulation& sim, const State& state) override {
-    log_.restore(state.subtree("log"));
-    phase_change_.restore_state(sim, state.subtree("phase_change"));
+    sph::restore_phenomenon_state(sim, phase_change_, log_, state);
   }
 
  private:
@@ -515,8 +510,7 @@ class Melting final : public Plugin {
     int n[3];
     // Shapes hold their sizes in single precision: a size that is a multiple of d may come
     // out a few ulp short of it, and must not lose a row for that.
-    for (int a = 0; a < 3; ++a)
-      n[a] = int(std::floor((box.hi[a] - box.lo[a]) / d * (1 + 1e-6)));
+    for (int a = 0; a < 3; ++a) n[a] = int(std::floor((box.hi[a] - box.lo[a]) / d * (1 + 1e-6)));
     // The lattice centred in the box, so that a symmetric pan gets symmetric heaters.
     double start[3];
     for (int a = 0; a < 3; ++a) start[a] = 0.5 * (box.lo[a] + box.hi[a]) - 0.5 * (n[a] - 1) * d;

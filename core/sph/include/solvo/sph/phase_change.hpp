@@ -17,12 +17,12 @@
 
 #include "solvo/buffer.hpp"
 #include "solvo/sph/phase_change_kernels.hpp"
+#include "solvo/state.hpp"
 #include "solvo/view.hpp"
 
 namespace solvo {
 class ParticleSet;
 class Simulation;
-class State;
 }  // namespace solvo
 
 namespace solvo::sph {
@@ -94,5 +94,23 @@ class PhaseChange {
   Buffer<Index> exposure_stale_;
   std::int64_t solid_start_ = 0;  ///< solid particles at setup()
 };
+
+/// A phase-change phenomenon's checkpoint (dissolution, melting): its log under "log/" (a
+/// Log with save(State&) and restore(const State&)) and the phase change's own state under
+/// "phase_change/".
+template <class Log>
+void save_phenomenon_state(const Simulation& sim, const PhaseChange& change, const Log& log,
+                           State& state) {
+  State own_log, own_change;
+  log.save(own_log);
+  change.save_state(sim, own_change);
+  state.graft("log", own_log);
+  state.graft("phase_change", own_change);
+}
+template <class Log>
+void restore_phenomenon_state(Simulation& sim, PhaseChange& change, Log& log, const State& state) {
+  log.restore(state.subtree("log"));
+  change.restore_state(sim, state.subtree("phase_change"));
+}
 
 }  // namespace solvo::sph
