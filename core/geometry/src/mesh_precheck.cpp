@@ -272,6 +272,13 @@ void check_ply(const std::string& path, const std::string& text) {
         return static_cast<unsigned char>(c) < 32 && !std::isspace(static_cast<unsigned char>(c));
       }))
     fail("control characters in the ASCII data");
+  // assimp's binary reader skips whitespace after end_header and so reads the records a few
+  // bytes on from where they start (found by fuzz_mesh_ply: an abort in its triangulation):
+  // binary data that starts with a whitespace byte cannot be read the same way by both.
+  if (format != "ascii" && data < text.size() &&
+      std::isspace(static_cast<unsigned char>(text[data])))
+    fail("the binary data starts with a whitespace byte after end_header, which readers do "
+         "not agree on (a blank line after the header?)");
   PlyData values(text, data, format == "ascii", format == "binary_big_endian");
   for (const auto& el : elements) {
     for (long long r = 0; r < el.count; ++r) {
