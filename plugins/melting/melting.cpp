@@ -481,25 +481,6 @@ class Melting final : public Plugin {
             conduction_ ? nullptr : ps.field<Real>("heat_energy").data,
             ps.size()};
   }
-  static ConductionViews conduction_views(ParticleSet& ps) {
-    return {ps.field(columns::position).data,
-            ps.field(columns::phase).data,
-            ps.field<std::int32_t>("heater").data,
-            ps.field(sph::columns::mass).data,
-            ps.field(sph::columns::density).data,
-            ps.field(sph::columns::solid_mass).data,
-            ps.field<Real>("thermal_volume").data,
-            ps.field<Real>("conductivity").data,
-            ps.field<Real>("heat_capacity").data,
-            ps.field<Real>("melting_temperature").data,
-            ps.field<Real>("latent_heat").data,
-            ps.field<Real>("enthalpy").data,
-            ps.field<Real>("temperature").data,
-            ps.field<Real>("conduction_rate").data,
-            ps.field<std::int32_t>("heater_faces").data,
-            ps.field<Real>("heater_weight").data,
-            ps.size()};
-  }
   HeaterField field(double t) const { return {Real(table_.at(t)), gradient_, centre_}; }
 
   /// The lattice points (i + 1/2) d inside the heater shape.

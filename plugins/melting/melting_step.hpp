@@ -6,8 +6,32 @@
 
 #include "melting_kernels.hpp"
 #include "solvo/buffer.hpp"
+#include "solvo/columns.hpp"
+#include "solvo/particle_set.hpp"
+#include "solvo/sph/columns.hpp"
 
 namespace solvo::melting {
+
+/// The conduction kernels' columns of `ps` (the plugin's and the tests' lattices).
+inline ConductionViews conduction_views(ParticleSet& ps) {
+  return {ps.field(columns::position).data,
+          ps.field(columns::phase).data,
+          ps.field<std::int32_t>("heater").data,
+          ps.field(sph::columns::mass).data,
+          ps.field(sph::columns::density).data,
+          ps.field(sph::columns::solid_mass).data,
+          ps.field<Real>("thermal_volume").data,
+          ps.field<Real>("conductivity").data,
+          ps.field<Real>("heat_capacity").data,
+          ps.field<Real>("melting_temperature").data,
+          ps.field<Real>("latent_heat").data,
+          ps.field<Real>("enthalpy").data,
+          ps.field<Real>("temperature").data,
+          ps.field<Real>("conduction_rate").data,
+          ps.field<std::int32_t>("heater_faces").data,
+          ps.field<Real>("heater_weight").data,
+          ps.size()};
+}
 
 inline void heat(Backend& b, const NeighbourGrid& grid, const Views& v, const HeaterField& f,
                  const Settings& s, Real dt, Buffer<std::uint8_t>& heater_cells) {

@@ -255,25 +255,7 @@ struct HeatLattice {
       centre.push_back(std::abs(double(p.y)) < 0.1 * d && std::abs(double(p.z)) < 0.1 * d);
     }
   }
-  melting::ConductionViews views() {
-    return {ps.field<Vec3>("position").data,
-            ps.field<std::int32_t>("phase").data,
-            ps.field<std::int32_t>("heater").data,
-            ps.field<Real>("mass").data,
-            ps.field<Real>("density").data,
-            ps.field<Real>("solid_mass").data,
-            ps.field<Real>("thermal_volume").data,
-            ps.field<Real>("conductivity").data,
-            ps.field<Real>("heat_capacity").data,
-            ps.field<Real>("melting_temperature").data,
-            ps.field<Real>("latent_heat").data,
-            ps.field<Real>("enthalpy").data,
-            ps.field<Real>("temperature").data,
-            ps.field<Real>("conduction_rate").data,
-            ps.field<std::int32_t>("heater_faces").data,
-            ps.field<Real>("heater_weight").data,
-            ps.size()};
-  }
+  melting::ConductionViews views() { return melting::conduction_views(ps); }
   melting::Views heater_views() {
     return {ps.field<Vec3>("position").data,
             ps.field<std::int32_t>("phase").data,
