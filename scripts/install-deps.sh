@@ -14,6 +14,8 @@ packages=(
   libvtk9-dev catch2 libcli11-dev libspdlog-dev libfmt-dev libbenchmark-dev
   # counter-based random streams, the same on host and device (bubbles)
   librandom123-dev
+  # terrain (heightfield shapes): 16-bit PNG, NumPy .npy (xtensor), fractal noise
+  libpng-dev libxtensor-dev libnoise-dev
   # batch studies on a real scheduler (solvo sweep --launcher slurm, its CTest)
   slurm-wlm munge
   # test shapes (Stanford bunny in its data) and Python users' tools
