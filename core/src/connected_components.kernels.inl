@@ -62,24 +62,33 @@ template <class F>
 SOLVO_HD SOLVO_INLINE void for_each_lower_link(const GridView& g, const Vec3* x, Index i,
                                                Real link2, F&& f) {
   const Vec3 xi = x[i];
-  const Real cell = Real(1) / g.inv_cell;
-  const int cy = GridView::axis_cell(xi.y, g.origin.y, g.inv_cell, g.ny);
-  const int cz = GridView::axis_cell(xi.z, g.origin.z, g.inv_cell, g.nz);
+  if (g.periodic) {
+    // Links across a periodic boundary join cells at both ends of the sorted order: the
+    // whole stencil, each pair once from its larger index.
+    bool go = true;
+    for_each_neighbour(g, x, xi, [&](Index j, Vec3, Real r2) {
+      if (go && j < i && r2 < link2) go = f(j);
+    });
+    return;
+  }
+  const Real cell_y = Real(1) / g.inv_cell.y, cell_z = Real(1) / g.inv_cell.z;
+  const int cy = GridView::axis_cell(xi.y, g.origin.y, g.inv_cell.y, g.ny);
+  const int cz = GridView::axis_cell(xi.z, g.origin.z, g.inv_cell.z, g.nz);
   const int R = g.reach;
   const int y0 = cy > R ? cy - R : 0, y1 = cy + R < g.ny ? cy + R : g.ny - 1;
   const int z0 = cz > R ? cz - R : 0;
   for (int k = 0; k <= cz - z0; ++k) {
     const int z = k < cz - z0 ? cz - 1 - k : cz;
-    const Real dz = cell_gap(xi.z, g.origin.z, cell, z, g.nz);
+    const Real dz = cell_gap(xi.z, g.origin.z, cell_z, z, g.nz);
     if (dz * dz >= link2) continue;
     const int ylast = z == cz ? cy : y1;
     for (int y = y0; y <= ylast; ++y) {
-      const Real dy = cell_gap(xi.y, g.origin.y, cell, y, g.ny);
+      const Real dy = cell_gap(xi.y, g.origin.y, cell_y, y, g.ny);
       const Real rest = link2 - dz * dz - dy * dy;
       if (rest <= Real(0)) continue;
       const Real rx = std::sqrt(rest);
-      const int x0 = GridView::axis_cell(xi.x - rx, g.origin.x, g.inv_cell, g.nx);
-      const int x1 = GridView::axis_cell(xi.x + rx, g.origin.x, g.inv_cell, g.nx);
+      const int x0 = GridView::axis_cell(xi.x - rx, g.origin.x, g.inv_cell.x, g.nx);
+      const int x1 = GridView::axis_cell(xi.x + rx, g.origin.x, g.inv_cell.x, g.nx);
       const std::uint32_t row =
           (std::uint32_t(z) * std::uint32_t(g.ny) + std::uint32_t(y)) * std::uint32_t(g.nx);
       Index end = g.cell_start[row + x1 + 1];

@@ -11,12 +11,14 @@
 namespace solvo {
 
 NeighbourGrid::NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max,
-                             Real support_radius, int cells_per_radius)
+                             Real support_radius, int cells_per_radius,
+                             std::array<bool, 3> periodic)
     : backend_(&backend),
       lo_(domain_min),
       hi_(domain_max),
       radius_(support_radius),
-      reach_(cells_per_radius) {
+      reach_(cells_per_radius),
+      periodic_(periodic) {
   if (cells_per_radius != 1 && cells_per_radius != 2)
     throw Error("neighbour grid: cells per support radius must be 1 or 2, got " +
                 std::to_string(cells_per_radius));
@@ -34,7 +36,19 @@ NeighbourGrid::NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max,
     if (!(extent >= 0))
       throw Error("neighbour grid: domain minimum " + to_string(domain_min) +
                   " exceeds its maximum " + to_string(domain_max));
-    const double n = std::max(1.0, std::ceil(extent * reach_ / double(support_radius)));
+    if (periodic_[axis] && !(extent >= 2 * double(support_radius))) {
+      std::ostringstream s;
+      s << "neighbour grid: the periodic axis "
+        << "xyz"[axis] << " is " << extent
+        << " m long, shorter than two support radii (2 h = " << 2 * double(support_radius) << " m)";
+      throw Error(s.str());
+    }
+    // Closed axes: cells of h / reach, the last one reaching past the domain. Periodic axes:
+    // as many whole cells of at least h / reach as the period holds, so that they tile it.
+    const double n =
+        periodic_[axis]
+            ? std::max(1.0, std::floor(extent * reach_ / double(support_radius) * (1 + 1e-12)))
+            : std::max(1.0, std::ceil(extent * reach_ / double(support_radius)));
     if (n > double(max_cells) || double(cells) * n > double(max_cells)) {
       std::ostringstream s;
       s << "neighbour grid: domain " << to_string(domain_min) << " to " << to_string(domain_max)
@@ -51,8 +65,18 @@ NeighbourGrid::NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max,
 }
 
 GridView NeighbourGrid::view() const {
-  return GridView{lo_,    Real(reach_) / radius_, radius_ * radius_, dims_[0], dims_[1], dims_[2],
-                  reach_, cell_start_.data()};
+  const Real inv = Real(reach_) / radius_;
+  GridView g{lo_,      {inv, inv, inv}, radius_ * radius_, dims_[0], dims_[1],
+             dims_[2], reach_,          cell_start_.data()};
+  for (int a = 0; a < 3; ++a) {
+    if (!periodic_[a]) continue;
+    const double length = double(at(hi_, a)) - double(at(lo_, a));
+    g.periodic |= 1 << a;
+    at(g.period, a) = Real(length);
+    at(g.inv_period, a) = Real(1 / length);
+    at(g.inv_cell, a) = Real(dims_[a] / length);
+  }
+  return g;
 }
 
 void NeighbourGrid::build(ParticleSet& particles, bool check_now) {
@@ -62,7 +86,7 @@ void NeighbourGrid::build(ParticleSet& particles, bool check_now) {
   const Index n = particles.size();
   cells_.resize(*backend_, n);
   order_.resize(*backend_, n);
-  const View<const Vec3> x = particles.field(columns::position);
+  const View<Vec3> x = particles.field(columns::position);
   const auto cells = std::uint32_t(cell_count());
   // Non-finite positions get the extra bin `cells` and sort to the end: one bin count
   // read back after the whole build is queued tells whether there are any.

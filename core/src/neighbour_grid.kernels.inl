@@ -3,9 +3,22 @@
 
 SOLVO_KERNELS_BEGIN
 
-void compute_cells(Backend& b, GridView grid, View<const Vec3> x, std::uint32_t invalid,
+void compute_cells(Backend& b, GridView grid, View<Vec3> x, std::uint32_t invalid,
                    std::uint32_t* cells) {
-  const Vec3* pos = x.data;
+  Vec3* pos = x.data;
+  if (grid.periodic) {
+    parallel_for(
+        b, x.size, SOLVO_LAMBDA(Index i) {
+          const Vec3 p = pos[i];
+          if (!isfinite(p)) {
+            cells[i] = invalid;
+            return;
+          }
+          pos[i] = grid.wrap(p);
+          cells[i] = grid.cell_of(pos[i]);
+        });
+    return;
+  }
   parallel_for(
       b, x.size, SOLVO_LAMBDA(Index i) {
         const Vec3 p = pos[i];

@@ -7,9 +7,9 @@
 
 /// cells[i] = grid cell of x[i], or `invalid` (one past the last cell) when x[i] is not
 /// finite, so that such particles sort to the end where build() finds them without a
-/// separate pass.
+/// separate pass. Along periodic axes x[i] is wrapped into the domain first.
 SOLVO_DECLARE_KERNEL(void, compute_cells,
-                     (Backend & b, GridView grid, View<const Vec3> x, std::uint32_t invalid,
+                     (Backend & b, GridView grid, View<Vec3> x, std::uint32_t invalid,
                       std::uint32_t* cells))
 /// Stable counting sort of indices by cell: order lists particle indices cell by cell,
 /// cell_start (cells + 1 entries) where each cell's run begins.

@@ -81,13 +81,16 @@ void Simulation::request_neighbours(Real support_radius, int cells_per_radius) {
   requested_cells_per_radius_ = std::max(requested_cells_per_radius_, cells_per_radius);
 }
 
-void Simulation::set_domain(Vec3 lo, Vec3 hi, const std::string& who) {
-  if (has_domain_ && (norm2(lo - domain_min_) > 0 || norm2(hi - domain_max_) > 0))
+void Simulation::set_domain(Vec3 lo, Vec3 hi, const std::string& who,
+                            std::array<bool, 3> periodic) {
+  if (has_domain_ &&
+      (norm2(lo - domain_min_) > 0 || norm2(hi - domain_max_) > 0 || periodic != periodic_))
     throw Error("simulation: '" + who + "' sets a domain that differs from the one '" +
                 domain_owner_ + "' set");
   has_domain_ = true;
   domain_min_ = lo;
   domain_max_ = hi;
+  periodic_ = periodic;
   domain_owner_ = who;
 }
 
@@ -172,7 +175,7 @@ void Simulation::create_grid() {
         "simulation: plugins need a neighbour search, but none set the domain "
         "(a boundary plugin sets it from its container)");
   grid_ = std::make_unique<NeighbourGrid>(*backend_, domain_min_, domain_max_, requested_radius_,
-                                          requested_cells_per_radius_);
+                                          requested_cells_per_radius_, periodic_);
   // After the work that adds or removes particles (schedule_resize), before the rest.
   auto& works = stages_[int(Stage::neighbours)];
   works.insert(

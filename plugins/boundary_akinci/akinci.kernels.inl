@@ -75,7 +75,7 @@ void akinci_reaction(Backend& b, GridView grid, akinci::BoundaryViews v, Real h,
 }
 
 void akinci_contain(Backend& b, View<Vec3> x, View<Vec3> v, View<const std::int32_t> phase, Vec3 lo,
-                    Vec3 hi, bool open_top) {
+                    Vec3 hi, bool open_top, int periodic) {
   Vec3* pos = x.data;
   Vec3* vel = v.data;
   const std::int32_t* ph = phase.data;
@@ -86,6 +86,7 @@ void akinci_contain(Backend& b, View<Vec3> x, View<Vec3> v, View<const std::int3
         Vec3 p = pos[i], u = vel[i];
         bool hit = false;
         for (int a = 0; a < 3; ++a) {
+          if (periodic & (1 << a)) continue;  // the grid wraps it
           if (at(p, a) < at(lo, a)) {
             at(p, a) = at(lo, a);
             if (at(u, a) < Real(0)) at(u, a) = 0;

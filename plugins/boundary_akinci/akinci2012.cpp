@@ -40,6 +40,10 @@ class Akinci2012 final : public Plugin {
     s.real("friction", 0.0, "1", "Akinci 2012 friction coefficient sigma; 0: free slip")
         .range(0, 10);
     s.boolean("open_top", true, "leave the container open at the top (no lid)");
+    s.string("periodic", "",
+             "axes along which the box repeats instead of having walls, any of x, y, z (e.g. "
+             "'x' or 'xz': a channel whose water leaves at box_max and comes back at box_min); "
+             "each a whole number of spacings and at least 2 h long; empty: a closed box");
     s.boolean("contain", true,
               "put fluid that crosses a wall face back on it (Mueller 2003, sec. 5.1): a safety "
               "net for splashes whose density is too low for the wall pressure to hold them");
@@ -68,6 +72,16 @@ class Akinci2012 final : public Plugin {
       if (!(at(lo_, a) < at(hi_, a)))
         throw Error("akinci2012: box_min must lie below box_max on every axis (" +
                     p.location("box_min") + ")");
+    for (const char c : p.string("periodic")) {
+      if (c != 'x' && c != 'y' && c != 'z')
+        throw Error("akinci2012: periodic takes the axes x, y and z, e.g. 'xz', not '" +
+                    p.string("periodic") + "' (" + p.location("periodic") + ")");
+      periodic_[std::size_t(c - 'x')] = true;
+    }
+    periodic_location_ = p.location("periodic");
+    if (periodic_[1] && !open_top_)
+      throw Error("akinci2012: a lid (open_top: false) is a wall across the periodic axis y (" +
+                  p.location("open_top") + ")");
   }
 
   void setup(Simulation& sim) override {
@@ -83,6 +97,7 @@ class Akinci2012 final : public Plugin {
                   std::to_string(layers_) + " layers of " + std::to_string(d) +
                   " m < h = " + std::to_string(settings_.support_radius) +
                   " m; use more layers or volume: sampled");
+    check_periodic(d);
     ParticleSet& ps = sim.particles();
     ps.add_field(sph::columns::boundary_force, "N", true,
                  "force of the fluid on a boundary particle");
@@ -107,9 +122,11 @@ class Akinci2012 final : public Plugin {
       psi_ready_ = true;
     }
     const Real t = Real(layers_ * d);
-    Vec3 dom_hi = hi_ + Vec3{t, t, t};
+    Vec3 dom_lo = lo_ - Vec3{t, t, t}, dom_hi = hi_ + Vec3{t, t, t};
     if (open_top_) dom_hi.y = hi_.y + (hi_.y - lo_.y);
-    sim.set_domain(lo_ - Vec3{t, t, t}, dom_hi, "akinci2012");
+    for (int a = 0; a < 3; ++a)
+      if (periodic_[std::size_t(a)]) at(dom_lo, a) = at(lo_, a), at(dom_hi, a) = at(hi_, a);
+    sim.set_domain(dom_lo, dom_hi, "akinci2012", periodic_);
     sim.request_neighbours(settings_.support_radius);
 
     // Static walls: Psi once the first grid exists (before the initial output).
@@ -149,7 +166,7 @@ class Akinci2012 final : public Plugin {
                      SOLVO_RUN_KERNEL(s.backend(), akinci_contain, set.field(columns::position),
                                       set.field(columns::velocity),
                                       View<const std::int32_t>(set.field(columns::phase)), lo_, hi_,
-                                      open_top_);
+                                      open_top_, periodic_mask());
                    },
                    {{"phase"}, {"position", "velocity"}});
     // The container is static: nothing moves it, so its reaction forces are only computed
@@ -165,7 +182,7 @@ class Akinci2012 final : public Plugin {
           if (s.shared<sph::ReactionForcesWanted>()) reaction(s, true);
         },
         {{"position", "velocity", "phase", "mass", "density", "pressure"}, {"boundary_force"}});
-    sim.share(sph::ContainerBox{lo_, hi_, open_top_});
+    sim.share(sph::ContainerBox{lo_, hi_, open_top_, periodic_mask()});
   }
 
   /// Psi of the walls is computed once (a restart has it in the mass column),
@@ -185,15 +202,43 @@ class Akinci2012 final : public Plugin {
   }
 
  private:
+  int periodic_mask() const {
+    return (periodic_[0] ? 1 : 0) | (periodic_[1] ? 2 : 0) | (periodic_[2] ? 4 : 0);
+  }
+
+  /// A periodic axis must hold whole spacings (the lattices of the fluid and the walls then
+  /// continue across it without a gap or an overlap) and two support radii.
+  void check_periodic(double d) const {
+    for (int a = 0; a < 3; ++a) {
+      if (!periodic_[std::size_t(a)]) continue;
+      const double length = double(at(hi_, a)) - double(at(lo_, a));
+      const double cells = length / d;
+      std::ostringstream m;
+      m << "akinci2012: the periodic axis "
+        << "xyz"[a] << " (" << periodic_location_ << ") is " << length << " m long, ";
+      if (length < 2 * double(settings_.support_radius)) {
+        m << "shorter than two support radii (2 h = " << 2 * double(settings_.support_radius)
+          << " m)";
+        throw Error(m.str());
+      }
+      if (std::abs(cells - std::round(cells)) > 1e-4) {
+        m << "not a whole number of spacings (" << d << " m): " << cells;
+        throw Error(m.str());
+      }
+    }
+  }
+
   std::vector<Vec3> sample_walls(double d) const {
     std::vector<Vec3> out;
     int n[3];
     for (int a = 0; a < 3; ++a)
       n[a] = sph::lattice_cells(double(at(hi_, a)) - double(at(lo_, a)), d);
+    // No walls across a periodic axis: its lattice runs over the period only.
     const int L = layers_;
-    for (int k = -L; k < n[2] + L; ++k)
-      for (int j = -L; j < n[1] + (open_top_ ? 0 : L); ++j)
-        for (int i = -L; i < n[0] + L; ++i) {
+    const int Lx = periodic_[0] ? 0 : L, Ly = periodic_[1] ? 0 : L, Lz = periodic_[2] ? 0 : L;
+    for (int k = -Lz; k < n[2] + Lz; ++k)
+      for (int j = -Ly; j < n[1] + (open_top_ ? 0 : Ly); ++j)
+        for (int i = -Lx; i < n[0] + Lx; ++i) {
           const bool inside = i >= 0 && i < n[0] && j >= 0 && j < n[1] && k >= 0 && k < n[2];
           if (inside) continue;
           out.push_back(lo_ + Vec3{Real((i + 0.5) * d), Real((j + 0.5) * d), Real((k + 0.5) * d)});
@@ -268,6 +313,8 @@ class Akinci2012 final : public Plugin {
   bool open_top_;
   bool contain_;
   bool lattice_volume_;
+  std::array<bool, 3> periodic_{false, false, false};
+  std::string periodic_location_;
   bool particle_solid_volume_;
   bool solid_volumes_set_ = false;
   sph::Settings settings_{};

@@ -40,4 +40,4 @@ SOLVO_DECLARE_KERNEL(void, akinci_reaction,
 /// face is put back on it and its outward velocity removed (Müller et al. 2003, sec. 5.1).
 SOLVO_DECLARE_KERNEL(void, akinci_contain,
                      (Backend & b, View<Vec3> x, View<Vec3> v, View<const std::int32_t> phase,
-                      Vec3 lo, Vec3 hi, bool open_top))
+                      Vec3 lo, Vec3 hi, bool open_top, int periodic))

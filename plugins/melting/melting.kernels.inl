@@ -89,8 +89,8 @@ void melting_flux_weights(Backend& b, GridView grid, melting::ConductionViews v,
         const std::int32_t faces = vv.heater_faces[i];
         Real sum = 0;
         if (faces)
-          for_each_neighbour(grid, vv.x, vv.x[i], [&](Index j, Vec3, Real r2) {
-            if (receives(vv, j) && melting::faces_towards(faces, vv.x[j] - vv.x[i]))
+          for_each_neighbour(grid, vv.x, vv.x[i], [&](Index j, Vec3 r, Real r2) {
+            if (receives(vv, j) && melting::faces_towards(faces, -r))
               sum += volume_of(vv, j) * kernel.W(r2);
           });
         v.heater_weight[i] = sum;
@@ -107,9 +107,9 @@ void melting_flux_source(Backend& b, GridView grid, melting::ConductionViews v,
         if (ph != phase::fluid && ph != phase::solid) return;
         const melting::ConductionViews vv = v;
         Real sum = 0;
-        for_each_neighbour(grid, vv.x, vv.x[i], [&](Index j, Vec3, Real r2) {
+        for_each_neighbour(grid, vv.x, vv.x[i], [&](Index j, Vec3 r, Real r2) {
           if (!vv.heater[j] || !(vv.heater_weight[j] > 0)) return;
-          if (!melting::faces_towards(vv.heater_faces[j], vv.x[i] - vv.x[j])) return;
+          if (!melting::faces_towards(vv.heater_faces[j], r)) return;
           sum += kernel.W(r2) / vv.heater_weight[j];
         });
         if (sum > 0) {

@@ -123,6 +123,15 @@ class RigidBodies final : public Plugin {
       }
     }
     if (const auto* box = sim.shared<sph::ContainerBox>()) box_ = *box;
+    // A body's frame and centre of mass do not wrap around a periodic domain.
+    for (int a = 0; a < 3; ++a)
+      if (sim.periodic(a))
+        for (std::size_t b = 0; b < bodies_.size(); ++b)
+          if (bodies_[b].motion != Motion::fixed)
+            throw Error("rigid_bodies: solid '" + solids->solids[b].name +
+                        "' moves (motion: " + solids->solids[b].motion +
+                        "), but the domain is periodic along " + std::string(1, "xyz"[a]) +
+                        ": moving bodies need a closed box; fixed solids may stay");
     ParticleSet& ps = sim.particles();
     ps.add_field(sph::columns::body_offset, "m", false, "position in its body's frame");
     ps.add_field(sph::columns::boundary_force, "N", true, "force of the fluid on a particle");

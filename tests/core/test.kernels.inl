@@ -59,4 +59,14 @@ void test_neighbour_lists(Backend& b, GridView grid, View<const Vec3> x, const I
       });
 }
 
+void test_neighbour_separations(Backend& b, GridView grid, View<const Vec3> x, Vec3* sums) {
+  const Vec3* pos = x.data;
+  parallel_for(
+      b, x.size, SOLVO_LAMBDA(Index i) {
+        Vec3 s{0, 0, 0};
+        for_each_neighbour(grid, pos, pos[i], [&](Index, Vec3 r, Real) { s += r; });
+        sums[i] = s;
+      });
+}
+
 SOLVO_KERNELS_END

@@ -23,3 +23,7 @@ SOLVO_DECLARE_KERNEL(void, test_neighbour_counts,
 SOLVO_DECLARE_KERNEL(void, test_neighbour_lists,
                      (Backend & b, GridView grid, View<const Vec3> x, const Index* offsets,
                       Index* list))
+/// sums[i] = sum over i's neighbours j of the separation r_ij the grid hands over (the nearest
+/// image along periodic axes).
+SOLVO_DECLARE_KERNEL(void, test_neighbour_separations,
+                     (Backend & b, GridView grid, View<const Vec3> x, Vec3* sums))

@@ -48,6 +48,22 @@ Pairs grid_search(ParticleSet& ps, NeighbourGrid& grid) {
   return out;
 }
 
+/// Brute force with images: along the periodic axes the separation is the nearest image.
+Vec3 nearest_image(Vec3 r, Vec3 period) {
+  for (int a = 0; a < 3; ++a)
+    if (at(period, a) > 0) at(r, a) -= at(period, a) * std::round(at(r, a) / at(period, a));
+  return r;
+}
+
+Pairs brute_force_periodic(const std::vector<Vec3>& x, const std::vector<std::int32_t>& id, Real h,
+                           Vec3 period) {
+  Pairs out(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (std::size_t j = 0; j < x.size(); ++j)
+      if (norm2(nearest_image(x[i] - x[j], period)) < h * h) out[id[i]].insert(id[j]);
+  return out;
+}
+
 void fill(ParticleSet& ps, const std::vector<Vec3>& x) {
   ps.append(Index(x.size()));
   ps.upload("position", x);
@@ -163,4 +179,60 @@ TEST_CASE("bad grid input is a clear error", "[neighbours]") {
   NeighbourGrid grid(b, {0, 0, 0}, {1, 1, 1}, 0.1f);
   REQUIRE_THROWS_WITH(grid.build(ps), Catch::Contains("particle 1 (id 1)") &&
                                           Catch::Contains("non-finite position"));
+}
+
+TEST_CASE("periodic grid search equals brute force with images", "[neighbours]") {
+  // Axes repeat in every combination, at both cell sizes, with periodic lengths from 2.2 h
+  // (two cells: the stencil covers the axis once) to many cells; some particles start
+  // outside the domain along the periodic axes (build() wraps them) and the separations handed
+  // to the pass are checked as well as the sets.
+  const int cells_per_radius = GENERATE(1, 2);
+  const int mask = GENERATE(1, 4, 5, 7);
+  const Real length = GENERATE(Real(0.22), Real(0.37), Real(1.0));
+  const Real h = 0.1f;
+  const std::array<bool, 3> periodic{(mask & 1) != 0, (mask & 2) != 0, (mask & 4) != 0};
+  const Vec3 lo{0, 0, 0}, hi{length, 0.5f, length};
+  Vec3 period{0, 0, 0};
+  for (int a = 0; a < 3; ++a)
+    if (periodic[a]) at(period, a) = at(hi, a) - at(lo, a);
+  std::mt19937 rng(5 + mask);
+  auto x = uniform(rng, 1200, lo, hi);
+  for (int k = 0; k < 50; ++k) x.push_back(x[k] + Vec3{periodic[0] ? length : 0, 0, 0});
+  for (int k = 50; k < 100; ++k) x.push_back(x[k] - Vec3{0, 0, periodic[2] ? Real(0.01) : 0});
+  ParticleSet ps(test::backend());
+  fill(ps, x);
+  NeighbourGrid grid(test::backend(), lo, hi, h, cells_per_radius, periodic);
+  const auto id = ps.download<std::int32_t>("id");
+  REQUIRE(grid_search(ps, grid) == brute_force_periodic(x, id, h, period));
+
+  // After build() every position lies in the domain along the periodic axes.
+  const auto xs = ps.download<Vec3>("position");
+  for (const Vec3& p : xs)
+    for (int a = 0; a < 3; ++a)
+      if (periodic[a]) {
+        REQUIRE(at(p, a) >= at(lo, a));
+        REQUIRE(at(p, a) <= at(hi, a));
+      }
+  // The separations are the nearest images: sums per particle against brute force.
+  Backend& b = test::backend();
+  Buffer<Vec3> sums(b, ps.size());
+  SOLVO_RUN_KERNEL(b, test_neighbour_separations, grid.view(), ps.field<Vec3>("position"),
+                   sums.data());
+  const auto got = sums.to_host();
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    Vec3 expected{0, 0, 0};
+    for (std::size_t j = 0; j < xs.size(); ++j) {
+      const Vec3 r = nearest_image(xs[i] - xs[j], period);
+      if (norm2(r) < h * h) expected += r;
+    }
+    REQUIRE(norm(got[i] - expected) < 1e-5f);
+  }
+}
+
+TEST_CASE("a periodic axis shorter than two support radii is an error", "[neighbours]") {
+  REQUIRE_THROWS_WITH(
+      NeighbourGrid(test::backend(), {0, 0, 0}, {0.19f, 1, 1}, 0.1f, 1, {true, false, false}),
+      Catch::Contains("periodic axis x") && Catch::Contains("shorter than two support radii"));
+  REQUIRE_NOTHROW(
+      NeighbourGrid(test::backend(), {0, 0, 0}, {0.2f, 1, 1}, 0.1f, 2, {true, false, false}));
 }

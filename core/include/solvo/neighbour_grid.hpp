@@ -7,11 +7,14 @@
 // three cells of a row along x form one contiguous index range. Kernels iterate the 27
 // cells around a particle with for_each_neighbour(); there is no neighbour cap.
 //
-// Domain policy: the grid covers [domain_min, domain_max]. A particle outside it is
+// Domain policy: the grid covers [domain_min, domain_max]; along periodic axes (a channel
+// that repeats) it wraps instead. Along a closed axis a particle outside it is
 // clamped into the nearest border cell. Clamping is monotone and 1-Lipschitz in the cell
 // index, so two particles closer than h still land in adjacent cells and the search stays
 // exact; only its speed suffers if many particles leave. Non-finite positions are an
 // error naming the particle.
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 
@@ -25,11 +28,16 @@ namespace solvo {
 /// What kernels need to iterate neighbours: passed to them by value.
 struct GridView {
   Vec3 origin;
-  Real inv_cell;  ///< 1 / cell size
+  Vec3 inv_cell;  ///< 1 / cell size, per axis (cells tile a periodic axis exactly)
   Real radius2;   ///< squared support radius
   int nx, ny, nz;
   int reach;                ///< cells per support radius: neighbours lie within `reach` cells
   const Index* cell_start;  ///< offsets into the sorted particles; cell c is [start[c], start[c+1])
+  /// Periodic axes, bit a for axis a (0: a closed box, the common case); on them a particle
+  /// meets the nearest image of each neighbour, the domain's length `period` away.
+  int periodic = 0;
+  Vec3 period{0, 0, 0};      ///< the domain's length along periodic axes, 0 along the others
+  Vec3 inv_period{0, 0, 0};  ///< 1 / period, 0 along closed axes
 
   SOLVO_HD static int axis_cell(Real coord, Real origin_axis, Real inv, int n) {
     // Clamping before the cast keeps huge values from overflowing it; a NaN fails the
@@ -39,25 +47,102 @@ struct GridView {
     f = f < Real(n - 1) ? f : Real(n - 1);
     return int(f);
   }
+  /// The cell along a periodic axis: the coordinate wrapped into the period first, so that
+  /// a particle that left the domain since the last build finds its neighbours across it.
+  SOLVO_HD static int periodic_cell(Real coord, Real origin_axis, Real inv, int n) {
+    Real f = (coord - origin_axis) * inv;
+    f -= Real(n) * std::floor(f / Real(n));
+    return axis_cell(f, Real(0), Real(1), n);
+  }
+  SOLVO_HD int cell(Real coord, int axis) const {
+    const Real o = axis == 0 ? origin.x : axis == 1 ? origin.y : origin.z;
+    const Real inv = axis == 0 ? inv_cell.x : axis == 1 ? inv_cell.y : inv_cell.z;
+    const int n = axis == 0 ? nx : axis == 1 ? ny : nz;
+    return periodic & (1 << axis) ? periodic_cell(coord, o, inv, n) : axis_cell(coord, o, inv, n);
+  }
   SOLVO_HD std::uint32_t cell_of(Vec3 p) const {
-    const int cx = axis_cell(p.x, origin.x, inv_cell, nx);
-    const int cy = axis_cell(p.y, origin.y, inv_cell, ny);
-    const int cz = axis_cell(p.z, origin.z, inv_cell, nz);
+    const int cx = cell(p.x, 0), cy = cell(p.y, 1), cz = cell(p.z, 2);
     return (std::uint32_t(cz) * std::uint32_t(ny) + std::uint32_t(cy)) * std::uint32_t(nx) +
            std::uint32_t(cx);
+  }
+  /// The nearest image of a separation r = x_i - x_j (r itself along closed axes).
+  SOLVO_HD Vec3 minimum_image(Vec3 r) const {
+    r.x -= period.x * std::floor(r.x * inv_period.x + Real(0.5));
+    r.y -= period.y * std::floor(r.y * inv_period.y + Real(0.5));
+    r.z -= period.z * std::floor(r.z * inv_period.z + Real(0.5));
+    return r;
+  }
+  /// p moved into the domain along periodic axes (unchanged along closed ones).
+  SOLVO_HD Vec3 wrap(Vec3 p) const {
+    p.x -= period.x * std::floor((p.x - origin.x) * inv_period.x);
+    p.y -= period.y * std::floor((p.y - origin.y) * inv_period.y);
+    p.z -= period.z * std::floor((p.z - origin.z) * inv_period.z);
+    return p;
   }
 };
 
 namespace detail {
+/// The stencil's rows of cells around xi in a grid with periodic axes: along each axis the
+/// 2 reach + 1 cells around xi's, wrapped around periodic axes (all of an axis's cells, once
+/// each, where it has no more than that), and a row along a periodic x split where it
+/// wraps. Separations are the nearest images. As scan_stencil below.
+template <class Cut, class F>
+SOLVO_HD SOLVO_INLINE void scan_periodic_stencil(const GridView& g, const Vec3* x, Vec3 xi,
+                                                 Cut&& cut, F&& f) {
+  const int R = g.reach;
+  const int n[3] = {g.nx, g.ny, g.nz};
+  int lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) {
+    const int c = g.cell(a == 0 ? xi.x : a == 1 ? xi.y : xi.z, a);
+    if (g.periodic & (1 << a)) {
+      lo[a] = 2 * R + 1 >= n[a] ? 0 : c - R;
+      hi[a] = 2 * R + 1 >= n[a] ? n[a] - 1 : c + R;
+    } else {
+      lo[a] = c > R ? c - R : 0;
+      hi[a] = c + R < n[a] ? c + R : n[a] - 1;
+    }
+  }
+  // Rows along x: one span, or two where the stencil wraps around a periodic x.
+  int span_a[2], span_b[2], spans = 1;
+  span_a[0] = lo[0], span_b[0] = hi[0];
+  if (lo[0] < 0) {
+    span_a[0] = 0, span_b[0] = hi[0], span_a[1] = lo[0] + n[0], span_b[1] = n[0] - 1, spans = 2;
+  } else if (hi[0] >= n[0]) {
+    span_a[0] = lo[0], span_b[0] = n[0] - 1, span_a[1] = 0, span_b[1] = hi[0] - n[0], spans = 2;
+  }
+  for (int uz = lo[2]; uz <= hi[2]; ++uz) {
+    const int z = uz < 0 ? uz + n[2] : uz >= n[2] ? uz - n[2] : uz;
+    for (int uy = lo[1]; uy <= hi[1]; ++uy) {
+      const int y = uy < 0 ? uy + n[1] : uy >= n[1] ? uy - n[1] : uy;
+      const std::uint32_t row =
+          (std::uint32_t(z) * std::uint32_t(g.ny) + std::uint32_t(y)) * std::uint32_t(g.nx);
+      for (int s = 0; s < spans; ++s) {
+        int a = span_a[s], b = span_b[s];
+        if (!cut(row, a, b)) continue;
+        const Index end = g.cell_start[row + std::uint32_t(b) + 1];
+        for (Index j = g.cell_start[row + std::uint32_t(a)]; j < end; ++j) {
+          const Vec3 r = g.minimum_image(xi - x[j]);
+          const Real r2 = dot(r, r);
+          if (r2 < g.radius2) f(j, r, r2);
+        }
+      }
+    }
+  }
+}
+
 /// The stencil's rows of cells around xi, (2 reach + 1)^2 of them, each 2 reach + 1 cells
 /// along x: cut(row, a, b) may narrow a row's cells [a, b] (and returns false to skip it),
 /// then f(j, xi - x[j], |xi - x[j]|^2) runs for the particles j of what is left within h.
 template <class Cut, class F>
 SOLVO_HD SOLVO_INLINE void scan_stencil(const GridView& g, const Vec3* x, Vec3 xi, Cut&& cut,
                                         F&& f) {
-  const int cx = GridView::axis_cell(xi.x, g.origin.x, g.inv_cell, g.nx);
-  const int cy = GridView::axis_cell(xi.y, g.origin.y, g.inv_cell, g.ny);
-  const int cz = GridView::axis_cell(xi.z, g.origin.z, g.inv_cell, g.nz);
+  if (g.periodic) {
+    scan_periodic_stencil(g, x, xi, cut, f);
+    return;
+  }
+  const int cx = GridView::axis_cell(xi.x, g.origin.x, g.inv_cell.x, g.nx);
+  const int cy = GridView::axis_cell(xi.y, g.origin.y, g.inv_cell.y, g.ny);
+  const int cz = GridView::axis_cell(xi.z, g.origin.z, g.inv_cell.z, g.nz);
   const int R = g.reach;
   const int x0 = cx > R ? cx - R : 0;
   const int x1 = cx + R < g.nx ? cx + R : g.nx - 1;
@@ -83,11 +168,11 @@ SOLVO_HD SOLVO_INLINE void scan_stencil(const GridView& g, const Vec3* x, Vec3 x
 }  // namespace detail
 
 /// Calls f(j, xi - x[j], |xi - x[j]|^2) for every particle j with |xi - x[j]| < h,
-/// including the particle at xi itself. `x` holds the positions in grid order. With cells of
-/// size h it scans the 27 cells around xi; with cells of h / 2 (reach 2) the 125 cells of a
-/// (2.5 h)^3 block, 42 % less volume for more, shorter ranges. (Cutting each row to the
-/// sphere of radius h, a third fewer candidates for a square root per row, was measured
-/// slower: 5 % on an H100, 50 % on a 2-core CPU; docs/validation.md.)
+/// including the particle at xi itself (xi - x[j]: the nearest image along periodic axes). `x`
+/// holds the positions in grid order. With cells of size h it scans the 27 cells around xi; with
+/// cells of h / 2 (reach 2) the 125 cells of a (2.5 h)^3 block, 42 % less volume for more, shorter
+/// ranges. (Cutting each row to the sphere of radius h, a third fewer candidates for a square root
+/// per row, was measured slower: 5 % on an H100, 50 % on a 2-core CPU; docs/validation.md.)
 template <class F>
 SOLVO_HD SOLVO_INLINE void for_each_neighbour(const GridView& g, const Vec3* x, Vec3 xi, F&& f) {
   detail::scan_stencil(
@@ -122,10 +207,14 @@ class NeighbourGrid {
   /// Cells of size h / cells_per_radius (1 or 2). Throws when the radius is not positive
   /// and finite, the domain is empty or inverted, or the domain would need more than
   /// max_cells cells.
+  /// Along the axes with `periodic` set the domain repeats: the cells tile it exactly (at
+  /// least h / cells_per_radius wide), build() wraps positions into it, and neighbours meet
+  /// across it; such an axis must be at least 2 h long (one image of each neighbour).
   NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max, Real support_radius,
-                int cells_per_radius = 1);
+                int cells_per_radius = 1, std::array<bool, 3> periodic = {false, false, false});
 
-  /// Sorts the particle set by cell (reordering every column) and builds the cell table.
+  /// Wraps positions into the domain along periodic axes, sorts the particle set by cell
+  /// (reordering every column) and builds the cell table.
   /// Throws when a position is not finite (such particles sort past every cell, so that
   /// neighbour loops never meet them). That check reads a count back from the device
   /// (a ReadBack queued behind the build): with `check_now` false it is read at the next
@@ -147,6 +236,7 @@ class NeighbourGrid {
   Vec3 domain_min() const { return lo_; }
   Vec3 domain_max() const { return hi_; }
   int cells(int axis) const { return dims_[axis]; }
+  bool periodic(int axis) const { return periodic_[axis]; }
   std::int64_t cell_count() const { return std::int64_t(dims_[0]) * dims_[1] * dims_[2]; }
 
  private:
@@ -155,6 +245,7 @@ class NeighbourGrid {
   Real radius_;
   int reach_;
   int dims_[3];
+  std::array<bool, 3> periodic_;
   Buffer<Index> cell_start_;
   Buffer<std::uint32_t> cells_;
   Buffer<Index> order_;

@@ -7,6 +7,7 @@
 //   then output when an output time is reached (and at t = 0 and at the end).
 // A time step below dt_min stops the run with a DivergenceError naming the plugin that
 // limited it.
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -91,7 +92,11 @@ class Simulation {
   /// build); the largest request wins.
   void request_neighbours(Real support_radius, int cells_per_radius = 1);
   /// Sets the simulation domain (the container). A second, different domain is an error.
-  void set_domain(Vec3 domain_min, Vec3 domain_max, const std::string& who);
+  /// Along `periodic` axes the domain repeats (a channel): the neighbour grid wraps there.
+  void set_domain(Vec3 domain_min, Vec3 domain_max, const std::string& who,
+                  std::array<bool, 3> periodic = {false, false, false});
+  /// Whether the domain repeats along an axis (0 x, 1 y, 2 z).
+  bool periodic(int axis) const { return periodic_[std::size_t(axis)]; }
   bool has_domain() const { return has_domain_; }
   Vec3 domain_min() const { return domain_min_; }
   Vec3 domain_max() const { return domain_max_; }
@@ -250,6 +255,7 @@ class Simulation {
   double particle_spacing_ = 0;
   bool has_domain_ = false;
   Vec3 domain_min_{}, domain_max_{};
+  std::array<bool, 3> periodic_{false, false, false};
   std::string domain_owner_;
   double time_ = 0.0;
   double dt_ = 0.0;

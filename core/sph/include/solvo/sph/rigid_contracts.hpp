@@ -12,6 +12,7 @@ namespace solvo::sph {
 struct ContainerBox {
   Vec3 lo, hi;
   bool open_top = true;
+  int periodic = 0;  ///< axes without walls, bit a for axis a: the domain repeats along them
 };
 
 /// Published by a rigid-body plugin: the boundary plugin then computes the fluid's force on
