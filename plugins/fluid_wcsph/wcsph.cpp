@@ -46,10 +46,13 @@ class Wcsph final : public Plugin {
     s.real("gamma", 7.0, "1", "Tait exponent").range(1, 7);
     s.choice("kernel", {"muller", "cubic_spline"}, "muller",
              "muller: poly6 density, spiky gradient (the paper's); cubic_spline: Monaghan 1992");
-    s.choice("viscosity_model", {"artificial", "laminar"}, "artificial",
-             "artificial: Monaghan 1992 with alpha; laminar: Müller 2003 with viscosity");
+    s.choice("viscosity_model", {"artificial", "laminar", "morris"}, "artificial",
+             "artificial: Monaghan 1992 with alpha; laminar: Müller 2003 with viscosity; "
+             "morris: Morris, Fox & Zhu 1997 with viscosity, the form that converges for shear "
+             "flows (channels, Poiseuille), with no slip at walls and solids");
     s.real("alpha", 0.02, "1", "artificial viscosity coefficient").range(0, 1);
-    s.real("viscosity", 1e-6, "m^2/s", "kinematic viscosity of the laminar model").at_least(0);
+    s.real("viscosity", 1e-6, "m^2/s", "kinematic viscosity nu of the laminar and morris models")
+        .at_least(0);
     s.vec3("gravity", std::array<double, 3>{0, -9.81, 0}, "m/s^2", "gravitational acceleration");
     s.real("cfl", 0.4, "1", "Courant number: dt <= cfl d / (c + |v|max), d the spacing")
         .range(0.01, 1);
@@ -99,8 +102,10 @@ class Wcsph final : public Plugin {
     params_.wall_pressure.rest_density = params_.rest_density;
     params_.wall_pressure.gravity = params_.gravity;
     params_.kernel = p.string("kernel") == "muller" ? KernelKind::muller : KernelKind::cubic_spline;
-    params_.viscosity = p.string("viscosity_model") == "laminar" ? ViscosityKind::laminar
-                                                                 : ViscosityKind::artificial;
+    const std::string viscosity = p.string("viscosity_model");
+    params_.viscosity = viscosity == "laminar"  ? ViscosityKind::laminar
+                        : viscosity == "morris" ? ViscosityKind::morris
+                                                : ViscosityKind::artificial;
     double c = p.real("speed_of_sound");
     if (c == 0) {
       const double g = norm(params_.gravity);
@@ -127,6 +132,10 @@ class Wcsph final : public Plugin {
     ps.add_field(sph::columns::pressure, "Pa", true, "Tait pressure");
     ps.add_field(sph::columns::acceleration, "m/s^2", false, "acceleration of the last step");
     ps.add_field(sph::columns::boundary_viscosity, "1", false, "Akinci 2012 friction of walls");
+    if (params_.viscosity == ViscosityKind::morris)
+      ps.add_field<Vec3>("wall_velocity", "m/s", false,
+                         "fluid velocity extrapolated to boundary particles (Adami 2012), for "
+                         "the morris viscosity's no slip");
     const std::int64_t nx = lattice_count(0), ny = lattice_count(1), nz = lattice_count(2);
     const Index first = ps.append(nx * ny * nz);
     std::vector<Vec3> x;
@@ -207,6 +216,10 @@ class Wcsph final : public Plugin {
                      p.excitation = excitation->constants;
                      if (excitation->spin) p.spin = *excitation->spin;
                    }
+                   if (params_.viscosity == ViscosityKind::morris) {
+                     f.wall_velocity = s.particles().field<Vec3>("wall_velocity").data;
+                     SOLVO_RUN_KERNEL(s.backend(), wcsph_wall_velocity, s.grid().view(), f, p);
+                   }
                    SOLVO_RUN_KERNEL(s.backend(), wcsph_forces, s.grid().view(), f, p);
                  },
                  {{"position", "velocity", "phase", "mass", "density", "pressure",
@@ -281,14 +294,18 @@ class Wcsph final : public Plugin {
     const double d = spacing_;
     double dt = cfl_ * d / (double(params_.sound_speed) + std::sqrt(double(e.v2)));
     if (e.a2 > 0) dt = std::min(dt, 0.25 * std::sqrt(d / std::sqrt(double(e.a2))));
-    if (params_.viscosity == ViscosityKind::laminar && params_.nu > 0)
+    if (params_.viscosity != ViscosityKind::artificial && params_.nu > 0)
       dt = std::min(dt, 0.125 * d * d / double(params_.nu));
     return dt;
   }
 
   std::pair<Vec3, Vec3> domain(const Simulation& s) const {
     if (!s.has_domain()) return {Vec3{-1e30f, -1e30f, -1e30f}, Vec3{1e30f, 1e30f, 1e30f}};
-    return {s.domain_min(), s.domain_max()};
+    // Along periodic axes particles leave and come back (the grid wraps them).
+    Vec3 lo = s.domain_min(), hi = s.domain_max();
+    for (int a = 0; a < 3; ++a)
+      if (s.periodic(a)) at(lo, a) = -1e30f, at(hi, a) = 1e30f;
+    return {lo, hi};
   }
 
   /// Divergence guard: a non-finite state or a particle outside the domain stops the run,

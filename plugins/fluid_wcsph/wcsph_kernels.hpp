@@ -31,11 +31,14 @@ struct FluidViews {
   /// each fluid neighbour's term to a solid particle's entry; null: not wanted.
   Real* excitation_sums;
   const std::int32_t* body;  ///< rigid body of each particle (with excitation_sums)
+  /// Viscosity `morris`: each boundary particle's fluid velocity extrapolated to it (Adami et
+  /// al. 2012), from wcsph_wall_velocity; null: not wanted.
+  Vec3* wall_velocity;
   Index n;
 };
 
 using KernelKind = sph::Kernel;
-enum class ViscosityKind : int { artificial, laminar };
+enum class ViscosityKind : int { artificial, laminar, morris };
 
 struct FluidParameters {
   Real h;             ///< support radius
@@ -72,6 +75,11 @@ SOLVO_DECLARE_KERNEL(void, wcsph_density,
 /// with f.previous_normal, Akinci 2013's surface tension and adhesion (eq. 1-8) as well; with
 /// f.excitation_sums, Eq. 2's terms of the solid neighbours (Jiang et al. 2018).
 SOLVO_DECLARE_KERNEL(void, wcsph_forces,
+                     (Backend & b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p))
+/// Adami, Hu & Adams 2012 eq. 22: at each boundary particle the Shepard-interpolated velocity
+/// of the fluid around it, sum_f v_f W_bf / sum_f W_bf (0 where no fluid is near), for the
+/// no-slip viscous term (the force pass uses 2 v_b - that, the wall's velocity mirrored).
+SOLVO_DECLARE_KERNEL(void, wcsph_wall_velocity,
                      (Backend & b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p))
 /// Symplectic Euler: v += a dt, x += v dt, fluid particles only.
 SOLVO_DECLARE_KERNEL(void, wcsph_integrate, (Backend & b, wcsph::FluidViews f, Real dt))

@@ -22,6 +22,7 @@ inline FluidViews views_of(ParticleSet& ps) {
                     NeighbourListView{},
                     nullptr,
                     nullptr,
+                    nullptr,
                     ps.size()};
 }
 

@@ -48,6 +48,15 @@ add_test(NAME validation.sphere_pour_resolution COMMAND sh -c
   ${CMAKE_SOURCE_DIR}/scripts/dissolution-curves.py)
 set_tests_properties(validation.sphere_pour_resolution PROPERTIES LABELS "validation" TIMEOUT 1800
   ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
+# Poiseuille flow in a periodic channel with the morris viscosity (a few seconds;
+# data/scenes/poiseuille.yaml): steady profile and start-up against Morris 1997's series
+# solution, L2 within 2 % of the centre velocity (tests/apps/check_poiseuille.py).
+add_test(NAME app.poiseuille COMMAND sh -c
+  "set -e; \"$1\" run \"$2/poiseuille.yaml\" --quiet --out \"$3\"; /usr/bin/python3 \"$4\" \"$3\""
+  sh $<TARGET_FILE:solvo> ${scenes} ${CMAKE_CURRENT_BINARY_DIR}/poiseuille
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_poiseuille.py)
+set_tests_properties(app.poiseuille PROPERTIES TIMEOUT 300)
+
 # The hydrostatic tank (about 70 s; data/scenes/hydrostatic.yaml: cubic spline, hydrostatic
 # wall pressure): no escape, the walls carry the weight, every layer within the 2 % goal, the
 # kinetic energy decays from its peak (tests/apps/check_hydrostatic.py).
