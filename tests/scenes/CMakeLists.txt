@@ -141,3 +141,14 @@ scene_error(melting_eq6_flux melting_eq6_flux.yaml
 scene_error(melting_flux_with_temperature melting_table.yaml
   "melting_table.yaml:10:13: melting: temperature_table has no meaning with heater_flux.*melting_table.yaml:13:5"
   --set phenomena.0.heat_model=conduction --set phenomena.0.heater_flux=1000)
+# Periodic channels: an unknown axis, an axis shorter than 2 h, one that is not a whole
+# number of spacings, a lid across a periodic y.
+scene_error(periodic_axis periodic_channel.yaml
+  "periodic_channel.yaml:[0-9]+:[0-9]+: akinci2012: periodic takes the axes x, y and z" --set boundary.periodic=xw)
+scene_error(periodic_short periodic_channel.yaml
+  "akinci2012: the periodic axis x \\(.*periodic_channel.yaml:20:3\\) is 0.0001 m long, shorter than two support radii"
+  --set boundary.box_max=[1.0e-4,1.0e-3,3.0e-4] --set fluid.block_max=[1.0e-4,1.0e-3,3.0e-4])
+scene_error(periodic_spacings periodic_channel.yaml
+  "akinci2012: the periodic axis x .* not a whole number of spacings" --set boundary.box_max=[3.1e-4,1.0e-3,3.0e-4])
+scene_error(periodic_lid periodic_channel.yaml
+  "akinci2012: a lid \\(open_top: false\\) is a wall across the periodic axis y" --set boundary.periodic=xy)
