@@ -83,45 +83,64 @@ struct GridView {
 
 namespace detail {
 /// The stencil's rows of cells around xi in a grid with periodic axes: along each axis the
-/// 2 reach + 1 cells around xi's, wrapped around periodic axes (all of an axis's cells, once
-/// each, where it has no more than that), and a row along a periodic x split where it
-/// wraps. Separations are the nearest images. As scan_stencil below.
+/// 2 reach + 1 cells around xi's, wrapped around periodic axes, and a row along a periodic x
+/// split where it wraps. Cells met across the period hold their particles' images one
+/// period away: each span of cells carries that shift, so a candidate costs what it costs in
+/// a closed box. An axis with no more than 2 reach + 1 cells is scanned whole, once, and takes
+/// the nearest image per candidate instead. As scan_stencil below.
 template <class Cut, class F>
 SOLVO_HD SOLVO_INLINE void scan_periodic_stencil(const GridView& g, const Vec3* x, Vec3 xi,
                                                  Cut&& cut, F&& f) {
   const int R = g.reach;
   const int n[3] = {g.nx, g.ny, g.nz};
-  int lo[3], hi[3];
+  const Vec3 xw = g.wrap(xi);  // the frame of the cells' particles, as they were built
+  int lo[3], hi[3], whole = 0;
   for (int a = 0; a < 3; ++a) {
-    const int c = g.cell(a == 0 ? xi.x : a == 1 ? xi.y : xi.z, a);
-    if (g.periodic & (1 << a)) {
-      lo[a] = 2 * R + 1 >= n[a] ? 0 : c - R;
-      hi[a] = 2 * R + 1 >= n[a] ? n[a] - 1 : c + R;
-    } else {
+    const int c = g.cell(a == 0 ? xw.x : a == 1 ? xw.y : xw.z, a);
+    if (!(g.periodic & (1 << a))) {
       lo[a] = c > R ? c - R : 0;
       hi[a] = c + R < n[a] ? c + R : n[a] - 1;
+    } else if (2 * R + 1 >= n[a]) {
+      lo[a] = 0, hi[a] = n[a] - 1, whole |= 1 << a;
+    } else {
+      lo[a] = c - R, hi[a] = c + R;
     }
   }
+  // Axes scanned whole: the nearest image per candidate, along them only.
+  const Vec3 period{whole & 1 ? g.period.x : Real(0), whole & 2 ? g.period.y : Real(0),
+                    whole & 4 ? g.period.z : Real(0)};
+  const Vec3 inv_period{whole & 1 ? g.inv_period.x : Real(0), whole & 2 ? g.inv_period.y : Real(0),
+                        whole & 4 ? g.inv_period.z : Real(0)};
   // Rows along x: one span, or two where the stencil wraps around a periodic x.
-  int span_a[2], span_b[2], spans = 1;
-  span_a[0] = lo[0], span_b[0] = hi[0];
+  int span_a[2] = {lo[0], 0}, span_b[2] = {hi[0], 0}, spans = 1;
+  Real span_shift[2] = {0, 0};  // added to x_j.x
   if (lo[0] < 0) {
-    span_a[0] = 0, span_b[0] = hi[0], span_a[1] = lo[0] + n[0], span_b[1] = n[0] - 1, spans = 2;
+    span_a[0] = 0, span_a[1] = lo[0] + n[0], span_b[1] = n[0] - 1, spans = 2;
+    span_shift[1] = -g.period.x;
   } else if (hi[0] >= n[0]) {
-    span_a[0] = lo[0], span_b[0] = n[0] - 1, span_a[1] = 0, span_b[1] = hi[0] - n[0], spans = 2;
+    span_b[0] = n[0] - 1, span_a[1] = 0, span_b[1] = hi[0] - n[0], spans = 2;
+    span_shift[1] = g.period.x;
   }
   for (int uz = lo[2]; uz <= hi[2]; ++uz) {
     const int z = uz < 0 ? uz + n[2] : uz >= n[2] ? uz - n[2] : uz;
+    const Real sz = uz < 0 ? -g.period.z : uz >= n[2] ? g.period.z : Real(0);
     for (int uy = lo[1]; uy <= hi[1]; ++uy) {
       const int y = uy < 0 ? uy + n[1] : uy >= n[1] ? uy - n[1] : uy;
+      const Real sy = uy < 0 ? -g.period.y : uy >= n[1] ? g.period.y : Real(0);
       const std::uint32_t row =
           (std::uint32_t(z) * std::uint32_t(g.ny) + std::uint32_t(y)) * std::uint32_t(g.nx);
       for (int s = 0; s < spans; ++s) {
         int a = span_a[s], b = span_b[s];
         if (!cut(row, a, b)) continue;
+        const Vec3 image = xw - Vec3{span_shift[s], sy, sz};  // xi - (x_j + shift) = image - x_j
         const Index end = g.cell_start[row + std::uint32_t(b) + 1];
         for (Index j = g.cell_start[row + std::uint32_t(a)]; j < end; ++j) {
-          const Vec3 r = g.minimum_image(xi - x[j]);
+          Vec3 r = image - x[j];
+          if (whole) {
+            r.x -= period.x * std::floor(r.x * inv_period.x + Real(0.5));
+            r.y -= period.y * std::floor(r.y * inv_period.y + Real(0.5));
+            r.z -= period.z * std::floor(r.z * inv_period.z + Real(0.5));
+          }
           const Real r2 = dot(r, r);
           if (r2 < g.radius2) f(j, r, r2);
         }
