@@ -2,6 +2,7 @@
 // algorithms and the link graph, on every backend, give the oracle's labels.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <map>
 #include <queue>
 #include <random>
@@ -16,8 +17,13 @@ namespace {
 
 /// The labels the algorithms must produce: smallest index of each component, -1 for
 /// non-members, by BFS over all pairs.
+/// `period_x` > 0: x repeats with that period (separations are the nearest images).
 std::vector<Index> brute_force(const std::vector<Vec3>& x, const std::vector<std::int32_t>& g,
-                               Real r) {
+                               Real r, Real period_x = 0) {
+  const auto near = [&](Vec3 d) {
+    if (period_x > 0) d.x -= period_x * std::round(d.x / period_x);
+    return norm2(d) < r * r;
+  };
   const std::size_t n = x.size();
   std::vector<Index> label(n, -1);
   for (std::size_t s = 0; s < n; ++s) {
@@ -29,7 +35,7 @@ std::vector<Index> brute_force(const std::vector<Vec3>& x, const std::vector<std
       const std::size_t i = q.front();
       q.pop();
       for (std::size_t j = 0; j < n; ++j)
-        if (label[j] < 0 && g[j] == g[i] && norm2(x[i] - x[j]) < r * r) {
+        if (label[j] < 0 && g[j] == g[i] && near(x[i] - x[j])) {
           label[j] = Index(s);
           q.push(j);
         }
@@ -110,6 +116,38 @@ TEST_CASE("both component algorithms equal breadth-first search", "[components]"
     }
     CHECK(roots > 6);  // the blobs and the loners: not a vacuous case
   }
+}
+
+TEST_CASE("components join across a periodic axis", "[components]") {
+  // The blobs centred at x = 0.1 and 0.34 cross the ends of a domain periodic along x from
+  // 0.05 to 0.37: each must stay one component, joined across the seam.
+  Backend& b = test::backend();
+  const Case c = make_case(4);
+  ParticleSet ps(b);
+  ps.append(Index(c.x.size()));
+  ps.upload("position", c.x);
+  ps.upload("body", c.group);
+  const Real link = Real(0.015), lo = 0.05f, hi = 0.37f;
+  NeighbourGrid grid(b, {lo, -0.1f, -0.1f}, {hi, 0.6f, 0.4f}, link, 2, {true, false, false});
+  grid.build(ps);  // wraps and reorders: the oracle reads the state after it
+  const auto x = ps.download<Vec3>("position");
+  const auto g = ps.download<std::int32_t>("body");
+  const std::vector<Index> expected = brute_force(x, g, link, hi - lo);
+  Index roots = 0;
+  for (std::size_t i = 0; i < expected.size(); ++i) roots += expected[i] == Index(i);
+  for (auto algorithm : {ComponentAlgorithm::label_propagation, ComponentAlgorithm::union_find}) {
+    INFO(to_string(algorithm));
+    Buffer<Index> labels(b, ps.size());
+    const ComponentsResult r =
+        connected_components(b, grid.view(), ps.field<Vec3>("position"),
+                             ps.field<std::int32_t>("body"), link, labels.view(), algorithm);
+    CHECK(labels.to_host() == expected);
+    CHECK(r.components == roots);
+  }
+  Index roots_closed = 0;
+  const auto closed = brute_force(x, g, link);
+  for (std::size_t i = 0; i < closed.size(); ++i) roots_closed += closed[i] == Index(i);
+  CHECK(roots < roots_closed);  // the seam joins pieces: not a vacuous case
 }
 
 TEST_CASE("a link graph labels like the grid while members leave and split", "[components]") {
