@@ -195,29 +195,36 @@ void wcsph_forces(Backend& b, GridView grid, wcsph::FluidViews f, wcsph::FluidPa
     run_forces(b, grid, f, p, sph::CubicSpline(p.h));
 }
 
+namespace {
+/// Adami 2012 eq. 22 at boundary particle i (wcsph_wall_velocity).
+template <class Kernel>
+struct WallVelocity {
+  GridView grid;
+  FluidViews f;
+  Kernel W;
+  SOLVO_HD void operator()(Index i) const {
+    const std::int32_t ph = f.phase[i];
+    if (ph != phase::boundary && ph != phase::solid) return;
+    const FluidViews fv = f;
+    const Kernel w = W;
+    Vec3 sum{0, 0, 0};
+    Real weight = 0;
+    for_each_neighbour(grid, fv.x, fv.x[i], [&](Index j, Vec3, Real r2) {
+      if (fv.phase[j] != phase::fluid) return;
+      const Real wj = w.W(r2);
+      sum += wj * fv.v[j];
+      weight += wj;
+    });
+    f.wall_velocity[i] = weight > Real(0) ? (Real(1) / weight) * sum : fv.v[i];
+  }
+};
+}  // namespace
+
 void wcsph_wall_velocity(Backend& b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p) {
-  const auto run = [&](auto W) {
-    parallel_for(
-        b, f.n, SOLVO_LAMBDA(Index i) {
-          const std::int32_t ph = f.phase[i];
-          if (ph != phase::boundary && ph != phase::solid) return;
-          const wcsph::FluidViews fv = f;
-          const auto w = W;
-          Vec3 sum{0, 0, 0};
-          Real weight = 0;
-          for_each_neighbour(grid, fv.x, fv.x[i], [&](Index j, Vec3, Real r2) {
-            if (fv.phase[j] != phase::fluid) return;
-            const Real wj = w.W(r2);
-            sum += wj * fv.v[j];
-            weight += wj;
-          });
-          f.wall_velocity[i] = weight > Real(0) ? (Real(1) / weight) * sum : fv.v[i];
-        });
-  };
   if (p.kernel == wcsph::KernelKind::muller)
-    run(sph::Poly6(p.h));
+    parallel_for(b, f.n, WallVelocity<sph::Poly6>{grid, f, sph::Poly6(p.h)});
   else
-    run(sph::CubicSpline(p.h));
+    parallel_for(b, f.n, WallVelocity<sph::CubicSpline>{grid, f, sph::CubicSpline(p.h)});
 }
 
 void wcsph_integrate(Backend& b, wcsph::FluidViews f, Real dt) {
