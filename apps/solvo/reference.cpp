@@ -34,12 +34,19 @@ void table(std::ostream& out, const Schema& schema) {
   for (const auto& s : schema.specs()) {
     out << "| `" << s.key << "` | " << type_text(s) << " | "
         << (!s.default_text           ? std::string("**required**")
-            : s.default_text->empty() ? std::string("`\"\"`")
+            : s.default_text->empty() ? std::string(s.type == ParamType::interval ? "none"
+                                                    : s.type == ParamType::blocks ? "`[]`"
+                                                                                  : "`\"\"`")
                                       : "`" + *s.default_text + "`")
         << " | " << s.unit << " | " << s.range_text() << " | " << escape(s.doc)
         << (s.must_exist ? " (file must exist)" : "") << " |\n";
   }
   out << '\n';
+  for (const auto& s : schema.specs()) {
+    if (s.type != ParamType::blocks || !s.items) continue;
+    out << "Each item of `" << s.key << "`:\n\n";
+    table(out, *s.items);
+  }
 }
 
 }  // namespace

@@ -68,6 +68,7 @@ int explain_scene(Scene& scene, const RunOptions& o, Backend& backend) {
     }
   } remove{folder};
   Simulation sim(backend, scene.time);
+  sim.set_warning_sink([](const std::string& m) { spdlog::warn("{}", m); });
   sim.set_run_info({folder.string(), fs::absolute(o.scene).string(), scene.text});
   std::string plugins;
   for (auto& p : scene.plugins) {
@@ -192,6 +193,7 @@ int run_scene(const RunOptions& options) {
   std::filesystem::create_directories(folder);
 
   Simulation sim(*backend, scene.time);
+  sim.set_warning_sink([](const std::string& m) { spdlog::warn("{}", m); });
   sim.set_run_info({folder, std::filesystem::absolute(o.scene).string(), scene.text});
   bool writes = false;
   for (auto& p : scene.plugins) {

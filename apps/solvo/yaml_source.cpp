@@ -100,6 +100,31 @@ YamlSource::YamlSource(const YAML::Node& block, const std::string& file, const s
         for (const auto& n : notes) spdlog::warn("{}", n);
         return shape;
       };
+    if (shapes)  // a list of blocks: each item bound on its own, shapes and nested lists too
+      v.read_blocks = [value, full, context = *shapes](const Schema& items,
+                                                       const std::string& owner,
+                                                       Diagnostics& errors) -> std::any {
+        static const std::map<std::string, std::string> none;
+        const auto& replaced = context.overridden ? *context.overridden : none;
+        std::vector<Parameters> out;
+        for (std::size_t i = 0; i < value.size(); ++i) {
+          const YAML::Node item = value[i];
+          const std::string name = owner + "." + std::to_string(i);
+          if (!item.IsMap()) {
+            errors.error(where(context.file, item),
+                         name + ": an item of '" + owner + "' is a mapping {key: value, ...}");
+            continue;
+          }
+          Parameters p =
+              Parameters::bind(name, items,
+                               YamlSource(item, context.file, full + "." + std::to_string(i),
+                                          replaced, {}, &context),
+                               errors);
+          p.resolve_paths(items, context.base_dir, errors);
+          out.push_back(std::move(p));
+        }
+        return out;
+      };
     keys_.push_back(key);
     values_[key] = std::move(v);
   }

@@ -31,6 +31,10 @@ const char* to_string(ParamType type) {
       return "path";
     case ParamType::shape:
       return "shape";
+    case ParamType::interval:
+      return "interval";
+    case ParamType::blocks:
+      return "list of blocks";
   }
   return "?";
 }
@@ -179,6 +183,20 @@ ParamSpec& Schema::shape(const std::string& key, bool required, const std::strin
   return add(std::move(s));
 }
 
+ParamSpec& Schema::interval(const std::string& key, const std::string& unit,
+                            const std::string& doc) {
+  ParamSpec s = spec(key, ParamType::interval, unit, doc);
+  s.default_text = "";  // absent: no interval
+  return add(std::move(s));
+}
+
+ParamSpec& Schema::blocks(const std::string& key, Schema items, const std::string& doc) {
+  ParamSpec s = spec(key, ParamType::blocks, "", doc);
+  s.default_text = "";  // absent: no blocks
+  s.items = std::make_shared<const Schema>(std::move(items));
+  return add(std::move(s));
+}
+
 MapSource::MapSource(std::map<std::string, std::string> values, std::string location)
     : location_(std::move(location)) {
   for (auto& [key, text] : values) {
@@ -299,9 +317,10 @@ std::variant<std::string, Parameters::Value> parse(const ParamSpec& spec, const 
   };
   const std::string type_error =
       "'" + spec.key + "' expects " +
-      (spec.type == ParamType::vec3      ? std::string("a list of 3 reals")
-       : spec.type == ParamType::integer ? std::string("an integer")
-                                         : std::string("a ") + to_string(spec.type));
+      (spec.type == ParamType::vec3       ? std::string("a list of 3 reals")
+       : spec.type == ParamType::interval ? std::string("a list [lo, hi] of 2 reals")
+       : spec.type == ParamType::integer  ? std::string("an integer")
+                                          : std::string("a ") + to_string(spec.type));
   switch (spec.type) {
     case ParamType::boolean: {
       const std::string* s = expect_scalar();
@@ -354,7 +373,24 @@ std::variant<std::string, Parameters::Value> parse(const ParamSpec& spec, const 
       }
       return msg;
     }
+    case ParamType::interval: {
+      if (!v.is_list || v.items.size() != 2) return type_error;
+      std::array<double, 2> out{};
+      for (int k = 0; k < 2; ++k) {
+        const auto x = parse_real(v.items[k]);
+        if (!x && non_finite_text(v.items[k]))
+          return not_finite(v.items[k]) + " at position " + std::to_string(k);
+        if (!x) return type_error + ", got '" + v.items[k] + "' at position " + std::to_string(k);
+        if (auto e = in_range(*x); !e.empty()) return e;
+        out[k] = *x;
+      }
+      if (!(out[0] < out[1]))
+        return "'" + spec.key + "' is an interval [lo, hi] with lo < hi, got [" +
+               number_text(out[0]) + ", " + number_text(out[1]) + "]";
+      return Result(Parameters::Value(std::any(out)));
+    }
     case ParamType::shape:  // read by bind(), which holds the diagnostics
+    case ParamType::blocks:
       break;
   }
   return std::string("unsupported parameter type");
@@ -366,6 +402,8 @@ Parameters Parameters::bind(const std::string& owner, const Schema& schema,
                             const ParameterSource& source, Diagnostics& errors) {
   Parameters p;
   p.owner_ = owner;
+  p.where_ = source.location();
+  const std::size_t errors_before = errors.items().size();
   const std::string prefix = owner.empty() ? "" : owner + ": ";
   std::vector<std::string> declared;
   for (const auto& spec : schema.specs()) declared.push_back(spec.key);
@@ -408,6 +446,28 @@ Parameters Parameters::bind(const std::string& owner, const Schema& schema,
       p.locations_[spec.key] = given->location;
       continue;
     }
+    if (spec.type == ParamType::blocks) {
+      if (given == &fallback) {  // absent: no blocks
+        p.values_[spec.key] = std::any(std::vector<Parameters>());
+      } else if (!given->read_blocks || !given->is_list) {
+        errors.error(given->location, prefix + "'" + spec.key +
+                                          "' expects a list of blocks, each a mapping {key: "
+                                          "value, ...}");
+        continue;
+      } else {
+        const std::size_t before = errors.items().size();
+        std::any items = given->read_blocks(*spec.items, spec.key, errors);
+        if (errors.items().size() != before) continue;
+        p.values_[spec.key] = std::move(items);
+      }
+      p.locations_[spec.key] = given->location;
+      continue;
+    }
+    if (spec.type == ParamType::interval && given == &fallback) {  // optional and absent
+      p.values_[spec.key] = std::any();
+      p.locations_[spec.key] = given->location;
+      continue;
+    }
     auto parsed = parse(spec, *given);
     if (auto* message = std::get_if<std::string>(&parsed)) {
       errors.error(given->location, prefix + *message);
@@ -416,6 +476,8 @@ Parameters Parameters::bind(const std::string& owner, const Schema& schema,
     p.values_[spec.key] = std::get<Value>(parsed);
     p.locations_[spec.key] = given->location;
   }
+  if (errors.items().size() == errors_before)
+    for (const auto& check : schema.checks()) check(p, errors);
   return p;
 }
 
@@ -431,6 +493,19 @@ const T& Parameters::get(const std::string& key) const {
 Vec3 Parameters::vec3(const std::string& key) const {
   const auto& v = get<std::array<double, 3>>(key);
   return {Real(v[0]), Real(v[1]), Real(v[2])};
+}
+
+std::optional<std::array<double, 2>> Parameters::interval(const std::string& key) const {
+  const std::any& value = get<std::any>(key);
+  if (!value.has_value()) return std::nullopt;
+  return std::any_cast<std::array<double, 2>>(value);
+}
+
+const std::vector<Parameters>& Parameters::blocks(const std::string& key) const {
+  const std::any& value = get<std::any>(key);
+  const auto* items = std::any_cast<std::vector<Parameters>>(&value);
+  if (!items) throw Error(owner_ + ": parameter '" + key + "' is not a list of blocks");
+  return *items;
 }
 
 const std::string& Parameters::location(const std::string& key) const {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <sstream>
 
@@ -52,6 +53,14 @@ Simulation::Simulation(Backend& backend, TimeSettings settings)
 }
 
 Simulation::~Simulation() = default;
+
+void Simulation::warn(const std::string& message) {
+  warnings_.push_back(message);
+  if (warning_sink_)
+    warning_sink_(message);
+  else
+    std::cerr << "warning: " << message << '\n';
+}
 
 void Simulation::add_plugin(const std::string& name, std::unique_ptr<Plugin> plugin) {
   if (initialised_) throw Error("simulation: plugin '" + name + "' added after initialise()");

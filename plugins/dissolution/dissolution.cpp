@@ -101,6 +101,42 @@ class Dissolution final : public Plugin {
            "activation energy E0 of this solid's particles; 0: the dissolution plugin's "
            "activation_energy or specific_activation_energy")
         .at_least(0);
+    s.blocks("layers", layer_schema(),
+             "strata (paper section 8.2): regions of the solid with their own E0, each "
+             "{name, one region (shape, height or depth), activation_energy or "
+             "specific_activation_energy}; particles in no layer keep the solid's E0, a "
+             "particle in several takes the last one's (docs/erosion.md)");
+  }
+  /// One item of a solid's `layers:`.
+  static Schema layer_schema() {
+    Schema l;
+    l.string("name", std::nullopt, "name of the layer, for messages");
+    l.shape("shape", false,
+            "region: the particles inside this shape (any shape or CSG a solid takes, in the "
+            "scene's coordinates)");
+    l.interval("height", "m", "region: the particles whose world y lies in [lo, hi]");
+    l.interval("depth", "m",
+               "region: the particles whose depth below the solid's own surface (minus its "
+               "signed distance: positive inside) lies in [lo, hi]");
+    l.real("activation_energy", 0.0, "J", "E0 of the layer's particles").at_least(0);
+    l.real("specific_activation_energy", 0.0, "J/kg",
+           "E0 per kilogram of volume mass, E0_s = e0 m_vs, of the layer's particles")
+        .at_least(0);
+    l.check([](const Parameters& p, Diagnostics& errors) {
+      const std::string name = "layer '" + p.string("name") + "': ";
+      const int regions = int(geometry::shape_parameter(p, "shape") != nullptr) +
+                          int(p.interval("height").has_value()) +
+                          int(p.interval("depth").has_value());
+      if (regions != 1)
+        errors.error(p.where(), p.owner() + ": " + name +
+                                    "give exactly one region: shape, height or depth (got " +
+                                    std::to_string(regions) + ")");
+      if (p.given("activation_energy") == p.given("specific_activation_energy"))
+        errors.error(p.where(), p.owner() + ": " + name +
+                                    "give exactly one of activation_energy (J) and "
+                                    "specific_activation_energy (J/kg)");
+    });
+    return l;
   }
   explicit Dissolution(const Parameters& p)
       : activation_(p.real("activation_energy")),
@@ -148,6 +184,7 @@ class Dissolution final : public Plugin {
                    : specific_ > 0 ? specific_ * double(volume_mass[i])
                                    : activation_);
     }
+    apply_layers(sim, *solids, body, phase, volume_mass, e0);
     ps.upload("activation_energy", e0);
     // The shared path: E_s past E0 at the surface -> fluid (solvo/sph/phase_change.hpp).
     phase_change_.setup(
@@ -203,6 +240,54 @@ class Dissolution final : public Plugin {
   static double solid_activation_energy(const geometry::SolidInfo& solid) {
     const Parameters* m = solid.material_of("dissolution");
     return m ? m->real("activation_energy") : 0.0;
+  }
+  /// Strata: each solid's `layers`, in order, set E0 of the particles in their region (the
+  /// later layer wins where regions overlap); a layer whose region holds no particle of its
+  /// solid is a warning naming it. Regions are tested at the particles' start positions.
+  static void apply_layers(Simulation& sim, const geometry::SolidSet& solids,
+                           const std::vector<std::int32_t>& body,
+                           const std::vector<std::int32_t>& phase,
+                           const std::vector<Real>& volume_mass, std::vector<Real>& e0) {
+    bool any = false;
+    for (const auto& solid : solids.solids)
+      if (const Parameters* m = solid.material_of("dissolution"); m && !m->blocks("layers").empty())
+        any = true;
+    if (!any) return;
+    const auto position = sim.particles().download(columns::position);
+    for (std::size_t b = 0; b < solids.solids.size(); ++b) {
+      const geometry::SolidInfo& solid = solids.solids[b];
+      const Parameters* m = solid.material_of("dissolution");
+      if (!m) continue;
+      for (const Parameters& layer : m->blocks("layers")) {
+        const geometry::ShapePtr shape = geometry::shape_parameter(layer, "shape");
+        const auto height = layer.interval("height");
+        const auto depth = layer.interval("depth");
+        const double absolute = layer.real("activation_energy");
+        const double specific = layer.real("specific_activation_energy");
+        const bool is_specific = layer.given("specific_activation_energy");
+        std::int64_t inside = 0;
+        for (std::size_t i = 0; i < body.size(); ++i) {
+          if (phase[i] != phase::solid || body[i] != int(b)) continue;
+          const geometry::Vec3d x{double(position[i].x), double(position[i].y),
+                                  double(position[i].z)};
+          bool in = false;
+          if (shape) {
+            in = shape->distance(x) <= 0;
+          } else if (height) {
+            in = (*height)[0] <= x.y && x.y <= (*height)[1];
+          } else if (depth) {
+            const double d = -solid.shape->distance(x);
+            in = (*depth)[0] <= d && d <= (*depth)[1];
+          }
+          if (!in) continue;
+          ++inside;
+          e0[i] = Real(is_specific ? specific * double(volume_mass[i]) : absolute);
+        }
+        if (inside == 0)
+          sim.warn(layer.where() + ": dissolution: layer '" + layer.string("name") +
+                   "' of solid '" + solid.name + "' contains no particle of its solid");
+      }
+    }
   }
   void step(Simulation& sim) {
     ParticleSet& ps = sim.particles();

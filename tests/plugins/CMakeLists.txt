@@ -27,3 +27,8 @@ endif()
 solvo_add_backend_test(test_melting SOURCES test_melting.cpp
   LIBS solvo_plugins solvo_sph)
 target_include_directories(test_melting PRIVATE ${CMAKE_SOURCE_DIR}/plugins/melting)
+# Strata: a solid's layers set each particle's E0 (dissolution's setup, through the scene
+# loader); bad layers as scene errors (test_strata).
+if(SOLVO_BUILD_APPS)
+  solvo_add_backend_test(test_strata SOURCES test_strata.cpp LIBS solvo_app solvo_sph)
+endif()

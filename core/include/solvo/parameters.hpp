@@ -10,6 +10,7 @@
 #include <functional>
 #include <initializer_list>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -22,9 +23,25 @@ namespace solvo {
 
 /// `shape`: a block that the scene's reader turns into a geometry shape (any shape or CSG a
 /// solid takes); the core carries it without knowing what it is (geometry::shape_parameter
-/// reads it).
-enum class ParamType { boolean, integer, real, vec3, string, choice, path, shape };
+/// reads it). `interval`: a list [lo, hi] of two reals with lo < hi. `blocks`: a list of
+/// mappings, each checked against its own schema (ParamSpec::items), e.g. a solid's layers.
+enum class ParamType {
+  boolean,
+  integer,
+  real,
+  vec3,
+  string,
+  choice,
+  path,
+  shape,
+  interval,
+  blocks
+};
 const char* to_string(ParamType type);
+
+class Schema;
+class Parameters;
+class Diagnostics;
 
 struct ParamSpec {
   std::string key;
@@ -34,7 +51,8 @@ struct ParamSpec {
   std::optional<std::string> default_text;  ///< none: the key is required
   std::optional<double> min, max;           ///< inclusive bounds for integer and real
   bool min_exclusive = false;
-  std::vector<std::string> choices;  ///< for ParamType::choice
+  std::vector<std::string> choices;     ///< for ParamType::choice
+  std::shared_ptr<const Schema> items;  ///< for ParamType::blocks: the keys of each item
 
   /// Inclusive range [lo, hi].
   ParamSpec& range(double lo, double hi) {
@@ -77,6 +95,17 @@ class Schema {
   /// A shape block; `required` false: the key may be left out (geometry::shape_parameter then
   /// gives nullptr).
   ParamSpec& shape(const std::string& key, bool required, const std::string& doc);
+  /// An optional interval [lo, hi] (a list of two reals, lo < hi; range() bounds both ends);
+  /// Parameters::interval gives nothing where it is left out.
+  ParamSpec& interval(const std::string& key, const std::string& unit, const std::string& doc);
+  /// An optional list of blocks (mappings), each bound against `items` with its own
+  /// locations, unknown keys and checks; left out: an empty list (Parameters::blocks).
+  ParamSpec& blocks(const std::string& key, Schema items, const std::string& doc);
+  /// A check of the bound values as a whole (keys that exclude each other, ...), run by
+  /// bind() once every key of a block has bound without error; it adds its errors.
+  using Check = std::function<void(const Parameters&, Diagnostics&)>;
+  void check(Check check) { checks_.push_back(std::move(check)); }
+  const std::vector<Check>& checks() const { return checks_; }
 
   const std::vector<ParamSpec>& specs() const { return specs_; }
   const ParamSpec* find(const std::string& key) const;
@@ -84,9 +113,8 @@ class Schema {
  private:
   ParamSpec& add(ParamSpec spec);
   std::vector<ParamSpec> specs_;
+  std::vector<Check> checks_;
 };
-
-class Diagnostics;
 
 /// A raw value as the source holds it: one scalar text or a list of texts, with where it
 /// came from ("scene.yaml:12:5", "--set fluid.density").
@@ -97,6 +125,10 @@ struct SourceValue {
   /// For a block (a mapping): reads it as a value of the given type (ParamType::shape), adding
   /// its errors; empty where the source has no reader for blocks or the value is a scalar.
   std::function<std::any(ParamType, Diagnostics&)> read_block;
+  /// For a list of blocks (ParamType::blocks): binds each item against `items` (owner
+  /// `owner`.INDEX), adding their errors; returns std::vector<Parameters>. Empty where the
+  /// source has no reader for blocks.
+  std::function<std::any(const Schema& items, const std::string& owner, Diagnostics&)> read_blocks;
 };
 
 class ParameterSource {
@@ -175,6 +207,14 @@ class Parameters {
   const std::string& string(const std::string& key) const { return get<std::string>(key); }
   /// A block value (ParamType::shape): what the source's reader made of it; empty if absent.
   const std::any& object(const std::string& key) const { return get<std::any>(key); }
+  /// An interval (ParamType::interval), or nothing where it was left out.
+  std::optional<std::array<double, 2>> interval(const std::string& key) const;
+  /// A list of blocks (ParamType::blocks), each bound against the item schema.
+  const std::vector<Parameters>& blocks(const std::string& key) const;
+  /// Whether the source gave `key` (false where the schema's default was used).
+  bool given(const std::string& key) const { return location(key) != "default"; }
+  /// Where the block itself is (the source's location), for errors about the whole block.
+  const std::string& where() const { return where_; }
   /// Where the value came from ("default" when the schema's default was used).
   const std::string& location(const std::string& key) const;
   const std::string& owner() const { return owner_; }
@@ -186,6 +226,7 @@ class Parameters {
   template <class T>
   const T& get(const std::string& key) const;
   std::string owner_;
+  std::string where_;
   std::map<std::string, Value> values_;
   std::map<std::string, std::string> locations_;
 };

@@ -196,6 +196,13 @@ class Simulation {
   const std::vector<WorkTime>& profile() const { return profile_; }
   /// Every plugin's measure(), as "<plugin>.<name>" -> value.
   std::map<std::string, double> measures() const;
+  /// A warning of a plugin about its input (a layer that holds no particle, ...): passed to
+  /// the sink (the app's log; stderr when none is set) and kept for warnings().
+  void warn(const std::string& message);
+  void set_warning_sink(std::function<void(const std::string&)> sink) {
+    warning_sink_ = std::move(sink);
+  }
+  const std::vector<std::string>& warnings() const { return warnings_; }
   /// Number of outputs written so far (the initial state included).
   std::int64_t outputs_written() const { return outputs_written_; }
 
@@ -251,6 +258,8 @@ class Simulation {
   bool has_domain_ = false;
   Vec3 domain_min_{}, domain_max_{};
   std::string domain_owner_;
+  std::function<void(const std::string&)> warning_sink_;
+  std::vector<std::string> warnings_;
   double time_ = 0.0;
   double dt_ = 0.0;
   std::int64_t step_ = 0;
