@@ -215,3 +215,15 @@ add_test(NAME app.melting_flux_ice_block COMMAND sh -c
   ${CMAKE_CURRENT_SOURCE_DIR}/check_melting_flux.py)
 set_tests_properties(app.melting_flux_ice_block PROPERTIES TIMEOUT 600
   ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
+
+# The coastal arch (paper Fig. 16; docs/erosion.md): the reduced scene's rock of three strata
+# in driven water, run on one thread (about 50 s on 2 shared cores), then
+# scripts/arch-check.py on its last output: the soft middle stratum lost more than the top
+# and bottom, a line along the flow at its height passes no solid particle, the top stratum
+# is one body over the opening.
+add_test(NAME app.coastal_arch COMMAND sh -c
+  "set -e; \"$1\" run \"$2\" --quiet --force --threads 1 --out \"$3\"; /usr/bin/python3 \"$4\" \"$3\" --json \"$3/arch.json\""
+  sh $<TARGET_FILE:solvo> ${scenes}/coastal_arch_ci.yaml ${CMAKE_CURRENT_BINARY_DIR}/coastal_arch
+  ${CMAKE_SOURCE_DIR}/scripts/arch-check.py)
+set_tests_properties(app.coastal_arch PROPERTIES TIMEOUT 400
+  ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
