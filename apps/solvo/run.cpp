@@ -30,14 +30,14 @@ extern "C" void on_signal(int) {
 }
 /// "103968 fluid, 64540 boundary, 8538 solid": what the scene is made of.
 std::string phase_counts(const ParticleSet& ps) {
-  Index count[4] = {0, 0, 0, 0};
+  Index count[5] = {0, 0, 0, 0, 0};
   for (const std::int32_t p : ps.download(columns::phase))
-    if (p >= 0 && p < 4) ++count[p];
+    if (p >= 0 && p < 5) ++count[p];
   static_assert(phase::fluid == 0 && phase::boundary == 1 && phase::solid == 2 &&
-                phase::bubble == 3);
-  const char* names[4] = {"fluid", "boundary", "solid", "bubble"};
+                phase::bubble == 3 && phase::sediment == 4);
+  const char* names[5] = {"fluid", "boundary", "solid", "bubble", "sediment"};
   std::string s;
-  for (int p = 0; p < 4; ++p)
+  for (int p = 0; p < 5; ++p)
     if (count[p] > 0) s += fmt::format("{}{} {}", s.empty() ? "" : ", ", count[p], names[p]);
   return s.empty() ? "empty" : s;
 }

@@ -49,7 +49,7 @@ std::size_t element_size(FieldType type) {
 
 ParticleSet::ParticleSet(Backend& backend) : backend_(&backend) {
   add_field(columns::id, "1", true, "stable particle id, unique within a run");
-  add_field(columns::phase, "1", true, "0 fluid, 1 boundary (wall), 2 solid, 3 bubble");
+  add_field(columns::phase, "1", true, "0 fluid, 1 boundary (wall), 2 solid, 3 bubble, 4 sediment");
   add_field(columns::body, "1", true, "rigid body id of a solid particle, -1 if none");
   add_field(columns::position, "m", true, "particle position");
   add_field(columns::velocity, "m/s", true, "particle velocity");

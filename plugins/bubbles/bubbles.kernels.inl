@@ -104,7 +104,7 @@ bubbles::Box bubbles_box(Backend& b, bubbles::Views v) {
 Index bubbles_fluid_offsets(Backend& b, bubbles::Views v, Index* flags, Index* offsets) {
   parallel_for(
       b, v.n + 1,
-      SOLVO_LAMBDA(Index i) { flags[i] = i < v.n && v.phase[i] != phase::bubble ? 1 : 0; });
+      SOLVO_LAMBDA(Index i) { flags[i] = i < v.n && phase::in_sph_sums(v.phase[i]) ? 1 : 0; });
   exclusive_scan(b, flags, offsets, v.n + 1);
   Index total = 0;
   b.copy_to_host(&total, offsets + v.n, sizeof(Index));

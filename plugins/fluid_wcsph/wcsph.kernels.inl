@@ -36,9 +36,9 @@ struct Density {
     const Real* mass = f.mass;
     const std::int32_t* ph = f.phase;
     const Kernel w = W;
-    // Bubbles (phase bubble) are dispersed gas, not part of the fluid's sums.
+    // Bubbles and sediment are dispersed phases, not part of the fluid's sums.
     neighbours(f.x, i, f.x[i], [&](Index j, Vec3, Real r2) {
-      if (ph[j] != phase::bubble) rho += mass[j] * w.W(r2);
+      if (phase::in_sph_sums(ph[j])) rho += mass[j] * w.W(r2);
     });
     f.density[i] = rho;
     f.pressure[i] = tait(rho, p);
@@ -79,7 +79,7 @@ struct Forces {
     const sph::Excitation excitation = E;
     const Real mi_rhoi = fv.excitation_sums ? fv.mass[i] / rhoi : Real(0);  // Eq. 2's m_f / rho_f
     neighbours(fv.x, i, xi, [&](Index j, Vec3 xij, Real r2) {
-      if (j == i || fv.phase[j] == phase::bubble) return;  // bubbles: not in the sums
+      if (j == i || !phase::in_sph_sums(fv.phase[j])) return;  // bubbles, sediment: not in it
       const Real r = sqrt(r2);
       const Vec3 grad = g.grad(xij, r);
       const Vec3 vij = vi - fv.v[j];

@@ -46,7 +46,7 @@ struct Forces {
       if (r <= Real(0)) return;
       if (w.phase[j] == phase::fluid)
         sum.add_fluid(st, rhoi, w.density[j], w.mass[j], xij, r, ni, w.normal[j]);
-      else if (adhere && w.phase[j] != phase::bubble)  // bubbles: not in the sums
+      else if (adhere && phase::in_sph_sums(w.phase[j]))  // bubbles, sediment: not in it
         sum.add_boundary(st, w.mass[j], xij, r);
     });
     v.a[i] += sum.acceleration(st);

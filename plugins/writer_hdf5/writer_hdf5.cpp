@@ -10,7 +10,7 @@
 //                          particles (int64)
 //     /<column>            one dataset per exported column: (N) or (N, 3); attributes
 //                          unit, doc. Always includes id (stable) and phase (0 fluid,
-//                          1 boundary, 2 solid, 3 bubble).
+//                          1 boundary, 2 solid, 3 bubble, 4 sediment).
 //     /polyvertex          (N) int32 0, 1, ..., N - 1: the XDMF's Polyvertex connectivity
 //     /<block>             a block of its own (bubbles: OutputBlocks in solvo/host_snapshot.hpp),
 //                          laid out as the step; its particles are not in the step's root.
@@ -295,7 +295,7 @@ class Hdf5Writer final : public Plugin {
       string_attribute(file, "scene_path", scene_path_);
       string_attribute(file, "solvo_version", version());
       string_attribute(file, "git_revision", git_revision());
-      string_attribute(file, "phase_values", "0 fluid, 1 boundary, 2 solid, 3 bubble");
+      string_attribute(file, "phase_values", "0 fluid, 1 boundary, 2 solid, 3 bubble, 4 sediment");
       for (const auto& [block, steps] : series_) {
         std::string prefix = "/";
         if (block != "particles") {

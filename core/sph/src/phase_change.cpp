@@ -41,8 +41,11 @@ void PhaseChange::setup(Simulation& sim, Options options) {
   solid_start_ = solid_particles(ps);
   Detachments detachments = sim.shared<Detachments>() ? *sim.shared<Detachments>() : Detachments{};
   if (std::find(detachments.changed_at.begin(), detachments.changed_at.end(),
-                options_.changed_at) == detachments.changed_at.end())
+                options_.changed_at) == detachments.changed_at.end()) {
+    detachments.energy.resize(detachments.changed_at.size());
     detachments.changed_at.push_back(options_.changed_at);
+    detachments.energy.push_back(options_.energy);
+  }
   sim.share(detachments);
   if (rule_.solid_support) {
     // h_e = exposure_support x the solid's own spacing (V / N)^(1/3), at most the fluid's h

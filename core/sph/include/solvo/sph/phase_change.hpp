@@ -50,6 +50,10 @@ struct SolidSpacings {
 /// >= 0 in any of them has detached.
 struct Detachments {
   std::vector<std::string> changed_at;
+  /// The energy column E_s of each of them (same order; may be shorter where a phase change
+  /// names none): a plugin that turns a detached particle back into solid (sediment's
+  /// deposition) resets it, so that the particle gathers its energy anew.
+  std::vector<std::string> energy;
 };
 
 class PhaseChange {
