@@ -27,3 +27,9 @@ endif()
 solvo_add_backend_test(test_melting SOURCES test_melting.cpp
   LIBS solvo_plugins solvo_sph)
 target_include_directories(test_melting PRIVATE ${CMAKE_SOURCE_DIR}/plugins/melting)
+# sediment: settling, mass balance, density sums, deposition (scenes loaded as `solvo run` does).
+if(SOLVO_BUILD_APPS AND TARGET sediment)
+  solvo_add_backend_test(test_sediment SOURCES test_sediment.cpp LIBS solvo_app)
+  target_compile_definitions(test_sediment PRIVATE
+    SOLVO_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+endif()

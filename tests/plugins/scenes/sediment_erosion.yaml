@@ -24,6 +24,7 @@ solids:
 phenomena:
   - plugin: dissolution
     specific_activation_energy: 0.5
+    exposure: 1.0            # the bed touches the side walls of the thin tank: phi_s is high
     log: ""
   - plugin: sediment
     grain_diameter: 2.0e-4
