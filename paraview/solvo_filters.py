@@ -8,7 +8,7 @@ Filters (Filters > solvo), applied to a run opened from its folder (particles.xd
 particles.pvd; the folder's particles.h5 gives the metadata):
 
 - Select phase: the particles of one phase, by name (fluid, boundary or wall, solid, bubble,
-  dissolved), from the run's phase_values.
+  sediment, dissolved), from the run's phase_values.
 - Excitation ratio: E_s / E0 of each solid particle, a point array for colouring.
 - Remaining solid: a table over time of each solid's particles left and volume fraction.
 - Surge front: the dam-break front position over time (the validation report's rule).
@@ -202,10 +202,11 @@ class _SolvoFilter(VTKPythonAlgorithmBase):
 @_documented
 class SelectPhase(_SolvoFilter):
     """The particles of one phase of a solvo run, by name: fluid, boundary (or wall), solid,
-    bubble (the names of the run's phase_values attribute) or dissolved (fluid that was
-    solid). Output: the points with all their arrays."""
+    bubble, sediment (the names of the run's phase_values attribute) or dissolved (fluid that
+    was solid). Output: the points with all their arrays."""
 
-    short_help = "The particles of one phase, by name (fluid, boundary, solid, bubble, dissolved)."
+    short_help = ("The particles of one phase, by name (fluid, boundary, solid, bubble, sediment, "
+                  "dissolved).")
 
     def __init__(self):
         _SolvoFilter.__init__(self, "vtkPolyData")
@@ -213,8 +214,9 @@ class SelectPhase(_SolvoFilter):
 
     @smproperty.stringvector(name="Phase", default_values="solid")
     @smdomain.xml("""<StringListDomain name="list"><String value="fluid"/><String value="boundary"/>
-        <String value="solid"/><String value="bubble"/><String value="dissolved"/></StringListDomain>""")
-    @smdomain.xml("""<Documentation>Phase name: fluid, boundary (wall), solid, bubble, or
+        <String value="solid"/><String value="bubble"/><String value="sediment"/>
+        <String value="dissolved"/></StringListDomain>""")
+    @smdomain.xml("""<Documentation>Phase name: fluid, boundary (wall), solid, bubble, sediment, or
         dissolved (fluid particles that were solid). The numbers come from the run's
         particles.h5 (phase_values).</Documentation>""")
     def SetPhase(self, name):
