@@ -304,10 +304,13 @@ class Sediment final : public Plugin {
       model_.lo = box->lo;
       model_.hi = box->hi;
       model_.open_top = box->open_top;
+      model_.periodic = box->periodic;
     } else {
       model_.lo = sim.domain_min();
       model_.hi = sim.domain_max();
       model_.open_top = false;
+      model_.periodic = 0;
+      for (int a = 0; a < 3; ++a) model_.periodic |= sim.periodic(a) ? 1 << a : 0;
     }
     if (sim.shared<sph::BodyMotionSet>())
       std::cerr << "warning: " << location_

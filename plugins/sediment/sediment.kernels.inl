@@ -117,6 +117,7 @@ void sediment_advance(Backend& b, sediment::Views v, sediment::Model m, sediment
         }
         Vec3 x = v.x[i] + dt * v.v[i] + v.push[i], u = v.v[i];
         for (int a = 0; a < 3; ++a) {
+          if (m.periodic & (1 << a)) continue;
           if (at(x, a) < at(m.lo, a)) {
             at(x, a) = at(m.lo, a);
             if (at(u, a) < Real(0)) at(u, a) = 0;

@@ -40,6 +40,7 @@ struct Model {
   Real deposit_delay;   ///< suspended at least this long, s
   Vec3 lo, hi;          ///< the container the grains stay in
   bool open_top;        ///< the container has no lid (y)
+  int periodic;         ///< axes that repeat (bit a for axis a): no faces there, the grid wraps
   const Grain* grains;  ///< by origin - 1
   int grain_count;
   const std::int32_t* accepts;  ///< by body id: 1 where a grain may deposit (fixed solids)
