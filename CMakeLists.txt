@@ -14,6 +14,8 @@ option(SOLVO_DOUBLE "Double precision for particle state (default: single)" OFF)
 option(SOLVO_BUILD_TESTS "Build the tests" ON)
 option(SOLVO_WITH_IO "Build the HDF5 and VTK writers (needs HDF5, VTK)" ON)
 option(SOLVO_WITH_MESHES "Mesh import and sampling metrics (needs CGAL, assimp)" ON)
+option(SOLVO_WITH_TERRAIN "Heightfield terrain shapes (needs libpng, xtensor, libnoise)"
+  ${SOLVO_WITH_MESHES})
 option(SOLVO_BUILD_APPS "Build the solvo command (needs CLI11, spdlog, yaml-cpp, the writers)" ON)
 option(SOLVO_BUILD_BENCH "Build the benchmarks" ON)
 option(SOLVO_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)

@@ -76,6 +76,10 @@ geometry::ShapePtr read_shape(const YAML::Node& node, const std::string& path,
   if (errors.items().size() != before) return nullptr;
   try {
     return geometry::make_shape(*type, p, std::move(parts), notes);
+  } catch (const ParameterError& e) {
+    errors.error(p.location(e.key()),
+                 "shape '" + type->name + "': '" + e.key() + "': " + std::string(e.what()));
+    return nullptr;
   } catch (const Error& e) {
     errors.error(location, e.what());
     return nullptr;

@@ -35,6 +35,8 @@ const char* to_string(ParamType type) {
       return "interval";
     case ParamType::blocks:
       return "list of blocks";
+    case ParamType::vec2:
+      return "vec2";
   }
   return "?";
 }
@@ -183,6 +185,13 @@ ParamSpec& Schema::shape(const std::string& key, bool required, const std::strin
   return add(std::move(s));
 }
 
+ParamSpec& Schema::vec2(const std::string& key, std::optional<std::array<double, 2>> def,
+                        const std::string& unit, const std::string& doc) {
+  ParamSpec s = spec(key, ParamType::vec2, unit, doc);
+  if (def) s.default_text = "[" + number_text((*def)[0]) + ", " + number_text((*def)[1]) + "]";
+  return add(std::move(s));
+}
+
 ParamSpec& Schema::interval(const std::string& key, const std::string& unit,
                             const std::string& doc) {
   ParamSpec s = spec(key, ParamType::interval, unit, doc);
@@ -319,6 +328,7 @@ std::variant<std::string, Parameters::Value> parse(const ParamSpec& spec, const 
       "'" + spec.key + "' expects " +
       (spec.type == ParamType::vec3       ? std::string("a list of 3 reals")
        : spec.type == ParamType::interval ? std::string("a list [lo, hi] of 2 reals")
+       : spec.type == ParamType::vec2     ? std::string("a list of 2 reals")
        : spec.type == ParamType::integer  ? std::string("an integer")
                                           : std::string("a ") + to_string(spec.type));
   switch (spec.type) {
@@ -359,7 +369,9 @@ std::variant<std::string, Parameters::Value> parse(const ParamSpec& spec, const 
     case ParamType::path: {
       const std::string* s = expect_scalar();
       if (!s) return type_error + ", got a list";
-      if (spec.type == ParamType::path && s->empty()) return "'" + spec.key + "' is an empty path";
+      const bool optional = spec.default_text && spec.default_text->empty();
+      if (spec.type == ParamType::path && s->empty() && !optional)
+        return "'" + spec.key + "' is an empty path";
       return Result(Parameters::Value(*s));
     }
     case ParamType::choice: {
@@ -373,6 +385,7 @@ std::variant<std::string, Parameters::Value> parse(const ParamSpec& spec, const 
       }
       return msg;
     }
+    case ParamType::vec2:
     case ParamType::interval: {
       if (!v.is_list || v.items.size() != 2) return type_error;
       std::array<double, 2> out{};
@@ -384,6 +397,7 @@ std::variant<std::string, Parameters::Value> parse(const ParamSpec& spec, const 
         if (auto e = in_range(*x); !e.empty()) return e;
         out[k] = *x;
       }
+      if (spec.type == ParamType::vec2) return Result(Parameters::Value(std::any(out)));
       if (!(out[0] < out[1]))
         return "'" + spec.key + "' is an interval [lo, hi] with lo < hi, got [" +
                number_text(out[0]) + ", " + number_text(out[1]) + "]";
@@ -501,6 +515,10 @@ std::optional<std::array<double, 2>> Parameters::interval(const std::string& key
   return std::any_cast<std::array<double, 2>>(value);
 }
 
+std::array<double, 2> Parameters::vec2(const std::string& key) const {
+  return std::any_cast<std::array<double, 2>>(get<std::any>(key));
+}
+
 const std::vector<Parameters>& Parameters::blocks(const std::string& key) const {
   const std::any& value = get<std::any>(key);
   const auto* items = std::any_cast<std::vector<Parameters>>(&value);
@@ -521,6 +539,7 @@ void Parameters::resolve_paths(const Schema& schema, const std::string& base_dir
     auto it = values_.find(spec.key);
     if (it == values_.end()) continue;
     auto& text = std::get<std::string>(it->second);
+    if (text.empty()) continue;  // an optional path left out
     std::filesystem::path p(text);
     if (p.is_relative() && !base_dir.empty()) p = std::filesystem::path(base_dir) / p;
     text = p.lexically_normal().string();

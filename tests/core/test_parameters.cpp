@@ -181,3 +181,43 @@ TEST_CASE("shape keys are blocks that the source's reader turns into a value", "
     REQUIRE(errors.items()[0].message.find("missing required key 'heater'") != std::string::npos);
   }
 }
+
+TEST_CASE("intervals, pairs, optional paths and whole-block checks", "[parameters]") {
+  Schema s;
+  s.interval("band", "m", "a band").at_least(0);
+  s.vec2("size", std::array<double, 2>{1, 2}, "m", "a footprint").positive();
+  s.path("file", "", "an optional file");
+  s.real("a", 0.0, "1", "one of two");
+  s.real("b", 0.0, "1", "the other");
+  s.check([](const Parameters& p, Diagnostics& errors) {
+    if (p.given("a") == p.given("b")) errors.error(p.where(), "give a or b");
+  });
+  Diagnostics errors;
+  auto p = Parameters::bind("x", s, MapSource({{"a", "1"}}, "here"), errors);
+  REQUIRE(errors.empty());
+  CHECK_FALSE(p.interval("band"));
+  CHECK(p.vec2("size") == std::array<double, 2>{1, 2});
+  CHECK(p.string("file").empty());
+  p.resolve_paths(s, "/somewhere", errors);  // an optional path left out stays empty
+  CHECK(errors.empty());
+  CHECK(p.string("file").empty());
+  p = Parameters::bind("x", s, MapSource({{"band", "[0.5, 1.5]"}, {"size", "[3, 4]"}, {"b", "2"}}),
+                       errors);
+  REQUIRE(errors.empty());
+  CHECK(*p.interval("band") == std::array<double, 2>{0.5, 1.5});
+  CHECK(p.vec2("size") == std::array<double, 2>{3, 4});
+  // lo >= hi, a bound on either end, a pair of the wrong length; the check runs only on a
+  // block that bound cleanly.
+  Parameters::bind("x", s, MapSource({{"band", "[2, 1]"}, {"size", "[1, -1]"}}, "f"), errors);
+  CHECK_THAT(errors.str(),
+             Catch::Contains("band: x: 'band' is an interval [lo, hi] with lo < hi, got [2, 1]") &&
+                 Catch::Contains("size: x: value -1 of 'size' is out of range (0, inf)") &&
+                 !Catch::Contains("give a or b"));
+  Diagnostics more;
+  Parameters::bind("x", s, MapSource({{"band", "[-1, 1]"}, {"size", "[1]"}}, "f"), more);
+  CHECK_THAT(more.str(), Catch::Contains("value -1 of 'band' is out of range [0, inf)") &&
+                             Catch::Contains("'size' expects a list of 2 reals"));
+  Diagnostics both;
+  Parameters::bind("x", s, MapSource({{"a", "1"}, {"b", "1"}}, "block"), both);
+  CHECK(both.str() == "block: give a or b");
+}

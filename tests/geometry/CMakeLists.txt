@@ -1,5 +1,10 @@
 # Shapes, SDF grids, meshes (host) and samplers (every backend).
 solvo_add_test(test_shapes SOURCES test_shapes.cpp LIBS solvo_geometry)
+if(SOLVO_WITH_TERRAIN)
+  find_package(PNG REQUIRED)
+  find_package(xtensor REQUIRED)
+  solvo_add_test(test_heightfield SOURCES test_heightfield.cpp LIBS solvo_geometry PNG::PNG xtensor)
+endif()
 solvo_add_backend_test(test_sph_sampler SOURCES test_sph_sampler.cpp
   LIBS solvo_geometry solvo_plugins)
 if(SOLVO_WITH_MESHES)

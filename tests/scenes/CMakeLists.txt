@@ -141,3 +141,14 @@ scene_error(melting_eq6_flux melting_eq6_flux.yaml
 scene_error(melting_flux_with_temperature melting_table.yaml
   "melting_table.yaml:10:13: melting: temperature_table has no meaning with heater_flux.*melting_table.yaml:13:5"
   --set phenomena.0.heat_model=conduction --set phenomena.0.heater_flux=1000)
+# heightfield terrain: an RGB PNG, a 3-D .npy, a missing file, a zero size: each at its key.
+if(SOLVO_WITH_TERRAIN)
+  scene_error(heightfield_rgb heightfield_rgb.yaml
+    "heightfield_rgb.yaml:7:32: shape 'heightfield': 'file': heightfield '.*terrain_rgb.png': not a grayscale PNG \\(it is RGB\\)")
+  scene_error(heightfield_3d heightfield_3d.yaml
+    "heightfield_3d.yaml:7:32: shape 'heightfield': 'file': .*needs a 2-D array, this one has 3 dimensions")
+  scene_error(heightfield_missing heightfield_missing.yaml
+    "heightfield_missing.yaml:6:32: shape 'heightfield': 'file': no such file .*no_such_terrain.png")
+  scene_error(heightfield_size heightfield_size.yaml
+    "heightfield_size.yaml:9:7: shape 'heightfield': value 0 of 'size' is out of range \\(0, inf\\)")
+endif()

@@ -1,6 +1,11 @@
 #include "solvo/geometry/shape_catalog.hpp"
 
+#include <filesystem>
+
 #include "solvo/error.hpp"
+#ifdef SOLVO_WITH_TERRAIN
+#include "solvo/geometry/heightfield.hpp"
+#endif
 #ifdef SOLVO_WITH_MESHES
 #include "solvo/geometry/mesh.hpp"
 #endif
@@ -116,6 +121,72 @@ std::vector<ShapeType> build_types() {
       },
       [](const Parameters& p, auto, std::vector<std::string>& notes) {
         return load_mesh_shape(p.string("file"), notes);
+      }));
+#endif
+#ifdef SOLVO_WITH_TERRAIN
+  t.push_back(type(
+      "heightfield",
+      "terrain: a grid of heights over a footprint size_x x size_z centred at the origin, the "
+      "solid from y = base up to the bilinear surface through them (closed underneath and on "
+      "the sides); the heights from a grayscale PNG (8 or 16 bit: gray / max gray x "
+      "height_scale), a 2-D NumPy .npy array of floats or integers (value x height_scale), "
+      "or, without a file, fractal Perlin noise ((v + 1) / 2 x height_scale); row r of the "
+      "grid at z = -size_z / 2 + r size_z / (rows - 1), column c at x likewise",
+      [](Schema& s) {
+        s.path("file", "",
+               "PNG (8- or 16-bit grayscale) or .npy (2-D) file of heights, relative to the "
+               "scene; empty: procedural noise")
+            .input_file();
+        s.vec2("size", std::array<double, 2>{1, 1}, "m", "footprint along x and along z")
+            .positive();
+        s.real("height_scale", 1.0, "m",
+               "height of the full gray range (PNG), of a value 1 (.npy) or of the noise's "
+               "full range")
+            .positive();
+        s.real("base", 0.0, "m", "bottom of the solid (local y); columns below it are empty");
+        s.integer("seed", 0, "noise: seed of libnoise's Perlin module");
+        s.integer("octaves", 6, "noise: octaves of the fractal sum").range(1, 30);
+        s.real("frequency", 4.0, "1", "noise: cycles of the first octave across the footprint")
+            .positive();
+        s.real("persistence", 0.5, "1", "noise: amplitude ratio of each octave to the one before")
+            .positive();
+        s.real("lacunarity", 2.0, "1", "noise: frequency ratio of each octave to the one before")
+            .positive();
+        s.integer("resolution", 65, "noise: grid nodes along x and along z").range(2, 4097);
+      },
+      [](const Parameters& p, auto, auto&) {
+        const auto size = p.vec2("size");
+        const double scale = p.real("height_scale");
+        const std::string& file = p.string("file");
+        HeightGrid grid;
+        if (!file.empty()) {
+          for (const char* key :
+               {"seed", "octaves", "frequency", "persistence", "lacunarity", "resolution"})
+            if (p.given(key))
+              throw ParameterError(key, "a key of the procedural noise, which 'file' replaces");
+          std::string ext = std::filesystem::path(file).extension().string();
+          for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+          try {
+            if (ext == ".png")
+              grid = read_height_png(file, scale);
+            else if (ext == ".npy")
+              grid = read_height_npy(file, scale);
+            else
+              throw Error("heightfield '" + file + "': not a .png or .npy file");
+          } catch (const Error& e) {
+            throw ParameterError("file", e.what());
+          }
+        } else {
+          NoiseSettings n;
+          n.seed = int(p.integer("seed"));
+          n.octaves = int(p.integer("octaves"));
+          n.frequency = p.real("frequency");
+          n.persistence = p.real("persistence");
+          n.lacunarity = p.real("lacunarity");
+          n.resolution = int(p.integer("resolution"));
+          grid = noise_heights(n, scale);
+        }
+        return make_heightfield(std::move(grid), size[0], size[1], p.real("base"));
       }));
 #endif
   t.push_back(type(

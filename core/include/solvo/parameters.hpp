@@ -25,6 +25,7 @@ namespace solvo {
 /// solid takes); the core carries it without knowing what it is (geometry::shape_parameter
 /// reads it). `interval`: a list [lo, hi] of two reals with lo < hi. `blocks`: a list of
 /// mappings, each checked against its own schema (ParamSpec::items), e.g. a solid's layers.
+/// `vec2`: a list of two reals (range() bounds both).
 enum class ParamType {
   boolean,
   integer,
@@ -35,7 +36,8 @@ enum class ParamType {
   path,
   shape,
   interval,
-  blocks
+  blocks,
+  vec2
 };
 const char* to_string(ParamType type);
 
@@ -91,7 +93,11 @@ class Schema {
   ParamSpec& string(const std::string& key, std::optional<std::string> def, const std::string& doc);
   ParamSpec& choice(const std::string& key, std::vector<std::string> choices,
                     std::optional<std::string> def, const std::string& doc);
+  /// A file path, made absolute against the scene's folder; default "": optional (the value
+  /// is then empty).
   ParamSpec& path(const std::string& key, std::optional<std::string> def, const std::string& doc);
+  ParamSpec& vec2(const std::string& key, std::optional<std::array<double, 2>> def,
+                  const std::string& unit, const std::string& doc);
   /// A shape block; `required` false: the key may be left out (geometry::shape_parameter then
   /// gives nullptr).
   ParamSpec& shape(const std::string& key, bool required, const std::string& doc);
@@ -188,6 +194,19 @@ class InputError : public Error {
   std::vector<Diagnostic> items_;
 };
 
+/// Thrown by code that builds something from bound Parameters when the value of one key is
+/// wrong in a way no schema can say (a file that cannot be read, keys that exclude each
+/// other): the scene's readers report it at that key's location, with the key.
+class ParameterError : public Error {
+ public:
+  ParameterError(std::string key, const std::string& message)
+      : Error(message), key_(std::move(key)) {}
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
+};
+
 /// The checked values of one plugin's parameters.
 class Parameters {
  public:
@@ -207,6 +226,8 @@ class Parameters {
   const std::string& string(const std::string& key) const { return get<std::string>(key); }
   /// A block value (ParamType::shape): what the source's reader made of it; empty if absent.
   const std::any& object(const std::string& key) const { return get<std::any>(key); }
+  /// A pair of reals (ParamType::vec2).
+  std::array<double, 2> vec2(const std::string& key) const;
   /// An interval (ParamType::interval), or nothing where it was left out.
   std::optional<std::array<double, 2>> interval(const std::string& key) const;
   /// A list of blocks (ParamType::blocks), each bound against the item schema.

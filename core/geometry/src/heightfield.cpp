@@ -1,0 +1,333 @@
+// The heightfield shape and its three sources of heights: grayscale PNG (libpng), NumPy .npy
+// (xtensor's reader) and fractal Perlin noise (libnoise).
+#include "solvo/geometry/heightfield.hpp"
+
+#include <png.h>
+
+#include <libnoise/noise.h>
+#include <algorithm>
+#include <cmath>
+#include <csetjmp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <xtensor/xnpy.hpp>
+
+#include "solvo/error.hpp"
+#include "solvo/geometry/hash.hpp"
+
+namespace solvo::geometry {
+
+namespace {
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+std::string hex(std::uint64_t h) {
+  std::ostringstream s;
+  s << std::hex << h;
+  return s.str();
+}
+
+void check_grid(const HeightGrid& g, const std::string& what) {
+  if (g.rows < 2 || g.cols < 2)
+    throw Error(what + ": a heightfield needs at least 2 x 2 heights, got " +
+                std::to_string(g.rows) + " x " + std::to_string(g.cols));
+  for (std::size_t i = 0; i < g.heights.size(); ++i)
+    if (!std::isfinite(g.heights[i]))
+      throw Error(what + ": height " + number(g.heights[i]) + " at row " +
+                  std::to_string(i / std::size_t(g.cols)) + ", column " +
+                  std::to_string(i % std::size_t(g.cols)) + " is not finite");
+}
+
+std::string content_key(const HeightGrid& g) {
+  std::uint64_t h = fnv1a(g.heights.data(), g.heights.size() * sizeof(double));
+  return std::to_string(g.rows) + "x" + std::to_string(g.cols) + ":" + hex(h);
+}
+
+// libpng reports errors through longjmp; this keeps every C++ object outside the jump (the
+// caller's vector and message), as libpng's manual asks.
+struct PngRead {
+  std::FILE* file = nullptr;
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  char message[256] = {};
+};
+
+void png_error_handler(png_structp png, png_const_charp text) {
+  auto* r = static_cast<PngRead*>(png_get_error_ptr(png));
+  std::snprintf(r->message, sizeof r->message, "%s", text);
+  png_longjmp(png, 1);
+}
+void png_warning_handler(png_structp, png_const_charp) {}
+
+/// Reads the image into `gray` (row-major) and its size; false with r.message on error.
+/// Sets `colour` to the PNG colour type found when it is not plain grayscale.
+bool read_png_gray(PngRead& r, std::vector<std::uint16_t>& gray, std::vector<png_byte>& row,
+                   png_uint_32& width, png_uint_32& height, int& depth, int& colour) {
+  if (setjmp(png_jmpbuf(r.png))) return false;
+  png_init_io(r.png, r.file);
+  png_read_info(r.png, r.info);
+  width = png_get_image_width(r.png, r.info);
+  height = png_get_image_height(r.png, r.info);
+  depth = png_get_bit_depth(r.png, r.info);
+  colour = png_get_color_type(r.png, r.info);
+  if (colour != PNG_COLOR_TYPE_GRAY) return true;
+  if (depth < 8) {
+    png_set_expand_gray_1_2_4_to_8(r.png);
+    png_read_update_info(r.png, r.info);
+  }
+  const png_size_t row_bytes = png_get_rowbytes(r.png, r.info);
+  gray.assign(std::size_t(width) * height, 0);
+  row.assign(row_bytes, 0);
+  const int bytes = depth == 16 ? 2 : 1;
+  for (png_uint_32 y = 0; y < height; ++y) {
+    png_read_row(r.png, row.data(), nullptr);
+    for (png_uint_32 x = 0; x < width; ++x)
+      gray[std::size_t(y) * width + x] =
+          bytes == 2 ? std::uint16_t((row[2 * x] << 8) | row[2 * x + 1]) : row[x];
+  }
+  png_read_end(r.png, nullptr);
+  return true;
+}
+
+const char* colour_name(int colour) {
+  switch (colour) {
+    case PNG_COLOR_TYPE_GRAY_ALPHA:
+      return "grayscale with alpha";
+    case PNG_COLOR_TYPE_PALETTE:
+      return "a palette (indexed colour)";
+    case PNG_COLOR_TYPE_RGB:
+      return "RGB";
+    case PNG_COLOR_TYPE_RGB_ALPHA:
+      return "RGBA";
+  }
+  return "an unknown colour type";
+}
+
+template <class T>
+void append_values(xt::detail::npy_file& file, std::vector<double>& out) {
+  // The adaptor keeps the file's order (C or Fortran) in its strides, so indexing (i, j)
+  // gives row i, column j either way.
+  const auto a = std::move(file).cast<T>();
+  out.clear();
+  out.reserve(a.size());
+  for (std::size_t i = 0; i < a.shape()[0]; ++i)
+    for (std::size_t j = 0; j < a.shape()[1]; ++j) out.push_back(double(a(i, j)));
+}
+
+class Heightfield final : public Shape {
+ public:
+  Heightfield(HeightGrid grid, double size_x, double size_z, double base)
+      : g_(std::move(grid)), hx_(size_x / 2), hz_(size_z / 2), base_(base) {
+    dx_ = size_x / (g_.cols - 1);
+    dz_ = size_z / (g_.rows - 1);
+    top_ = *std::max_element(g_.heights.begin(), g_.heights.end());
+    // The largest slope of the bilinear surface: in a cell, dH/dx lies between the slopes
+    // of its two edges along x (likewise z), so |grad H| <= sqrt(gx^2 + gz^2) with those
+    // edge maxima; the largest over the cells is a Lipschitz constant G of H, and of H
+    // extended past the footprint by clamping.
+    double g2 = 0;
+    for (int r = 0; r + 1 < g_.rows; ++r)
+      for (int c = 0; c + 1 < g_.cols; ++c) {
+        const double gx = std::max(std::fabs(at(r, c + 1) - at(r, c)),
+                                   std::fabs(at(r + 1, c + 1) - at(r + 1, c))) /
+                          dx_;
+        const double gz = std::max(std::fabs(at(r + 1, c) - at(r, c)),
+                                   std::fabs(at(r + 1, c + 1) - at(r, c + 1))) /
+                          dz_;
+        g2 = std::max(g2, gx * gx + gz * gz);
+      }
+    slope_factor_ = 1 / std::sqrt(1 + g2);
+  }
+
+  // Inside/outside is exact: base <= y <= H(x, z) within the footprint, H bilinear. The
+  // distance is a conservative bound, |d| <= the true distance, with the exact sign: the
+  // solid is the intersection of {y <= H(x, z)} (H clamped outside the footprint), {y >= base}
+  // and the footprint's prism, and d = max of one bound per set. For the surface,
+  // (y - H(x, z)) / sqrt(1 + G^2) bounds the distance to {y = H} on either side (a surface of
+  // slope at most G rises at most G per metre), the other two are exact; the distance to an
+  // intersection is at least each set's, and inside, to the nearest of the boundaries. So
+  // samplers and the SDF grid get the right sign everywhere, and a distance that is exact on
+  // flat terrain, the sides and the base, and too small by at most the factor
+  // sqrt(1 + G^2) near steep slopes (a few more fluid particles removed next to them).
+  double distance(const Vec3d& p) const override {
+    const double top = (p.y - surface(p.x, p.z)) * slope_factor_;
+    const double bottom = base_ - p.y;
+    const double qx = std::fabs(p.x) - hx_, qz = std::fabs(p.z) - hz_;
+    const double sides =
+        std::sqrt(std::pow(std::fmax(qx, 0.0), 2) + std::pow(std::fmax(qz, 0.0), 2)) +
+        std::fmin(std::fmax(qx, qz), 0.0);
+    return std::fmax(top, std::fmax(bottom, sides));
+  }
+  Aabb bounds() const override { return {{-hx_, base_, -hz_}, {hx_, std::max(top_, base_), hz_}}; }
+  std::optional<double> volume() const override {
+    // Exact where the surface is above the base everywhere: a bilinear cell's mean height is
+    // the mean of its corners.
+    double v = 0;
+    for (int r = 0; r + 1 < g_.rows; ++r)
+      for (int c = 0; c + 1 < g_.cols; ++c) {
+        const double h[4] = {at(r, c), at(r, c + 1), at(r + 1, c), at(r + 1, c + 1)};
+        for (double x : h)
+          if (x < base_) return std::nullopt;
+        v += (0.25 * (h[0] + h[1] + h[2] + h[3]) - base_) * dx_ * dz_;
+      }
+    return v;
+  }
+  std::string key() const override {
+    return "heightfield(" + g_.key + "," + number(2 * hx_) + "," + number(2 * hz_) + "," +
+           number(base_) + ")";
+  }
+
+ private:
+  double at(int r, int c) const { return g_.heights[std::size_t(r) * std::size_t(g_.cols) + c]; }
+  /// The bilinear surface at (x, z), clamped to the footprint.
+  double surface(double x, double z) const {
+    const double u = std::clamp((x + hx_) / dx_, 0.0, double(g_.cols - 1));
+    const double w = std::clamp((z + hz_) / dz_, 0.0, double(g_.rows - 1));
+    const int c = std::min(int(u), g_.cols - 2), r = std::min(int(w), g_.rows - 2);
+    const double s = u - c, t = w - r;
+    return (1 - t) * ((1 - s) * at(r, c) + s * at(r, c + 1)) +
+           t * ((1 - s) * at(r + 1, c) + s * at(r + 1, c + 1));
+  }
+
+  HeightGrid g_;
+  double hx_, hz_, base_;
+  double dx_ = 0, dz_ = 0, top_ = 0, slope_factor_ = 1;
+};
+
+}  // namespace
+
+HeightGrid read_height_png(const std::string& path, double height_scale) {
+  const std::string what = "heightfield '" + path + "'";
+  PngRead r;
+  r.file = std::fopen(path.c_str(), "rb");
+  if (!r.file) throw Error(what + ": cannot open the file");
+  png_byte signature[8] = {};
+  if (std::fread(signature, 1, 8, r.file) != 8 || png_sig_cmp(signature, 0, 8) != 0) {
+    std::fclose(r.file);
+    throw Error(what + ": not a PNG file (no PNG signature)");
+  }
+  r.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &r, png_error_handler, png_warning_handler);
+  r.info = r.png ? png_create_info_struct(r.png) : nullptr;
+  if (!r.info) {
+    if (r.png) png_destroy_read_struct(&r.png, nullptr, nullptr);
+    std::fclose(r.file);
+    throw Error(what + ": libpng could not start");
+  }
+  png_set_sig_bytes(r.png, 8);
+  std::vector<std::uint16_t> gray;
+  std::vector<png_byte> row;
+  png_uint_32 width = 0, height = 0;
+  int depth = 0, colour = 0;
+  const bool ok = read_png_gray(r, gray, row, width, height, depth, colour);
+  png_destroy_read_struct(&r.png, &r.info, nullptr);
+  std::fclose(r.file);
+  if (!ok) throw Error(what + ": unreadable PNG (libpng: " + std::string(r.message) + ")");
+  if (colour != PNG_COLOR_TYPE_GRAY)
+    throw Error(what + ": not a grayscale PNG (it is " + colour_name(colour) +
+                "); save the heights as 8- or 16-bit grayscale");
+  HeightGrid g;
+  g.rows = int(height);
+  g.cols = int(width);
+  const double full = depth == 16 ? 65535.0 : 255.0;
+  g.heights.resize(gray.size());
+  for (std::size_t i = 0; i < gray.size(); ++i) g.heights[i] = gray[i] / full * height_scale;
+  check_grid(g, what);
+  g.key = "png:" + content_key(g);
+  return g;
+}
+
+HeightGrid read_height_npy(const std::string& path, double height_scale) {
+  const std::string what = "heightfield '" + path + "'";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(what + ": cannot open the file");
+  xt::detail::npy_file file = [&] {
+    try {
+      return xt::detail::load_npy_file(in);
+    } catch (const std::exception& e) {
+      throw Error(what + ": not a readable .npy file (" + e.what() + ")");
+    }
+  }();
+  if (!in) throw Error(what + ": the .npy file is truncated (fewer bytes than its header says)");
+  if (file.m_shape.size() != 2) {
+    std::string shape;
+    for (auto n : file.m_shape) shape += (shape.empty() ? "" : ", ") + std::to_string(n);
+    throw Error(what + ": a heightfield needs a 2-D array, this one has " +
+                std::to_string(file.m_shape.size()) + " dimensions (shape (" + shape + "))");
+  }
+  HeightGrid g;
+  g.rows = int(file.m_shape[0]);
+  g.cols = int(file.m_shape[1]);
+  const std::string type = file.m_typestring;
+  if (type == "<f8")
+    append_values<double>(file, g.heights);
+  else if (type == "<f4")
+    append_values<float>(file, g.heights);
+  else if (type == "<i8")
+    append_values<std::int64_t>(file, g.heights);
+  else if (type == "<i4")
+    append_values<std::int32_t>(file, g.heights);
+  else if (type == "<i2")
+    append_values<std::int16_t>(file, g.heights);
+  else if (type == "|i1")
+    append_values<std::int8_t>(file, g.heights);
+  else if (type == "<u8")
+    append_values<std::uint64_t>(file, g.heights);
+  else if (type == "<u4")
+    append_values<std::uint32_t>(file, g.heights);
+  else if (type == "<u2")
+    append_values<std::uint16_t>(file, g.heights);
+  else if (type == "|u1")
+    append_values<std::uint8_t>(file, g.heights);
+  else
+    throw Error(what + ": array type '" + type +
+                "' is not a little-endian float or integer type (f4, f8, i1..i8, u1..u8)");
+  for (double& h : g.heights) h *= height_scale;
+  check_grid(g, what);
+  g.key = "npy:" + content_key(g);
+  return g;
+}
+
+HeightGrid noise_heights(const NoiseSettings& s, double height_scale) {
+  noise::module::Perlin perlin;
+  perlin.SetSeed(s.seed);
+  perlin.SetOctaveCount(s.octaves);
+  perlin.SetFrequency(s.frequency);
+  perlin.SetPersistence(s.persistence);
+  perlin.SetLacunarity(s.lacunarity);
+  HeightGrid g;
+  g.rows = g.cols = s.resolution;
+  g.heights.resize(std::size_t(g.rows) * std::size_t(g.cols));
+  for (int r = 0; r < g.rows; ++r)
+    for (int c = 0; c < g.cols; ++c) {
+      // The middle coordinate off the lattice: Perlin noise is 0 at integer points.
+      const double v = perlin.GetValue(double(c) / (g.cols - 1), 0.371, double(r) / (g.rows - 1));
+      g.heights[std::size_t(r) * std::size_t(g.cols) + std::size_t(c)] =
+          0.5 * (std::clamp(v, -1.0, 1.0) + 1) * height_scale;
+    }
+  check_grid(g, "heightfield noise");
+  g.key = "noise:" + std::to_string(s.seed) + "," + std::to_string(s.octaves) + "," +
+          number(s.frequency) + "," + number(s.persistence) + "," + number(s.lacunarity) + "," +
+          content_key(g);
+  return g;
+}
+
+ShapePtr make_heightfield(HeightGrid grid, double size_x, double size_z, double base) {
+  if (!(size_x > 0 && size_z > 0))
+    throw Error("heightfield: the size must be positive, got [" + number(size_x) + ", " +
+                number(size_z) + "]");
+  check_grid(grid, "heightfield");
+  if (!(*std::max_element(grid.heights.begin(), grid.heights.end()) > base))
+    throw Error("heightfield: the surface lies nowhere above base = " + number(base) +
+                " m: the solid is empty");
+  return std::make_shared<Heightfield>(std::move(grid), size_x, size_z, base);
+}
+
+}  // namespace solvo::geometry
