@@ -152,3 +152,14 @@ scene_error(periodic_spacings periodic_channel.yaml
   "akinci2012: the periodic axis x .* not a whole number of spacings" --set boundary.box_max=[3.1e-4,1.0e-3,3.0e-4])
 scene_error(periodic_lid periodic_channel.yaml
   "akinci2012: a lid \\(open_top: false\\) is a wall across the periodic axis y" --set boundary.periodic=xy)
+# heightfield terrain: an RGB PNG, a 3-D .npy, a missing file, a zero size: each at its key.
+if(SOLVO_WITH_TERRAIN)
+  scene_error(heightfield_rgb heightfield_rgb.yaml
+    "heightfield_rgb.yaml:7:32: shape 'heightfield': 'file': heightfield '.*terrain_rgb.png': not a grayscale PNG \\(it is RGB\\)")
+  scene_error(heightfield_3d heightfield_3d.yaml
+    "heightfield_3d.yaml:7:32: shape 'heightfield': 'file': .*needs a 2-D array, this one has 3 dimensions")
+  scene_error(heightfield_missing heightfield_missing.yaml
+    "heightfield_missing.yaml:6:32: shape 'heightfield': 'file': no such file .*no_such_terrain.png")
+  scene_error(heightfield_size heightfield_size.yaml
+    "heightfield_size.yaml:9:7: shape 'heightfield': value 0 of 'size' is out of range \\(0, inf\\)")
+endif()
