@@ -227,6 +227,24 @@ TEST_CASE("heightfield: 8-bit PNG, float and integer .npy, noise", "[heightfield
     std::uniform_real_distribution<double> u(-0.6, 0.6), uy(-0.05, 0.15);
     for (int i = 0; i < 200; ++i) check_bound(*s, {u(rng), uy(rng), u(rng)}, rng);
   }
+  SECTION("noise tiled along x: both ends match, the rest is still noise") {
+    NoiseSettings n;
+    n.seed = 5;
+    n.resolution = 33;
+    const HeightGrid plain = noise_heights(n, 0.1);
+    n.tile_x = true;
+    const HeightGrid tiled = noise_heights(n, 0.1);
+    double end_gap = 0, plain_gap = 0;
+    for (int r = 0; r < 33; ++r) {
+      const auto h = [&](const HeightGrid& g, int c) { return g.heights[std::size_t(r * 33 + c)]; };
+      end_gap = std::max(end_gap, std::abs(h(tiled, 0) - h(tiled, 32)));
+      plain_gap = std::max(plain_gap, std::abs(h(plain, 0) - h(plain, 32)));
+      CHECK(h(tiled, 0) == Approx(h(plain, 0)).margin(1e-12));  // u = 0: the noise itself
+    }
+    CHECK(end_gap < 1e-9);
+    CHECK(plain_gap > 1e-3);  // untiled noise does not match: not a vacuous case
+    CHECK(tiled.key != plain.key);
+  }
 }
 
 TEST_CASE("heightfield: bad files and sizes are errors that say what is wrong", "[heightfield]") {

@@ -308,14 +308,27 @@ HeightGrid noise_heights(const NoiseSettings& s, double height_scale) {
   for (int r = 0; r < g.rows; ++r)
     for (int c = 0; c < g.cols; ++c) {
       // The middle coordinate off the lattice: Perlin noise is 0 at integer points.
-      const double v = perlin.GetValue(double(c) / (g.cols - 1), 0.371, double(r) / (g.rows - 1));
+      const double u = double(c) / (g.cols - 1), w = double(r) / (g.rows - 1);
+      const auto at = [&](double a, double b) { return perlin.GetValue(a, 0.371, b); };
+      // Tiling along an axis: the noise blended with itself one footprint away,
+      // (1 - u) n(u) + u n(u - 1), equal at both ends (a terrain for a periodic channel).
+      double v;
+      if (s.tile_x && s.tile_z)
+        v = (1 - u) * (1 - w) * at(u, w) + u * (1 - w) * at(u - 1, w) + (1 - u) * w * at(u, w - 1) +
+            u * w * at(u - 1, w - 1);
+      else if (s.tile_x)
+        v = (1 - u) * at(u, w) + u * at(u - 1, w);
+      else if (s.tile_z)
+        v = (1 - w) * at(u, w) + w * at(u, w - 1);
+      else
+        v = at(u, w);
       g.heights[std::size_t(r) * std::size_t(g.cols) + std::size_t(c)] =
           0.5 * (std::clamp(v, -1.0, 1.0) + 1) * height_scale;
     }
   check_grid(g, "heightfield noise");
   g.key = "noise:" + std::to_string(s.seed) + "," + std::to_string(s.octaves) + "," +
-          number(s.frequency) + "," + number(s.persistence) + "," + number(s.lacunarity) + "," +
-          content_key(g);
+          (s.tile_x ? "tx," : "") + (s.tile_z ? "tz," : "") + number(s.frequency) + "," +
+          number(s.persistence) + "," + number(s.lacunarity) + "," + content_key(g);
   return g;
 }
 

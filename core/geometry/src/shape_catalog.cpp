@@ -153,6 +153,9 @@ std::vector<ShapeType> build_types() {
         s.real("lacunarity", 2.0, "1", "noise: frequency ratio of each octave to the one before")
             .positive();
         s.integer("resolution", 65, "noise: grid nodes along x and along z").range(2, 4097);
+        s.choice("tile", {"none", "x", "z", "xz"}, "none",
+                 "noise: axes along which the terrain's two ends match, for a periodic channel "
+                 "(the noise blended with itself one footprint away)");
       },
       [](const Parameters& p, auto, auto&) {
         const auto size = p.vec2("size");
@@ -161,7 +164,7 @@ std::vector<ShapeType> build_types() {
         HeightGrid grid;
         if (!file.empty()) {
           for (const char* key :
-               {"seed", "octaves", "frequency", "persistence", "lacunarity", "resolution"})
+               {"seed", "octaves", "frequency", "persistence", "lacunarity", "resolution", "tile"})
             if (p.given(key))
               throw ParameterError(key, "a key of the procedural noise, which 'file' replaces");
           std::string ext = std::filesystem::path(file).extension().string();
@@ -184,6 +187,9 @@ std::vector<ShapeType> build_types() {
           n.persistence = p.real("persistence");
           n.lacunarity = p.real("lacunarity");
           n.resolution = int(p.integer("resolution"));
+          const std::string& tile = p.string("tile");
+          n.tile_x = tile == "x" || tile == "xz";
+          n.tile_z = tile == "z" || tile == "xz";
           grid = noise_heights(n, scale);
         }
         return make_heightfield(std::move(grid), size[0], size[1], p.real("base"));

@@ -36,10 +36,13 @@ struct NoiseSettings {
   double persistence = 0.5;
   double lacunarity = 2;
   int resolution = 65;  ///< nodes along x and along z
+  bool tile_x = false;  ///< the heights at x = -sx/2 equal those at +sx/2 (periodic channels)
+  bool tile_z = false;  ///< likewise along z
 };
 /// Fractal Perlin noise (libnoise's noise::module::Perlin) sampled on the grid, at
 /// (frequency c / (cols - 1), frequency r / (rows - 1)): height = (v + 1) / 2 *
-/// height_scale, v clamped to [-1, 1].
+/// height_scale, v clamped to [-1, 1]. Tiled along an axis, the noise is blended with itself
+/// one footprint away, (1 - u) n(u) + u n(u - 1): both ends of the axis match.
 HeightGrid noise_heights(const NoiseSettings& settings, double height_scale);
 
 /// The solid under the grid's surface over a footprint sx x sz (m), from y = base.
