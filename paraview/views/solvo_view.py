@@ -4,9 +4,9 @@ The per-scene scripts beside this module (dam_break.py, sphere_pour.py, ...) eac
 one shipped scene with a `View` (times, camera direction, how solids are coloured) and call
 `main`. The picture: fluid particles (phase 0) as points coloured by speed |v|, solid
 particles (phase 2) coloured by their excitation E_s (Eq. 2) where the run has that column,
-else in one colour; bubbles (phase 3) in green; walls (phase 1) only as the outline of their
-box; one panel per time,
-in a grid in one PNG. Usage of every script:
+else in one colour; bubbles (phase 3) in green; sediment grains (phase 4) in red; walls
+(phase 1) only as the outline of their box; one panel per time, in a grid in one PNG.
+Usage of every script:
 
     scripts/pvpython paraview/views/SCENE.py RUN_FOLDER [--out FILE.png] [--source xdmf|pvd]
                      [--times T1 T2 ...] [--size W H] [--no-annotations]
@@ -31,7 +31,7 @@ from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
 from vtkmodules.vtkCommonDataModel import vtkImageData
 import numpy as np
 
-FLUID, WALL, SOLID, BUBBLE = 0, 1, 2, 3
+FLUID, WALL, SOLID, BUBBLE, SEDIMENT = 0, 1, 2, 3, 4
 BACKGROUND = (1.0, 1.0, 1.0)  # white: a pixel of any other colour is drawn by something
 # Fluid from light blue at rest to dark blue at speed; solids from yellow, no excitation,
 # to dark red at the largest; one colour for solids of a run without an excitation column.
@@ -39,6 +39,7 @@ SPEED_COLOURS = ((0.62, 0.79, 0.96), (0.02, 0.12, 0.40))
 EXCITATION_COLOURS = ((1.0, 0.85, 0.30), (0.60, 0.0, 0.05))
 SOLID_COLOUR = (0.85, 0.45, 0.15)
 BUBBLE_COLOUR = (0.05, 0.70, 0.35)  # bubbles (phase 3, their own block) in green
+SEDIMENT_COLOUR = (0.85, 0.05, 0.05)  # eroded grains (phase 4, plugins/sediment) in red
 OUTLINE_COLOUR = (0.35, 0.35, 0.35)
 
 
@@ -247,6 +248,11 @@ def render(reader, view: View, times, annotate=True):
     _points(bubbles, size(FLUID, 0.8))
     bubbles.ColorArrayName = ["POINTS", ""]
     bubbles.AmbientColor = bubbles.DiffuseColor = BUBBLE_COLOUR
+
+    grains = pv.Show(_phase(reader, SEDIMENT), rv)  # nothing where the run has none
+    _points(grains, size(SOLID, 1.2))
+    grains.ColorArrayName = ["POINTS", ""]
+    grains.AmbientColor = grains.DiffuseColor = SEDIMENT_COLOUR
 
     if view.outline:
         _outline(*(walls if walls else (lo, hi)), rv)
