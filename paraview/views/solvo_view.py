@@ -39,7 +39,7 @@ SPEED_COLOURS = ((0.62, 0.79, 0.96), (0.02, 0.12, 0.40))
 EXCITATION_COLOURS = ((1.0, 0.85, 0.30), (0.60, 0.0, 0.05))
 SOLID_COLOUR = (0.85, 0.45, 0.15)
 BUBBLE_COLOUR = (0.05, 0.70, 0.35)  # bubbles (phase 3, their own block) in green
-SEDIMENT_COLOUR = (0.85, 0.05, 0.05)  # eroded grains (phase 4, plugins/sediment) in red
+SEDIMENT_COLOUR = (0.90, 0.0, 0.0)  # eroded grains (phase 4, plugins/sediment) in red
 OUTLINE_COLOUR = (0.35, 0.35, 0.35)
 
 
@@ -58,6 +58,7 @@ class View:
     panel: Tuple[int, int] = (400, 300)  # pixels of one panel
     columns: int = 2  # panels per row
     outline: bool = True  # the walls' box, or without walls the box around every particle
+    excitation: bool = True  # solids coloured by E_s where the run has it; False: one colour
 
 
 def open_run(folder: str, source: Optional[str] = None):
@@ -175,6 +176,7 @@ def render(reader, view: View, times, annotate=True):
     """One RGB image (H, W, 3) of uint8 per time, all with the same camera and colour scales."""
     times = _snap(reader, times)
     (lo, hi), walls, has_excitation, scales = _measure(reader, times)
+    has_excitation = has_excitation and view.excitation
     speed_max = view.speed_max or scales["speed"]
     excitation_max = scales["excitation"]
     w, h = view.panel
