@@ -282,7 +282,8 @@ TEST_CASE("grains settle at the Stokes velocity in a wcsph tank at rest", "[sedi
 TEST_CASE("the mass balance holds exactly at every step of an erosion scene", "[sediment]") {
   // Dissolution detaches the top of a bed under a breaking water column; the grains are carried
   // and some settle back. solid + suspended + deposited = initial, in double, at every step.
-  auto sim = load(test::backend(), "sediment_erosion.yaml");
+  auto sim = load(test::backend(), "sediment_erosion.yaml",
+                  {"writers=[]", "phenomena.0.log=\"\"", "phenomena.1.log=\"\""});
   std::int64_t max_suspended = 0, max_deposited = 0, steps = 0;
   double initial = 0;
   while (sim->advance()) {
@@ -419,6 +420,7 @@ TEST_CASE("sediment: bad input is an error naming the key", "[sediment]") {
                       Catch::Contains("contact_distance"));
   // In a scene: the loader names where the value came from and the key.
   REQUIRE_THROWS_WITH(
-      load(test::backend(), "sediment_erosion.yaml", {"phenomena.1.grain_diameter=-0.001"}),
+      load(test::backend(), "sediment_erosion.yaml",
+           {"writers=[]", "phenomena.0.log=\"\"", "phenomena.1.grain_diameter=-0.001"}),
       Catch::Contains("phenomena.1.grain_diameter") && Catch::Contains("out of range"));
 }

@@ -14,7 +14,7 @@ add_test(NAME restart.bit_exact_bubbles
 # Sediment: grains converted and deposited, its mass log and initial quanta in the state.
 add_test(NAME restart.bit_exact_sediment
   COMMAND /usr/bin/python3 ${check} $<TARGET_FILE:solvo> ${work}/bit_exact_sediment bit_exact 0
-          ${CMAKE_SOURCE_DIR}/data/scenes/sediment_settling.yaml)
+          ${CMAKE_SOURCE_DIR}/tests/plugins/scenes/sediment_erosion.yaml)
 add_test(NAME restart.scene_changed_refused
   COMMAND /usr/bin/python3 ${check} $<TARGET_FILE:solvo> ${work}/scene_changed scene_changed)
 add_test(NAME restart.no_checkpoint

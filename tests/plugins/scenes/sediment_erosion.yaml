@@ -1,9 +1,11 @@
 # dissolution + sediment: a water column at 1 cm breaks over a bed of soft rock (grid-sampled,
 # 2650 kg/m^3) with a low activation energy; the eroded particles become grains carried by the
-# flow, and some settle back on the bed (test_sediment: the mass balance at every step).
+# flow, and some settle back on the bed (test_sediment: the mass balance at every step, run
+# without the writer; restart.bit_exact_sediment: a restart while grains are suspended).
 time:
   end: 0.25
   dt_max: 1.0e-3
+  output_interval: 0.05
 fluid:
   plugin: wcsph
   spacing: 0.01
@@ -25,9 +27,10 @@ phenomena:
   - plugin: dissolution
     specific_activation_energy: 0.5
     exposure: 1.0            # the bed touches the side walls of the thin tank: phi_s is high
-    log: ""
   - plugin: sediment
     grain_diameter: 2.0e-4
     deposit_speed: 0.05
     deposit_delay: 0.02
-    log: ""
+writers:
+  - plugin: hdf5
+  - plugin: vtk
