@@ -196,12 +196,16 @@ class Sediment final : public Plugin {
       if (phase[i] == phase::solid) initial_ += quanta(m[i]);
 
     sim.request_neighbours(model_.h);
-    // Detachments of the step before, when this plugin's phenomena work ran before the phase
-    // change's: grains before the fluid's density pass, so that no fluid pass meets them.
+    // The phase changes set up before this plugin schedule their phenomena work before ours
+    // (scene order), so their detachments become grains in our work of the same step.
+    const auto* before = sim.shared<sph::Detachments>();
+    changes_before_ = before ? before->changed_at.size() : 0;
+    // Those of a phase change after us: at the start of the next step, before the fluid's
+    // density pass, so that no fluid pass meets them.
     sim.schedule_resize("sediment",
                         [this](Simulation& s) {
                           check(s);
-                          convert(s);
+                          if (changed_at_.size() > changes_before_) convert(s);
                         },
                         {{"phase", "changed_at"}, {"phase", "deposited", "suspended_for"}});
     sim.schedule(
@@ -370,6 +374,7 @@ class Sediment final : public Plugin {
   Buffer<std::int32_t> accepts_, target_;
   Buffer<Vec3> push_;
   bool checked_ = false;
+  std::size_t changes_before_ = 0;  ///< phase changes set up before this plugin
   std::vector<std::string> changed_at_, energy_;
   std::int64_t initial_ = 0;
   int quantum_exponent_ = 0;

@@ -281,35 +281,54 @@ TEST_CASE("grains settle at the Stokes velocity in a wcsph tank at rest", "[sedi
 
 TEST_CASE("the mass balance holds exactly at every step of an erosion scene", "[sediment]") {
   // Dissolution detaches the top of a bed under a breaking water column; the grains are carried
-  // and some settle back. solid + suspended + deposited = initial, in double, at every step.
-  auto sim = load(test::backend(), "sediment_erosion.yaml",
-                  {"writers=[]", "phenomena.0.log=\"\"", "phenomena.1.log=\"\""});
-  std::int64_t max_suspended = 0, max_deposited = 0, steps = 0;
-  double initial = 0;
-  while (sim->advance()) {
-    ++steps;
-    const auto m = sim->measures();
-    const double solid = m.at("sediment.solid_mass"), suspended = m.at("sediment.suspended_mass"),
-                 deposited = m.at("sediment.deposited_mass");
-    initial = m.at("sediment.initial_mass");
-    INFO("step " << steps << ": " << solid << " + " << suspended << " + " << deposited
-                 << " kg against " << initial << " kg");
-    REQUIRE(solid + suspended + deposited == initial);
-    REQUIRE(m.at("sediment.balance_error") == 0);
-    max_suspended = std::max(max_suspended, std::int64_t(m.at("sediment.suspended")));
-    max_deposited = std::max(max_deposited, std::int64_t(m.at("sediment.deposited")));
-    // Every detached particle is a grain (sediment runs after dissolution in the scene).
-    const ParticleSet& ps = sim->particles();
-    const auto phase = ps.download(columns::phase);
-    const auto at = ps.download<Real>("dissolved_at");
-    for (std::size_t i = 0; i < phase.size(); ++i)
-      if (at[i] >= 0) REQUIRE(phase[i] != phase::fluid);
+  // and some settle back. solid + suspended + deposited = initial, in double, at every step,
+  // with the sediment listed after dissolution (grains in the same step) and before it (grains
+  // at the start of the next step, before the fluid's density pass).
+  const std::string dissolution =
+      "{plugin: dissolution, specific_activation_energy: 0.5, exposure: 1.0, log: \"\"}";
+  const std::string sediment =
+      "{plugin: sediment, grain_diameter: 2.0e-4, deposit_speed: 0.05, deposit_delay: 0.02, "
+      "log: \"\"}";
+  for (const bool after : {true, false}) {
+    auto sim =
+        load(test::backend(), "sediment_erosion.yaml",
+             {"writers=[]",
+              "phenomena=[" +
+                  (after ? dissolution + ", " + sediment : sediment + ", " + dissolution) + "]"});
+    std::int64_t max_suspended = 0, max_deposited = 0, steps = 0;
+    double initial = 0;
+    for (;;) {
+      const Real before = Real(sim->time());
+      if (!sim->advance()) break;
+      ++steps;
+      const auto m = sim->measures();
+      const double solid = m.at("sediment.solid_mass"), suspended = m.at("sediment.suspended_mass"),
+                   deposited = m.at("sediment.deposited_mass");
+      initial = m.at("sediment.initial_mass");
+      INFO((after ? "after" : "before")
+           << " dissolution, step " << steps << ": " << solid << " + " << suspended << " + "
+           << deposited << " kg against " << initial << " kg");
+      REQUIRE(solid + suspended + deposited == initial);
+      REQUIRE(m.at("sediment.balance_error") == 0);
+      max_suspended = std::max(max_suspended, std::int64_t(m.at("sediment.suspended")));
+      max_deposited = std::max(max_deposited, std::int64_t(m.at("sediment.deposited")));
+      // Every detached particle is a grain, but for those detached in this very step when the
+      // sediment's work ran first: they become grains at the next step's start.
+      const ParticleSet& ps = sim->particles();
+      const auto phase = ps.download(columns::phase);
+      const auto at = ps.download<Real>("dissolved_at");
+      for (std::size_t i = 0; i < phase.size(); ++i)
+        if (at[i] >= 0 && phase[i] == phase::fluid) {
+          REQUIRE(!after);
+          REQUIRE(at[i] == before);
+        }
+    }
+    INFO(steps << " steps; up to " << max_suspended << " grains suspended, " << max_deposited
+               << " deposited");
+    REQUIRE(initial == Approx(2650 * 0.2 * 0.03 * 0.04).epsilon(1e-6));  // rho_s V
+    REQUIRE(max_suspended > 20);
+    REQUIRE(max_deposited > 0);
   }
-  INFO(steps << " steps; up to " << max_suspended << " grains suspended, " << max_deposited
-             << " deposited");
-  REQUIRE(initial == Approx(2650 * 0.2 * 0.03 * 0.04).epsilon(1e-6));  // rho_s V
-  REQUIRE(max_suspended > 20);
-  REQUIRE(max_deposited > 0);
 }
 
 TEST_CASE("the fluid's density and forces ignore sediment", "[sediment]") {
