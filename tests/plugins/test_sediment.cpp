@@ -239,44 +239,52 @@ TEST_CASE("grains settle at the Stokes velocity in a wcsph tank at rest", "[sedi
   // the fluid's residual motion, a few mm/s. d = 0.3 mm: v_t = 81 mm/s (Stokes' law as given,
   // whatever Re_p), tau_p = 13 ms. The mean velocity of 30 grains, every step from t = 0.05 s
   // (4 tau_p) to 0.2 s; they fall about 12 mm of the 40 mm below them.
+  // The second run takes the diameter from the solid's own grain_diameter (declare_solid).
   const double d = 3e-4, vt = stokes_terminal(d);
-  auto sim = load(test::backend(), "sediment_settling.yaml",
-                  {"phenomena.1.drag_law=stokes", "phenomena.1.grain_diameter=3e-4"});
-  const std::int32_t first = sim->particles().next_id();
-  ParticleSet& ps = sim->particles();
-  const auto x = cloud(30, {0.02f, 0.05f, 0.02f}, {0.06f, 0.08f, 0.06f});
-  const Index at = ps.append(std::int64_t(x.size()));
-  const std::size_t n = x.size();
-  const Real ms = Real(rho_s * 1e-6);
-  ps.upload(columns::position, x, at);
-  ps.upload(columns::phase, std::vector<std::int32_t>(n, phase::sediment), at);
-  ps.upload(columns::body, std::vector<std::int32_t>(n, -1), at);
-  ps.upload(sph::columns::origin, std::vector<std::int32_t>(n, 1), at);
-  ps.upload(sph::columns::mass, std::vector<Real>(n, ms), at);
-  ps.upload(sph::columns::solid_mass, std::vector<Real>(n, ms), at);
-  ps.upload("dissolved_at", std::vector<Real>(n, Real(-1)), at);
-  while (sim->time() < 0.05) sim->advance();
-  double sum = 0, fluid_sum = 0;
-  int samples = 0, fluid_samples = 0;
-  while (sim->time() < 0.2) {
-    sim->advance();
-    for (const auto& [id, grain] : grains_of(*sim, first)) {
-      REQUIRE(grain.phase == phase::sediment);
-      sum += double(grain.v.y);
-      ++samples;
-    }
-    const auto v = sim->particles().download(columns::velocity);
-    const auto phase = sim->particles().download(columns::phase);
-    for (std::size_t i = 0; i < v.size(); ++i)
-      if (phase[i] == phase::fluid) {
-        fluid_sum += double(norm(v[i]));
-        ++fluid_samples;
+  for (const bool own : {false, true}) {
+    auto sim = load(test::backend(), "sediment_settling.yaml",
+                    own ? std::vector<std::string>{"phenomena.1.drag_law=stokes",
+                                                   "phenomena.1.grain_diameter=1e-4",
+                                                   "solids.0.grain_diameter=3e-4"}
+                        : std::vector<std::string>{"phenomena.1.drag_law=stokes",
+                                                   "phenomena.1.grain_diameter=3e-4"});
+    const std::int32_t first = sim->particles().next_id();
+    ParticleSet& ps = sim->particles();
+    const auto x = cloud(30, {0.02f, 0.05f, 0.02f}, {0.06f, 0.08f, 0.06f});
+    const Index at = ps.append(std::int64_t(x.size()));
+    const std::size_t n = x.size();
+    const Real ms = Real(rho_s * 1e-6);
+    ps.upload(columns::position, x, at);
+    ps.upload(columns::phase, std::vector<std::int32_t>(n, phase::sediment), at);
+    ps.upload(columns::body, std::vector<std::int32_t>(n, -1), at);
+    ps.upload(sph::columns::origin, std::vector<std::int32_t>(n, 1), at);
+    ps.upload(sph::columns::mass, std::vector<Real>(n, ms), at);
+    ps.upload(sph::columns::solid_mass, std::vector<Real>(n, ms), at);
+    ps.upload("dissolved_at", std::vector<Real>(n, Real(-1)), at);
+    while (sim->time() < 0.05) sim->advance();
+    double sum = 0, fluid_sum = 0;
+    int samples = 0, fluid_samples = 0;
+    while (sim->time() < 0.2) {
+      sim->advance();
+      for (const auto& [id, grain] : grains_of(*sim, first)) {
+        REQUIRE(grain.phase == phase::sediment);
+        sum += double(grain.v.y);
+        ++samples;
       }
+      const auto v = sim->particles().download(columns::velocity);
+      const auto phase = sim->particles().download(columns::phase);
+      for (std::size_t i = 0; i < v.size(); ++i)
+        if (phase[i] == phase::fluid) {
+          fluid_sum += double(norm(v[i]));
+          ++fluid_samples;
+        }
+    }
+    const double mean = sum / samples;
+    INFO((own ? "the solid's d: " : "the plugin's d: ")
+         << "mean settling velocity " << mean << " m/s, Stokes " << -vt << " m/s; the fluid's mean "
+         << "speed " << fluid_sum / fluid_samples << " m/s");
+    REQUIRE(mean == Approx(-vt).epsilon(0.05));
   }
-  const double mean = sum / samples;
-  INFO("mean settling velocity " << mean << " m/s, Stokes " << -vt << " m/s; the fluid's mean "
-                                 << "speed " << fluid_sum / fluid_samples << " m/s");
-  REQUIRE(mean == Approx(-vt).epsilon(0.05));
 }
 
 TEST_CASE("the mass balance holds exactly at every step of an erosion scene", "[sediment]") {
