@@ -239,76 +239,104 @@ TEST_CASE("grains settle at the Stokes velocity in a wcsph tank at rest", "[sedi
   // the fluid's residual motion, a few mm/s. d = 0.3 mm: v_t = 81 mm/s (Stokes' law as given,
   // whatever Re_p), tau_p = 13 ms. The mean velocity of 30 grains, every step from t = 0.05 s
   // (4 tau_p) to 0.2 s; they fall about 12 mm of the 40 mm below them.
+  // The second run takes the diameter from the solid's own grain_diameter (declare_solid).
   const double d = 3e-4, vt = stokes_terminal(d);
-  auto sim = load(test::backend(), "sediment_settling.yaml",
-                  {"phenomena.1.drag_law=stokes", "phenomena.1.grain_diameter=3e-4"});
-  const std::int32_t first = sim->particles().next_id();
-  ParticleSet& ps = sim->particles();
-  const auto x = cloud(30, {0.02f, 0.05f, 0.02f}, {0.06f, 0.08f, 0.06f});
-  const Index at = ps.append(std::int64_t(x.size()));
-  const std::size_t n = x.size();
-  const Real ms = Real(rho_s * 1e-6);
-  ps.upload(columns::position, x, at);
-  ps.upload(columns::phase, std::vector<std::int32_t>(n, phase::sediment), at);
-  ps.upload(columns::body, std::vector<std::int32_t>(n, -1), at);
-  ps.upload(sph::columns::origin, std::vector<std::int32_t>(n, 1), at);
-  ps.upload(sph::columns::mass, std::vector<Real>(n, ms), at);
-  ps.upload(sph::columns::solid_mass, std::vector<Real>(n, ms), at);
-  ps.upload("dissolved_at", std::vector<Real>(n, Real(-1)), at);
-  while (sim->time() < 0.05) sim->advance();
-  double sum = 0, fluid_sum = 0;
-  int samples = 0, fluid_samples = 0;
-  while (sim->time() < 0.2) {
-    sim->advance();
-    for (const auto& [id, grain] : grains_of(*sim, first)) {
-      REQUIRE(grain.phase == phase::sediment);
-      sum += double(grain.v.y);
-      ++samples;
-    }
-    const auto v = sim->particles().download(columns::velocity);
-    const auto phase = sim->particles().download(columns::phase);
-    for (std::size_t i = 0; i < v.size(); ++i)
-      if (phase[i] == phase::fluid) {
-        fluid_sum += double(norm(v[i]));
-        ++fluid_samples;
+  for (const bool own : {false, true}) {
+    auto sim = load(test::backend(), "sediment_settling.yaml",
+                    own ? std::vector<std::string>{"phenomena.1.drag_law=stokes",
+                                                   "phenomena.1.grain_diameter=1e-4",
+                                                   "solids.0.grain_diameter=3e-4"}
+                        : std::vector<std::string>{"phenomena.1.drag_law=stokes",
+                                                   "phenomena.1.grain_diameter=3e-4"});
+    const std::int32_t first = sim->particles().next_id();
+    ParticleSet& ps = sim->particles();
+    const auto x = cloud(30, {0.02f, 0.05f, 0.02f}, {0.06f, 0.08f, 0.06f});
+    const Index at = ps.append(std::int64_t(x.size()));
+    const std::size_t n = x.size();
+    const Real ms = Real(rho_s * 1e-6);
+    ps.upload(columns::position, x, at);
+    ps.upload(columns::phase, std::vector<std::int32_t>(n, phase::sediment), at);
+    ps.upload(columns::body, std::vector<std::int32_t>(n, -1), at);
+    ps.upload(sph::columns::origin, std::vector<std::int32_t>(n, 1), at);
+    ps.upload(sph::columns::mass, std::vector<Real>(n, ms), at);
+    ps.upload(sph::columns::solid_mass, std::vector<Real>(n, ms), at);
+    ps.upload("dissolved_at", std::vector<Real>(n, Real(-1)), at);
+    while (sim->time() < 0.05) sim->advance();
+    double sum = 0, fluid_sum = 0;
+    int samples = 0, fluid_samples = 0;
+    while (sim->time() < 0.2) {
+      sim->advance();
+      for (const auto& [id, grain] : grains_of(*sim, first)) {
+        REQUIRE(grain.phase == phase::sediment);
+        sum += double(grain.v.y);
+        ++samples;
       }
+      const auto v = sim->particles().download(columns::velocity);
+      const auto phase = sim->particles().download(columns::phase);
+      for (std::size_t i = 0; i < v.size(); ++i)
+        if (phase[i] == phase::fluid) {
+          fluid_sum += double(norm(v[i]));
+          ++fluid_samples;
+        }
+    }
+    const double mean = sum / samples;
+    INFO((own ? "the solid's d: " : "the plugin's d: ")
+         << "mean settling velocity " << mean << " m/s, Stokes " << -vt << " m/s; the fluid's mean "
+         << "speed " << fluid_sum / fluid_samples << " m/s");
+    REQUIRE(mean == Approx(-vt).epsilon(0.05));
   }
-  const double mean = sum / samples;
-  INFO("mean settling velocity " << mean << " m/s, Stokes " << -vt << " m/s; the fluid's mean "
-                                 << "speed " << fluid_sum / fluid_samples << " m/s");
-  REQUIRE(mean == Approx(-vt).epsilon(0.05));
 }
 
 TEST_CASE("the mass balance holds exactly at every step of an erosion scene", "[sediment]") {
   // Dissolution detaches the top of a bed under a breaking water column; the grains are carried
-  // and some settle back. solid + suspended + deposited = initial, in double, at every step.
-  auto sim = load(test::backend(), "sediment_erosion.yaml");
-  std::int64_t max_suspended = 0, max_deposited = 0, steps = 0;
-  double initial = 0;
-  while (sim->advance()) {
-    ++steps;
-    const auto m = sim->measures();
-    const double solid = m.at("sediment.solid_mass"), suspended = m.at("sediment.suspended_mass"),
-                 deposited = m.at("sediment.deposited_mass");
-    initial = m.at("sediment.initial_mass");
-    INFO("step " << steps << ": " << solid << " + " << suspended << " + " << deposited
-                 << " kg against " << initial << " kg");
-    REQUIRE(solid + suspended + deposited == initial);
-    REQUIRE(m.at("sediment.balance_error") == 0);
-    max_suspended = std::max(max_suspended, std::int64_t(m.at("sediment.suspended")));
-    max_deposited = std::max(max_deposited, std::int64_t(m.at("sediment.deposited")));
-    // Every detached particle is a grain (sediment runs after dissolution in the scene).
-    const ParticleSet& ps = sim->particles();
-    const auto phase = ps.download(columns::phase);
-    const auto at = ps.download<Real>("dissolved_at");
-    for (std::size_t i = 0; i < phase.size(); ++i)
-      if (at[i] >= 0) REQUIRE(phase[i] != phase::fluid);
+  // and some settle back. solid + suspended + deposited = initial, in double, at every step,
+  // with the sediment listed after dissolution (grains in the same step) and before it (grains
+  // at the start of the next step, before the fluid's density pass).
+  const std::string dissolution =
+      "{plugin: dissolution, specific_activation_energy: 0.5, exposure: 1.0, log: \"\"}";
+  const std::string sediment =
+      "{plugin: sediment, grain_diameter: 2.0e-4, deposit_speed: 0.05, deposit_delay: 0.02, "
+      "log: \"\"}";
+  for (const bool after : {true, false}) {
+    auto sim =
+        load(test::backend(), "sediment_erosion.yaml",
+             {"writers=[]",
+              "phenomena=[" +
+                  (after ? dissolution + ", " + sediment : sediment + ", " + dissolution) + "]"});
+    std::int64_t max_suspended = 0, max_deposited = 0, steps = 0;
+    double initial = 0;
+    for (;;) {
+      const Real before = Real(sim->time());
+      if (!sim->advance()) break;
+      ++steps;
+      const auto m = sim->measures();
+      const double solid = m.at("sediment.solid_mass"), suspended = m.at("sediment.suspended_mass"),
+                   deposited = m.at("sediment.deposited_mass");
+      initial = m.at("sediment.initial_mass");
+      INFO((after ? "after" : "before")
+           << " dissolution, step " << steps << ": " << solid << " + " << suspended << " + "
+           << deposited << " kg against " << initial << " kg");
+      REQUIRE(solid + suspended + deposited == initial);
+      REQUIRE(m.at("sediment.balance_error") == 0);
+      max_suspended = std::max(max_suspended, std::int64_t(m.at("sediment.suspended")));
+      max_deposited = std::max(max_deposited, std::int64_t(m.at("sediment.deposited")));
+      // Every detached particle is a grain, but for those detached in this very step when the
+      // sediment's work ran first: they become grains at the next step's start.
+      const ParticleSet& ps = sim->particles();
+      const auto phase = ps.download(columns::phase);
+      const auto at = ps.download<Real>("dissolved_at");
+      for (std::size_t i = 0; i < phase.size(); ++i)
+        if (at[i] >= 0 && phase[i] == phase::fluid) {
+          REQUIRE(!after);
+          REQUIRE(at[i] == before);
+        }
+    }
+    INFO(steps << " steps; up to " << max_suspended << " grains suspended, " << max_deposited
+               << " deposited");
+    REQUIRE(initial == Approx(2650 * 0.2 * 0.03 * 0.04).epsilon(1e-6));  // rho_s V
+    REQUIRE(max_suspended > 20);
+    REQUIRE(max_deposited > 0);
   }
-  INFO(steps << " steps; up to " << max_suspended << " grains suspended, " << max_deposited
-             << " deposited");
-  REQUIRE(initial == Approx(2650 * 0.2 * 0.03 * 0.04).epsilon(1e-6));  // rho_s V
-  REQUIRE(max_suspended > 20);
-  REQUIRE(max_deposited > 0);
 }
 
 TEST_CASE("the fluid's density and forces ignore sediment", "[sediment]") {
@@ -419,6 +447,7 @@ TEST_CASE("sediment: bad input is an error naming the key", "[sediment]") {
                       Catch::Contains("contact_distance"));
   // In a scene: the loader names where the value came from and the key.
   REQUIRE_THROWS_WITH(
-      load(test::backend(), "sediment_erosion.yaml", {"phenomena.1.grain_diameter=-0.001"}),
+      load(test::backend(), "sediment_erosion.yaml",
+           {"writers=[]", "phenomena.0.log=\"\"", "phenomena.1.grain_diameter=-0.001"}),
       Catch::Contains("phenomena.1.grain_diameter") && Catch::Contains("out of range"));
 }
