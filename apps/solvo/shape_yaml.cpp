@@ -51,7 +51,9 @@ geometry::ShapePtr read_shape(const YAML::Node& node, const std::string& path,
   if (!type) return nullptr;
 
   std::vector<geometry::ShapePtr> parts;
-  const YAML::Node of = block["of"];
+  // Read through a const node: a non-const operator[] may add the key, and a shape met
+  // through a YAML alias (*name) shares its node with every other place it is used.
+  const YAML::Node of = static_cast<const YAML::Node&>(block)["of"];
   if (type->takes_parts) {
     if (!of || !of.IsSequence() || of.size() == 0) {
       errors.error(location, "shape '" + type->name + "' lists its parts under 'of'");

@@ -163,3 +163,8 @@ if(SOLVO_WITH_TERRAIN)
   scene_error(heightfield_size heightfield_size.yaml
     "heightfield_size.yaml:9:7: shape 'heightfield': value 0 of 'size' is out of range \\(0, inf\\)")
 endif()
+# Every shipped scene loads and checks (solvo validate: parameters, shapes, plugins).
+add_test(NAME scene.shipped_scenes_validate COMMAND sh -c
+  "rc=0; for f in \"$2\"/*.yaml; do \"$1\" validate \"$f\" >/dev/null || { echo \"FAIL: $f\"; rc=1; }; done; exit $rc"
+  sh $<TARGET_FILE:solvo> ${CMAKE_SOURCE_DIR}/data/scenes)
+set_tests_properties(scene.shipped_scenes_validate PROPERTIES LABELS "scene" TIMEOUT 300)
