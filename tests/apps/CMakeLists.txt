@@ -57,6 +57,20 @@ add_test(NAME app.poiseuille COMMAND sh -c
   ${CMAKE_CURRENT_SOURCE_DIR}/check_poiseuille.py)
 set_tests_properties(app.poiseuille PROPERTIES TIMEOUT 300)
 
+# The river bed, reduced (data/scenes/river_bed_ci.yaml, a few seconds on 2 idle cores): a
+# periodic channel over a heightfield terrain with a soft bed, eroded; and the same with a
+# boulder and sediment (river_bed_sediment_ci.yaml): mass balance exact, grains deposit
+# (tests/apps/check_river.py).
+add_test(NAME app.river_bed COMMAND sh -c
+  "set -e; \"$1\" run \"$2/river_bed_ci.yaml\" --quiet --out \"$3\"; /usr/bin/python3 \"$4\" \"$3\""
+  sh $<TARGET_FILE:solvo> ${scenes} ${CMAKE_CURRENT_BINARY_DIR}/river_bed
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_river.py)
+add_test(NAME app.river_bed_sediment COMMAND sh -c
+  "set -e; \"$1\" run \"$2/river_bed_sediment_ci.yaml\" --quiet --out \"$3\"; /usr/bin/python3 \"$4\" \"$3\" --sediment"
+  sh $<TARGET_FILE:solvo> ${scenes} ${CMAKE_CURRENT_BINARY_DIR}/river_bed_sediment
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_river.py)
+set_tests_properties(app.river_bed app.river_bed_sediment PROPERTIES TIMEOUT 600)
+
 # The hydrostatic tank (about 70 s; data/scenes/hydrostatic.yaml: cubic spline, hydrostatic
 # wall pressure): no escape, the walls carry the weight, every layer within the 2 % goal, the
 # kinetic energy decays from its peak (tests/apps/check_hydrostatic.py).

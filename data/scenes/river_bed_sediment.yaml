@@ -1,0 +1,61 @@
+# The river bed with sediment (beyond the paper, which ignores "sediment carried and
+# relocated"): river_bed.yaml's channel and terrain with a boulder across the channel that
+# does not erode, and the `sediment` plugin: eroded particles become grains (phase 4, in red)
+# carried by the flow, which settle and deposit where it is slow, in the boulder's lee; solid
+# + suspended + deposited mass stays the initial solid's exactly (sediment.csv).
+# river_bed_sediment_ci.yaml is the reduced scene that CI runs.
+time:
+  end: 3.0
+  dt_max: 1.0e-3
+  output_interval: 0.05
+fluid:
+  plugin: wcsph
+  spacing: 0.01
+  block_min: [0, 0, 0]
+  block_max: [0.8, 0.2, 0.32]
+boundary:
+  plugin: akinci2012
+  box_min: [0, 0, 0]
+  box_max: [0.8, 0.4, 0.32]
+  periodic: x
+  open_top: false     # a lid: a splash stays in
+solids:
+  - name: terrain
+    # The heightfield less the boulder that stands on it (solids may not overlap).
+    shape:
+      type: difference
+      of:
+        - &terrain {type: heightfield, size: [0.8, 0.32], height_scale: 0.08, base: -0.03,
+                       seed: 7, octaves: 5, frequency: 3, tile: x, translate: [0.4, 0.03, 0.16]}
+        - &boulder {type: box, size: [0.08, 0.24, 0.08], translate: [0.4, 0.12, 0.16]}
+    sampler: grid
+    spacing: 0.00794    # (1/2)^(1/3) of the water's
+    density: 2000       # kg/m^3, sand and gravel
+    layers:
+      # The top 2.5 cm: the terrain less itself moved 2.5 cm down (a `depth` band would
+      # also take the particles near the terrain's flat bottom and its sides).
+      - name: soft_bed
+        specific_activation_energy: 10.0
+        shape:
+          type: difference
+          of:
+            - *terrain
+            - {type: heightfield, size: [0.8, 0.32], height_scale: 0.08, base: -0.03,
+               seed: 7, octaves: 5, frequency: 3, tile: x, translate: [0.4, 0.005, 0.16]}
+  - name: boulder
+    shape: *boulder
+    sampler: grid
+    spacing: 0.00794
+    density: 2600
+    activation_energy: 1.0e3   # J per particle: it does not erode
+phenomena:
+  - plugin: forcing
+    target_velocity: [0.5, 0, 0]
+    relaxation_time: 0.2
+  - plugin: dissolution
+    specific_activation_energy: 300.0   # the rock under the soft bed
+  - plugin: sediment
+    grain_diameter: 2.0e-3      # m, coarse sand: settles at about 0.2 m/s
+    deposit_speed: 0.05
+writers:
+  - {plugin: hdf5, fields: "id, phase, velocity, activation_energy, excitation, dissolved_at, deposited"}
