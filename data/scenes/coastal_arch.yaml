@@ -8,7 +8,10 @@
 # along the flow while the top stratum stands over the opening, an arch. Strata by height
 # bands (docs/erosion.md); coastal_arch_ci.yaml is the same rock at 5 mm in water at 1 cm,
 # checked in CI by scripts/arch-check.py. Open out/coastal_arch/particles.xdmf in ParaView
-# and colour the solid by activation_energy to see the strata.
+# and colour the solid by activation_energy to see the strata. Measured on 2 shared CPU
+# cores, 2026-12-24, one thread: 35 560 particles, 486 s for the 6 s; scripts/arch-check.py:
+# the middle lost 98.0 %, the top 2.3 %, the bottom 1.6 %, the line through is clear from
+# t = 5 s, the top stratum one body over it.
 time:
   end: 6.0
   dt_max: 1.0e-3

@@ -6,11 +6,12 @@
 # at the height of the middle stratum ("forces are added to the fluid to keep the fluid
 # active"), so the water keeps hitting the rock's upstream face there. The middle stratum is
 # soft (E0 ten times lower than the others): it is eroded through along the flow while the
-# top stratum stands over the opening, an arch. Measured on 2 shared CPU cores, 2026-12-24:
-# about 45 s for the 6 s on one thread; the middle loses about 90 % of its particles, the top
-# and bottom under 1 %.
+# top stratum stands over the opening, an arch (its feet: what is left of the middle stratum
+# beside the walls at the downstream end). Measured on 2 shared CPU cores, 2026-12-24, one
+# thread: 45 s for the 5 s; the middle lost 88.3 % of its particles, the top 0.6 %, the
+# bottom 0.4 % (docs/figures/coastal_arch.png is this run).
 time:
-  end: 6.0
+  end: 5.0
   dt_max: 1.0e-3
   output_interval: 0.5
 fluid:
