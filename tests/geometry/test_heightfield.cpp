@@ -270,3 +270,22 @@ TEST_CASE("heightfield: bad files and sizes are errors that say what is wrong", 
   CHECK_THROWS_WITH(make_heightfield(g, 1, 1, 0), Catch::Contains("nowhere above base"));
   CHECK_THROWS_WITH(make_heightfield(g, -1, 1, -1), Catch::Contains("size must be positive"));
 }
+
+TEST_CASE("heightfield: the distance bound is local: exact over flat ground beside a spike",
+          "[heightfield]") {
+  // 9 x 9 nodes over 0.8 x 0.8 m, flat at 0.1 m but for one node of 0.5 m at the corner
+  // (-0.4, -0.4): a slope of 4 there. Over the far corner the surface is flat for 0.6 m.
+  std::vector<double> h(81, 0.1);
+  h[0] = 0.5;
+  const ShapePtr s = make_heightfield(HeightGrid{9, 9, h, "spike"}, 0.8, 0.8, 0.0);
+  CHECK(s->distance({0.3, 0.15, 0.3}) == Approx(0.05));   // above: exact
+  CHECK(s->distance({0.3, 0.07, 0.3}) == Approx(-0.03));  // below: exact
+  CHECK(s->distance({0.3, 0.02, 0.3}) == Approx(-0.02));  // nearest the base
+  // Next to the spike the bound is smaller than the vertical distance, and still a bound.
+  const double near = s->distance({-0.35, 0.6, -0.35});
+  CHECK(near > 0);
+  CHECK(near < 0.6 - 0.5);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.5, 0.5), uy(-0.05, 0.7);
+  for (int i = 0; i < 300; ++i) check_bound(*s, {u(rng), uy(rng), u(rng)}, rng);
+}

@@ -129,36 +129,59 @@ class Heightfield final : public Shape {
     dx_ = size_x / (g_.cols - 1);
     dz_ = size_z / (g_.rows - 1);
     top_ = *std::max_element(g_.heights.begin(), g_.heights.end());
-    // The largest slope of the bilinear surface: in a cell, dH/dx lies between the slopes
-    // of its two edges along x (likewise z), so |grad H| <= sqrt(gx^2 + gz^2) with those
-    // edge maxima; the largest over the cells is a Lipschitz constant G of H, and of H
-    // extended past the footprint by clamping.
-    double g2 = 0;
-    for (int r = 0; r + 1 < g_.rows; ++r)
-      for (int c = 0; c + 1 < g_.cols; ++c) {
+    // The steepest slope of each cell of the bilinear surface: in a cell, dH/dx lies between
+    // the slopes of its two edges along x (likewise z), so |grad H|^2 <= gx^2 + gz^2 with
+    // those edge maxima. Level k of the pyramid holds the maximum over blocks of 2^k x 2^k
+    // cells, so that the steepest slope in any window of cells takes four lookups.
+    const int cr = g_.rows - 1, cc = g_.cols - 1;
+    std::vector<double> level(std::size_t(cr) * std::size_t(cc));
+    for (int r = 0; r < cr; ++r)
+      for (int c = 0; c < cc; ++c) {
         const double gx = std::max(std::fabs(at(r, c + 1) - at(r, c)),
                                    std::fabs(at(r + 1, c + 1) - at(r + 1, c))) /
                           dx_;
         const double gz = std::max(std::fabs(at(r + 1, c) - at(r, c)),
                                    std::fabs(at(r + 1, c + 1) - at(r, c + 1))) /
                           dz_;
-        g2 = std::max(g2, gx * gx + gz * gz);
+        level[std::size_t(r) * std::size_t(cc) + std::size_t(c)] = gx * gx + gz * gz;
       }
-    slope_factor_ = 1 / std::sqrt(1 + g2);
+    slope2_.push_back({cr, cc, std::move(level)});
+    while (slope2_.back().rows > 1 || slope2_.back().cols > 1) {
+      const Level& fine = slope2_.back();
+      Level coarse{(fine.rows + 1) / 2, (fine.cols + 1) / 2, {}};
+      coarse.max.assign(std::size_t(coarse.rows) * std::size_t(coarse.cols), 0.0);
+      for (int r = 0; r < fine.rows; ++r)
+        for (int c = 0; c < fine.cols; ++c) {
+          double& m =
+              coarse.max[std::size_t(r / 2) * std::size_t(coarse.cols) + std::size_t(c / 2)];
+          m = std::max(m, fine.at(r, c));
+        }
+      slope2_.push_back(std::move(coarse));
+    }
   }
 
   // Inside/outside is exact: base <= y <= H(x, z) within the footprint, H bilinear. The
   // distance is a conservative bound, |d| <= the true distance, with the exact sign: the
   // solid is the intersection of {y <= H(x, z)} (H clamped outside the footprint), {y >= base}
-  // and the footprint's prism, and d = max of one bound per set. For the surface,
-  // (y - H(x, z)) / sqrt(1 + G^2) bounds the distance to {y = H} on either side (a surface of
-  // slope at most G rises at most G per metre), the other two are exact; the distance to an
-  // intersection is at least each set's, and inside, to the nearest of the boundaries. So
-  // samplers and the SDF grid get the right sign everywhere, and a distance that is exact on
-  // flat terrain, the sides and the base, and too small by at most the factor
-  // sqrt(1 + G^2) near steep slopes (a few more fluid particles removed next to them).
+  // and the footprint's prism, and d = max of one bound per set (the distance to an
+  // intersection is at least each set's; inside, the nearest boundary's). The base's and the
+  // sides' are exact. The surface's: with v = y - H(x, z), the nearest surface point q is at
+  // most |v| away (the point straight above or below is on the surface), so it lies over the
+  // square of half-width |v| around (x, z); if G bounds the slope of the cells under that
+  // square, H(q) differs from H(x, z) by at most G s over a horizontal offset s, and
+  // |p - q|^2 >= s^2 + (|v| - G s)^2 >= v^2 / (1 + G^2). So d = v / sqrt(1 + G^2), G the
+  // steepest cell in the window (a slope pyramid). Samplers and the SDF grid get the right
+  // sign everywhere and a distance exact on flat terrain, the base and the sides, too small
+  // by at most sqrt(1 + G^2) near steep cells; a `depth` band of layers measures that depth.
   double distance(const Vec3d& p) const override {
-    const double top = (p.y - surface(p.x, p.z)) * slope_factor_;
+    const double v = p.y - surface(p.x, p.z), r = std::fabs(v);
+    const double u = (p.x + hx_) / dx_, w = (p.z + hz_) / dz_;
+    const auto cell = [](double t, int n) {
+      return int(std::clamp(std::floor(t), 0.0, double(n - 1)));
+    };
+    const double g2 = steepest(cell(w - r / dz_, g_.rows - 1), cell(w + r / dz_, g_.rows - 1),
+                               cell(u - r / dx_, g_.cols - 1), cell(u + r / dx_, g_.cols - 1));
+    const double top = v / std::sqrt(1 + g2);
     const double bottom = base_ - p.y;
     const double qx = std::fabs(p.x) - hx_, qz = std::fabs(p.z) - hz_;
     const double sides =
@@ -187,6 +210,18 @@ class Heightfield final : public Shape {
 
  private:
   double at(int r, int c) const { return g_.heights[std::size_t(r) * std::size_t(g_.cols) + c]; }
+  /// The largest squared slope of the cells in rows r0..r1, columns c0..c1 (inclusive): at
+  /// the pyramid level whose blocks are at least as large as the window, which it then
+  /// overlaps in at most 2 x 2 blocks.
+  double steepest(int r0, int r1, int c0, int c1) const {
+    std::size_t k = 0;
+    while (k + 1 < slope2_.size() && (1 << k) < std::max(r1 - r0 + 1, c1 - c0 + 1)) ++k;
+    const Level& l = slope2_[k];
+    double m = 0;
+    for (int r = r0 >> k; r <= (r1 >> k); ++r)
+      for (int c = c0 >> k; c <= (c1 >> k); ++c) m = std::max(m, l.at(r, c));
+    return m;
+  }
   /// The bilinear surface at (x, z), clamped to the footprint.
   double surface(double x, double z) const {
     const double u = std::clamp((x + hx_) / dx_, 0.0, double(g_.cols - 1));
@@ -199,7 +234,13 @@ class Heightfield final : public Shape {
 
   HeightGrid g_;
   double hx_, hz_, base_;
-  double dx_ = 0, dz_ = 0, top_ = 0, slope_factor_ = 1;
+  double dx_ = 0, dz_ = 0, top_ = 0;
+  struct Level {
+    int rows, cols;
+    std::vector<double> max;  ///< squared slopes, row-major
+    double at(int r, int c) const { return max[std::size_t(r) * std::size_t(cols) + c]; }
+  };
+  std::vector<Level> slope2_;  ///< level 0: each cell's; level k: blocks of 2^k x 2^k
 };
 
 }  // namespace
