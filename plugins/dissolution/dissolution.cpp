@@ -254,8 +254,7 @@ class Dissolution final : public Plugin {
         any = true;
     if (!any) return;
     const auto position = sim.particles().download(columns::position);
-    for (std::size_t b = 0; b < solids.solids.size(); ++b) {
-      const geometry::SolidInfo& solid = solids.solids[b];
+    for (const geometry::SolidInfo& solid : solids.solids) {
       const Parameters* m = solid.material_of("dissolution");
       if (!m) continue;
       for (const Parameters& layer : m->blocks("layers")) {
@@ -267,7 +266,7 @@ class Dissolution final : public Plugin {
         const bool is_specific = layer.given("specific_activation_energy");
         std::int64_t inside = 0;
         for (std::size_t i = 0; i < body.size(); ++i) {
-          if (phase[i] != phase::solid || body[i] != int(b)) continue;
+          if (phase[i] != phase::solid || body[i] != solid.body) continue;
           const geometry::Vec3d x{double(position[i].x), double(position[i].y),
                                   double(position[i].z)};
           bool in = false;

@@ -77,7 +77,8 @@ set_tests_properties(validation.archimedes PROPERTIES LABELS "validation" TIMEOU
 # Every dissolution scene of the paper runs from a fresh clone and opens in ParaView: the
 # first steps of each, with its own writers (full runs: scripts/figures.sh, on a GPU).
 foreach(scene sphere_pour sphere_pour_fine sphere_samplers bunny_resolutions
-        bunny_density_ratios antacid_pills spinning_bunny archimedes_floating archimedes_sinking)
+        bunny_density_ratios antacid_pills spinning_bunny archimedes_floating archimedes_sinking
+        coastal_arch)
   add_test(NAME app.scene_opens.${scene} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene_opens.sh
     $<TARGET_FILE:solvo> ${scenes}/${scene}.yaml ${CMAKE_CURRENT_BINARY_DIR}/scenes/${scene})
   set_tests_properties(app.scene_opens.${scene} PROPERTIES
