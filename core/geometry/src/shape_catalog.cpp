@@ -126,12 +126,12 @@ std::vector<ShapeType> build_types() {
 #ifdef SOLVO_WITH_TERRAIN
   t.push_back(type(
       "heightfield",
-      "terrain: a grid of heights over a footprint size_x x size_z centred at the origin, the "
+      "terrain: a grid of heights over a footprint `size` [sx, sz] centred at the origin, the "
       "solid from y = base up to the bilinear surface through them (closed underneath and on "
       "the sides); the heights from a grayscale PNG (8 or 16 bit: gray / max gray x "
       "height_scale), a 2-D NumPy .npy array of floats or integers (value x height_scale), "
       "or, without a file, fractal Perlin noise ((v + 1) / 2 x height_scale); row r of the "
-      "grid at z = -size_z / 2 + r size_z / (rows - 1), column c at x likewise",
+      "grid at z = -sz / 2 + r sz / (rows - 1), column c at x likewise (docs/erosion.md)",
       [](Schema& s) {
         s.path("file", "",
                "PNG (8- or 16-bit grayscale) or .npy (2-D) file of heights, relative to the "
