@@ -111,7 +111,8 @@ YamlSource::YamlSource(const YAML::Node& block, const std::string& file, const s
           const YAML::Node item = value[i];
           const std::string name = owner + "." + std::to_string(i);
           if (!item.IsMap()) {
-            errors.error(where(context.file, item),
+            const std::string at = override_location(replaced, full + "." + std::to_string(i));
+            errors.error(!at.empty() ? at : where(context.file, item),
                          name + ": an item of '" + owner + "' is a mapping {key: value, ...}");
             continue;
           }

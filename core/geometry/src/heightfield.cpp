@@ -51,6 +51,10 @@ std::string content_key(const HeightGrid& g) {
   return std::to_string(g.rows) + "x" + std::to_string(g.cols) + ":" + hex(h);
 }
 
+/// The most heights a grid may have (an 8192 x 8192 image), so that a corrupt header cannot
+/// ask for any amount of memory.
+constexpr std::uint64_t max_nodes = std::uint64_t(1) << 26;
+
 // libpng reports errors through longjmp; this keeps every C++ object outside the jump (the
 // caller's vector and message), as libpng's manual asks.
 struct PngRead {
@@ -79,6 +83,11 @@ bool read_png_gray(PngRead& r, std::vector<std::uint16_t>& gray, std::vector<png
   depth = png_get_bit_depth(r.png, r.info);
   colour = png_get_color_type(r.png, r.info);
   if (colour != PNG_COLOR_TYPE_GRAY) return true;
+  if (std::uint64_t(width) * height > max_nodes) {
+    std::snprintf(r.message, sizeof r.message, "%u x %u pixels: more than %llu heights",
+                  unsigned(width), unsigned(height), static_cast<unsigned long long>(max_nodes));
+    return false;
+  }
   if (depth < 8) {
     png_set_expand_gray_1_2_4_to_8(r.png);
     png_read_update_info(r.png, r.info);
@@ -303,6 +312,10 @@ HeightGrid read_height_npy(const std::string& path, double height_scale) {
     throw Error(what + ": a heightfield needs a 2-D array, this one has " +
                 std::to_string(file.m_shape.size()) + " dimensions (shape (" + shape + "))");
   }
+  if (std::uint64_t(file.m_shape[0]) * file.m_shape[1] > max_nodes)
+    throw Error(what + ": " + std::to_string(file.m_shape[0]) + " x " +
+                std::to_string(file.m_shape[1]) + " heights, more than " +
+                std::to_string(max_nodes));
   HeightGrid g;
   g.rows = int(file.m_shape[0]);
   g.cols = int(file.m_shape[1]);
