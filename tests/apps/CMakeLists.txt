@@ -227,4 +227,10 @@ add_test(NAME app.coastal_arch COMMAND sh -c
   sh $<TARGET_FILE:solvo> ${scenes}/coastal_arch_ci.yaml ${CMAKE_CURRENT_BINARY_DIR}/coastal_arch
   ${CMAKE_SOURCE_DIR}/scripts/arch-check.py)
 set_tests_properties(app.coastal_arch PROPERTIES TIMEOUT 400
-  ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
+  ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache FIXTURES_SETUP coastal_arch_run)
+# ... and the same checks fail on that run's first output (no erosion yet): exit 1, with the
+# stratum and the line checks failing.
+add_test(NAME app.coastal_arch_check_can_fail COMMAND sh -c
+  "/usr/bin/python3 \"$1\" \"$2\" --step 0 >\"$2/step0.txt\"; rc=$?; cat \"$2/step0.txt\"; test $rc = 1 && grep -q 'FAILED: the middle stratum lost more' \"$2/step0.txt\" && grep -q 'FAILED: the line' \"$2/step0.txt\""
+  sh ${CMAKE_SOURCE_DIR}/scripts/arch-check.py ${CMAKE_CURRENT_BINARY_DIR}/coastal_arch)
+set_tests_properties(app.coastal_arch_check_can_fail PROPERTIES FIXTURES_REQUIRED coastal_arch_run)
