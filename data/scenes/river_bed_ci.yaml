@@ -20,6 +20,9 @@ boundary:
   box_max: [0.4, 0.3, 0.16]
   periodic: x
   open_top: false     # a lid: a splash stays in
+  # Each solid particle's volume is its solid's V / N, not recomputed as the bed erodes: the
+  # erosion then adds a few per cent to the step (docs/erosion.md, cost).
+  solid_volume: particle
 solids:
   - name: terrain
     shape: &terrain {type: heightfield, size: [0.4, 0.16], height_scale: 0.08, base: -0.03,
@@ -44,5 +47,6 @@ phenomena:
     relaxation_time: 0.2
   - plugin: dissolution
     specific_activation_energy: 300.0   # the rock under the soft bed
+    excitation_pass: fluid   # Eq. 2 in the fluid's force pass: the cheaper one on every backend
 writers:
   - {plugin: hdf5, fields: "id, phase, velocity, activation_energy, excitation, dissolved_at"}

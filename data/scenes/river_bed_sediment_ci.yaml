@@ -18,6 +18,9 @@ boundary:
   box_max: [0.4, 0.3, 0.16]
   periodic: x
   open_top: false     # a lid: a splash stays in
+  # Each solid particle's volume is its solid's V / N, not recomputed as the bed erodes: the
+  # erosion then adds a few per cent to the step (docs/erosion.md, cost).
+  solid_volume: particle
 solids:
   - name: terrain
     # The heightfield less the boulder that stands on it (solids may not overlap).
@@ -53,6 +56,7 @@ phenomena:
     relaxation_time: 0.2
   - plugin: dissolution
     specific_activation_energy: 300.0   # the rock under the soft bed
+    excitation_pass: fluid   # Eq. 2 in the fluid's force pass: the cheaper one on every backend
   - plugin: sediment
     grain_diameter: 2.0e-3      # m, coarse sand: settles at about 0.2 m/s
     deposit_speed: 0.05
