@@ -79,6 +79,50 @@ if [ "$mode" = cuda ]; then
     tee -a "$out/bench.txt"
   exit 0
 fi
+# `device-run.sh erosion`: the [cuda] tests of the neighbour grid (periodic), the fluid,
+# dissolution, strata, sediment, melting and bubbles; the reduced erosion scenes and
+# Poiseuille on CUDA (their output comes back in runs.tgz, checked here by tests/apps/*.py);
+# the periodic channel's and erosion's costs (bench/periodic.sh, bench/erosion_cost.sh).
+if [ "$mode" = erosion ]; then
+  export SOLVO_CACHE_DIR="$PWD/device-cache" SOLVO_TEST_SCENES_DIR="$PWD/tests/plugins/scenes"
+  for t in test_core_backend test_wcsph test_dissolution test_strata test_sediment \
+      test_plugin_scenes test_melting test_bubbles; do
+    echo "== $t [cuda]" | tee -a "$out/tests.txt"
+    SOLVO_TEST_BACKEND=cuda timeout 150 "$bin/$t" 2>&1 | tail -4 | tee -a "$out/tests.txt"
+  done
+  mkdir -p "$out/runs"
+  for s in poiseuille river_bed_ci river_bed_sediment_ci coastal_arch_ci; do
+    timeout 200 "$bin/solvo" run "data/scenes/$s.yaml" --backend cuda --quiet --out "$out/runs/$s" \
+      >"$out/runs/$s.log" 2>&1
+    echo "== $s: rc $?; $(grep summary "$out/runs/$s.log" | sed 's/.*summary: //')" | tee -a "$out/tests.txt"
+  done
+  tar -C "$out" -czf "$out/runs.tgz" runs && rm -rf "$out/runs"
+  timeout 200 bash bench/periodic.sh "$bin/solvo" cuda 2000 "$out/periodic_cuda.json" | tee "$out/bench.txt"
+  SCENE=river BACKEND=cuda STEPS=2000 REPS=2 timeout 240 bash bench/erosion_cost.sh "$bin/solvo" \
+    "$out/erosion_cost_river_cuda.json" | tee -a "$out/bench.txt"
+  exit 0
+fi
+# `device-run.sh study`: the paper's Fig. 13 study (data/studies/eq5.yaml, 18 members on
+# CUDA) with its fit, and the full river scenes with a few outputs for the gallery.
+if [ "$mode" = study ]; then
+  export SOLVO_CACHE_DIR="$PWD/device-cache"
+  timeout 420 "$bin/solvo" sweep data/studies/eq5.yaml --out /tmp/eq5 -j 1 2>&1 | tail -25 | tee "$out/study.txt"
+  "$bin/solvo" sweep collect /tmp/eq5 2>&1 | tail -3 | tee -a "$out/study.txt"
+  "$bin/solvo" calibrate /tmp/eq5/results.csv --out /tmp/eq5/fit.json 2>&1 | tee -a "$out/study.txt"
+  mkdir -p "$out/eq5"
+  cp /tmp/eq5/results.* /tmp/eq5/fit.json "$out/eq5/" 2>/dev/null
+  for m in /tmp/eq5/*/; do
+    n=$(basename "$m"); mkdir -p "$out/eq5/$n"; cp "$m"/*.csv "$m"/*.log "$out/eq5/$n/" 2>/dev/null
+  done
+  mkdir -p "$out/gallery"
+  for s in river_bed river_bed_sediment; do
+    timeout 150 "$bin/solvo" run "data/scenes/$s.yaml" --backend cuda --quiet --out "$out/gallery/$s" \
+      --set time.output_interval=0.75 >"$out/gallery/$s.log" 2>&1
+    echo "== $s: rc $?; $(grep summary "$out/gallery/$s.log" | sed 's/.*summary: //')" | tee -a "$out/study.txt"
+  done
+  tar -C "$out" -czf "$out/study.tgz" eq5 gallery && rm -rf "$out/eq5" "$out/gallery"
+  exit 0
+fi
 if [ "$mode" = scenes ]; then
   mkdir -p build/cpu/data/meshes && cp .device/meshes/bunny00.off build/cpu/data/meshes/
   export SOLVO_CACHE_DIR="$PWD/device-cache"

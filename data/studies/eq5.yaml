@@ -23,6 +23,8 @@ axes:
     count: 6
   - key: backend      # on the GPU; `--dry-run` checks the study anywhere
     values: [cuda]
+  - key: writers      # no particle output: the measures come from dissolution.csv
+    values: [[]]
 measures:
   dissolution_fraction: 0.01
   remaining_at: "1, 2, 4, 8"
