@@ -59,6 +59,7 @@ class View:
     columns: int = 2  # panels per row
     outline: bool = True  # the walls' box, or without walls the box around every particle
     excitation: bool = True  # solids coloured by E_s where the run has it; False: one colour
+    eroded: bool = False  # fluid that was solid (dissolved_at >= 0) in red, as grains are
 
 
 def open_run(folder: str, source: Optional[str] = None):
@@ -255,6 +256,17 @@ def render(reader, view: View, times, annotate=True):
     _points(grains, size(SOLID, 1.2))
     grains.ColorArrayName = ["POINTS", ""]
     grains.AmbientColor = grains.DiffuseColor = SEDIMENT_COLOUR
+
+    if view.eroded:
+        # The analysis package's "dissolved": fluid particles with dissolved_at >= 0.
+        eroded = pv.Threshold(Input=_phase(reader, FLUID))
+        eroded.Scalars = ["POINTS", "dissolved_at"]
+        eroded.ThresholdMethod = "Between"
+        eroded.LowerThreshold, eroded.UpperThreshold = 0.0, 1e30
+        shown_eroded = pv.Show(eroded, rv)
+        _points(shown_eroded, size(SOLID, 1.2))
+        shown_eroded.ColorArrayName = ["POINTS", ""]
+        shown_eroded.AmbientColor = shown_eroded.DiffuseColor = SEDIMENT_COLOUR
 
     if view.outline:
         _outline(*(walls if walls else (lo, hi)), rv)
