@@ -7,7 +7,7 @@
 #define SOLVO_INLINE __forceinline__
 #else
 #define SOLVO_HD
-#define SOLVO_INLINE inline
+#define SOLVO_INLINE inline __attribute__((always_inline))
 #endif
 
 namespace solvo {

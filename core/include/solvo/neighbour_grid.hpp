@@ -72,6 +72,19 @@ struct GridView {
     r.z -= period.z * std::floor(r.z * inv_period.z + Real(0.5));
     return r;
   }
+  /// minimum_image for a separation of particles whose positions lie in the domain, wrapped by
+  /// the last build and moved less than half a period since: at most one period off, so a
+  /// compare per axis instead of a rounding.
+  SOLVO_HD Vec3 nearest_of_wrapped(Vec3 r) const {
+    const Real hx = Real(0.5) * period.x, hy = Real(0.5) * period.y, hz = Real(0.5) * period.z;
+    if (r.x > hx && hx > 0) r.x -= period.x;
+    if (r.x < -hx) r.x += period.x;
+    if (r.y > hy && hy > 0) r.y -= period.y;
+    if (r.y < -hy) r.y += period.y;
+    if (r.z > hz && hz > 0) r.z -= period.z;
+    if (r.z < -hz) r.z += period.z;
+    return r;
+  }
   /// p moved into the domain along periodic axes (unchanged along closed ones).
   SOLVO_HD Vec3 wrap(Vec3 p) const {
     p.x -= period.x * std::floor((p.x - origin.x) * inv_period.x);
@@ -82,6 +95,62 @@ struct GridView {
 };
 
 namespace detail {
+/// The stencil's rows of cells around xi in a grid with periodic axes: along each axis the
+/// 2 reach + 1 cells around xi's, wrapped around periodic axes, and a row along a periodic x
+/// split where it wraps. Cells met across the period hold their particles' images one
+/// period away: each span of cells carries that shift, so a candidate costs what it costs in
+/// a closed box. An axis with no more than 2 reach + 1 cells is scanned whole, once, and takes
+/// the nearest image per candidate instead. As scan_stencil below.
+/// The rows of scan_periodic_stencil: cells [lo, hi] per axis, unwrapped (a cell index
+/// below 0 or past the last is the cell a period away, its particles shifted by the period).
+/// Whole: some axis is scanned whole, and the nearest image is taken per candidate along it.
+template <bool Whole, class Cut, class F>
+SOLVO_HD SOLVO_INLINE void scan_periodic_rows(const GridView& g, const Vec3* x, Vec3 xw,
+                                              const int* lo, const int* hi, Vec3 period,
+                                              Vec3 inv_period, Cut&& cut, F&& f) {
+  // Everything the loops read in locals: f may store through pointers (a neighbour list),
+  // after which the compiler would read the grid's fields again.
+  const int nx = g.nx, ny = g.ny, nz = g.nz;
+  const Index* start = g.cell_start;
+  const Real radius2 = g.radius2, px = g.period.x, py = g.period.y, pz = g.period.z;
+  const int z0 = lo[2], z1 = hi[2], y0 = lo[1], y1 = hi[1];
+  // Rows along x: one span, or two where the stencil wraps around a periodic x.
+  int a0 = lo[0], b0 = hi[0], a1 = 0, b1 = -1;
+  Real shift1 = 0;  // added to x_j.x in the second span
+  if (lo[0] < 0) {
+    a0 = 0, a1 = lo[0] + nx, b1 = nx - 1, shift1 = -px;
+  } else if (hi[0] >= nx) {
+    b0 = nx - 1, a1 = 0, b1 = hi[0] - nx, shift1 = px;
+  }
+  for (int uz = z0; uz <= z1; ++uz) {
+    const int z = uz < 0 ? uz + nz : uz >= nz ? uz - nz : uz;
+    const Real sz = uz < 0 ? -pz : uz >= nz ? pz : Real(0);
+    for (int uy = y0; uy <= y1; ++uy) {
+      const int y = uy < 0 ? uy + ny : uy >= ny ? uy - ny : uy;
+      const Real sy = uy < 0 ? -py : uy >= ny ? py : Real(0);
+      const std::uint32_t row =
+          (std::uint32_t(z) * std::uint32_t(ny) + std::uint32_t(y)) * std::uint32_t(nx);
+      for (int s = 0; s < 2; ++s) {
+        int a = s == 0 ? a0 : a1, b = s == 0 ? b0 : b1;
+        if (a > b || !cut(row, a, b)) continue;
+        // xi - (x_j + shift) = image - x_j
+        const Vec3 image = xw - Vec3{s == 0 ? Real(0) : shift1, sy, sz};
+        const Index end = start[row + std::uint32_t(b) + 1];
+        for (Index j = start[row + std::uint32_t(a)]; j < end; ++j) {
+          Vec3 r = image - x[j];
+          if constexpr (Whole) {
+            r.x -= period.x * std::floor(r.x * inv_period.x + Real(0.5));
+            r.y -= period.y * std::floor(r.y * inv_period.y + Real(0.5));
+            r.z -= period.z * std::floor(r.z * inv_period.z + Real(0.5));
+          }
+          const Real r2 = dot(r, r);
+          if (r2 < radius2) f(j, r, r2);
+        }
+      }
+    }
+  }
+}
+
 /// The stencil's rows of cells around xi in a grid with periodic axes: along each axis the
 /// 2 reach + 1 cells around xi's, wrapped around periodic axes, and a row along a periodic x
 /// split where it wraps. Cells met across the period hold their particles' images one
@@ -106,47 +175,16 @@ SOLVO_HD SOLVO_INLINE void scan_periodic_stencil(const GridView& g, const Vec3* 
       lo[a] = c - R, hi[a] = c + R;
     }
   }
+  if (!whole) {
+    scan_periodic_rows<false>(g, x, xw, lo, hi, Vec3{0, 0, 0}, Vec3{0, 0, 0}, cut, f);
+    return;
+  }
   // Axes scanned whole: the nearest image per candidate, along them only.
   const Vec3 period{whole & 1 ? g.period.x : Real(0), whole & 2 ? g.period.y : Real(0),
                     whole & 4 ? g.period.z : Real(0)};
   const Vec3 inv_period{whole & 1 ? g.inv_period.x : Real(0), whole & 2 ? g.inv_period.y : Real(0),
                         whole & 4 ? g.inv_period.z : Real(0)};
-  // Rows along x: one span, or two where the stencil wraps around a periodic x.
-  int span_a[2] = {lo[0], 0}, span_b[2] = {hi[0], 0}, spans = 1;
-  Real span_shift[2] = {0, 0};  // added to x_j.x
-  if (lo[0] < 0) {
-    span_a[0] = 0, span_a[1] = lo[0] + n[0], span_b[1] = n[0] - 1, spans = 2;
-    span_shift[1] = -g.period.x;
-  } else if (hi[0] >= n[0]) {
-    span_b[0] = n[0] - 1, span_a[1] = 0, span_b[1] = hi[0] - n[0], spans = 2;
-    span_shift[1] = g.period.x;
-  }
-  for (int uz = lo[2]; uz <= hi[2]; ++uz) {
-    const int z = uz < 0 ? uz + n[2] : uz >= n[2] ? uz - n[2] : uz;
-    const Real sz = uz < 0 ? -g.period.z : uz >= n[2] ? g.period.z : Real(0);
-    for (int uy = lo[1]; uy <= hi[1]; ++uy) {
-      const int y = uy < 0 ? uy + n[1] : uy >= n[1] ? uy - n[1] : uy;
-      const Real sy = uy < 0 ? -g.period.y : uy >= n[1] ? g.period.y : Real(0);
-      const std::uint32_t row =
-          (std::uint32_t(z) * std::uint32_t(g.ny) + std::uint32_t(y)) * std::uint32_t(g.nx);
-      for (int s = 0; s < spans; ++s) {
-        int a = span_a[s], b = span_b[s];
-        if (!cut(row, a, b)) continue;
-        const Vec3 image = xw - Vec3{span_shift[s], sy, sz};  // xi - (x_j + shift) = image - x_j
-        const Index end = g.cell_start[row + std::uint32_t(b) + 1];
-        for (Index j = g.cell_start[row + std::uint32_t(a)]; j < end; ++j) {
-          Vec3 r = image - x[j];
-          if (whole) {
-            r.x -= period.x * std::floor(r.x * inv_period.x + Real(0.5));
-            r.y -= period.y * std::floor(r.y * inv_period.y + Real(0.5));
-            r.z -= period.z * std::floor(r.z * inv_period.z + Real(0.5));
-          }
-          const Real r2 = dot(r, r);
-          if (r2 < g.radius2) f(j, r, r2);
-        }
-      }
-    }
-  }
+  scan_periodic_rows<true>(g, x, xw, lo, hi, period, inv_period, cut, f);
 }
 
 /// The stencil's rows of cells around xi, (2 reach + 1)^2 of them, each 2 reach + 1 cells

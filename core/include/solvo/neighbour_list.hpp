@@ -70,7 +70,8 @@ struct ListedNeighbours {
     const Index* slot = list.index + i * list.particle_stride;
     for (Index k = 0; k < count; ++k, slot += list.slot_stride) {
       const Index j = *slot;
-      const Vec3 r = grid.periodic ? grid.minimum_image(xi - x[j]) : xi - x[j];
+      // The list is read in the step it was recorded in, with the build's wrapped positions.
+      const Vec3 r = grid.periodic ? grid.nearest_of_wrapped(xi - x[j]) : xi - x[j];
       f(j, r, dot(r, r));
     }
   }
