@@ -1,6 +1,7 @@
 # One folder per plugin; each calls solvo_add_plugin().
 add_subdirectory(gravity_box)
 add_subdirectory(fluid_wcsph)
+add_subdirectory(fluid_dfsph)
 add_subdirectory(boundary_akinci)
 add_subdirectory(surface_tension_akinci)
 add_subdirectory(sampler_grid)

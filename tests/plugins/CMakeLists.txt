@@ -27,3 +27,4 @@ endif()
 solvo_add_backend_test(test_melting SOURCES test_melting.cpp
   LIBS solvo_plugins solvo_sph)
 target_include_directories(test_melting PRIVATE ${CMAKE_SOURCE_DIR}/plugins/melting)
+solvo_add_backend_test(test_dfsph SOURCES test_dfsph.cpp LIBS solvo_plugins solvo_sph)

@@ -1,0 +1,227 @@
+// dfsph + akinci2012 on every backend: a hydrostatic tank's pressure, the density error of a
+// dam break at every step, time steps against wcsph's, the walls' reaction against the
+// fluid's weight, the divergence guard and load-time errors.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "backend_fixture.hpp"
+#include "plugin_fixture.hpp"
+#include "solvo/builtin_plugins.hpp"
+#include "solvo/phase.hpp"
+#include "solvo/registry.hpp"
+#include "solvo/simulation.hpp"
+
+using namespace solvo;
+
+namespace {
+
+using Keys = std::map<std::string, std::string>;
+
+/// A fluid block in a closed tank, fluid and walls from the plugins by name.
+std::unique_ptr<Simulation> tank(Backend& b, const std::string& fluid_plugin, double end,
+                                 double dt_max, Vec3 block_max, Vec3 box_max, Keys fluid = {},
+                                 double output_interval = 0) {
+  TimeSettings t;
+  t.end_time = end;
+  t.dt_max = dt_max;
+  t.output_interval = output_interval;
+  auto sim = std::make_unique<Simulation>(b, t);
+  fluid.insert(
+      {{"spacing", "0.01"},
+       {"block_min", "[0, 0, 0]"},
+       {"block_max", "[" + std::to_string(block_max.x) + ", " + std::to_string(block_max.y) + ", " +
+                         std::to_string(block_max.z) + "]"}});
+  sim->add_plugin(fluid_plugin, test::create_plugin(PluginKind::fluid, fluid_plugin, fluid));
+  sim->add_plugin("akinci2012",
+                  test::create_plugin(PluginKind::boundary, "akinci2012",
+                                      {{"box_min", "[0, 0, 0]"},
+                                       {"box_max", "[" + std::to_string(box_max.x) + ", " +
+                                                       std::to_string(box_max.y) + ", " +
+                                                       std::to_string(box_max.z) + "]"},
+                                       {"open_top", "false"}}));
+  sim->initialise();
+  return sim;
+}
+
+/// The small dam break of test_wcsph: 8 x 16 x 4 fluid particles at 1 cm in a 0.3 x 0.2 x
+/// 0.04 m tank.
+std::unique_ptr<Simulation> dam_break(Backend& b, const std::string& plugin, double end,
+                                      double dt_max, Keys fluid = {}) {
+  return tank(b, plugin, end, dt_max, {0.08f, 0.16f, 0.04f}, {0.3f, 0.2f, 0.04f}, std::move(fluid));
+}
+
+/// Average density error (rho - rho0)^+ / rho0 over the fluid, from the density column (the
+/// density pass of the last step: the state the step before it left).
+double density_error(const Simulation& sim) {
+  const auto rho = sim.particles().download<Real>("density");
+  const auto phase = sim.particles().download<std::int32_t>("phase");
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < rho.size(); ++i) {
+    if (phase[i] != phase::fluid) continue;
+    sum += std::max(0.0, double(rho[i]) / 1000.0 - 1.0);
+    ++n;
+  }
+  return sum / n;
+}
+
+}  // namespace
+
+TEST_CASE("dfsph: a tank at rest holds p = rho0 g (H - y) in every layer", "[dfsph]") {
+  // 10 x 20 x 10 = 2 000 fluid particles at d = 1 cm, H = 0.2 m, in a 0.1 x 0.3 x 0.1 m tank;
+  // 0.6 s, the pressure equivalent averaged over every step of the last 0.2 s, per 2 cm layer
+  // (about a minute on 2 shared CPU cores).
+  const double H = 0.2, d = 0.01, h = 0.02, g = 9.81, rho0 = 1000, end = 0.6;
+  // Tolerances of 1e-4: the default 1e-3 lets the column fall through 0.1 % of its height
+  // before the solve holds it, and it rings; alpha 0.1 damps the settling.
+  Keys keys{{"max_density_error", "1e-4"}, {"max_divergence_error", "1e-4"}, {"alpha", "0.1"}};
+  auto sim =
+      tank(test::backend(), "dfsph", end, 2e-3, {0.1f, 0.2f, 0.1f}, {0.1f, 0.3f, 0.1f}, keys, 0.01);
+  const int layers = 10;
+  std::vector<double> sum(layers, 0.0);
+  std::vector<int> count(layers, 0);
+  double reaction = 0, weight = 0;
+  int reactions = 0;
+  std::int64_t outputs = sim->outputs_written();
+  while (sim->advance()) {
+    if (sim->time() < end - 0.2) continue;
+    const auto x = sim->particles().download<Vec3>("position");
+    const auto p = sim->particles().download<Real>("pressure");
+    const auto m = sim->particles().download<Real>("mass");
+    const auto phase = sim->particles().download<std::int32_t>("phase");
+    const bool output = sim->outputs_written() > outputs;
+    outputs = sim->outputs_written();
+    const auto force = sim->particles().download<Vec3>("boundary_force");
+    double fy = 0;
+    weight = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (phase[i] == phase::boundary) fy += double(force[i].y);
+      if (phase[i] != phase::fluid) continue;
+      weight += g * double(m[i]);
+      // Within h of a wall Akinci's term (the wall pushes with p_i alone) needs about twice
+      // the pressure to hold the fluid, and the layer above feels that: the interior
+      // columns, from the third layer (2 h above the floor) up.
+      if (x[i].x < h || x[i].x > 0.1 - h || x[i].z < h || x[i].z > 0.1 - h) continue;
+      const int layer = std::min(layers - 1, std::max(0, int(x[i].y / 0.02f)));
+      sum[std::size_t(layer)] += double(p[i]);
+      ++count[std::size_t(layer)];
+    }
+    if (output) reaction += fy, ++reactions;
+  }
+  // The pressure of a summation density clamped at zero vanishes at the top layer's centres,
+  // H - d / 2, not at the block's top face.
+  double worst = 0;
+  std::vector<double> measured(layers);
+  for (int l = 2; l < layers; ++l) {
+    const double y = 0.02 * l + 0.01;
+    const double expected = rho0 * g * (H - d / 2 - y);
+    measured[std::size_t(l)] = sum[std::size_t(l)] / count[std::size_t(l)];
+    const double error = (measured[std::size_t(l)] - expected) / (rho0 * g * H);
+    INFO("layer " << l << ": " << measured[std::size_t(l)] << " Pa, expected " << expected
+                  << " Pa (" << 100 * error << " % of rho0 g H)");
+    CHECK(std::abs(error) < 0.01);
+    worst = std::max(worst, std::abs(error));
+  }
+  // The gradient from the third to the ninth layer: rho0 g within 1 %.
+  const double slope = (measured[2] - measured[8]) / (0.02 * 6);
+  INFO("pressure gradient " << slope << " Pa/m");
+  CHECK(slope == Approx(rho0 * g).epsilon(0.01));
+  // The walls carry the fluid's weight: their reaction (akinci2012, from `pressure`).
+  REQUIRE(reactions > 0);
+  const double ratio = -reaction / reactions / weight;
+  INFO("walls' vertical reaction / weight " << ratio);
+  CHECK(ratio == Approx(1).epsilon(0.01));
+  // Nothing moves much: the column stands (no drop: rest density at every depth).
+  const auto v = sim->particles().download<Vec3>("velocity");
+  const auto phase = sim->particles().download<std::int32_t>("phase");
+  double vmax = 0;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (phase[i] == phase::fluid) vmax = std::max(vmax, double(norm(v[i])));
+  INFO("largest speed " << vmax << " m/s");
+  CHECK(vmax < 0.1);  // 5 % of sqrt(2 g H)
+  WARN("hydrostatic tank: layers within "
+       << 100 * worst << " % of rho0 g H, gradient " << slope / (rho0 * g) << " rho0 g, reaction "
+       << ratio << " of the weight, largest speed " << vmax << " m/s, " << sim->step() << " steps");
+}
+
+TEST_CASE("dfsph: a dam break keeps the density error within 0.1 % at every step", "[dfsph]") {
+  auto sim = dam_break(test::backend(), "dfsph", 0.5, 5e-3);
+  std::map<std::string, double> m;
+  double worst_solver = 0, worst_actual = 0;
+  while (sim->advance()) {
+    m = sim->measures();
+    worst_solver = std::max(worst_solver, m["dfsph.density_error"]);
+    worst_actual = std::max(worst_actual, density_error(*sim));
+    REQUIRE(m["dfsph.density_error"] <= 0.001);
+  }
+  const auto x = sim->particles().download<Vec3>("position");
+  const auto phase = sim->particles().download<std::int32_t>("phase");
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (phase[i] != phase::fluid) continue;
+    INFO("particle " << i << " at " << x[i].x << ", " << x[i].y << ", " << x[i].z);
+    REQUIRE((x[i].x >= 0 && x[i].x <= 0.3f && x[i].y >= 0 && x[i].y <= 0.2f && x[i].z >= 0 &&
+             x[i].z <= 0.04f));
+  }
+  WARN("dam break: " << sim->step() << " steps to 0.5 s; density error, largest: predicted "
+                     << 100 * worst_solver << " %, summed " << 100 * worst_actual
+                     << " %; mean iterations " << m["dfsph.mean_density_iterations"]
+                     << " (density), " << m["dfsph.mean_divergence_iterations"] << " (divergence)");
+  // The density summed at the next step differs from the solve's linear prediction by the
+  // motion's second order: measured 0.20 % at cfl 0.4, 0.13 % at 0.2, 0.103 % at 0.1
+  // (docs/dfsph.md). A regression guard at 2.5 times the tolerance.
+  CHECK(worst_actual <= 0.0025);
+}
+
+TEST_CASE("dfsph: time steps several times wcsph's at the same spacing", "[dfsph]") {
+  const double end = 0.3;
+  auto df = dam_break(test::backend(), "dfsph", end, 0.02);
+  df->run();
+  auto wc = dam_break(test::backend(), "wcsph", end, 0.02);
+  wc->run();
+  const double ratio = double(wc->step()) / double(df->step());
+  WARN("dam break to " << end << " s: dfsph " << df->step() << " steps, wcsph " << wc->step()
+                       << " steps: ratio " << ratio);
+  REQUIRE(ratio > 3);
+}
+
+TEST_CASE("dfsph: the divergence guard names the step, particle and field", "[dfsph]") {
+  auto sim = dam_break(test::backend(), "dfsph", 0.01, 1e-3);
+  ParticleSet& ps = sim->particles();
+  auto v = ps.download<Vec3>("velocity");
+  const auto phase = ps.download<std::int32_t>("phase");
+  const auto id = ps.download<std::int32_t>("id");
+  std::size_t k = 0;
+  while (phase[k] != phase::fluid) ++k;
+  v[k].y = std::numeric_limits<Real>::quiet_NaN();
+  ps.upload("velocity", v);
+  REQUIRE_THROWS_AS(sim->advance(), DivergenceError);
+  try {
+    sim->advance();
+  } catch (const DivergenceError& e) {
+    REQUIRE_THAT(e.what(), Catch::Contains("dfsph: step 0") &&
+                               Catch::Contains("(id " + std::to_string(id[k]) + ")") &&
+                               Catch::Contains("non-finite"));
+  }
+}
+
+TEST_CASE("dfsph: bad input is a load-time error naming the key", "[dfsph]") {
+  const auto make = [](Keys extra) {
+    extra.insert({{"spacing", "0.01"}, {"block_min", "[0, 0, 0]"}, {"block_max", "[1, 1, 1]"}});
+    return test::create_plugin(PluginKind::fluid, "dfsph", extra);
+  };
+  REQUIRE_THROWS_WITH(make({{"max_density_error", "0"}}),
+                      Catch::Contains("'max_density_error' is out of range"));
+  REQUIRE_THROWS_WITH(make({{"max_density_error", "-0.01"}}),
+                      Catch::Contains("'max_density_error' is out of range"));
+  REQUIRE_THROWS_WITH(make({{"max_divergence_error", "0"}}),
+                      Catch::Contains("'max_divergence_error' is out of range"));
+  REQUIRE_THROWS_WITH(make({{"max_iterations", "0"}}),
+                      Catch::Contains("'max_iterations' is out of range"));
+  REQUIRE_THROWS_WITH(make({{"max_divergence_iterations", "0"}}),
+                      Catch::Contains("'max_divergence_iterations' is out of range"));
+  REQUIRE_THROWS_WITH(make({{"min_iterations", "5"}, {"max_iterations", "3"}}),
+                      Catch::Contains("min_iterations"));
+  REQUIRE_NOTHROW(make({}));
+}
