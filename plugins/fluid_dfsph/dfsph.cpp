@@ -230,12 +230,19 @@ class Dfsph final : public Plugin {
     state.put("warned_divergence", std::int32_t(warned_divergence_));
     state.put("growing", std::int64_t(growing_));
     state.put("last_unconverged", last_unconverged_);
+    state.put("counts",
+              std::vector<std::int64_t>{steps_, density_iterations_, divergence_iterations_});
+    state.put("worst_density_error", worst_density_error_);
   }
   void restore_state(Simulation&, const State& state) override {
     warned_density_ = state.get_one<std::int32_t>("warned_density") != 0;
     warned_divergence_ = state.get_one<std::int32_t>("warned_divergence") != 0;
     growing_ = int(state.get_one<std::int64_t>("growing"));
     last_unconverged_ = state.get_one<double>("last_unconverged");
+    const auto counts = state.get<std::int64_t>("counts");
+    if (counts.size() == 3)
+      steps_ = counts[0], density_iterations_ = counts[1], divergence_iterations_ = counts[2];
+    worst_density_error_ = state.get_one<double>("worst_density_error");
   }
 
   /// The solver's figures: iterations and errors of the last step, and over the run.

@@ -3,10 +3,14 @@
 // fluid's weight, the divergence guard and load-time errors.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <map>
+#include <sstream>
+#include <string>
 
 #include "backend_fixture.hpp"
+#include "by_id.hpp"
 #include "plugin_fixture.hpp"
 #include "solvo/builtin_plugins.hpp"
 #include "solvo/phase.hpp"
@@ -204,6 +208,132 @@ TEST_CASE("dfsph: the divergence guard names the step, particle and field", "[df
                                Catch::Contains("(id " + std::to_string(id[k]) + ")") &&
                                Catch::Contains("non-finite"));
   }
+}
+
+TEST_CASE("dfsph: a short dam break agrees with the one-thread reference", "[dfsph]") {
+  auto sim = dam_break(test::backend(), "dfsph", 0.1, 5e-3);
+  sim->run();
+  const auto x = test::by_id<Vec3>(sim->particles(), "position");
+  double front = 0;
+  for (const Vec3& p : x) front = std::max(front, double(p.x));
+  REQUIRE(front > 0.09);  // the water moved
+  if (test::backend_is_reference()) {
+    WARN("the backend is the one-thread reference: no cross-backend comparison");
+    return;
+  }
+  auto ref = dam_break(test::reference(), "dfsph", 0.1, 5e-3);
+  ref->run();
+  REQUIRE(sim->step() == ref->step());
+  const auto xr = test::by_id<Vec3>(ref->particles(), "position");
+  double worst = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, double(norm(x[i] - xr[i])));
+  INFO("largest position difference " << worst << " m after " << sim->step() << " steps");
+  if (test::backend().kind() == BackendKind::openmp) {
+    // The same sums in the same order for any thread count; the solves' error sums (double)
+    // round differently per thread count, far from changing an iteration count here.
+    REQUIRE(worst == 0);
+  } else {
+    REQUIRE(worst < 1e-4);  // CUDA's cell order rounds sums differently (as test_wcsph)
+  }
+}
+
+TEST_CASE("dfsph: akinci2013 surface tension pulls a cube towards a ball", "[dfsph]") {
+  // test_wcsph's cube in zero gravity: max / rms radius 1.567 for the lattice cube, 1.291
+  // for a ball; akinci2013 adds its forces in a pass of its own after dfsph's.
+  const auto roundness = [](double gamma) {
+    TimeSettings t;
+    t.end_time = 0.1;
+    t.dt_max = 1e-3;
+    Simulation sim(test::backend(), t);
+    sim.add_plugin("dfsph", test::create_plugin(PluginKind::fluid, "dfsph",
+                                                {{"spacing", "0.01"},
+                                                 {"gravity", "[0, 0, 0]"},
+                                                 {"speed_of_sound", "10"},
+                                                 {"alpha", "0.1"},
+                                                 {"block_min", "[0.1, 0.1, 0.1]"},
+                                                 {"block_max", "[0.2, 0.2, 0.2]"}}));
+    sim.add_plugin("akinci2012", test::create_plugin(PluginKind::boundary, "akinci2012",
+                                                     {{"box_min", "[0, 0, 0]"},
+                                                      {"box_max", "[0.3, 0.3, 0.3]"},
+                                                      {"open_top", "false"}}));
+    sim.add_plugin("akinci2013", test::create_plugin(PluginKind::phenomenon, "akinci2013",
+                                                     {{"surface_tension", std::to_string(gamma)}}));
+    sim.run();
+    const auto x = sim.particles().download<Vec3>("position");
+    const auto phase = sim.particles().download<std::int32_t>("phase");
+    Vec3 c{0, 0, 0};
+    int n = 0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (phase[i] == phase::fluid) c += x[i], ++n;
+    c = (Real(1) / Real(n)) * c;
+    double max = 0, sum = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (phase[i] != phase::fluid) continue;
+      const double r2 = norm2(x[i] - c);
+      max = std::max(max, r2);
+      sum += r2;
+    }
+    return std::sqrt(max / (sum / n));
+  };
+  const double without = roundness(0), with = roundness(1.0);
+  WARN("cube in zero gravity after 0.1 s: max / rms radius " << without << " without, " << with
+                                                             << " with surface tension");
+  CHECK(without == Approx(1.567).epsilon(0.01));
+  CHECK(with < 1.567 - 0.75 * (1.567 - 1.291));
+}
+
+namespace {
+/// std::cerr into a string while it lives.
+struct CaptureErrors {
+  std::ostringstream text;
+  std::streambuf* old = std::cerr.rdbuf(text.rdbuf());
+  ~CaptureErrors() { std::cerr.rdbuf(old); }
+};
+
+int occurrences(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+}  // namespace
+
+TEST_CASE("dfsph: a solve that does not converge warns once with the step and the error",
+          "[dfsph]") {
+  CaptureErrors errors;
+  auto sim = dam_break(test::backend(), "dfsph", 0.1, 5e-3,
+                       {{"max_iterations", "1"}, {"min_iterations", "0"}});
+  sim->run();
+  const std::string text = errors.text.str();
+  INFO(text);
+  REQUIRE(occurrences(text, "the constant-density solve did not converge in 1 iterations") == 1);
+  REQUIRE_THAT(text, Catch::Contains("warning: dfsph: step ") &&
+                         Catch::Contains("average density error") &&
+                         Catch::Contains("> max_density_error 0.001"));
+}
+
+TEST_CASE("dfsph: an error that keeps growing stops the run with the divergence guard", "[dfsph]") {
+  // A runaway, made by hand: after every step the column is squeezed by 1 % of its height
+  // towards the floor, and one iteration per step cannot undo it. The error grows from step
+  // to step, and the guard stops the run after 10 such steps.
+  CaptureErrors errors;
+  auto sim = dam_break(test::backend(), "dfsph", 1.0, 5e-3,
+                       {{"max_iterations", "1"}, {"min_iterations", "0"}});
+  std::string message;
+  try {
+    while (sim->advance()) {
+      ParticleSet& ps = sim->particles();
+      auto x = ps.download<Vec3>("position");
+      const auto phase = ps.download<std::int32_t>("phase");
+      for (std::size_t i = 0; i < x.size(); ++i)
+        if (phase[i] == phase::fluid) x[i].y *= Real(0.99);
+      ps.upload("position", x);
+    }
+  } catch (const DivergenceError& e) {
+    message = e.what();
+  }
+  INFO("after " << sim->step() << " steps: " << message);
+  REQUIRE_THAT(message, Catch::Contains("dfsph: step ") &&
+                            Catch::Contains("error grew over 10 unconverged steps"));
 }
 
 TEST_CASE("dfsph: bad input is a load-time error naming the key", "[dfsph]") {
