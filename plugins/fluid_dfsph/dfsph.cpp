@@ -152,7 +152,8 @@ class Dfsph final : public Plugin {
     ps.add_field(sph::columns::mass, "kg", true, "particle mass (boundary: Akinci 2012 Psi)");
     ps.add_field(sph::columns::density, "kg/m^3", true, "SPH density");
     ps.add_field(sph::columns::pressure, "Pa", true,
-                 "dfsph: pressure equivalent rho^2 (kappa + kappa_v) / rho of the step's solves");
+                 "dfsph: pressure equivalent rho^2 (k + k_v), k = kappa / rho summed by the step's "
+                 "two solves");
     ps.add_field(sph::columns::acceleration, "m/s^2", false,
                  "non-pressure acceleration of the last step");
     ps.add_field(sph::columns::boundary_viscosity, "1", false, "Akinci 2012 friction of walls");
