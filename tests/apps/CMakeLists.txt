@@ -39,6 +39,16 @@ add_test(NAME app.sphere_pour_dissolves COMMAND sh -c
   ${CMAKE_CURRENT_SOURCE_DIR}/check_pour.py)
 set_tests_properties(app.sphere_pour_dissolves PROPERTIES
   ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
+# The same with dfsph (docs/dfsph.md): dissolution works on top of it unchanged. Eq. 2 is
+# summed per step and dfsph takes fewer, larger steps, so the first particles detach later
+# and when depends on the steps: at t = 0.18 s with the scene's outputs every 20 ms (their
+# times cut steps short), none by 0.4 s with outputs every 50 ms.
+add_test(NAME app.sphere_pour_dissolves_dfsph COMMAND sh -c
+  "mkdir -p \"$(dirname \"$3\")\" && \"$1\" run \"$2\" --quiet --out \"$3\" --set fluid.plugin=dfsph --set time.end=0.3 && /usr/bin/python3 \"$4\" \"$3\""
+  sh $<TARGET_FILE:solvo> ${scenes}/sphere_pour_small_coarse.yaml ${CMAKE_CURRENT_BINARY_DIR}/pour_dfsph
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_pour.py)
+set_tests_properties(app.sphere_pour_dissolves_dfsph PROPERTIES
+  ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
 # Resolution independence (label validation, about 7 minutes: ctest --preset validation):
 # the two reduced sphere pours dissolve alike; the issue's goal is 3.4 %, measured 3.9 %, so
 # this guards against regressions at 5 %.
@@ -151,6 +161,10 @@ set_tests_properties(app.solid_material_key PROPERTIES
 add_test(NAME app.forcing_momentum COMMAND /usr/bin/python3
   ${CMAKE_CURRENT_SOURCE_DIR}/check_forcing.py $<TARGET_FILE:solvo>
   ${CMAKE_CURRENT_SOURCE_DIR}/forcing_block.yaml ${CMAKE_CURRENT_BINARY_DIR}/forcing)
+# The same on dfsph: its acceleration column is written before forcing adds to it.
+add_test(NAME app.forcing_momentum_dfsph COMMAND /usr/bin/python3
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_forcing.py $<TARGET_FILE:solvo>
+  ${CMAKE_CURRENT_SOURCE_DIR}/forcing_block_dfsph.yaml ${CMAKE_CURRENT_BINARY_DIR}/forcing_dfsph)
 
 # solvo calibrate (Eq. 5) on tables made from known coefficients, its inverse, bad tables.
 add_test(NAME app.calibrate_eq5 COMMAND /usr/bin/python3
