@@ -49,6 +49,11 @@ add_test(NAME app.sphere_pour_dissolves_dfsph COMMAND sh -c
   ${CMAKE_CURRENT_SOURCE_DIR}/check_pour.py)
 set_tests_properties(app.sphere_pour_dissolves_dfsph PROPERTIES
   ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
+# Melting on dfsph: the small melting scene of the plugin tests melts its lowest layers.
+add_test(NAME app.melting_dfsph COMMAND sh -c
+  "\"$1\" run \"$2\" --quiet --out \"$3\" --set fluid.plugin=dfsph --set 'writers=[{plugin: hdf5, fields: \"phase\"}]' && /usr/bin/python3 \"$4\" \"$3\""
+  sh $<TARGET_FILE:solvo> ${CMAKE_SOURCE_DIR}/tests/plugins/scenes/melting.yaml
+  ${CMAKE_CURRENT_BINARY_DIR}/melting_dfsph ${CMAKE_CURRENT_SOURCE_DIR}/check_melted.py)
 # Resolution independence (label validation, about 7 minutes: ctest --preset validation):
 # the two reduced sphere pours dissolve alike; the issue's goal is 3.4 %, measured 3.9 %, so
 # this guards against regressions at 5 %.
