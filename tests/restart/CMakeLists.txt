@@ -11,6 +11,10 @@ endforeach()
 add_test(NAME restart.bit_exact_bubbles
   COMMAND /usr/bin/python3 ${check} $<TARGET_FILE:solvo> ${work}/bit_exact_bubbles bit_exact 0
           ${CMAKE_SOURCE_DIR}/data/scenes/antacid_pills_small.yaml)
+# dfsph: its warm-start stiffness (columns), solver counters, with rigid bodies and dissolution.
+add_test(NAME restart.bit_exact_dfsph
+  COMMAND /usr/bin/python3 ${check} $<TARGET_FILE:solvo> ${work}/bit_exact_dfsph bit_exact 0
+          ${CMAKE_CURRENT_SOURCE_DIR}/restart_dfsph.yaml)
 add_test(NAME restart.scene_changed_refused
   COMMAND /usr/bin/python3 ${check} $<TARGET_FILE:solvo> ${work}/scene_changed scene_changed)
 add_test(NAME restart.no_checkpoint
@@ -21,7 +25,7 @@ add_test(NAME restart.disk_full
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full.sh $<TARGET_FILE:solvo> ${work}/disk_full)
 set_tests_properties(restart.disk_full PROPERTIES SKIP_RETURN_CODE 77)
 set_tests_properties(restart.bit_exact_threads_1 restart.bit_exact_threads_0
-  restart.bit_exact_bubbles
+  restart.bit_exact_bubbles restart.bit_exact_dfsph
   restart.scene_changed_refused restart.no_checkpoint restart.sigkill_then_resume
   restart.disk_full PROPERTIES LABELS "restart")
 # Each kills or fills a run of its own folder; the kill test's timing wants a quiet machine.
