@@ -1,9 +1,10 @@
-# Dam break with dfsph (docs/dfsph.md): a 0.4 x 0.8 x 0.4 m water column collapses in a closed 1.6 x 1 x 0.4 m tank.
-# 20 x 40 x 20 = 16 000 fluid particles at 2 cm (dfsph + akinci2012 walls), as dam_break.yaml with wcsph. The
-# scene of scripts/demo.sh: 1.5 s, about 2.5 minutes on 2 CPU cores.
+# Dam break with dfsph (docs/dfsph.md): dam_break.yaml's 0.4 x 0.8 x 0.4 m water column
+# collapsing in a closed 1.6 x 1 x 0.4 m tank, 20 x 40 x 20 = 16 000 fluid particles at 2 cm,
+# with the divergence-free solver instead of wcsph (akinci2012 walls). Its time step follows
+# the flow (cfl d / |v|max, at most dt_max) instead of a speed of sound.
 time:
   end: 1.5
-  dt_max: 1.0e-3
+  dt_max: 5.0e-3    # dam_break.yaml's 1 ms would bound dfsph's step while the column is slow
   output_interval: 0.02
 fluid:
   plugin: dfsph
