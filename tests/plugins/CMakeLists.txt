@@ -38,3 +38,4 @@ if(SOLVO_BUILD_APPS AND TARGET sediment)
   target_compile_definitions(test_sediment PRIVATE
     SOLVO_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 endif()
+solvo_add_backend_test(test_dfsph SOURCES test_dfsph.cpp LIBS solvo_plugins solvo_sph)
