@@ -14,7 +14,8 @@ bins=("$build/tests/core/test_core_backend" "$build/tests/plugins/test_gravity_b
       "$build/tests/plugins/test_rigid_bodies" "$build/tests/plugins/test_solid_boundaries"
       "$build/tests/plugins/test_plugin_scenes" "$build/tests/plugins/test_bubbles"
       "$build/tests/plugins/test_melting" "$build/tests/plugins/test_strata"
-      "$build/tests/plugins/test_sediment" "$build/bench/bench_rigid_bodies"
+      "$build/tests/plugins/test_sediment" "$build/tests/plugins/test_dfsph"
+      "$build/bench/bench_rigid_bodies"
       "$build/bench/bench_bubbles" "$build/bench/bench_melting"
       "$build/bench/bench_neighbours" "$build/bench/bench_components" "$build/apps/solvo/solvo")
 for b in "${bins[@]}"; do cp "$b" .device/bin/; done

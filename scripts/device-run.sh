@@ -85,7 +85,7 @@ fi
 # the periodic channel's and erosion's costs (bench/periodic.sh, bench/erosion_cost.sh).
 if [ "$mode" = erosion ]; then
   export SOLVO_CACHE_DIR="$PWD/device-cache" SOLVO_TEST_SCENES_DIR="$PWD/tests/plugins/scenes"
-  for t in test_core_backend test_wcsph test_dissolution test_strata test_sediment \
+  for t in test_core_backend test_wcsph test_dfsph test_dissolution test_strata test_sediment \
       test_plugin_scenes test_melting test_bubbles; do
     echo "== $t [cuda]" | tee -a "$out/tests.txt"
     SOLVO_TEST_BACKEND=cuda timeout 150 "$bin/$t" 2>&1 | tail -4 | tee -a "$out/tests.txt"
@@ -100,6 +100,11 @@ if [ "$mode" = erosion ]; then
   timeout 200 bash bench/periodic.sh "$bin/solvo" cuda 2000 "$out/periodic_cuda.json" | tee "$out/bench.txt"
   SCENE=river BACKEND=cuda STEPS=2000 REPS=2 timeout 240 bash bench/erosion_cost.sh "$bin/solvo" \
     "$out/erosion_cost_river_cuda.json" | tee -a "$out/bench.txt"
+  # dfsph against wcsph: the 100k dam break, simulated seconds per wall second (#29).
+  SIZES=0.0108 timeout 120 bash bench/dam_break.sh "$bin/solvo" cuda 3000 "$out/dam_break_wcsph_cuda.json" |
+    tee -a "$out/bench.txt"
+  SIZES=0.0108 EXTRA="--set fluid.plugin=dfsph --set time.dt_max=0.005" timeout 120 bash bench/dam_break.sh "$bin/solvo" cuda 500 \
+    "$out/dam_break_dfsph_cuda.json" | tee -a "$out/bench.txt"
   exit 0
 fi
 # `device-run.sh study`: the paper's Fig. 13 study (data/studies/eq5.yaml, 18 members on
