@@ -18,6 +18,12 @@ bins=("$build/tests/core/test_core_backend" "$build/tests/plugins/test_gravity_b
       "$build/bench/bench_rigid_bodies"
       "$build/bench/bench_bubbles" "$build/bench/bench_melting"
       "$build/bench/bench_neighbours" "$build/bench/bench_components" "$build/apps/solvo/solvo")
+# DEVICE_BINS="test_wcsph solvo ..." packs only those (the carry limit is 64 MiB with the tree).
+if [ -n "${DEVICE_BINS:-}" ]; then
+  keep=()
+  for b in "${bins[@]}"; do [[ " $DEVICE_BINS " == *" $(basename "$b") "* ]] && keep+=("$b"); done
+  bins=("${keep[@]}")
+fi
 for b in "${bins[@]}"; do cp "$b" .device/bin/; done
 for b in "${bins[@]}"; do
   ldd "$b" | awk '/=> \// {print $3}' | grep -v -E '/(libc|libm|libdl|libpthread|librt|ld-linux)[.-]' || true

@@ -1,8 +1,8 @@
 # The river bed with sediment (beyond the paper, which ignores "sediment carried and
-# relocated"): river_bed.yaml's channel and terrain with a boulder across the channel that
-# does not erode, and the `sediment` plugin: eroded particles become grains (phase 4, in red)
-# carried by the flow, which settle and deposit where it is slow, in the boulder's lee; solid
-# + suspended + deposited mass stays the initial solid's exactly (sediment.csv).
+# relocated"): river_bed.yaml's channel and terrain with a boulder in the middle of the
+# channel that does not erode, and the `sediment` plugin, which turns eroded particles into
+# grains (phase 4, in red) carried by the flow; they settle and deposit where they come to
+# rest. Solid + suspended + deposited mass stays the initial solid's exactly (sediment.csv).
 # river_bed_sediment_ci.yaml is the reduced scene that CI runs.
 time:
   end: 3.0

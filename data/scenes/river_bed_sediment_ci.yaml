@@ -1,8 +1,8 @@
 # The river bed with sediment, reduced (the CI variant of river_bed_sediment.yaml, run by the
-# CTest app.river_bed_sediment): river_bed_ci.yaml's channel and terrain with a boulder across
-# the channel that does not erode, and the `sediment` plugin: eroded particles become grains
-# (phase 4) carried by the flow, which settle and deposit where it is slow, in the boulder's
-# lee. Mass is conserved exactly (sediment.csv).
+# CTest app.river_bed_sediment): river_bed_ci.yaml's channel and terrain with a boulder in
+# the middle of the channel that does not erode, and the `sediment` plugin, which turns
+# eroded particles into grains (phase 4) carried by the flow; they settle and deposit where
+# they come to rest. Mass is conserved exactly (sediment.csv).
 time:
   end: 1.5
   dt_max: 1.0e-3

@@ -29,6 +29,7 @@
 #include "solvo/registry.hpp"
 #include "solvo/simulation.hpp"
 #include "solvo/sph/columns.hpp"
+#include "solvo/sph/divergence_guard.hpp"
 #include "solvo/sph/lattice.hpp"
 #include "solvo/sph/settings.hpp"
 #include "solvo/state.hpp"
@@ -400,13 +401,7 @@ class Dfsph final : public Plugin {
     return dt;
   }
 
-  std::pair<Vec3, Vec3> domain(const Simulation& s) const {
-    if (!s.has_domain()) return {Vec3{-1e30f, -1e30f, -1e30f}, Vec3{1e30f, 1e30f, 1e30f}};
-    Vec3 lo = s.domain_min(), hi = s.domain_max();
-    for (int a = 0; a < 3; ++a)
-      if (s.periodic(a)) at(lo, a) = -1e30f, at(hi, a) = 1e30f;
-    return {lo, hi};
-  }
+  std::pair<Vec3, Vec3> domain(const Simulation& s) const { return sph::guard_domain(s); }
 
   /// Divergence guard: a non-finite state or a particle outside the domain stops the run,
   /// naming the step, particle and field.
@@ -414,23 +409,9 @@ class Dfsph final : public Plugin {
     const FluidViews f = views(const_cast<Simulation&>(s));
     const Vec3 lo = domain(s).first, hi = domain(s).second;
     const StepCheck e = SOLVO_RUN_KERNEL(s.backend(), dfsph_check, f, lo, hi);
-    const Index bad = e.first_invalid;
-    if (bad >= f.n) return e;
-    const ParticleSet& ps = s.particles();
-    const Vec3 x = ps.download(columns::position)[bad];
-    const Vec3 v = ps.download(columns::velocity)[bad];
-    const std::int32_t id = ps.download(columns::id)[bad];
-    std::ostringstream m;
-    m << "dfsph: step " << s.step() << ", t = " << s.time() << " s: particle " << bad << " (id "
-      << id << ") ";
-    if (!isfinite(x) || !isfinite(v))
-      m << "has a non-finite "
-        << (!isfinite(x) ? "position " + to_string(x) : "velocity " + to_string(v));
-    else
-      m << "left the domain " << to_string(lo) << " .. " << to_string(hi) << " at position "
-        << to_string(x) << " (velocity " << to_string(v) << ")";
-    m << "; a smaller cfl or dt_max, or a tighter max_density_error, may help";
-    throw DivergenceError(m.str());
+    if (e.first_invalid >= f.n) return e;
+    sph::throw_divergence(s, "dfsph", e.first_invalid, lo, hi,
+                          "a smaller cfl or dt_max, or a tighter max_density_error, may help");
   }
 
   static constexpr int growing_limit = 10;

@@ -166,7 +166,7 @@ for path, filter_name, expected in cases:
 log.text = ""
 reader = OpenDataFile(os.path.join(run_folder, "particles.xdmf"))
 fetch(SolvoSelectPhase(Input=reader, Phase="melted"), 0.0)  # noqa: F821
-check("no phase 'melted'; known: fluid, boundary, solid, bubble, wall, dissolved" in log.text,
+check("no phase 'melted'; known: fluid, boundary, solid, bubble, sediment, wall, dissolved" in log.text,
       f"unknown phase: {log.text.strip()!r}")
 
 if failures:

@@ -31,10 +31,12 @@ for grid in grids:
             failures.append(f"{name}:/polyvertex is not 0, 1, ..., {dims[0] - 1}")
     for f in files.values():
         f.close()
-# The index file links every step the XDMF lists.
+# The index file links every step the XDMF lists. The writer replaces the index first and
+# the XDMF after it, so a kill between the two leaves the index one completed step ahead:
+# both list only steps that are complete, and every linked step must open.
 with h5py.File(os.path.join(folder, "particles.h5"), "r") as f:
     steps = sorted(k for k in f.keys() if k.startswith("step_"))
-    if len(steps) != len(grids):
+    if not len(grids) <= len(steps) <= len(grids) + 1:
         failures.append(f"particles.h5 links {len(steps)} steps, the XDMF lists {len(grids)}")
     for k in steps:
         f[k]["position"][()]
