@@ -25,6 +25,8 @@ gallery=(
   "bouncing_block|data/scenes/bouncing_block.yaml|bouncing_block||"
   "dam_break|data/scenes/dam_break.yaml|dam_break||"
   "sphere_pour_small_coarse|data/scenes/sphere_pour_small_coarse.yaml|sphere_pour|--set time.end=0.4|--times 0 0.1 0.2 0.4"
+  "river_bed_ci|data/scenes/river_bed_ci.yaml|river_bed||--times 0 0.5 1.0 1.5"
+  "river_bed_sediment_ci|data/scenes/river_bed_sediment_ci.yaml|river_bed||--times 0 0.5 1.0 1.5"
 )
 
 wanted=("$@")
