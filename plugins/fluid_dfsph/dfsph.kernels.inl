@@ -7,6 +7,7 @@
 #include "dfsph_kernels.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/sph/kernels.hpp"
+#include "solvo/sph/viscosity.hpp"
 
 SOLVO_KERNELS_BEGIN
 
@@ -195,16 +196,13 @@ struct Forces {
         } else if (pp.viscosity == dfsph::ViscosityKind::laminar) {
           a -= (pp.nu * mj / rhoj * lap.laplacian(r)) * vij;  // Müller 2003 eq. 14
         } else {
-          // Morris, Fox & Zhu 1997 eq. 8.
-          a += (pp.nu * mj * (rhoi + rhoj) / (rhoi * rhoj) * dot(xij, grad) / (r2 + eps)) * vij;
+          a += sph::morris_fluid(pp.nu, mj, rhoi, rhoj, xij, grad, r2, eps, vij);
         }
       } else {
         const Real psi = fv.mass[j];
-        if (pp.viscosity == dfsph::ViscosityKind::morris) {
-          // No slip: the wall velocity mirrored about the extrapolated fluid's (Adami 2012).
-          const Vec3 vb = fv.wall_velocity ? Real(2) * fv.v[j] - fv.wall_velocity[j] : fv.v[j];
-          a += (Real(2) * pp.nu * psi / pp.rest_density * dot(xij, grad) / (r2 + eps)) * (vi - vb);
-        }
+        if (pp.viscosity == dfsph::ViscosityKind::morris)  // no slip (Adami 2012)
+          a += sph::morris_wall(pp.nu, psi, pp.rest_density, xij, grad, r2, eps, vi,
+                                sph::mirrored_wall_velocity(fv.wall_velocity, fv.v, j));
         // Akinci 2012 eq. 11: friction with the boundary particle's coefficient sigma.
         const Real sigma = fv.boundary_viscosity[j];
         if (sigma > Real(0) && vx < 0) {
@@ -224,17 +222,7 @@ struct WallVelocity {
   Kernel W;
   SOLVO_HD void operator()(Index i) const {
     if (!is_boundary(f.phase[i])) return;
-    const FluidViews fv = f;
-    const Kernel w = W;
-    Vec3 sum{0, 0, 0};
-    Real weight = 0;
-    for_each_neighbour(grid, fv.x, fv.x[i], [&](Index j, Vec3, Real r2) {
-      if (fv.phase[j] != phase::fluid) return;
-      const Real wj = w.W(r2);
-      sum += wj * fv.v[j];
-      weight += wj;
-    });
-    f.wall_velocity[i] = weight > Real(0) ? (Real(1) / weight) * sum : fv.v[i];
+    f.wall_velocity[i] = sph::wall_fluid_velocity(grid, f.x, f.v, f.phase, i, W);
   }
 };
 

@@ -5,6 +5,7 @@
 #include "solvo/sph/kernels.hpp"
 #include "solvo/sph/surface_normal.hpp"
 #include "solvo/sph/surface_tension.hpp"
+#include "solvo/sph/viscosity.hpp"
 #include "wcsph_kernels.hpp"
 
 SOLVO_KERNELS_BEGIN
@@ -103,9 +104,7 @@ struct Forces {
           // Laminar viscosity with the viscosity kernel's Laplacian (Müller 2003 eq. 14).
           a -= (pp.nu * mj / rhoj * lap.laplacian(r)) * vij;
         } else {
-          // Morris, Fox & Zhu 1997 eq. 8, mu = rho nu: the form of the viscous term that
-          // converges for shear flows (Poiseuille, Couette), with the kernel's first derivative.
-          a += (pp.nu * mj * (rhoi + rhoj) / (rhoi * rhoj) * dot(xij, grad) / (r2 + eps)) * vij;
+          a += sph::morris_fluid(pp.nu, mj, rhoi, rhoj, xij, grad, r2, eps, vij);
         }
       } else {
         // Akinci 2012: boundary neighbours contribute with Psi_b (stored as their mass).
@@ -120,13 +119,10 @@ struct Forces {
         if (fv.excitation_sums && fv.phase[j] == phase::solid)
           atomic_add(fv.excitation_sums + j,
                      excitation.term(-xij, r2, vij, pp.spin.speed(fv.body[j], fv.x[j]), mi_rhoi));
-        // Morris 1997 against walls and solids: no slip, the boundary particle as a particle
-        // of volume Psi_b / rho0 (mu_b = mu_i) whose velocity is the wall's mirrored about the
-        // fluid's extrapolated one, 2 v_b - v~_b (Adami et al. 2012 eq. 23).
-        if (pp.viscosity == wcsph::ViscosityKind::morris) {
-          const Vec3 vb = fv.wall_velocity ? Real(2) * fv.v[j] - fv.wall_velocity[j] : fv.v[j];
-          a += (Real(2) * pp.nu * psi / pp.rest_density * dot(xij, grad) / (r2 + eps)) * (vi - vb);
-        }
+        // Morris 1997 against walls and solids: no slip (Adami et al. 2012).
+        if (pp.viscosity == wcsph::ViscosityKind::morris)
+          a += sph::morris_wall(pp.nu, psi, pp.rest_density, xij, grad, r2, eps, vi,
+                                sph::mirrored_wall_velocity(fv.wall_velocity, fv.v, j));
         // ... and friction (eq. 11) with the boundary particle's coefficient sigma.
         const Real sigma = fv.boundary_viscosity[j];
         if (sigma > Real(0) && vx < 0) {
@@ -205,17 +201,7 @@ struct WallVelocity {
   SOLVO_HD void operator()(Index i) const {
     const std::int32_t ph = f.phase[i];
     if (ph != phase::boundary && ph != phase::solid) return;
-    const FluidViews fv = f;
-    const Kernel w = W;
-    Vec3 sum{0, 0, 0};
-    Real weight = 0;
-    for_each_neighbour(grid, fv.x, fv.x[i], [&](Index j, Vec3, Real r2) {
-      if (fv.phase[j] != phase::fluid) return;
-      const Real wj = w.W(r2);
-      sum += wj * fv.v[j];
-      weight += wj;
-    });
-    f.wall_velocity[i] = weight > Real(0) ? (Real(1) / weight) * sum : fv.v[i];
+    f.wall_velocity[i] = sph::wall_fluid_velocity(grid, f.x, f.v, f.phase, i, W);
   }
 };
 }  // namespace
