@@ -32,12 +32,17 @@ failures = []
 e0 = first["activation_energy"][first["phase"] == SOLID]
 # The terrain's two E0, the soft bed's and the rock's: the two smallest; solids of larger E0
 # (a boulder that does not erode) are left out of the strata.
-soft_e0, rock_e0 = (float(v) for v in np.unique(e0)[:2])
-n_other_solid = int((e0 > rock_e0).sum())
+# Per-particle E0 varies a little with each particle's volume mass: the soft bed is within
+# a factor 3 of the smallest, the rock within 1000, anything beyond is left out.
+e_min = float(e0.min())
 ids0 = first["id"]
 is_solid, a0 = first["phase"] == SOLID, first["activation_energy"]
-soft_ids = set(ids0[is_solid & (a0 == soft_e0)].tolist())
-rock_ids = set(ids0[is_solid & (a0 == rock_e0)].tolist())
+soft = is_solid & (a0 < 3 * e_min)
+rock = is_solid & (a0 >= 3 * e_min) & (a0 < 1000 * e_min)
+n_other_solid = int((is_solid & ~soft & ~rock).sum())
+rock_e0 = float(a0[rock].max()) if rock.any() else e_min
+soft_ids = set(ids0[soft].tolist())
+rock_ids = set(ids0[rock].tolist())
 water_ids = ids0[first["phase"] == FLUID]
 
 total = len(ids0)
@@ -99,7 +104,7 @@ if sediment:
         failures.append(f"mass balance off at t = {', '.join(bad[:5])}")
     # Where the deposits are, along the flow: in the boulder's lee (the span of its own
     # length behind it) and in front of it, for the report.
-    boulder = first["position"][is_solid & (a0 > rock_e0)]
+    boulder = first["position"][is_solid & ~soft & ~rock]
     if len(boulder):
         b0, b1 = float(boulder[:, 0].min()), float(boulder[:, 0].max())
         z0, z1 = float(boulder[:, 2].min()), float(boulder[:, 2].max())
