@@ -169,16 +169,8 @@ class Dfsph final : public Plugin {
     if (params_.viscosity == ViscosityKind::morris)
       ps.add_field<Vec3>("wall_velocity", "m/s", false,
                          "fluid velocity extrapolated to boundary particles (Adami 2012)");
-    const std::int64_t nx = lattice_count(0), ny = lattice_count(1), nz = lattice_count(2);
-    const Index first = ps.append(nx * ny * nz);
-    std::vector<Vec3> x;
-    x.reserve(std::size_t(nx * ny * nz));
-    const Real half = Real(0.5 * spacing_);
-    for (std::int64_t k = 0; k < nz; ++k)
-      for (std::int64_t j = 0; j < ny; ++j)
-        for (std::int64_t i = 0; i < nx; ++i)
-          x.push_back(block_min_ + Vec3{half + Real(i * spacing_), half + Real(j * spacing_),
-                                        half + Real(k * spacing_)});
+    const std::vector<Vec3> x = sph::block_lattice(block_min_, block_max_, spacing_);
+    const Index first = ps.append(Index(x.size()));
     ps.upload(columns::position, x, first);
     ps.upload(columns::phase, std::vector<std::int32_t>(x.size(), phase::fluid), first);
     ps.upload(sph::columns::mass, std::vector<Real>(x.size(), Real(mass_)), first);

@@ -4,6 +4,8 @@
 // lattice is exactly at rest density.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "solvo/sph/kernels.hpp"
 #include "solvo/sph/settings.hpp"
@@ -15,6 +17,21 @@ namespace solvo::sph {
 /// 0.003572 m is 31.999 d) give the whole number of cells meant, not one fewer.
 inline int lattice_cells(double extent, double d) {
   return std::max(1, int(std::floor(extent / d + 1e-2)));
+}
+
+/// The points of a fluid block [lo, hi] at spacing d: cell centres, half a spacing in from lo,
+/// lattice_cells() of them along each axis, x fastest.
+inline std::vector<Vec3> block_lattice(Vec3 lo, Vec3 hi, double d) {
+  std::int64_t n[3];
+  for (int a = 0; a < 3; ++a) n[a] = lattice_cells(double(at(hi, a)) - double(at(lo, a)), d);
+  std::vector<Vec3> x;
+  x.reserve(std::size_t(n[0] * n[1] * n[2]));
+  const Real half = Real(0.5 * d);
+  for (std::int64_t k = 0; k < n[2]; ++k)
+    for (std::int64_t j = 0; j < n[1]; ++j)
+      for (std::int64_t i = 0; i < n[0]; ++i)
+        x.push_back(lo + Vec3{half + Real(i * d), half + Real(j * d), half + Real(k * d)});
+  return x;
 }
 
 /// sum_j W(x_j) over the points of a cubic lattice of spacing d around the origin.
