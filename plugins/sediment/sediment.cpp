@@ -33,7 +33,6 @@
 #include <climits>
 #include <cmath>
 #include <filesystem>
-#include <iostream>
 #include <limits>
 
 #include "sediment_kernels.hpp"
@@ -317,9 +316,9 @@ class Sediment final : public Plugin {
       for (int a = 0; a < 3; ++a) model_.periodic |= sim.periodic(a) ? 1 << a : 0;
     }
     if (sim.shared<sph::BodyMotionSet>())
-      std::cerr << "warning: " << location_
-                << ": sediment: deposits join fixed solids only; the rigid-body plugin's links "
-                   "(found once) do not include them\n";
+      sim.warn(location_ +
+               ": sediment: deposits join fixed solids only; the rigid-body plugin's links "
+               "(found once) do not include them");
   }
 
   Views views(ParticleSet& ps) {
