@@ -53,14 +53,20 @@ for path in a.logs:
          "steps": steps, "wall_s": wall, "steps_per_s": steps / wall, "ms_per_step": 1000 * wall / steps,
          "simulated_s_per_wall_s": t / wall,
          "ms_per_step_by_stage": {k: 1000 * v / steps for k, v in split.items()}}
+    mem = re.search(r"memory: peak ([0-9.]+) MB on the \w+ backend, ([0-9]+) bytes per particle", log)
+    if mem:
+        r["peak_memory_mb"] = float(mem[1])
+        r["bytes_per_particle"] = int(mem[2])
+        r["bytes_per_fluid_particle"] = round(1e6 * float(mem[1]) / max(counts.get("fluid", 1), 1))
     if work:
         r["profiled"] = True
         r["ms_per_step_by_work"] = work
     results.append(r)
     stages = ", ".join(f"{k} {v:.2f}" for k, v in r["ms_per_step_by_stage"].items() if v > 0)
     what = ", ".join(f"{n} {k}" for k, n in counts.items())
+    memory = f", {r['bytes_per_particle']} bytes per particle" if mem else ""
     print(f"{a.backend}: {what}: {r['steps_per_s']:8.1f} steps/s, {r['ms_per_step']:8.2f} ms/step "
-          f"({stages} ms), {r['simulated_s_per_wall_s']:.4f} sim s per wall s")
+          f"({stages} ms), {r['simulated_s_per_wall_s']:.4f} sim s per wall s{memory}")
 summary = "; ".join(f"{r['particles'].get('fluid', 0)} fluid: {r['steps_per_s']:.0f} steps/s ({r['ms_per_step']:.3g} ms/step)"
                     for r in results)
 stamped = {"benchmark": a.benchmark or results[0]["log"].split(".")[0],

@@ -8,6 +8,8 @@
 # `device-run.sh profile` runs the sphere pour and the 100k/1M dam break plain and with
 # `solvo run --profile` (each plugin's work timed), Nsight Systems' kernel table when nsys is
 # there, and the region-growing benchmark.
+# `device-run.sh fluid` runs `solvo bench fluid` (wcsph and dfsph, 100k to 10M, and the largest
+# dam break that fits the card).
 # `device-run.sh physics` runs validation scenes that take too long on 2 CPU cores (the
 # hydrostatic tank, the Archimedes check's convergence, scripts/archimedes-study.sh) and
 # analyses them there; h5py comes as a wheel in .whl (README's device notes).
@@ -100,11 +102,26 @@ if [ "$mode" = erosion ]; then
   timeout 200 bash bench/periodic.sh "$bin/solvo" cuda 2000 "$out/periodic_cuda.json" | tee "$out/bench.txt"
   SCENE=river BACKEND=cuda STEPS=2000 REPS=2 timeout 240 bash bench/erosion_cost.sh "$bin/solvo" \
     "$out/erosion_cost_river_cuda.json" | tee -a "$out/bench.txt"
-  # dfsph against wcsph: the 100k dam break, simulated seconds per wall second (#29).
-  SIZES=0.0108 timeout 120 bash bench/dam_break.sh "$bin/solvo" cuda 3000 "$out/dam_break_wcsph_cuda.json" |
-    tee -a "$out/bench.txt"
-  SIZES=0.0108 EXTRA="--set fluid.plugin=dfsph --set time.dt_max=0.005" timeout 120 bash bench/dam_break.sh "$bin/solvo" cuda 500 \
-    "$out/dam_break_dfsph_cuda.json" | tee -a "$out/bench.txt"
+  exit 0
+fi
+# `device-run.sh fluid`: `solvo bench fluid` on CUDA (#29): wcsph and dfsph at 100k and 1M,
+# wcsph at 10M, then the largest dam break that the card's memory holds (from the 10M run's
+# bytes per particle, 90 % of the card) for 100 steps.
+if [ "$mode" = fluid ]; then
+  timeout 200 "$bin/solvo" bench fluid --backend cuda --sizes 100000,1000000 --end 0.3 \
+    --out "$out/bench_fluid_cuda.json" 2>&1 | grep -v '^\[' | tee "$out/fluid.txt"
+  timeout 150 "$bin/solvo" bench fluid --backend cuda --sizes 10000000 --solvers wcsph --steps 2000 \
+    --out "$out/bench_fluid_10m_cuda.json" 2>&1 | grep -v '^\[' | tee -a "$out/fluid.txt"
+  bpp=$(python3 -c "import json; print(json.load(open('$out/bench_fluid_10m_cuda.json'))['runs'][0]['bytes_per_particle'])" 2>/dev/null)
+  total=$(nvidia-smi --query-gpu=memory.total --format=csv,noheader,nounits | head -1)
+  if [ -n "$bpp" ]; then
+    # The wall particles grow as the fluid's surface: 90 % of the card over the 10M run's
+    # bytes per particle (walls included) is a slight overestimate of the fluid it holds.
+    n=$(python3 -c "print(int(0.9 * $total * 1048576 / $bpp / 1.17))")
+    echo "== the largest: $n fluid particles ($bpp bytes per particle, $total MiB)" | tee -a "$out/fluid.txt"
+    timeout 300 "$bin/solvo" bench fluid --backend cuda --sizes "$n" --solvers wcsph --steps 100 \
+      --out "$out/bench_fluid_largest_cuda.json" 2>&1 | tail -8 | tee -a "$out/fluid.txt"
+  fi
   exit 0
 fi
 # `device-run.sh study`: the paper's Fig. 13 study (data/studies/eq5.yaml, 18 members on

@@ -16,5 +16,5 @@ export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp
 ctest --preset asan -j "$(nproc)" \
-  -E '^(validation\.|app\.(sphere_pour_dissolves|demo_dam_break_full|hydrostatic_tank|scene_opens\.|explain_every_scene|forcing_momentum|calibrate_eq5|sweep_eq5_small|melting_fig17_fig18|melting_conduction_ice_block|antacid_bubbles|coastal_arch|river_bed)|analysis\.|sdk\.|output\.views|restart\.(sigkill|bit_exact_bubbles)|sample\.bunny_with_every|.*\[openmp1\]$)' \
+  -E '^(validation\.|app\.(sphere_pour_dissolves|demo_dam_break|hydrostatic_tank|scene_opens\.|explain_every_scene|forcing_momentum|calibrate_eq5|sweep_eq5_small|melting_fig17_fig18|melting_conduction_ice_block|antacid_bubbles|coastal_arch|river_bed)|analysis\.|sdk\.|output\.views|restart\.(sigkill|bit_exact_bubbles)|sample\.bunny_with_every|.*\[openmp1\]$)' \
   "$@"

@@ -18,7 +18,7 @@ solvo_target_settings(solvo_app)
 # GCC 12 reports false dangling-pointer warnings inside yaml-cpp's inline node code.
 target_compile_options(solvo_app PRIVATE -Wno-dangling-pointer)
 
-add_executable(solvo main.cpp)
+add_executable(solvo main.cpp bench_fluid.cpp)
 target_link_libraries(solvo PRIVATE solvo_app solvo_bench CLI11::CLI11)
 solvo_target_settings(solvo)
 set_target_properties(solvo PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "bench_fluid.hpp"
 #include "calibrate.hpp"
 #include "neighbour_bench.hpp"
 #include "reference.hpp"
@@ -74,7 +75,7 @@ int info(const std::string& name, bool markdown) {
 int run_bench(const std::string& what, const std::string& backend_name, int threads,
               const std::vector<long long>& sizes, int repetitions, const std::string& out) {
   if (what != "neighbours")
-    throw InputError({}, "unknown benchmark '" + what + "'; benchmarks: neighbours");
+    throw InputError({}, "unknown benchmark '" + what + "'; benchmarks: neighbours, fluid");
   auto backend = make_backend(backend_name, BackendOptions{threads, 0});
   bench::NeighbourBenchOptions options;
   if (!sizes.empty()) options.sizes = sizes;
@@ -153,12 +154,13 @@ int main(int argc, char** argv) {
                      "print the study file reference (solvo sweep) as Markdown");
   info_cmd->add_option("--plugin", info_plugins, "load an out-of-tree plugin library first");
 
-  std::string bench_what = "neighbours", bench_backend = "openmp",
-              bench_out = "bench_neighbours.json";
+  std::string bench_what = "neighbours", bench_backend = "openmp", bench_out;
   int bench_threads = 0, bench_reps = 20;
   std::vector<long long> bench_sizes;
+  FluidBenchOptions fluid_bench;
   auto* bench_cmd = app.add_subcommand("bench", "run a benchmark, print figures, write JSON");
-  bench_cmd->add_option("benchmark", bench_what, "which benchmark: neighbours");
+  bench_cmd->add_option("benchmark", bench_what,
+                        "neighbours (the grid search) or fluid (the dam break per solver)");
   bench_cmd->add_option("--backend", bench_backend, "openmp or cuda")
       ->check(CLI::IsMember({"openmp", "cuda"}));
   bench_cmd->add_option("--threads", bench_threads, "OpenMP threads (0: all)")
@@ -167,7 +169,15 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   bench_cmd->add_option("--repetitions", bench_reps, "timed repetitions per size")
       ->check(CLI::Range(1, 100000));
-  bench_cmd->add_option("--out", bench_out, "JSON output file");
+  bench_cmd->add_option("--out", bench_out,
+                        "JSON output file (default: bench_neighbours.json, bench_fluid.json)");
+  bench_cmd
+      ->add_option("--solvers", fluid_bench.solvers, "fluid: the solvers to run, e.g. wcsph,dfsph")
+      ->delimiter(',');
+  bench_cmd->add_option("--end", fluid_bench.end, "fluid: simulated seconds of each run")
+      ->check(CLI::PositiveNumber);
+  bench_cmd->add_option("--steps", fluid_bench.max_steps, "fluid: at most this many steps a run")
+      ->check(CLI::Range(0LL, 1LL << 40));
 
   SampleOptions so;
   auto* sample_cmd = app.add_subcommand(
@@ -284,9 +294,17 @@ int main(int argc, char** argv) {
                          "sweep: nothing to do");
       return sweep(wo);
     }
+    if (*bench_cmd && bench_what == "fluid") {
+      fluid_bench.backend = bench_backend;
+      fluid_bench.threads = bench_threads;
+      fluid_bench.sizes = bench_sizes;
+      if (!bench_out.empty()) fluid_bench.out = bench_out;
+      for (int i = 0; i < argc; ++i) fluid_bench.command += (i ? " " : "") + std::string(argv[i]);
+      return run_fluid_bench(fluid_bench);
+    }
     if (*bench_cmd)
       return run_bench(bench_what, bench_backend, bench_threads, bench_sizes, bench_reps,
-                       bench_out);
+                       bench_out.empty() ? "bench_neighbours.json" : bench_out);
   } catch (const InputError& e) {
     for (const auto& line : e.items()) spdlog::error("{}: {}", line.location, line.message);
     if (e.items().empty()) spdlog::error("{}", e.what());

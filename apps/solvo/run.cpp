@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -28,11 +29,16 @@ static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs 
 extern "C" void on_signal(int) {
   g_stop.store(true);
 }
-/// "103968 fluid, 64540 boundary, 8538 solid": what the scene is made of.
-std::string phase_counts(const ParticleSet& ps) {
-  Index count[5] = {0, 0, 0, 0, 0};
+/// The particles of each phase, by phase value.
+std::array<Index, 5> count_phases(const ParticleSet& ps) {
+  std::array<Index, 5> count{};
   for (const std::int32_t p : ps.download(columns::phase))
     if (p >= 0 && p < 5) ++count[p];
+  return count;
+}
+/// "103968 fluid, 64540 boundary, 8538 solid": what the scene is made of.
+std::string phase_counts(const ParticleSet& ps) {
+  const std::array<Index, 5> count = count_phases(ps);
   static_assert(phase::fluid == 0 && phase::boundary == 1 && phase::solid == 2 &&
                 phase::bubble == 3 && phase::sediment == 4);
   const char* names[5] = {"fluid", "boundary", "solid", "bubble", "sediment"};
@@ -250,9 +256,13 @@ int run_scene(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   auto summarise = [&] {
     if (o.summary)
-      *o.summary = {sim.step(), sim.time(),
+      *o.summary = {sim.step(),
+                    sim.time(),
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
-                    sim.measures()};
+                    sim.measures(),
+                    std::size_t(sim.particles().size()),
+                    std::size_t(count_phases(sim.particles())[phase::fluid]),
+                    sim.backend().memory_use().peak};
   };
   try {
     sim.run(
@@ -299,6 +309,12 @@ int run_scene(const RunOptions& options) {
         fmt::format("{}{} {:.3f} s ({:.1f} %)", st ? ", " : "", to_string(Stage(st)),
                     sim.stage_seconds()[st], 100 * sim.stage_seconds()[st] / std::max(wall, 1e-12));
   spdlog::info("time by stage: {}", split);
+  // Everything held through the backend (columns, grid, neighbour lists, scratch); host-side
+  // copies of the writers and the scene are not in it.
+  const Backend::MemoryUse memory = sim.backend().memory_use();
+  spdlog::info("memory: peak {:.1f} MB on the {} backend, {:.0f} bytes per particle",
+               double(memory.peak) / 1e6, to_string(sim.backend().kind()),
+               double(memory.peak) / double(std::max<std::size_t>(sim.particles().size(), 1)));
   if (o.profile) print_profile(sim, wall);
   return exit_ok;
 }

@@ -19,9 +19,12 @@ enum ExitCode : int {
 /// What a run did, for callers that record it (solvo sweep's members).
 struct RunSummary {
   long long steps = 0;
-  double time = 0;  ///< simulated time reached (s)
-  double wall = 0;  ///< wall time of the time loop (s)
+  double time = 0;                         ///< simulated time reached (s)
+  double wall = 0;                         ///< wall time of the time loop (s)
   std::map<std::string, double> measures;  ///< the plugins' (Simulation::measures)
+  std::size_t particles = 0;               ///< all particles at the end
+  std::size_t fluid_particles = 0;         ///< of them, fluid
+  std::size_t peak_memory = 0;             ///< the backend's peak (Backend::memory_use), bytes
 };
 
 struct RunOptions {

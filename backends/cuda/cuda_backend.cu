@@ -41,10 +41,12 @@ void* CudaBackend::allocate(std::size_t bytes) {
   if (bytes == 0) return nullptr;
   void* p = nullptr;
   check(cudaMalloc(&p, bytes), ("allocating " + std::to_string(bytes) + " bytes").c_str());
+  note_allocated(p, bytes);
   return p;
 }
 
 void CudaBackend::deallocate(void* ptr) noexcept {
+  note_deallocated(ptr);
   if (ptr) cudaFree(ptr);
 }
 

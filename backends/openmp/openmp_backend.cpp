@@ -28,10 +28,12 @@ void* OpenMPBackend::allocate(std::size_t bytes) {
   void* p = std::aligned_alloc(64, (bytes + 63) / 64 * 64);
   if (!p)
     throw Error("openmp backend: out of memory allocating " + std::to_string(bytes) + " bytes");
+  note_allocated(p, bytes);
   return p;
 }
 
 void OpenMPBackend::deallocate(void* ptr) noexcept {
+  note_deallocated(ptr);
   std::free(ptr);
 }
 

@@ -31,6 +31,28 @@ void* Backend::scratch(std::size_t bytes) {
   return scratch_.get();
 }
 
+Backend::MemoryUse Backend::memory_use() const {
+  const std::lock_guard<std::mutex> lock(memory_mutex_);
+  return memory_;
+}
+
+void Backend::note_allocated(void* ptr, std::size_t bytes) {
+  if (!ptr) return;
+  const std::lock_guard<std::mutex> lock(memory_mutex_);
+  held_[ptr] = bytes;
+  memory_.current += bytes;
+  memory_.peak = std::max(memory_.peak, memory_.current);
+}
+
+void Backend::note_deallocated(void* ptr) noexcept {
+  if (!ptr) return;
+  const std::lock_guard<std::mutex> lock(memory_mutex_);
+  if (const auto it = held_.find(ptr); it != held_.end()) {
+    memory_.current -= it->second;
+    held_.erase(it);
+  }
+}
+
 namespace {
 
 constexpr std::array<BackendKind, 2> all_kinds{BackendKind::openmp, BackendKind::cuda};

@@ -142,11 +142,16 @@ add_test(NAME app.antacid_bubbles_two_way COMMAND sh -c
 set_tests_properties(app.antacid_bubbles_two_way PROPERTIES TIMEOUT 600
   ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
 
-# The demo's scene (scripts/demo.sh) to its end, as a user runs it, opened in ParaView: a run
-# that diverges (the open tank did, at t = 0.65 s) fails here. About 2.5 minutes.
-add_test(NAME app.demo_dam_break_full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene_opens.sh
-  $<TARGET_FILE:solvo> ${scenes}/dam_break.yaml ${CMAKE_CURRENT_BINARY_DIR}/scenes/dam_break full)
-set_tests_properties(app.demo_dam_break_full PROPERTIES TIMEOUT 1200)
+# The demo's scene (scripts/demo.sh) as a user runs it, opened in ParaView: a run that
+# diverges fails here. In CI to t = 0.8 s, past the front's impact on the far wall (0.44 s)
+# and the run-up where the open tank diverged (0.65 s), about 80 s on 2 CPU cores; to its
+# end (1.5 s, about 2.5 minutes) in the validation label.
+add_test(NAME app.demo_dam_break COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene_opens.sh
+  $<TARGET_FILE:solvo> ${scenes}/dam_break.yaml ${CMAKE_CURRENT_BINARY_DIR}/scenes/dam_break until=0.8)
+add_test(NAME validation.demo_dam_break_full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene_opens.sh
+  $<TARGET_FILE:solvo> ${scenes}/dam_break.yaml ${CMAKE_CURRENT_BINARY_DIR}/scenes/dam_break_full full)
+set_tests_properties(app.demo_dam_break validation.demo_dam_break_full PROPERTIES TIMEOUT 1200)
+set_tests_properties(validation.demo_dam_break_full PROPERTIES LABELS "validation")
 
 # Writers' `fields`: only the columns asked for (and position); an unknown one is bad input.
 add_test(NAME app.writer_fields COMMAND sh -c
@@ -276,3 +281,12 @@ add_test(NAME app.coastal_arch_check_can_fail COMMAND sh -c
   "/usr/bin/python3 \"$1\" \"$2\" --step 0 >\"$2/step0.txt\"; rc=$?; cat \"$2/step0.txt\"; test $rc = 1 && grep -q 'FAILED: the middle stratum lost more' \"$2/step0.txt\" && grep -q 'FAILED: the line' \"$2/step0.txt\""
   sh ${CMAKE_SOURCE_DIR}/scripts/arch-check.py ${CMAKE_CURRENT_BINARY_DIR}/coastal_arch)
 set_tests_properties(app.coastal_arch_check_can_fail PROPERTIES FIXTURES_REQUIRED coastal_arch_run)
+
+# `solvo bench fluid` (#29): a small dam break per solver writes the stamped JSON with each
+# run's figures and the ratio of the solvers; the run reaches the asked simulated time. The
+# figures themselves are not asserted (benchmarks are not tests).
+add_test(NAME app.bench_fluid COMMAND sh -c
+  "set -e; mkdir -p \"$2\"; \"$1\" bench fluid --sizes 3000 --end 0.01 --threads 2 --out \"$2/bench_fluid.json\"; /usr/bin/python3 -c \"import json,sys; d=json.load(open('$2/bench_fluid.json')); r=d['runs']; print(d['summary']); assert [x['solver'] for x in r] == ['wcsph','dfsph'], r; assert all(abs(x['simulated_s'] - 0.01) < 1e-6 and 2000 < x['fluid_particles'] < 4000 and x['bytes_per_particle'] > 0 and x['steps'] > 0 for x in r), r; assert len(d['ratios']) == 1 and d['commit'] and d['machine']\""
+  sh $<TARGET_FILE:solvo> ${CMAKE_CURRENT_BINARY_DIR}/bench_fluid)
+add_test(NAME app.bench_fluid_unknown_solver COMMAND ${expect} 2 "bench fluid: unknown solver 'sph' \\(solvers: wcsph, dfsph\\)"
+  $<TARGET_FILE:solvo> bench fluid --solvers wcsph,sph --out ${CMAKE_CURRENT_BINARY_DIR}/bench_fluid_bad.json)

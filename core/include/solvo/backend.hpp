@@ -6,7 +6,9 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace solvo {
@@ -53,7 +55,19 @@ class Backend {
   /// Valid only within one primitive call.
   void* scratch(std::size_t bytes);
 
+  /// Memory held through allocate() (particle columns, grids, scratch), in bytes: now and
+  /// the most at any time so far. What `solvo run` reports as bytes per particle.
+  struct MemoryUse {
+    std::size_t current = 0;
+    std::size_t peak = 0;
+  };
+  MemoryUse memory_use() const;
+
  protected:
+  /// Backends call these from allocate() and deallocate() (the accounting of memory_use()).
+  void note_allocated(void* ptr, std::size_t bytes);
+  void note_deallocated(void* ptr) noexcept;
+
   /// Derived destructors call this: the scratch is freed through their deallocate().
   void release_scratch() noexcept {
     scratch_.reset();
@@ -67,6 +81,9 @@ class Backend {
   };
   std::unique_ptr<void, ScratchDeleter> scratch_{nullptr, ScratchDeleter{this}};
   std::size_t scratch_bytes_ = 0;
+  mutable std::mutex memory_mutex_;
+  std::unordered_map<void*, std::size_t> held_;
+  MemoryUse memory_;
 };
 
 struct BackendOptions {
