@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -19,7 +20,7 @@ namespace {
 
 // data/scenes/dam_break.yaml's column and tank with the lid off (as bench/dam_break.sh runs
 // it; the runs end before the front climbs the far wall) and no writers: the column of
-// 0.4 x 0.8 x 0.4 m holds 0.128 / spacing^3 fluid particles.
+// 0.4 x 0.8 x 0.4 m holds n x 2n x n fluid particles at spacing 0.4 / n.
 constexpr const char* dam_break_scene = R"(time:
   end: 0.3
   dt_max: 1.0e-3
@@ -36,7 +37,14 @@ boundary:
   open_top: true
 writers: []
 )";
-constexpr double column_volume = 0.4 * 0.8 * 0.4;
+constexpr double column_width = 0.4;
+
+/// The spacing whose n x 2n x n column is nearest `particles` (100 000: 37 x 74 x 37 =
+/// 101 306 at 10.8 mm, as bench/dam_break.sh runs it).
+double spacing_for(long long particles) {
+  const double n = std::max(1.0, std::round(std::cbrt(double(particles) / 2)));
+  return column_width / n;
+}
 
 /// dfsph's steps are bound by its CFL number, not by the scene's 1 ms cap (docs/dfsph.md).
 std::vector<std::string> solver_overrides(const std::string& solver) {
@@ -76,16 +84,16 @@ int run_fluid_bench(const FluidBenchOptions& o) {
   nlohmann::json runs = nlohmann::json::array();
   std::string summary;
   for (const long long n : sizes) {
-    const double spacing = std::cbrt(column_volume / double(n));
+    const double spacing = spacing_for(n);
     for (const auto& solver : o.solvers) {
       RunOptions ro;
       ro.scene = scene.string();
       ro.backend = o.backend;
       ro.threads = o.threads;
       ro.out = (work / "out").string();
-      ro.quiet = true;
+      ro.quiet = false;  // progress lines on long runs
       ro.overrides = solver_overrides(solver);
-      ro.overrides.push_back(fmt::format("fluid.spacing={:.6g}", spacing));
+      ro.overrides.push_back(fmt::format("fluid.spacing={:.17g}", spacing));
       ro.overrides.push_back(fmt::format("time.end={}", o.end));
       if (o.max_steps > 0) ro.overrides.push_back(fmt::format("time.max_steps={}", o.max_steps));
       RunSummary s;

@@ -32,7 +32,6 @@
 // bubbles' own, so that a million bubbles in the fluid's cells cost their loops nothing.
 #include <algorithm>
 #include <cmath>
-#include <iostream>
 #include <memory>
 
 #include "bubbles_kernels.hpp"
@@ -231,9 +230,9 @@ class Bubbles final : public Plugin {
       checked_ = true;
       if (const auto* d = sim.shared<sph::Detachments>()) detached_columns_ = d->changed_at;
       if (detached_columns_.empty())
-        std::cerr << "warning: " << location_
-                  << ": bubbles: no phenomenon of the scene detaches particles (dissolution, "
-                     "...): no bubble will be born\n";
+        sim.warn(location_ +
+                 ": bubbles: no phenomenon of the scene detaches particles (dissolution, ...): "
+                 "no bubble will be born");
       if (detached_columns_.size() > 4)
         throw Error("bubbles: more than 4 phase changes detach particles; bubbles read 4");
     }

@@ -18,7 +18,6 @@
 // term with p / rho^2 = k, so the walls' reaction (akinci2012) and anything reading pressure
 // get the force the solver applied.
 #include <cmath>
-#include <iostream>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -32,6 +31,7 @@
 #include "solvo/sph/divergence_guard.hpp"
 #include "solvo/sph/lattice.hpp"
 #include "solvo/sph/settings.hpp"
+#include "solvo/sph/time_step.hpp"
 #include "solvo/state.hpp"
 
 namespace solvo::dfsph {
@@ -306,10 +306,12 @@ class Dfsph final : public Plugin {
     divergence_iterations_ += iterations;
     if (error > max_divergence_error_ && !warned_divergence_) {
       warned_divergence_ = true;
-      std::cerr << "warning: dfsph: step " << s.step() << ", t = " << s.time()
-                << " s: the divergence-free solve did not converge in "
-                << max_divergence_iterations_ << " iterations (average divergence error " << error
-                << " > max_divergence_error " << max_divergence_error_ << "); warned once\n";
+      std::ostringstream m;
+      m << "dfsph: step " << s.step() << ", t = " << s.time()
+        << " s: the divergence-free solve did not converge in " << max_divergence_iterations_
+        << " iterations (average divergence error " << error << " > max_divergence_error "
+        << max_divergence_error_ << "); warned once";
+      s.warn(m.str());
     }
   }
 
@@ -331,10 +333,12 @@ class Dfsph final : public Plugin {
     if (error > max_density_error_) {
       if (!warned_density_) {
         warned_density_ = true;
-        std::cerr << "warning: dfsph: step " << s.step() << ", t = " << s.time()
-                  << " s: the constant-density solve did not converge in " << max_iterations_
-                  << " iterations (average density error " << error << " > max_density_error "
-                  << max_density_error_ << "); warned once\n";
+        std::ostringstream m;
+        m << "dfsph: step " << s.step() << ", t = " << s.time()
+          << " s: the constant-density solve did not converge in " << max_iterations_
+          << " iterations (average density error " << error << " > max_density_error "
+          << max_density_error_ << "); warned once";
+        s.warn(m.str());
       }
       // The divergence guard: unconverged steps whose error grows step after step.
       growing_ = error > last_unconverged_ ? growing_ + 1 : 0;
@@ -386,11 +390,9 @@ class Dfsph final : public Plugin {
     const StepCheck e = check(s);
     const double d = spacing_;
     const double v = std::sqrt(double(e.v2));
-    double dt = v > 0 ? cfl_ * d / v : 1e30;
-    if (e.a2 > 0) dt = std::min(dt, 0.25 * std::sqrt(d / std::sqrt(double(e.a2))));
-    if (params_.viscosity != ViscosityKind::artificial && params_.nu > 0)
-      dt = std::min(dt, 0.125 * d * d / double(params_.nu));
-    return dt;
+    const double courant = v > 0 ? cfl_ * d / v : 1e30;
+    const bool physical = params_.viscosity != ViscosityKind::artificial;
+    return sph::force_and_viscous_step(courant, d, double(e.a2), physical ? double(params_.nu) : 0);
   }
 
   std::pair<Vec3, Vec3> domain(const Simulation& s) const { return sph::guard_domain(s); }

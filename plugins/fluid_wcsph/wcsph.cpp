@@ -25,6 +25,7 @@
 #include "solvo/sph/settings.hpp"
 #include "solvo/sph/surface_normal.hpp"
 #include "solvo/sph/surface_tension.hpp"
+#include "solvo/sph/time_step.hpp"
 #include "solvo/state.hpp"
 #include "wcsph_kernels.hpp"
 #include "wcsph_views.hpp"
@@ -285,11 +286,9 @@ class Wcsph final : public Plugin {
     StepCheck e = *static_cast<const StepCheck*>(read_backs_[last]->wait());
     if (e.first_invalid < f.n) e = check(s);  // throws when it still holds
     const double d = spacing_;
-    double dt = cfl_ * d / (double(params_.sound_speed) + std::sqrt(double(e.v2)));
-    if (e.a2 > 0) dt = std::min(dt, 0.25 * std::sqrt(d / std::sqrt(double(e.a2))));
-    if (params_.viscosity != ViscosityKind::artificial && params_.nu > 0)
-      dt = std::min(dt, 0.125 * d * d / double(params_.nu));
-    return dt;
+    const double courant = cfl_ * d / (double(params_.sound_speed) + std::sqrt(double(e.v2)));
+    const bool physical = params_.viscosity != ViscosityKind::artificial;
+    return sph::force_and_viscous_step(courant, d, double(e.a2), physical ? double(params_.nu) : 0);
   }
 
   std::pair<Vec3, Vec3> domain(const Simulation& s) const { return sph::guard_domain(s); }
