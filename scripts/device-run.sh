@@ -105,22 +105,26 @@ if [ "$mode" = erosion ]; then
   exit 0
 fi
 # `device-run.sh fluid`: `solvo bench fluid` on CUDA (#29): wcsph and dfsph at 100k and 1M,
-# wcsph at 10M, then the largest dam break that the card's memory holds (from the 10M run's
-# bytes per particle, 90 % of the card) for 100 steps.
+# wcsph at 10M, wcsph at 1M without the neighbour list (its bytes per particle), then the
+# largest dam break that an 80 GB card holds (grid cells of h; from the bytes per particle
+# without the list, which the run drops past 2^31 slots) for 100 steps; and test_dfsph [cuda]
+# with its whole output.
 if [ "$mode" = fluid ]; then
-  timeout 200 "$bin/solvo" bench fluid --backend cuda --sizes 100000,1000000 --end 0.3 \
-    --out "$out/bench_fluid_cuda.json" 2>&1 | grep -v '^\[' | tee "$out/fluid.txt"
-  timeout 150 "$bin/solvo" bench fluid --backend cuda --sizes 10000000 --solvers wcsph --steps 2000 \
-    --out "$out/bench_fluid_10m_cuda.json" 2>&1 | grep -v '^\[' | tee -a "$out/fluid.txt"
-  bpp=$(python3 -c "import json; print(json.load(open('$out/bench_fluid_10m_cuda.json'))['runs'][0]['bytes_per_particle'])" 2>/dev/null)
-  total=$(nvidia-smi --query-gpu=memory.total --format=csv,noheader,nounits | head -1)
+  export SOLVO_CACHE_DIR="$PWD/device-cache" SOLVO_TEST_SCENES_DIR="$PWD/tests/plugins/scenes"
+  SOLVO_TEST_BACKEND=cuda timeout 150 "$bin/test_dfsph" >"$out/test_dfsph_cuda.txt" 2>&1
+  tail -3 "$out/test_dfsph_cuda.txt"
+  b() { timeout "$1" "$bin/solvo" bench fluid --backend cuda "${@:2}" 2>&1 | grep -v '\] info:' | tee -a "$out/fluid.txt"; }
+  b 240 --sizes 100000,1000000 --end 0.3 --out "$out/bench_fluid_cuda.json"
+  b 150 --sizes 10000000 --solvers wcsph --steps 2000 --out "$out/bench_fluid_10m_cuda.json"
+  b 100 --sizes 1000000 --solvers wcsph --steps 2000 --set fluid.neighbour_list=0 \
+    --out "$out/bench_fluid_no_list_cuda.json"
+  bpp=$(python3 -c "import json; print(json.load(open('$out/bench_fluid_no_list_cuda.json'))['runs'][0]['bytes_per_particle'])" 2>/dev/null)
   if [ -n "$bpp" ]; then
-    # The wall particles grow as the fluid's surface: 90 % of the card over the 10M run's
-    # bytes per particle (walls included) is a slight overestimate of the fluid it holds.
-    n=$(python3 -c "print(int(0.9 * $total * 1048576 / $bpp / 1.17))")
-    echo "== the largest: $n fluid particles ($bpp bytes per particle, $total MiB)" | tee -a "$out/fluid.txt"
-    timeout 300 "$bin/solvo" bench fluid --backend cuda --sizes "$n" --solvers wcsph --steps 100 \
-      --out "$out/bench_fluid_largest_cuda.json" 2>&1 | tail -8 | tee -a "$out/fluid.txt"
+    # 80 GB over the bytes per particle, less the walls (about 1/8 of the particles there).
+    n=$(python3 -c "print(int(0.92 * 80e9 / $bpp / 1.125))")
+    echo "== the largest for an 80 GB card: $n fluid particles ($bpp bytes per particle at 1M)" | tee -a "$out/fluid.txt"
+    b 300 --sizes "$n" --solvers wcsph --steps 100 --set fluid.grid_cells_per_radius=1 \
+      --out "$out/bench_fluid_largest_cuda.json"
   fi
   exit 0
 fi

@@ -96,6 +96,7 @@ int run_fluid_bench(const FluidBenchOptions& o) {
       ro.overrides.push_back(fmt::format("fluid.spacing={:.17g}", spacing));
       ro.overrides.push_back(fmt::format("time.end={}", o.end));
       if (o.max_steps > 0) ro.overrides.push_back(fmt::format("time.max_steps={}", o.max_steps));
+      ro.overrides.insert(ro.overrides.end(), o.overrides.begin(), o.overrides.end());
       RunSummary s;
       ro.summary = &s;
       spdlog::info("bench fluid: {} on {}, about {} fluid particles (spacing {:.4g} m)", solver,
@@ -151,6 +152,7 @@ int run_fluid_bench(const FluidBenchOptions& o) {
                                   {"date", bench::utc("%Y-%m-%d")},
                                   {"commit", env_or("SOLVO_COMMIT", git_revision())},
                                   {"command", o.command},
+                                  {"overrides", o.overrides},
                                   {"summary", summary},
                                   {"ratios", ratios},
                                   {"runs", runs}};

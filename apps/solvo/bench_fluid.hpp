@@ -12,8 +12,9 @@ struct FluidBenchOptions {
   int threads = 0;
   std::vector<long long> sizes;  ///< fluid particle counts; empty: 100 000
   std::vector<std::string> solvers{"wcsph", "dfsph"};
-  double end = 0.3;         ///< simulated seconds of each run
-  long long max_steps = 0;  ///< 0: no limit before `end`
+  double end = 0.3;                    ///< simulated seconds of each run
+  long long max_steps = 0;             ///< 0: no limit before `end`
+  std::vector<std::string> overrides;  ///< `--set KEY=VALUE` for every run, after the bench's own
   std::string out = "bench_fluid.json";
   std::string command;  ///< the command line, for the JSON's stamp
 };

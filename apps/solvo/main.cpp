@@ -176,6 +176,9 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   bench_cmd->add_option("--end", fluid_bench.end, "fluid: simulated seconds of each run")
       ->check(CLI::PositiveNumber);
+  bench_cmd->add_option("--set", fluid_bench.overrides,
+                        "fluid: KEY=VALUE for every run, as `solvo run --set` (e.g. "
+                        "fluid.neighbour_list=0)");
   bench_cmd->add_option("--steps", fluid_bench.max_steps, "fluid: at most this many steps a run")
       ->check(CLI::Range(0LL, 1LL << 40));
 
