@@ -104,17 +104,22 @@ if [ "$mode" = erosion ]; then
     "$out/erosion_cost_river_cuda.json" | tee -a "$out/bench.txt"
   exit 0
 fi
-# `device-run.sh fluid`: `solvo bench fluid` on CUDA (#29): wcsph and dfsph at 100k and 1M,
+# `device-run.sh fluid`: `solvo bench fluid` on CUDA (#29): wcsph and dfsph at 100k and 1M
+# (dt_max 0.5 ms),
 # wcsph at 10M, wcsph at 1M without the neighbour list (its bytes per particle), then the
 # largest dam break that an 80 GB card holds (grid cells of h; from the bytes per particle
 # without the list, which the run drops past 2^31 slots) for 100 steps; and test_dfsph [cuda]
 # with its whole output.
 if [ "$mode" = fluid ]; then
   export SOLVO_CACHE_DIR="$PWD/device-cache" SOLVO_TEST_SCENES_DIR="$PWD/tests/plugins/scenes"
-  SOLVO_TEST_BACKEND=cuda timeout 150 "$bin/test_dfsph" >"$out/test_dfsph_cuda.txt" 2>&1
-  tail -3 "$out/test_dfsph_cuda.txt"
+  for t in test_dfsph test_plugin_scenes; do
+    SOLVO_TEST_BACKEND=cuda timeout 150 "$bin/$t" >"$out/${t}_cuda.txt" 2>&1
+    echo "== $t [cuda]: $(tail -3 "$out/${t}_cuda.txt" | tr '\n' ' ')"
+  done
   b() { timeout "$1" "$bin/solvo" bench fluid --backend cuda "${@:2}" 2>&1 | grep -v '\] info:' | tee -a "$out/fluid.txt"; }
-  b 240 --sizes 100000,1000000 --end 0.3 --out "$out/bench_fluid_cuda.json"
+  b 240 --sizes 100000 --end 0.3 --out "$out/bench_fluid_cuda.json"
+  # At 5 mm dfsph needs steps of at most 0.5 ms from rest (docs/dfsph.md); wcsph's are 20 us.
+  b 200 --sizes 1000000 --end 0.3 --set time.dt_max=0.0005 --out "$out/bench_fluid_1m_cuda.json"
   b 150 --sizes 10000000 --solvers wcsph --steps 2000 --out "$out/bench_fluid_10m_cuda.json"
   b 100 --sizes 1000000 --solvers wcsph --steps 2000 --set fluid.neighbour_list=0 \
     --out "$out/bench_fluid_no_list_cuda.json"

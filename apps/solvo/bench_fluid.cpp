@@ -83,6 +83,7 @@ int run_fluid_bench(const FluidBenchOptions& o) {
 
   nlohmann::json runs = nlohmann::json::array();
   std::string summary;
+  int failed = 0;
   for (const long long n : sizes) {
     const double spacing = spacing_for(n);
     for (const auto& solver : o.solvers) {
@@ -102,8 +103,17 @@ int run_fluid_bench(const FluidBenchOptions& o) {
       spdlog::info("bench fluid: {} on {}, about {} fluid particles (spacing {:.4g} m)", solver,
                    o.backend, n, spacing);
       if (const int rc = run_scene(ro); rc != 0) {
+        // The others still run and are written; the run's record says how it ended.
         spdlog::error("bench fluid: the {} run at {} particles failed (exit {})", solver, n, rc);
-        return rc;
+        failed = rc;
+        runs.push_back({{"solver", solver},
+                        {"backend", o.backend},
+                        {"spacing_m", spacing},
+                        {"fluid_particles", s.fluid_particles},
+                        {"failed", rc == 3 ? "diverged" : "exit " + std::to_string(rc)},
+                        {"steps", s.steps},
+                        {"simulated_s", s.time}});
+        continue;
       }
       const double wall = std::max(s.wall, 1e-9);
       nlohmann::json r = {
@@ -137,7 +147,7 @@ int run_fluid_bench(const FluidBenchOptions& o) {
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const auto& r = runs[i];
     const auto& base = runs[i - i % o.solvers.size()];
-    if (&r == &base) continue;
+    if (&r == &base || r.contains("failed") || base.contains("failed")) continue;
     const std::string key =
         fmt::format("{}/{} at {} fluid", r["solver"].get<std::string>(),
                     base["solver"].get<std::string>(), r["fluid_particles"].get<std::size_t>());
@@ -165,7 +175,7 @@ int run_fluid_bench(const FluidBenchOptions& o) {
   }
   fs::rename(tmp, o.out);
   fmt::print("wrote {}\n", o.out);
-  return 0;
+  return failed;
 }
 
 }  // namespace solvo::app

@@ -161,10 +161,12 @@ class Dfsph final : public Plugin {
     ps.add_field<Real>(alpha_column, "m^8/kg^2", false, "Bender's alpha_i / rho_i");
     ps.add_field<Real>(error_column, "kg/m^3", false, "density error of the last iteration");
     ps.add_field<Real>(stiffness_column, "Pa m^6/kg^2", false, "stiffness of the last iteration");
-    ps.add_field<Real>(kappa_column, "Pa m^6/kg^2", false,
-                       "constant-density solve's stiffness kappa / rho, summed over the step");
-    ps.add_field<Real>(kappa_v_column, "Pa m^6/kg^2", false,
-                       "divergence-free solve's stiffness kappa_v / rho, summed over the step");
+    ps.add_field<Real>(kappa_column, "m^5/kg", false,
+                       "constant-density solve's stiffness kappa / rho summed over the step, "
+                       "times dt^2");
+    ps.add_field<Real>(kappa_v_column, "m^5/(kg s)", false,
+                       "divergence-free solve's stiffness kappa_v / rho summed over the step, "
+                       "times dt");
     ps.add_field<std::int32_t>(count_column, "1", false, "neighbours of the density pass");
     if (params_.viscosity == ViscosityKind::morris)
       ps.add_field<Vec3>("wall_velocity", "m/s", false,

@@ -154,9 +154,9 @@ struct Correct {
     });
     fv.v[i] -= dt * dv;
     if (solve == Solve::density)
-      fv.kappa[i] += ki;
+      fv.kappa[i] += ki * dt * dt;
     else
-      fv.kappa_v[i] += ki;
+      fv.kappa_v[i] += ki * dt;
   }
 };
 
@@ -284,12 +284,17 @@ struct Sum {
 
 struct WarmStart {
   FluidViews f;
+  Real dt;
   Solve solve;
   SOLVO_HD void operator()(Index i) const {
     if (f.phase[i] != phase::fluid) return;
     Real* sum = solve == Solve::density ? f.kappa : f.kappa_v;
-    // SPlisHSPlasH's warm start: half of the last step's stiffness where the error is positive.
-    f.stiffness[i] = f.error[i] > Real(0) && sum[i] > Real(0) ? Real(0.5) * sum[i] : Real(0);
+    // SPlisHSPlasH's warm start: half of the last step's stiffness where the error is
+    // positive, brought to this step's dt (k dt^2 and k_v dt are what carry over: with the
+    // last step's k a step twice as long pushed four times too far).
+    const Real scale = solve == Solve::density ? Real(1) / (dt * dt) : Real(1) / dt;
+    f.stiffness[i] =
+        f.error[i] > Real(0) && sum[i] > Real(0) ? Real(0.5) * sum[i] * scale : Real(0);
     sum[i] = 0;
   }
 };
@@ -309,7 +314,7 @@ struct Advect {
     if (f.phase[i] != phase::fluid) return;
     f.x[i] += dt * f.v[i];
     const Real rho = f.density[i];
-    f.pressure[i] = rho * rho * (f.kappa[i] + f.kappa_v[i]);
+    f.pressure[i] = rho * rho * (f.kappa[i] / (dt * dt) + f.kappa_v[i] / dt);
   }
 };
 
@@ -359,8 +364,8 @@ double dfsph_predict(Backend& b, GridView grid, dfsph::FluidViews f, dfsph::Flui
   return transform_reduce(b, f.n, 0.0, FluidError{f}, Sum{});
 }
 
-void dfsph_warm_start(Backend& b, dfsph::FluidViews f, Real, dfsph::Solve solve) {
-  parallel_for(b, f.n, WarmStart{f, solve});
+void dfsph_warm_start(Backend& b, dfsph::FluidViews f, Real dt, dfsph::Solve solve) {
+  parallel_for(b, f.n, WarmStart{f, dt, solve});
 }
 
 void dfsph_correct(Backend& b, GridView grid, dfsph::FluidViews f, dfsph::FluidParameters p,

@@ -22,9 +22,12 @@ struct FluidViews {
   const Real* boundary_viscosity;
   Real* alpha;      ///< Bender's factor alpha_i / rho_i: 1 / (|sum m grad W|^2 + sum |m grad W|^2)
   Real* error;      ///< this iteration's density error: rho*_i - rho0 or D rho_i / Dt (>= 0)
-  Real* stiffness;  ///< this iteration's kappa_i / rho_i (density: 1/s^2 units folded in)
-  Real* kappa;      ///< the density solve's kappa_i / rho_i dt^2 summed over this step
-  Real* kappa_v;    ///< the divergence solve's kappa_v_i / rho_i dt summed over this step
+  Real* stiffness;  ///< this iteration's k_i = kappa_i / rho_i, in this step's units
+  /// The step's stiffness k_i summed over the iterations, times dt^2 (density) and dt
+  /// (divergence): free of the step size, so that the next step's warm start, with its own
+  /// dt, applies the same position (density) and velocity (divergence) correction.
+  Real* kappa;
+  Real* kappa_v;
   std::int32_t* count;  ///< neighbours (fluid and boundary, itself included)
   Vec3* wall_velocity;  ///< viscosity morris: Adami 2012 extrapolated velocity; null otherwise
   NeighbourListView neighbours;  ///< recorded by the density pass; count null: none
