@@ -104,6 +104,20 @@ if [ "$mode" = erosion ]; then
     "$out/erosion_cost_river_cuda.json" | tee -a "$out/bench.txt"
   exit 0
 fi
+# `device-run.sh dfsph`: test_dfsph [cuda] with its whole output, and the 1M dam break with
+# dfsph at dt_max 1 and 2 ms (how far it goes before the divergence guard stops it).
+if [ "$mode" = dfsph ]; then
+  export SOLVO_CACHE_DIR="$PWD/device-cache" SOLVO_TEST_SCENES_DIR="$PWD/tests/plugins/scenes"
+  SOLVO_TEST_BACKEND=cuda timeout 200 "$bin/test_dfsph" >"$out/test_dfsph_cuda.txt" 2>&1
+  echo "== test_dfsph [cuda]: $(tail -3 "$out/test_dfsph_cuda.txt" | tr '\n' ' ')"
+  grep -A3 "warning:" "$out/test_dfsph_cuda.txt" | grep -v '^--'
+  for dt in 0.001 0.002; do
+    timeout 150 "$bin/solvo" bench fluid --backend cuda --sizes 1000000 --solvers dfsph --end 0.3 \
+      --set time.dt_max=$dt --out "$out/bench_fluid_1m_dfsph_$dt.json" 2>&1 | grep -v '\] info:' |
+      tee -a "$out/fluid.txt"
+  done
+  exit 0
+fi
 # `device-run.sh fluid`: `solvo bench fluid` on CUDA (#29): wcsph and dfsph at 100k and 1M
 # (dt_max 0.5 ms),
 # wcsph at 10M, wcsph at 1M without the neighbour list (its bytes per particle), then the
