@@ -139,6 +139,10 @@ int run_fluid_bench(const FluidBenchOptions& o) {
           "{:.0f} bytes per particle\n",
           solver, s.fluid_particles, r["steps_per_s"].get<double>(), r["ms_per_step"].get<double>(),
           r["simulated_s_per_wall_s"].get<double>(), r["bytes_per_particle"].get<double>());
+      summary += fmt::format(
+          "{}{} {} fluid: {:.1f} steps/s, {:.4g} sim s per wall s, {:.0f} B/particle",
+          summary.empty() ? "" : "; ", solver, s.fluid_particles, r["steps_per_s"].get<double>(),
+          r["simulated_s_per_wall_s"].get<double>(), r["bytes_per_particle"].get<double>());
       runs.push_back(r);
     }
   }
@@ -155,7 +159,7 @@ int run_fluid_bench(const FluidBenchOptions& o) {
                          std::max(base["simulated_s_per_wall_s"].get<double>(), 1e-300);
     ratios[key] = ratio;
     fmt::print("{}: {:.2f} times the simulated seconds per wall second\n", key, ratio);
-    summary += fmt::format("{}{}: {:.2f}x", summary.empty() ? "" : "; ", key, ratio);
+    summary += fmt::format("; {}: {:.2f}x", key, ratio);
   }
   const nlohmann::json stamped = {{"benchmark", "fluid"},
                                   {"machine", env_or("SOLVO_MACHINE", bench::machine())},
