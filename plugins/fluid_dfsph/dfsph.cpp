@@ -306,15 +306,9 @@ class Dfsph final : public Plugin {
     last_.divergence_iterations = iterations;
     last_.divergence_error = error;
     divergence_iterations_ += iterations;
-    if (error > max_divergence_error_ && !warned_divergence_) {
-      warned_divergence_ = true;
-      std::ostringstream m;
-      m << "dfsph: step " << s.step() << ", t = " << s.time()
-        << " s: the divergence-free solve did not converge in " << max_divergence_iterations_
-        << " iterations (average divergence error " << error << " > max_divergence_error "
-        << max_divergence_error_ << "); warned once";
-      s.warn(m.str());
-    }
+    if (error > max_divergence_error_)
+      warn_once(s, warned_divergence_, Solve::divergence, max_divergence_iterations_, error,
+                max_divergence_error_);
   }
 
   void integrate_stage(Simulation& s) {
@@ -333,15 +327,7 @@ class Dfsph final : public Plugin {
       throw DivergenceError("dfsph: step " + std::to_string(s.step()) +
                             ": the constant-density solve's error is not finite");
     if (error > max_density_error_) {
-      if (!warned_density_) {
-        warned_density_ = true;
-        std::ostringstream m;
-        m << "dfsph: step " << s.step() << ", t = " << s.time()
-          << " s: the constant-density solve did not converge in " << max_iterations_
-          << " iterations (average density error " << error << " > max_density_error "
-          << max_density_error_ << "); warned once";
-        s.warn(m.str());
-      }
+      warn_once(s, warned_density_, Solve::density, max_iterations_, error, max_density_error_);
       // The divergence guard: unconverged steps whose error grows step after step.
       growing_ = error > last_unconverged_ ? growing_ + 1 : 0;
       last_unconverged_ = error;
@@ -359,6 +345,22 @@ class Dfsph final : public Plugin {
       last_unconverged_ = 0;
     }
     SOLVO_RUN_KERNEL(s.backend(), dfsph_advect, f, dt);
+  }
+
+  /// The first solve of its kind that did not converge: a warning with the step and the
+  /// error reached (through Simulation::warn), once per run.
+  static void warn_once(Simulation& s, bool& warned, Solve which, int iterations, double error,
+                        double tolerance) {
+    if (warned) return;
+    warned = true;
+    const bool density = which == Solve::density;
+    std::ostringstream m;
+    m << "dfsph: step " << s.step() << ", t = " << s.time() << " s: the "
+      << (density ? "constant-density" : "divergence-free") << " solve did not converge in "
+      << iterations << " iterations (average " << (density ? "density" : "divergence") << " error "
+      << error << " > " << (density ? "max_density_error " : "max_divergence_error ") << tolerance
+      << "); warned once";
+    s.warn(m.str());
   }
 
   /// One solve (Algorithms 2 and 3 with SPlisHSPlasH's warm start): returns the iterations
