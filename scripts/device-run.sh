@@ -104,6 +104,42 @@ if [ "$mode" = erosion ]; then
     "$out/erosion_cost_river_cuda.json" | tee -a "$out/bench.txt"
   exit 0
 fi
+# `device-run.sh deposit`: the full river_bed_sediment scene on CUDA as shipped and with a
+# slower flow, larger grains or a higher deposit speed (the first and last outputs), checked
+# by tests/apps/check_river.py --sediment there where h5py is, else here: where the grains
+# deposit around the boulder.
+if [ "$mode" = deposit ]; then
+  export SOLVO_CACHE_DIR="$PWD/device-cache"
+  mkdir -p "$out/deposit"
+  v() {
+    local name=$1
+    shift
+    timeout 150 "$bin/solvo" run data/scenes/river_bed_sediment.yaml --backend cuda --quiet \
+      --out "$out/deposit/$name" --set time.output_interval=3.0 \
+      --set 'writers=[{plugin: hdf5, fields: "id, phase, velocity, activation_energy, deposited"}]' "$@" \
+      >"$out/deposit/$name.log" 2>&1
+    echo "== $name ($*): rc $?; $(grep summary "$out/deposit/$name.log" | sed 's/.*summary: //')" |
+      tee -a "$out/deposit.txt"
+    python3 tests/apps/check_river.py "$out/deposit/$name" --sediment 2>&1 | tail -4 | tee -a "$out/deposit.txt"
+    tar -C "$out/deposit" -cJf "$out/deposit_$name.tar.xz" "$name" && rm -rf "$out/deposit/$name"
+  }
+  v shipped
+  v slow --set phenomena.0.target_velocity=[0.3,0,0]
+  v coarse --set phenomena.2.grain_diameter=5.0e-3
+  v deposit_fast --set phenomena.2.deposit_speed=0.1
+  v slow_deposit_fast --set phenomena.0.target_velocity=[0.3,0,0] --set phenomena.2.deposit_speed=0.1
+  exit 0
+fi
+# `device-run.sh memory`: wcsph's bytes per particle and steps/s on CUDA with the lean
+# settings (no neighbour list, grid cells of h) at 100k, 1M and 10M.
+if [ "$mode" = memory ]; then
+  for n in 100000 1000000 10000000; do
+    timeout 150 "$bin/solvo" bench fluid --backend cuda --sizes $n --solvers wcsph --steps 2000 \
+      --set fluid.neighbour_list=0 --set fluid.grid_cells_per_radius=1 \
+      --out "$out/bench_fluid_lean_$n.json" 2>&1 | grep -v '\] info:' | tee -a "$out/memory.txt"
+  done
+  exit 0
+fi
 # `device-run.sh dfsph`: test_dfsph [cuda] with its whole output, and the 1M dam break with
 # dfsph at dt_max 1 and 2 ms (how far it goes before the divergence guard stops it).
 if [ "$mode" = dfsph ]; then

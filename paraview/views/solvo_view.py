@@ -93,7 +93,8 @@ def _array(data, name):
 
 
 def _snap(reader, wanted):
-    times = list(reader.TimestepValues) or [0.0]
+    steps = reader.TimestepValues  # one time step comes as a bare float, more as a list
+    times = ([steps] if isinstance(steps, (int, float)) else list(steps)) or [0.0]
     return [min(times, key=lambda s: abs(s - t)) for t in wanted]
 
 

@@ -83,7 +83,9 @@ for name in ("SolvoSelectPhase", "SolvoExcitationRatio", "SolvoRemainingSolid", 
           f"{name}: no help text")
 for reader_name in ("particles.xdmf", "particles.pvd"):
     reader = OpenDataFile(os.path.join(run_folder, reader_name))
-    times = list(reader.TimestepValues)
+    # One time step comes as a bare float, more as a list.
+    t = reader.TimestepValues
+    times = [t] if isinstance(t, (int, float)) else list(t)
     check(len(times) == len(steps), f"{reader_name}: {len(times)} times, the run has {len(steps)}")
     # Per-step filters at the first output, the first with a particle dissolved, and the last.
     first_gone = next((k for k, s in enumerate(steps) if s.select("dissolved").any()), 0)

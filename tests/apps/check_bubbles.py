@@ -23,7 +23,8 @@ for path in files:
     reader = OpenDataFile(path)
     most = 0
     # Latest first: the Xdmf3 reader answers its first request at t = 0 with every step.
-    for t in reversed(list(reader.TimestepValues)):
+    steps = reader.TimestepValues  # one time step comes as a bare float, more as a list
+    for t in reversed([steps] if isinstance(steps, (int, float)) else list(steps)):
         UpdatePipeline(time=t, proxy=reader)
         data = servermanager.Fetch(reader)
         blocks = []

@@ -22,7 +22,9 @@ for path in files:
     if reader is None:
         failures.append(f"{path}: ParaView cannot open it")
         continue
-    times = list(reader.TimestepValues)
+    # One time step comes as a bare float, more as a list.
+    t = reader.TimestepValues
+    times = [t] if isinstance(t, (int, float)) else list(t)
     if len(times) < 2:
         failures.append(f"{path}: {len(times)} time steps, expected at least 2")
         continue

@@ -25,7 +25,9 @@ for name in ("particles.xdmf", "particles.pvd"):
     check(reader is not None, f"{name}: ParaView cannot open it")
     if reader is None:
         continue
-    times = list(reader.TimestepValues)
+    # One time step comes as a bare float, more as a list.
+    t = reader.TimestepValues
+    times = [t] if isinstance(t, (int, float)) else list(t)
     check(len(times) == steps, f"{name}: {len(times)} time steps, expected {steps}")
     check(abs(times[0]) < 1e-12, f"{name}: first time {times[0]}, expected 0")
     check(abs(times[-1] - end_time) < 1e-9, f"{name}: last time {times[-1]}, expected {end_time}")

@@ -13,7 +13,9 @@ for name in ("particles.xdmf", "particles.pvd"):
     reader = OpenDataFile(f"{folder}/{name}")
     if reader is None:
         sys.exit(f"{name}: ParaView cannot open it")
-    times = list(reader.TimestepValues)
+    # One time step comes as a bare float, more as a list.
+    t = reader.TimestepValues
+    times = [t] if isinstance(t, (int, float)) else list(t)
     if len(times) < min_steps:
         sys.exit(f"{name}: {len(times)} steps, expected at least {min_steps}")
     for t in times:
