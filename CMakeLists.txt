@@ -18,6 +18,8 @@ option(SOLVO_WITH_TERRAIN "Heightfield terrain shapes (needs libpng, xtensor, li
   ${SOLVO_WITH_MESHES})
 option(SOLVO_BUILD_APPS "Build the solvo command (needs CLI11, spdlog, yaml-cpp, the writers)" ON)
 option(SOLVO_BUILD_BENCH "Build the benchmarks" ON)
+set(SOLVO_TEST_SPEC "" CACHE STRING
+    "Catch2 test spec for every backend test, e.g. ~[long] (the asan preset's)")
 option(SOLVO_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
 set(CMAKE_CXX_STANDARD 17)

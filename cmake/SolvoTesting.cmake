@@ -49,7 +49,9 @@ function(solvo_add_backend_test name)
     else()
       set(env SOLVO_TEST_BACKEND=${backend})
     endif()
-    add_test(NAME "${name}[${backend}]" COMMAND ${name})
+    # SOLVO_TEST_SPEC: a Catch2 test spec for every backend test (the asan preset's "~[long]"
+    # leaves out the long physics cases, which the plain suite runs).
+    add_test(NAME "${name}[${backend}]" COMMAND ${name} ${SOLVO_TEST_SPEC})
     set_tests_properties("${name}[${backend}]" PROPERTIES
       ENVIRONMENT "${env}" SKIP_RETURN_CODE 77 LABELS "backend;${backend};${arg_LABELS}")
   endforeach()

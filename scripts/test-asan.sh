@@ -5,8 +5,10 @@
 # runs (they test physics, which the plain suite does; under ASan each takes 3 to 10 times
 # as long), the Python analysis package and ParaView renders (no solvo code of their own),
 # the out-of-tree plugin build and the SIGKILL trials (timing-based; the plain suite runs
-# them), and the one-thread variants of the backend tests (the same code as their [openmp]
-# runs, which the sanitizers see with threads). Extra arguments go to ctest.
+# them), the one-thread variants of the backend tests (the same code as their [openmp]
+# runs, which the sanitizers see with threads), and the test cases tagged [long] (the asan
+# preset's SOLVO_TEST_SPEC, "~[long]": physics runs such as dfsph's hydrostatic tank).
+# Extra arguments go to ctest.
 source "$(dirname "$0")/prepare.sh"
 cmake --preset asan >/dev/null
 cmake --build --preset asan

@@ -73,7 +73,8 @@ double density_error(const Simulation& sim) {
 
 }  // namespace
 
-TEST_CASE("dfsph: a tank at rest holds p = rho0 g (H - y) in every layer", "[dfsph]") {
+// [long]: 15 s here, 5 minutes under AddressSanitizer, which leaves it out (SOLVO_TEST_SPEC).
+TEST_CASE("dfsph: a tank at rest holds p = rho0 g (H - y) in every layer", "[dfsph][long]") {
   // 10 x 20 x 10 = 2 000 fluid particles at d = 1 cm, H = 0.2 m, in a 0.1 x 0.3 x 0.1 m tank;
   // 2 s, the pressure equivalent averaged over every step of the last second (about three
   // periods of the tank's slosh, 0.36 s), per 2 cm layer (15 s on 2 CPU cores). Settled for
