@@ -327,9 +327,10 @@ TEST_CASE("dfsph: a solve that does not converge warns once with the step and th
 }
 
 TEST_CASE("dfsph: an error that keeps growing stops the run with the divergence guard", "[dfsph]") {
-  // A runaway, made by hand: after every step the column is squeezed by 1 % of its height
-  // towards the floor, and one iteration per step cannot undo it. The error grows from step
-  // to step, and the guard stops the run after 10 such steps.
+  // A runaway, made by hand: after every step every fluid particle's mass grows by 1 %, so
+  // its density does, and one iteration per step cannot undo it. The error grows from step
+  // to step by far more than any backend's rounding, and the guard stops the run after 10
+  // such steps. (Squeezing the column instead saturated: its error wavered on CUDA.)
   CaptureErrors errors;
   auto sim = dam_break(test::backend(), "dfsph", 1.0, 5e-3,
                        {{"max_iterations", "1"}, {"min_iterations", "0"}});
@@ -337,11 +338,11 @@ TEST_CASE("dfsph: an error that keeps growing stops the run with the divergence 
   try {
     while (sim->advance()) {
       ParticleSet& ps = sim->particles();
-      auto x = ps.download<Vec3>("position");
+      auto m = ps.download<Real>("mass");
       const auto phase = ps.download<std::int32_t>("phase");
-      for (std::size_t i = 0; i < x.size(); ++i)
-        if (phase[i] == phase::fluid) x[i].y *= Real(0.99);
-      ps.upload("position", x);
+      for (std::size_t i = 0; i < m.size(); ++i)
+        if (phase[i] == phase::fluid) m[i] *= Real(1.01);
+      ps.upload("mass", m);
     }
   } catch (const DivergenceError& e) {
     message = e.what();
