@@ -7,13 +7,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "bench_support.hpp"
 #include "run.hpp"
+#include "solvo/atomic_file.hpp"
 #include "solvo/error.hpp"
 #include "solvo/simulation.hpp"
+#include "temporary_folder.hpp"
 
 namespace solvo::app {
 namespace {
@@ -68,18 +69,10 @@ int run_fluid_bench(const FluidBenchOptions& o) {
   if (!(o.end > 0)) throw InputError({}, "bench fluid: --end must be above 0");
   for (const auto& s : o.solvers) solver_overrides(s);  // unknown solvers before any run
 
-  std::string pattern = (fs::temp_directory_path() / "solvo-bench-fluid-XXXXXX").string();
-  if (!mkdtemp(pattern.data())) throw Error("bench fluid: cannot create a temporary folder");
-  const fs::path work = pattern;
-  struct Cleanup {
-    fs::path p;
-    ~Cleanup() {
-      std::error_code ec;
-      fs::remove_all(p, ec);
-    }
-  } cleanup{work};
+  const TemporaryFolder temporary("solvo-bench-fluid", "bench fluid");
+  const fs::path& work = temporary.path();
   const fs::path scene = work / "dam_break.yaml";
-  std::ofstream(scene) << dam_break_scene;
+  write_file_atomically(scene.string(), dam_break_scene);
 
   nlohmann::json runs = nlohmann::json::array();
   std::string summary;
@@ -170,14 +163,7 @@ int run_fluid_bench(const FluidBenchOptions& o) {
                                   {"summary", summary},
                                   {"ratios", ratios},
                                   {"runs", runs}};
-  // Whole or nothing: a temporary file renamed over the output.
-  const fs::path tmp = fs::path(o.out).string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << stamped.dump(1) << '\n';
-    if (!f) throw Error("bench fluid: cannot write " + tmp.string());
-  }
-  fs::rename(tmp, o.out);
+  write_file_atomically(o.out, stamped.dump(1) + "\n");  // whole or nothing
   fmt::print("wrote {}\n", o.out);
   return failed;
 }

@@ -20,6 +20,7 @@
 #include "scene_diff.hpp"
 #include "solvo/columns.hpp"
 #include "solvo/phase.hpp"
+#include "temporary_folder.hpp"
 
 namespace solvo::app {
 
@@ -63,16 +64,8 @@ void print_profile(const Simulation& sim, double wall) {
 /// --explain: the plugins set up on the scene, the pipeline printed, nothing run or kept.
 int explain_scene(Scene& scene, const RunOptions& o, Backend& backend) {
   namespace fs = std::filesystem;
-  std::string pattern = (fs::temp_directory_path() / "solvo-explain-XXXXXX").string();
-  if (!mkdtemp(pattern.data())) throw Error("--explain: cannot create a temporary folder");
-  const fs::path folder(pattern);
-  struct Remove {
-    fs::path p;
-    ~Remove() {
-      std::error_code ec;
-      fs::remove_all(p, ec);
-    }
-  } remove{folder};
+  const TemporaryFolder temporary("solvo-explain", "--explain");
+  const fs::path& folder = temporary.path();
   Simulation sim(backend, scene.time);
   sim.set_warning_sink([](const std::string& m) { spdlog::warn("{}", m); });
   sim.set_run_info({folder.string(), fs::absolute(o.scene).string(), scene.text});
