@@ -141,8 +141,7 @@ class Dfsph final : public Plugin {
     }
     params_.sound_speed = Real(c);
     mass_ = double(params_.rest_density) / sph::lattice_sum(params_.kernel, spacing_, h);
-    double count = 1;
-    for (int a = 0; a < 3; ++a) count *= lattice_count(a);
+    const double count = sph::block_lattice_count(block_min_, block_max_, spacing_);
     if (count > double(max_particles))
       throw Error("dfsph: the fluid block holds " + std::to_string(count) +
                   " particles at this spacing (" + p.location("spacing") + ")");
@@ -258,11 +257,6 @@ class Dfsph final : public Plugin {
     int density_iterations = 0, divergence_iterations = 0;
     double density_error = 0, divergence_error = 0;
   };
-
-  std::int64_t lattice_count(int axis) const {
-    const double extent = double(at(block_max_, axis)) - double(at(block_min_, axis));
-    return sph::lattice_cells(extent, spacing_);
-  }
 
   FluidViews views(Simulation& s) const {
     ParticleSet& ps = s.particles();

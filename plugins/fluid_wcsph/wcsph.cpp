@@ -120,8 +120,7 @@ class Wcsph final : public Plugin {
     params_.sound_speed = Real(c);
     params_.stiffness = Real(params_.rest_density * c * c / params_.gamma);
     mass_ = double(params_.rest_density) / sph::lattice_sum(params_.kernel, spacing_, h);
-    double count = 1;
-    for (int a = 0; a < 3; ++a) count *= lattice_count(a);
+    const double count = sph::block_lattice_count(block_min_, block_max_, spacing_);
     if (count > double(max_particles))
       throw Error("wcsph: the fluid block holds " + std::to_string(count) +
                   " particles at this spacing (" + p.location("spacing") + ")");
@@ -256,11 +255,6 @@ class Wcsph final : public Plugin {
   }
 
  private:
-  std::int64_t lattice_count(int axis) const {
-    const double extent = double(at(block_max_, axis)) - double(at(block_min_, axis));
-    return sph::lattice_cells(extent, spacing_);
-  }
-
   FluidViews views(Simulation& s) const { return views_of(s.particles()); }
 
   /// CFL and force conditions (Monaghan 1992; Becker & Teschner 2007 sec. 4), on the

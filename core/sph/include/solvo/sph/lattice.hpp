@@ -19,6 +19,14 @@ inline int lattice_cells(double extent, double d) {
   return std::max(1, int(std::floor(extent / d + 1e-2)));
 }
 
+/// How many points block_lattice(lo, hi, d) holds, without making them (a double: a check
+/// against a particle limit must not overflow first).
+inline double block_lattice_count(Vec3 lo, Vec3 hi, double d) {
+  double count = 1;
+  for (int a = 0; a < 3; ++a) count *= lattice_cells(double(at(hi, a)) - double(at(lo, a)), d);
+  return count;
+}
+
 /// The points of a fluid block [lo, hi] at spacing d: cell centres, half a spacing in from lo,
 /// lattice_cells() of them along each axis, x fastest.
 inline std::vector<Vec3> block_lattice(Vec3 lo, Vec3 hi, double d) {
