@@ -367,8 +367,10 @@ class Dfsph final : public Plugin {
     if (fluids_ == 0) return {0, 0.0};
     const double scale = (which == Solve::density ? 1.0 : double(dt)) /
                          (double(params_.rest_density) * double(fluids_));
-    // Warm start: half the stiffness of the last step where the error is positive.
-    SOLVO_RUN_KERNEL(s.backend(), dfsph_predict, grid, f, params_, dt, which);
+    // Warm start: half the stiffness of the last step where the error is positive (the
+    // divergence-free solve's first errors come from the density pass).
+    if (which == Solve::density)
+      SOLVO_RUN_KERNEL(s.backend(), dfsph_predict, grid, f, params_, dt, which);
     SOLVO_RUN_KERNEL(s.backend(), dfsph_warm_start, f, dt, which);
     SOLVO_RUN_KERNEL(s.backend(), dfsph_correct, grid, f, params_, dt, which);
     double error =

@@ -50,7 +50,9 @@ SOLVO_HD SOLVO_INLINE bool is_boundary(std::int32_t ph) {
 /// Density (Akinci 2012 eq. 6) and alpha_i / rho_i (Bender & Koschier 2017 eq. 11, with the
 /// boundary neighbours in the gradient sums only, as SPlisHSPlasH does, and the kernel pair
 /// Gd . Gp where they differ): 1 / (S_d . S_p + sum_f m_j^2 Gd_ij . Gp_ij), S_d = sum_all
-/// m_j Gd_ij, S_p = sum_all m_j Gp_ij (boundary neighbours with m_j = Psi_b).
+/// m_j Gd_ij, S_p = sum_all m_j Gp_ij (boundary neighbours with m_j = Psi_b). In the same
+/// pass, the divergence-free solve's first error, (D rho_i / Dt)^+ from the velocities the
+/// last step left (what its warm start needs; Predict's divergence error, one pass fewer).
 template <class K, class Neighbours>
 struct Density {
   Neighbours neighbours;
@@ -61,7 +63,8 @@ struct Density {
     if (f.phase[i] != phase::fluid) return;
     const FluidViews fv = f;
     const K kk = k;
-    Real rho = 0, self = 0;
+    const Vec3 vi = fv.v[i];
+    Real rho = 0, self = 0, rate = 0;
     Vec3 sum_d{0, 0, 0}, sum_p{0, 0, 0};
     std::int32_t count = 0;
     neighbours(fv.x, i, fv.x[i], [&](Index j, Vec3 xij, Real r2) {
@@ -75,9 +78,11 @@ struct Density {
       const Vec3 gd = mj * kk.Gd.grad(xij, r), gp = mj * kk.Gp.grad(xij, r);
       sum_d += gd;
       sum_p += gp;
+      rate += dot(vi - fv.v[j], gd);
       if (ph == phase::fluid) self += dot(gd, gp);
     });
     fv.density[i] = rho;
+    fv.error[i] = rate > Real(0) && count >= p.min_neighbours ? rate : Real(0);
     // With Gd != Gp (muller) S_d . S_p may fall below |S_d|^2, even below 0 where the
     // neighbourhood is not symmetric, and the Jacobi step would overshoot: at least |S_d|^2.
     const Real cross = dot(sum_d, sum_p), square = dot(sum_d, sum_d);
@@ -259,16 +264,6 @@ struct FluidError {
   }
 };
 
-struct DensityError {
-  FluidViews f;
-  Real rho0;
-  SOLVO_HD double operator()(Index i) const {
-    if (f.phase[i] != phase::fluid) return 0.0;
-    const Real e = f.density[i] - rho0;
-    return e > Real(0) ? double(e / rho0) : 0.0;
-  }
-};
-
 struct IsFluid {
   FluidViews f;
   SOLVO_HD Index operator()(Index i) const { return f.phase[i] == phase::fluid ? 1 : 0; }
@@ -379,10 +374,6 @@ void dfsph_predict_velocity(Backend& b, dfsph::FluidViews f, Real dt) {
 
 void dfsph_advect(Backend& b, dfsph::FluidViews f, Real dt) {
   parallel_for(b, f.n, Advect{f, dt});
-}
-
-double dfsph_density_error(Backend& b, dfsph::FluidViews f, Real rho0) {
-  return transform_reduce(b, f.n, 0.0, DensityError{f, rho0}, Sum{});
 }
 
 Index dfsph_fluid_count(Backend& b, dfsph::FluidViews f) {

@@ -90,8 +90,6 @@ SOLVO_DECLARE_KERNEL(void, dfsph_correct,
 SOLVO_DECLARE_KERNEL(void, dfsph_predict_velocity, (Backend & b, dfsph::FluidViews f, Real dt))
 /// x += dt v and the pressure equivalent of this step's two solves (fluid).
 SOLVO_DECLARE_KERNEL(void, dfsph_advect, (Backend & b, dfsph::FluidViews f, Real dt))
-/// Average density error (rho_i - rho0)^+ / rho0 over fluid particles from the density column.
-SOLVO_DECLARE_KERNEL(double, dfsph_density_error, (Backend & b, dfsph::FluidViews f, Real rho0))
 /// Number of fluid particles.
 SOLVO_DECLARE_KERNEL(Index, dfsph_fluid_count, (Backend & b, dfsph::FluidViews f))
 /// Largest speed and acceleration, first invalid particle (divergence guard).
