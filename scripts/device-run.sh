@@ -21,6 +21,11 @@
 # with Eq. 2 in its own pass and in the force pass (ens.tgz), and nsys' kernel table.
 set -uo pipefail
 out=${OUT:-device-out}
+# Several modes in one call (`device-run.sh deposit dfsph`): each in turn, into the same $OUT.
+if [ $# -gt 1 ]; then
+  for m in "$@"; do bash "$0" "$m"; done
+  exit 0
+fi
 mode=${1:-tests}
 mkdir -p "$out"
 nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv | tee "$out/gpu.txt"
@@ -104,10 +109,10 @@ if [ "$mode" = erosion ]; then
     "$out/erosion_cost_river_cuda.json" | tee -a "$out/bench.txt"
   exit 0
 fi
-# `device-run.sh deposit`: the full river_bed_sediment scene on CUDA as shipped and with a
-# slower flow, larger grains or a higher deposit speed (the first and last outputs), checked
-# by tests/apps/check_river.py --sediment there where h5py is, else here: where the grains
-# deposit around the boulder.
+# `device-run.sh deposit`: the full river_bed_sediment scene on CUDA as shipped and with one
+# setting changed at a time (slower flow, larger or finer grains, a higher or lower deposit
+# speed; the first and last outputs), checked by tests/apps/check_river.py --sediment --lee
+# there where h5py is, else here: where the grains deposit around the boulder.
 if [ "$mode" = deposit ]; then
   export SOLVO_CACHE_DIR="$PWD/device-cache"
   mkdir -p "$out/deposit"
@@ -120,14 +125,15 @@ if [ "$mode" = deposit ]; then
       >"$out/deposit/$name.log" 2>&1
     echo "== $name ($*): rc $?; $(grep summary "$out/deposit/$name.log" | sed 's/.*summary: //')" |
       tee -a "$out/deposit.txt"
-    python3 tests/apps/check_river.py "$out/deposit/$name" --sediment 2>&1 | tail -4 | tee -a "$out/deposit.txt"
+    python3 tests/apps/check_river.py "$out/deposit/$name" --sediment --lee 2>&1 | tail -6 | tee -a "$out/deposit.txt"
     tar -C "$out/deposit" -cJf "$out/deposit_$name.tar.xz" "$name" && rm -rf "$out/deposit/$name"
   }
   v shipped
   v slow --set phenomena.0.target_velocity=[0.3,0,0]
   v coarse --set phenomena.2.grain_diameter=5.0e-3
+  v fine --set phenomena.2.grain_diameter=5.0e-4
   v deposit_fast --set phenomena.2.deposit_speed=0.1
-  v slow_deposit_fast --set phenomena.0.target_velocity=[0.3,0,0] --set phenomena.2.deposit_speed=0.1
+  v deposit_slow --set phenomena.2.deposit_speed=0.01
   exit 0
 fi
 # `device-run.sh memory`: wcsph's bytes per particle and steps/s on CUDA with the lean
@@ -140,18 +146,15 @@ if [ "$mode" = memory ]; then
   done
   exit 0
 fi
-# `device-run.sh dfsph`: test_dfsph [cuda] with its whole output, and the 1M dam break with
-# dfsph at dt_max 1 and 2 ms (how far it goes before the divergence guard stops it).
+# `device-run.sh dfsph`: test_dfsph [cuda] with its whole output, and `solvo bench fluid` at
+# 100k (wcsph and dfsph side by side: the ratio of simulated seconds per wall second).
 if [ "$mode" = dfsph ]; then
   export SOLVO_CACHE_DIR="$PWD/device-cache" SOLVO_TEST_SCENES_DIR="$PWD/tests/plugins/scenes"
   SOLVO_TEST_BACKEND=cuda timeout 200 "$bin/test_dfsph" >"$out/test_dfsph_cuda.txt" 2>&1
   echo "== test_dfsph [cuda]: $(tail -3 "$out/test_dfsph_cuda.txt" | tr '\n' ' ')"
   grep -A3 "warning:" "$out/test_dfsph_cuda.txt" | grep -v '^--'
-  for dt in 0.001 0.002; do
-    timeout 150 "$bin/solvo" bench fluid --backend cuda --sizes 1000000 --solvers dfsph --end 0.3 \
-      --set time.dt_max=$dt --out "$out/bench_fluid_1m_dfsph_$dt.json" 2>&1 | grep -v '\] info:' |
-      tee -a "$out/fluid.txt"
-  done
+  timeout 240 "$bin/solvo" bench fluid --backend cuda --sizes 100000 --end 0.3 \
+    --out "$out/bench_fluid_cuda.json" 2>&1 | grep -v '\] info:' | tee -a "$out/fluid.txt"
   exit 0
 fi
 # `device-run.sh fluid`: `solvo bench fluid` on CUDA (#29): wcsph and dfsph at 100k and 1M

@@ -1,4 +1,4 @@
-"""check_river.py OUT [--sediment]: the river bed (data/scenes/river_bed*.yaml) from its
+"""check_river.py OUT [--sediment [--lee]]: the river bed (data/scenes/river_bed*.yaml) from its
 written output. Checks:
 - the water keeps flowing: the mean x velocity of the original water over the second half of
   the run within 40 % of the forcing's 0.5 m/s target;
@@ -9,7 +9,10 @@ written output. Checks:
 - strata: the soft bed (the smaller activation energy) lost a larger fraction than the rock;
 - the eroded particles are exported and selectable: "dissolved" (fluid that was solid) as many
   as the solid lost (without --sediment), or as many grains (phase sediment) as the solid lost
-  (with --sediment, deposits counted as solid again).
+  (with --sediment, deposits counted as solid again);
+- with --lee, a deposit downstream of the boulder: its wake (two lengths behind it, its
+  width) holds at least 1.2 times the deposits per area of the bed beside the wake and of
+  its own band away from the boulder.
 Prints the figures; exit 1 when a check fails.
 """
 import os
@@ -21,6 +24,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import solvo_analysis as sa  # noqa: E402 (docs/analysis.md)
 
 sediment = "--sediment" in sys.argv
+lee_check = "--lee" in sys.argv
 run = sa.open_run(sys.argv[1])
 steps = list(run)
 first, last = steps[0], steps[-1]
@@ -114,6 +118,39 @@ if sediment:
         lee = int((across & (dep[:, 0] > b1) & (dep[:, 0] < b1 + 2 * w)).sum())
         front = int((across & (dep[:, 0] < b0) & (dep[:, 0] > b0 - 2 * w)).sum())
         print(f"deposits behind the boulder (two lengths): {lee}; in front of it: {front}")
+        # Deposits per m^2 of bed (seen from above): in the wake (two lengths behind the
+        # boulder, its own width), in front of it (the same box), beside the wake (the same
+        # lengths, the strips of the channel half a width or more to either side) and over
+        # the whole channel less the boulder's footprint. A lee deposit is a wake that
+        # collects more per area than the bed beside it and than the channel as a whole.
+        xs, zs = first["position"][is_solid][:, 0], first["position"][is_solid][:, 2]
+        cx0, cx1, cz0, cz1 = float(xs.min()), float(xs.max()), float(zs.min()), float(zs.max())
+        wz = z1 - z0
+        along = (dep[:, 0] > b1) & (dep[:, 0] < b1 + 2 * w)
+        inside = (dep[:, 2] > z0) & (dep[:, 2] < z1)
+        beside = (dep[:, 2] < z0 - wz / 2) | (dep[:, 2] > z1 + wz / 2)
+        beside_width = max(z0 - wz / 2 - cz0, 0) + max(cz1 - z1 - wz / 2, 0)
+        # The boulder's band away from it: along the channel outside the front, the
+        # footprint and the wake (the periodic channel's other part).
+        away = inside & ((dep[:, 0] < b0 - 2 * w) | (dep[:, 0] > b1 + 2 * w))
+        away_length = max((cx1 - cx0) - 5 * w, 1e-12)
+        per_area = {
+            "wake": (along & inside).sum() / (2 * w * wz),
+            "front": ((dep[:, 0] < b0) & (dep[:, 0] > b0 - 2 * w) & inside).sum() / (2 * w * wz),
+            "beside the wake": (along & beside).sum() / max(2 * w * beside_width, 1e-12),
+            "the band away from the boulder": away.sum() / (away_length * wz),
+            "channel": len(dep) / max((cx1 - cx0) * (cz1 - cz0) - w * wz, 1e-12),
+        }
+        ratio = {k: per_area["wake"] / max(v, 1e-12) for k, v in per_area.items() if k != "wake"}
+        print("deposits per m^2 of bed: " + "; ".join(f"{k} {v:.0f}" for k, v in per_area.items()))
+        print("wake against: " + "; ".join(f"{k} {v:.2f}" for k, v in ratio.items()))
+        if lee_check:
+            # A lee deposit: the wake collects more per area than the bed beside it and than
+            # its own band away from the boulder, each by at least 20 % (a wake of a few
+            # hundred grains: Poisson's spread about 6 %).
+            for k in ("beside the wake", "the band away from the boulder"):
+                if not ratio[k] >= 1.2:
+                    failures.append(f"no lee deposit: the wake holds {ratio[k]:.2f} times {k}")
 else:
     dissolved = int(last.select("dissolved").sum())
     print(f"eroded particles exported: {dissolved} selected as 'dissolved'")
