@@ -18,10 +18,11 @@ add_executable(bench_components bench_components.cpp)
 target_link_libraries(bench_components PRIVATE solvo_core solvo_backends nlohmann_json::nlohmann_json)
 solvo_target_settings(bench_components)
 
-if(TARGET rigid_bodies)
+find_package(CLI11 QUIET)
+if(TARGET rigid_bodies AND CLI11_FOUND)
   add_executable(bench_rigid_bodies bench_rigid_bodies.cpp)
   target_link_libraries(bench_rigid_bodies PRIVATE solvo_plugins solvo_solids solvo_backends solvo_geometry
-    nlohmann_json::nlohmann_json)
+    CLI11::CLI11 nlohmann_json::nlohmann_json)
   solvo_target_settings(bench_rigid_bodies)
 endif()
 

@@ -7,8 +7,10 @@
 // Prints a table and writes JSON stamped with the commit, date, machine and command.
 //
 // usage: bench_rigid_bodies [--backend B] [--threads T] [--particles N] [--steps S] [--out F]
+// (--help: the options)
 #include <sys/utsname.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -70,30 +72,20 @@ std::vector<solids::SolidSpec> cubes(int bodies, int particles) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app{"bench_rigid_bodies: the rigid_bodies plugin's step for 1, 10 and 100 bodies"};
   std::string backend_name = "openmp", out = "bench_rigid_bodies.json";
   int threads = 0, particles = 100000, steps = 100;
-  std::string command = argv[0];
+  app.add_option("--backend", backend_name, "openmp or cuda")
+      ->check(CLI::IsMember({"openmp", "cuda"}));
+  app.add_option("--threads", threads, "OpenMP threads, 0 for all")->check(CLI::Range(0, 4096));
+  app.add_option("--particles", particles, "particles in all, split over the bodies")
+      ->check(CLI::Range(100, 100000000));
+  app.add_option("--steps", steps, "steps timed (after 5 of warm-up)")
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--out", out, "JSON file to write");
+  CLI11_PARSE(app, argc, argv);
+  std::string command = "bench_rigid_bodies";
   for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--backend"))
-      backend_name = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--threads"))
-      threads = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--particles"))
-      particles = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--steps"))
-      steps = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--out"))
-      out = argv[i + 1];
-    else {
-      std::fprintf(stderr, "bench_rigid_bodies: unknown option '%s'\n", argv[i]);
-      return 2;
-    }
-  }
-  if (particles < 100 || steps < 1) {
-    std::fprintf(stderr, "bench_rigid_bodies: --particles must be at least 100, --steps 1\n");
-    return 2;
-  }
   register_builtin_plugins();
   auto backend = make_backend(backend_name, BackendOptions{threads, 0});
   Backend& b = *backend;
