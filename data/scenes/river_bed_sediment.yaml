@@ -59,7 +59,7 @@ phenomena:
     specific_activation_energy: 300.0   # the rock under the soft bed
     excitation_pass: fluid   # Eq. 2 in the fluid's force pass: the cheaper one on every backend
   - plugin: sediment
-    grain_diameter: 2.0e-3      # m, coarse sand: settles at about 0.2 m/s
+    grain_diameter: 5.0e-4      # m, medium sand: settles at about 5.5 cm/s (Schiller-Naumann)
     deposit_speed: 0.05
 writers:
   - {plugin: hdf5, fields: "id, phase, velocity, activation_energy, excitation, dissolved_at, deposited"}

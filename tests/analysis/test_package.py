@@ -131,6 +131,30 @@ class Measures(unittest.TestCase):
                     self.assertAlmostEqual(by_id[103], 0.5, places=6)
 
 
+class Deposits(unittest.TestCase):
+    """deposits_around: known counts in each box of a 1 x 0.4 m channel around a 0.1 x 0.1 m
+    obstacle at x 0.4-0.5, z 0.15-0.25 (wake x 0.5-0.7, front 0.2-0.4, beside z < 0.1 and
+    z > 0.3, the band away x < 0.2 and x > 0.7)."""
+
+    def test_counts_and_areas(self):
+        pts = ([(0.6, 0, 0.2)] * 6 + [(0.3, 0, 0.2)] * 3 + [(0.6, 0, 0.05), (0.6, 0, 0.35)] +
+               [(0.1, 0, 0.2), (0.9, 0, 0.2)] + [(0.45, 0, 0.2)] +  # in the footprint
+               [(0.6, 0, 0.12)])  # between the wake and the strip beside it: no box but the channel's
+        r = sa.deposits_around(pts, (0.4, 0.5, 0.15, 0.25), (0.0, 1.0, 0.0, 0.4))
+        self.assertEqual(r.counts, {"wake": 6, "front": 3, "beside the wake": 2,
+                                    "the band away from the obstacle": 2, "channel": 14})
+        self.assertAlmostEqual(r.areas["wake"], 0.02)
+        self.assertAlmostEqual(r.areas["beside the wake"], 2 * 0.2 * 0.1)
+        self.assertAlmostEqual(r.areas["the band away from the obstacle"], 0.5 * 0.1)
+        self.assertAlmostEqual(r.areas["channel"], 0.4 - 0.01)
+        self.assertAlmostEqual(r.per_area("wake"), 300.0)
+        self.assertAlmostEqual(r.wake_ratio("beside the wake"), 300.0 / 50.0)
+        self.assertAlmostEqual(r.wake_ratio("the band away from the obstacle"), 300.0 / 40.0)
+        # x, z pairs are taken as well as positions.
+        self.assertEqual(sa.deposits_around([(p[0], p[2]) for p in pts], r.obstacle,
+                                            r.channel).counts, r.counts)
+
+
 class BadInput(unittest.TestCase):
     """Each error is a SolvoError whose message names the file and what is missing."""
 

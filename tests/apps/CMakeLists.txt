@@ -86,6 +86,15 @@ add_test(NAME app.river_bed_sediment COMMAND sh -c
   sh $<TARGET_FILE:solvo> ${scenes} ${CMAKE_CURRENT_BINARY_DIR}/river_bed_sediment
   ${CMAKE_CURRENT_SOURCE_DIR}/check_river.py)
 set_tests_properties(app.river_bed app.river_bed_sediment PROPERTIES TIMEOUT 600)
+# The full sediment river (label validation, about 12 minutes): a deposit downstream of the
+# boulder, its wake holding more grains per area than the bed beside it and than its own
+# band away from the boulder (check_river.py --lee; docs/erosion.md).
+add_test(NAME validation.river_bed_sediment_lee COMMAND sh -c
+  "set -e; \"$1\" run \"$2/river_bed_sediment.yaml\" --quiet --out \"$3\" --set time.output_interval=3.0 --set 'writers=[{plugin: hdf5, fields: \"id, phase, velocity, activation_energy, deposited\"}]'; /usr/bin/python3 \"$4\" \"$3\" --sediment --lee"
+  sh $<TARGET_FILE:solvo> ${scenes} ${CMAKE_CURRENT_BINARY_DIR}/river_bed_sediment_full
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_river.py)
+set_tests_properties(validation.river_bed_sediment_lee PROPERTIES LABELS "validation"
+  TIMEOUT 2400)
 
 # The hydrostatic tank (about 70 s; data/scenes/hydrostatic.yaml: cubic spline, hydrostatic
 # wall pressure): no escape, the walls carry the weight, every layer within the 2 % goal, the

@@ -118,39 +118,24 @@ if sediment:
         lee = int((across & (dep[:, 0] > b1) & (dep[:, 0] < b1 + 2 * w)).sum())
         front = int((across & (dep[:, 0] < b0) & (dep[:, 0] > b0 - 2 * w)).sum())
         print(f"deposits behind the boulder (two lengths): {lee}; in front of it: {front}")
-        # Deposits per m^2 of bed (seen from above): in the wake (two lengths behind the
-        # boulder, its own width), in front of it (the same box), beside the wake (the same
-        # lengths, the strips of the channel half a width or more to either side) and over
-        # the whole channel less the boulder's footprint. A lee deposit is a wake that
-        # collects more per area than the bed beside it and than the channel as a whole.
+        # Deposits per m^2 of bed, seen from above (solvo_analysis.deposits_around): in the
+        # wake, in front, beside the wake, in the boulder's band away from it and over the
+        # channel. A lee deposit is a wake that collects more per area than the bed beside
+        # it and than its own band away from the boulder.
         xs, zs = first["position"][is_solid][:, 0], first["position"][is_solid][:, 2]
-        cx0, cx1, cz0, cz1 = float(xs.min()), float(xs.max()), float(zs.min()), float(zs.max())
-        wz = z1 - z0
-        along = (dep[:, 0] > b1) & (dep[:, 0] < b1 + 2 * w)
-        inside = (dep[:, 2] > z0) & (dep[:, 2] < z1)
-        beside = (dep[:, 2] < z0 - wz / 2) | (dep[:, 2] > z1 + wz / 2)
-        beside_width = max(z0 - wz / 2 - cz0, 0) + max(cz1 - z1 - wz / 2, 0)
-        # The boulder's band away from it: along the channel outside the front, the
-        # footprint and the wake (the periodic channel's other part).
-        away = inside & ((dep[:, 0] < b0 - 2 * w) | (dep[:, 0] > b1 + 2 * w))
-        away_length = max((cx1 - cx0) - 5 * w, 1e-12)
-        per_area = {
-            "wake": (along & inside).sum() / (2 * w * wz),
-            "front": ((dep[:, 0] < b0) & (dep[:, 0] > b0 - 2 * w) & inside).sum() / (2 * w * wz),
-            "beside the wake": (along & beside).sum() / max(2 * w * beside_width, 1e-12),
-            "the band away from the boulder": away.sum() / (away_length * wz),
-            "channel": len(dep) / max((cx1 - cx0) * (cz1 - cz0) - w * wz, 1e-12),
-        }
-        ratio = {k: per_area["wake"] / max(v, 1e-12) for k, v in per_area.items() if k != "wake"}
-        print("deposits per m^2 of bed: " + "; ".join(f"{k} {v:.0f}" for k, v in per_area.items()))
-        print("wake against: " + "; ".join(f"{k} {v:.2f}" for k, v in ratio.items()))
+        regions = sa.deposits_around(dep, (b0, b1, z0, z1),
+                                     (xs.min(), xs.max(), zs.min(), zs.max()))
+        print("deposits per m^2 of bed: " +
+              "; ".join(f"{k} {regions.per_area(k):.0f}" for k in sa.deposits.REGIONS))
+        others = [k for k in sa.deposits.REGIONS if k != "wake"]
+        print("wake against: " + "; ".join(f"{k} {regions.wake_ratio(k):.2f}" for k in others))
         if lee_check:
-            # A lee deposit: the wake collects more per area than the bed beside it and than
-            # its own band away from the boulder, each by at least 20 % (a wake of a few
-            # hundred grains: Poisson's spread about 6 %).
-            for k in ("beside the wake", "the band away from the boulder"):
-                if not ratio[k] >= 1.2:
-                    failures.append(f"no lee deposit: the wake holds {ratio[k]:.2f} times {k}")
+            # Each by at least 20 % (a wake of a hundred grains or more: Poisson's spread
+            # 10 % or less).
+            for k in ("beside the wake", "the band away from the obstacle"):
+                if not regions.wake_ratio(k) >= 1.2:
+                    failures.append(f"no lee deposit: the wake holds {regions.wake_ratio(k):.2f} "
+                                    f"times {k}")
 else:
     dissolved = int(last.select("dissolved").sum())
     print(f"eroded particles exported: {dissolved} selected as 'dissolved'")
