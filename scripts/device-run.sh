@@ -110,8 +110,8 @@ if [ "$mode" = erosion ]; then
   exit 0
 fi
 # `device-run.sh deposit`: the full river_bed_sediment scene on CUDA as shipped and with one
-# setting changed at a time (slower flow, larger or finer grains, a higher or lower deposit
-# speed; the first and last outputs), checked by tests/apps/check_river.py --sediment --lee
+# setting changed at a time (finer or coarser grains, a lower or higher deposit speed, a
+# faster flow; the first and last outputs), checked by tests/apps/check_river.py --sediment --lee
 # there where h5py is, else here: where the grains deposit around the boulder.
 if [ "$mode" = deposit ]; then
   export SOLVO_CACHE_DIR="$PWD/device-cache"
@@ -129,11 +129,11 @@ if [ "$mode" = deposit ]; then
     tar -C "$out/deposit" -cJf "$out/deposit_$name.tar.xz" "$name" && rm -rf "$out/deposit/$name"
   }
   v shipped
-  v slow --set phenomena.0.target_velocity=[0.3,0,0]
-  v coarse --set phenomena.2.grain_diameter=5.0e-3
-  v fine --set phenomena.2.grain_diameter=5.0e-4
-  v deposit_fast --set phenomena.2.deposit_speed=0.1
-  v deposit_slow --set phenomena.2.deposit_speed=0.01
+  v finer --set phenomena.2.grain_diameter=3.0e-4
+  v coarser --set phenomena.2.grain_diameter=1.0e-3
+  v deposit_slower --set phenomena.2.deposit_speed=0.02
+  v deposit_faster --set phenomena.2.deposit_speed=0.1
+  v faster --set phenomena.0.target_velocity=[0.6,0,0]
   exit 0
 fi
 # `device-run.sh memory`: wcsph's bytes per particle and steps/s on CUDA with the lean
