@@ -120,9 +120,10 @@ TEST_CASE("dfsph: a tank at rest holds p = rho0 g (H - y) in every layer", "[dfs
   }
   // The pressure of a summation density clamped at zero vanishes at the top layer's centres,
   // H - d / 2, not at the block's top face. The third layer (2 h to 3 h above the floor)
-  // still answers to the floor's excess: -0.76 % of rho0 g H on OpenMP, -1.19 % on CUDA (an
-  // H100), and -2.04 % on OpenMP with tolerances of 1e-5, while the layers above it stayed
-  // within 0.6 % in each (2026-12-24); it is reported, and the layers from 3 h up checked.
+  // still answers to the floor's excess: -0.76 % of rho0 g H on OpenMP, -1.19 % and -1.20 %
+  // on CUDA (an H100, an H200), and -2.04 % on OpenMP with tolerances of 1e-5, while the
+  // layers above it stayed within 0.9 % in each (the top one; the others within 0.6 %;
+  // 2026-12-24); it is reported, and the layers from 3 h up checked.
   double worst = 0;
   std::vector<double> measured(layers);
   for (int l = 2; l < layers; ++l) {
