@@ -85,6 +85,40 @@ struct GridView {
     if (r.z < -hz) r.z += period.z;
     return r;
   }
+  /// Whether p lies within h of a seam along some periodic axis (or outside the domain
+  /// along one): a particle that does not meets every neighbour within h without an image.
+  SOLVO_HD bool near_seam(Vec3 p) const {
+    return seam_axis(p.x, origin.x, period.x, radius2) ||
+           seam_axis(p.y, origin.y, period.y, radius2) ||
+           seam_axis(p.z, origin.z, period.z, radius2);
+  }
+  SOLVO_HD static bool seam_axis(Real c, Real o, Real period, Real r2) {
+    if (!(period > Real(0))) return false;
+    const Real a = c - o, b = o + period - c;
+    return !(a >= Real(0) && b >= Real(0) && a * a >= r2 && b * b >= r2);
+  }
+  /// wrap() for a point that lies within one period of the domain along each periodic axis
+  /// (a particle wrapped by the last build and moved since): a compare or two per axis
+  /// instead of a rounding; a point farther out takes wrap()'s rounding.
+  SOLVO_HD Vec3 wrap_near(Vec3 p) const {
+    const Vec3 q{near_axis(p.x, origin.x, period.x), near_axis(p.y, origin.y, period.y),
+                 near_axis(p.z, origin.z, period.z)};
+    const bool inside = in_period(q.x, origin.x, period.x) && in_period(q.y, origin.y, period.y) &&
+                        in_period(q.z, origin.z, period.z);
+    return inside ? q : wrap(p);
+  }
+  SOLVO_HD static Real near_axis(Real c, Real o, Real period) {
+    if (period > Real(0)) {
+      if (c < o)
+        c += period;
+      else if (c >= o + period)
+        c -= period;
+    }
+    return c;
+  }
+  SOLVO_HD static bool in_period(Real c, Real o, Real period) {
+    return !(period > Real(0)) || (c >= o && c < o + period);
+  }
   /// p moved into the domain along periodic axes (unchanged along closed ones).
   SOLVO_HD Vec3 wrap(Vec3 p) const {
     p.x -= period.x * std::floor((p.x - origin.x) * inv_period.x);
@@ -95,6 +129,31 @@ struct GridView {
 };
 
 namespace detail {
+/// The rows of cells [x0, x1] x [y0, y1] x [z0, z1] (indices within the grid) around xi, as
+/// in a closed box: cut(row, a, b) may narrow a row's cells [a, b] (and returns false to skip
+/// it), then f(j, xi - x[j], |xi - x[j]|^2) runs for the particles j of what is left within h.
+template <class Cut, class F>
+SOLVO_HD SOLVO_INLINE void scan_rows(const GridView& g, const Vec3* x, Vec3 xi, int x0, int x1,
+                                     int y0, int y1, int z0, int z1, Cut&& cut, F&& f) {
+  // The grid's fields in locals, as in scan_periodic_rows.
+  const std::uint32_t nx = std::uint32_t(g.nx), ny = std::uint32_t(g.ny);
+  const Index* start = g.cell_start;
+  const Real radius2 = g.radius2;
+  for (int z = z0; z <= z1; ++z) {
+    for (int y = y0; y <= y1; ++y) {
+      const std::uint32_t row = (std::uint32_t(z) * ny + std::uint32_t(y)) * nx;
+      int a = x0, b = x1;
+      if (!cut(row, a, b)) continue;
+      const Index end = start[row + std::uint32_t(b) + 1];
+      for (Index j = start[row + std::uint32_t(a)]; j < end; ++j) {
+        const Vec3 r = xi - x[j];
+        const Real r2 = dot(r, r);
+        if (r2 < radius2) f(j, r, r2);
+      }
+    }
+  }
+}
+
 /// The stencil's rows of cells around xi in a grid with periodic axes: along each axis the
 /// 2 reach + 1 cells around xi's, wrapped around periodic axes, and a row along a periodic x
 /// split where it wraps. Cells met across the period hold their particles' images one
@@ -162,10 +221,13 @@ SOLVO_HD SOLVO_INLINE void scan_periodic_stencil(const GridView& g, const Vec3* 
                                                  Cut&& cut, F&& f) {
   const int R = g.reach;
   const int n[3] = {g.nx, g.ny, g.nz};
-  const Vec3 xw = g.wrap(xi);  // the frame of the cells' particles, as they were built
+  const Vec3 xw = g.wrap_near(xi);  // the frame of the cells' particles, as they were built
+  const Real w[3] = {xw.x, xw.y, xw.z}, o[3] = {g.origin.x, g.origin.y, g.origin.z};
+  const Real inv[3] = {g.inv_cell.x, g.inv_cell.y, g.inv_cell.z};
   int lo[3], hi[3], whole = 0;
   for (int a = 0; a < 3; ++a) {
-    const int c = g.cell(a == 0 ? xw.x : a == 1 ? xw.y : xw.z, a);
+    // xw lies in the domain along periodic axes: its cell needs no wrapping either.
+    const int c = GridView::axis_cell(w[a], o[a], inv[a], n[a]);
     if (!(g.periodic & (1 << a))) {
       lo[a] = c > R ? c - R : 0;
       hi[a] = c + R < n[a] ? c + R : n[a] - 1;
@@ -176,7 +238,12 @@ SOLVO_HD SOLVO_INLINE void scan_periodic_stencil(const GridView& g, const Vec3* 
     }
   }
   if (!whole) {
-    scan_periodic_rows<false>(g, x, xw, lo, hi, Vec3{0, 0, 0}, Vec3{0, 0, 0}, cut, f);
+    // A stencil that stays inside the grid (xi at least reach cells from the seams, most
+    // particles) meets no image: the closed box's scan, without the wrapping's work per row.
+    if (lo[0] >= 0 && lo[1] >= 0 && lo[2] >= 0 && hi[0] < n[0] && hi[1] < n[1] && hi[2] < n[2])
+      scan_rows(g, x, xw, lo[0], hi[0], lo[1], hi[1], lo[2], hi[2], cut, f);
+    else
+      scan_periodic_rows<false>(g, x, xw, lo, hi, Vec3{0, 0, 0}, Vec3{0, 0, 0}, cut, f);
     return;
   }
   // Axes scanned whole: the nearest image per candidate, along them only.
@@ -207,20 +274,7 @@ SOLVO_HD SOLVO_INLINE void scan_stencil(const GridView& g, const Vec3* x, Vec3 x
   const int z1 = cz + R < g.nz ? cz + R : g.nz - 1;
   const int y0 = cy > R ? cy - R : 0;
   const int y1 = cy + R < g.ny ? cy + R : g.ny - 1;
-  for (int z = z0; z <= z1; ++z) {
-    for (int y = y0; y <= y1; ++y) {
-      const std::uint32_t row =
-          (std::uint32_t(z) * std::uint32_t(g.ny) + std::uint32_t(y)) * std::uint32_t(g.nx);
-      int a = x0, b = x1;
-      if (!cut(row, a, b)) continue;
-      const Index end = g.cell_start[row + std::uint32_t(b) + 1];
-      for (Index j = g.cell_start[row + std::uint32_t(a)]; j < end; ++j) {
-        const Vec3 r = xi - x[j];
-        const Real r2 = dot(r, r);
-        if (r2 < g.radius2) f(j, r, r2);
-      }
-    }
-  }
+  scan_rows(g, x, xi, x0, x1, y0, y1, z0, z1, cut, f);
 }
 }  // namespace detail
 

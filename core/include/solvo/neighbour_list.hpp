@@ -68,10 +68,19 @@ struct ListedNeighbours {
       return;
     }
     const Index* slot = list.index + i * list.particle_stride;
+    // The list is read in the step it was recorded in, with the build's wrapped positions:
+    // only a particle within h of a seam has neighbours across it, one period away.
+    if (grid.periodic && grid.near_seam(xi)) {
+      for (Index k = 0; k < count; ++k, slot += list.slot_stride) {
+        const Index j = *slot;
+        const Vec3 r = grid.nearest_of_wrapped(xi - x[j]);
+        f(j, r, dot(r, r));
+      }
+      return;
+    }
     for (Index k = 0; k < count; ++k, slot += list.slot_stride) {
       const Index j = *slot;
-      // The list is read in the step it was recorded in, with the build's wrapped positions.
-      const Vec3 r = grid.periodic ? grid.nearest_of_wrapped(xi - x[j]) : xi - x[j];
+      const Vec3 r = xi - x[j];
       f(j, r, dot(r, r));
     }
   }
