@@ -6,7 +6,9 @@
 # particles); its fluid passes (density, forces) carry the cost of the wrapped stencil.
 # Then the same pair with the water inset 4.8 cm from the sides of a 0.6 x 0.4 x 0.6 m box
 # (the same 99 225 particles): there no water is near a side wall or the seam, so the two
-# find the same neighbours and differ only by the periodic grid's own work.
+# find the same neighbours and differ only by the periodic grid's own work. The inset pair has
+# a lid (open_top false): the four collapsing faces splash up and, past about 1 800 steps,
+# would throw a particle out of the open box's domain.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 solvo=${1:-$here/../build/cpu/apps/solvo/solvo}
@@ -15,7 +17,7 @@ steps=${3:-50}
 json=${4:-periodic_$backend.json}
 work=$(mktemp -d)
 inset=(--set boundary.box_max=[0.6,0.4,0.6] --set fluid.block_min=[0.048,0,0.048]
-  --set fluid.block_max=[0.552,0.2,0.552])
+  --set fluid.block_max=[0.552,0.2,0.552] --set boundary.open_top=false)
 for p in closed xz closed_inset xz_inset; do
   axes=$([ "${p%_inset}" = closed ] && echo '""' || echo xz)
   extra=()

@@ -25,6 +25,18 @@
 
 namespace solvo {
 
+/// Whether periodic searches take the closed box's path for particles away from the seams
+/// (the stencil's plain scan, the list read without the nearest image). On the CPU that
+/// saves the wrapping's work; on the GPU the branch splits warps and doubles the inlined
+/// pair code, which costs more than it saves (bench/periodic.sh on an H100, 2026-12-24:
+/// the channel +34 % over the closed box with it, +2.6 % without), so there every particle
+/// takes the periodic path.
+#if defined(__CUDA_ARCH__)
+inline constexpr bool kSeamFastPaths = false;
+#else
+inline constexpr bool kSeamFastPaths = true;
+#endif
+
 /// What kernels need to iterate neighbours: passed to them by value.
 struct GridView {
   Vec3 origin;
@@ -240,7 +252,8 @@ SOLVO_HD SOLVO_INLINE void scan_periodic_stencil(const GridView& g, const Vec3* 
   if (!whole) {
     // A stencil that stays inside the grid (xi at least reach cells from the seams, most
     // particles) meets no image: the closed box's scan, without the wrapping's work per row.
-    if (lo[0] >= 0 && lo[1] >= 0 && lo[2] >= 0 && hi[0] < n[0] && hi[1] < n[1] && hi[2] < n[2])
+    if (kSeamFastPaths && lo[0] >= 0 && lo[1] >= 0 && lo[2] >= 0 && hi[0] < n[0] && hi[1] < n[1] &&
+        hi[2] < n[2])
       scan_rows(g, x, xw, lo[0], hi[0], lo[1], hi[1], lo[2], hi[2], cut, f);
     else
       scan_periodic_rows<false>(g, x, xw, lo, hi, Vec3{0, 0, 0}, Vec3{0, 0, 0}, cut, f);

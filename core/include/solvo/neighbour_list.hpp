@@ -69,18 +69,13 @@ struct ListedNeighbours {
     }
     const Index* slot = list.index + i * list.particle_stride;
     // The list is read in the step it was recorded in, with the build's wrapped positions:
-    // only a particle within h of a seam has neighbours across it, one period away.
-    if (grid.periodic && grid.near_seam(xi)) {
-      for (Index k = 0; k < count; ++k, slot += list.slot_stride) {
-        const Index j = *slot;
-        const Vec3 r = grid.nearest_of_wrapped(xi - x[j]);
-        f(j, r, dot(r, r));
-      }
-      return;
-    }
+    // only a particle within h of a seam has neighbours across it, one period away
+    // (kSeamFastPaths: on the GPU every particle of a periodic grid takes the nearest image).
+    const bool images = grid.periodic && (!kSeamFastPaths || grid.near_seam(xi));
     for (Index k = 0; k < count; ++k, slot += list.slot_stride) {
       const Index j = *slot;
-      const Vec3 r = xi - x[j];
+      const Vec3 d = xi - x[j];
+      const Vec3 r = images ? grid.nearest_of_wrapped(d) : d;
       f(j, r, dot(r, r));
     }
   }
