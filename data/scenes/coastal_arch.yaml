@@ -48,5 +48,6 @@ phenomena:
   - plugin: dissolution
     specific_activation_energy: 7.0   # every particle of the rock is in a layer
     exposure: 1.5     # as in the reduced scene
+    excitation_pass: fluid   # Eq. 2 in the fluid's force pass: the cheaper one on every backend
 writers:
   - {plugin: hdf5}

@@ -49,5 +49,6 @@ phenomena:
     # The exposure rule off, as in eq5_agitated_small.yaml: at this coarse sampling it holds
     # back the last particles of an exposed face.
     exposure: 1.5
+    excitation_pass: fluid   # Eq. 2 in the fluid's force pass: the cheaper one on every backend
 writers:
   - {plugin: hdf5, fields: "id, phase, body, velocity, activation_energy, excitation, dissolved_at"}

@@ -13,8 +13,16 @@ struct Psi {
   Kernel W;
   std::int32_t target;
   const Index* changed;  ///< skip unless *changed (null: always)
+  Index* marks;          ///< where *changed is 2 (SolidsChanged::marked), only where marks[b]
   SOLVO_HD void operator()(Index b) const {
-    if (v.phase[b] != target || (changed && *changed == 0)) return;
+    const Index due = changed ? *changed : 1;
+    if (due == 0) return;
+    bool marked = false;
+    if (marks && marks[b]) {
+      marked = true;
+      marks[b] = 0;
+    }
+    if (v.phase[b] != target || (due == 2 && !marked)) return;
     Real sum = 0;
     const akinci::BoundaryViews bv = v;
     const Kernel w = W;
@@ -53,12 +61,14 @@ struct Reaction {
 }  // namespace
 
 void akinci_psi(Backend& b, GridView grid, akinci::BoundaryViews v, Real rest_density, Real h,
-                akinci::KernelKind kernel, std::int32_t target, Index* changed) {
+                akinci::KernelKind kernel, std::int32_t target, Index* changed, Index* marks) {
   if (kernel == akinci::KernelKind::muller)
-    parallel_for(b, v.n, Psi<sph::Poly6>{grid, v, rest_density, sph::Poly6(h), target, changed});
+    parallel_for(b, v.n,
+                 Psi<sph::Poly6>{grid, v, rest_density, sph::Poly6(h), target, changed, marks});
   else
     parallel_for(
-        b, v.n, Psi<sph::CubicSpline>{grid, v, rest_density, sph::CubicSpline(h), target, changed});
+        b, v.n,
+        Psi<sph::CubicSpline>{grid, v, rest_density, sph::CubicSpline(h), target, changed, marks});
   if (changed)  // on the device: no wait for the host
     parallel_for(
         b, 1, SOLVO_LAMBDA(Index) { *changed = 0; });

@@ -27,6 +27,10 @@
 
 namespace solvo::akinci {
 
+/// The column of marks for the solids whose Psi a detachment changed (sph::SolidsChanged;
+/// added by the phase change where a scene has one).
+constexpr const char* kPsiDue = "psi_due";
+
 class Akinci2012 final : public Plugin {
  public:
   static constexpr const char* doc =
@@ -135,14 +139,17 @@ class Akinci2012 final : public Plugin {
                    if (psi_ready_) return;
                    SOLVO_RUN_KERNEL(s.backend(), akinci_psi, s.grid().view(), views(s),
                                     settings_.rest_density, settings_.support_radius,
-                                    settings_.kernel, phase::boundary, nullptr);
+                                    settings_.kernel, phase::boundary, nullptr, nullptr);
                    psi_ready_ = true;
                  },
                  {{"position", "phase"}, {"mass"}});
     // Solids are boundaries too, each body with its own Psi (eq. 4 over its own particles),
-    // recomputed when dissolution or a split changed them (sph::SolidsChanged).
-    solids_changed_.upload(sim.backend(), std::vector<Index>{1});
-    sim.share(sph::SolidsChanged{solids_changed_.data()});
+    // recomputed when dissolution or a split changed them (sph::SolidsChanged): after a
+    // detachment only for the solids within h of it, which the phase change marks.
+    solids_changed_.upload(sim.backend(), std::vector<Index>{sph::SolidsChanged::all});
+    sim.share(sph::SolidsChanged{solids_changed_.data(),
+                                 particle_solid_volume_ ? "" : std::string(kPsiDue),
+                                 settings_.support_radius});
     sim.schedule(Stage::neighbours, "akinci2012 solids",
                  [this](Simulation& s) {
                    const auto* solids = s.shared<geometry::SolidSet>();
@@ -151,11 +158,13 @@ class Akinci2012 final : public Plugin {
                      if (!solid_volumes_set_) set_solid_volumes(s, *solids);
                      return;
                    }
+                   ParticleSet& set = s.particles();
+                   Index* marks = set.has_field(kPsiDue) ? set.field<Index>(kPsiDue).data : nullptr;
                    SOLVO_RUN_KERNEL(s.backend(), akinci_psi, s.grid().view(), views(s),
                                     settings_.rest_density, settings_.support_radius,
-                                    settings_.kernel, phase::solid, solids_changed_.data());
+                                    settings_.kernel, phase::solid, solids_changed_.data(), marks);
                  },
-                 {{"position", "phase", "body"}, {"mass"}});
+                 {{"position", "phase", "body"}, {"mass", kPsiDue}});
     // Akinci's wall pressure is the fluid particle's own, clamped at zero: a thin splash
     // (under-dense, no pressure) meets no resistance and would pass the walls. The
     // container's faces hold it, after the fluid has moved (scene order: fluid first).

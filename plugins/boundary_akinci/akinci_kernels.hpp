@@ -24,10 +24,13 @@ using KernelKind = sph::Kernel;
 
 /// Psi_b = rho0 V_b, V_b = 1 / sum_k W(x_b - x_k) over neighbours k of the same phase and
 /// body (Akinci 2012, eq. 4 and 5), for every particle of phase `target` (walls or solids).
-/// With `changed` (device memory), only when *changed is non-zero, which it then clears.
+/// With `changed` (device memory, sph::SolidsChanged), only when *changed is non-zero, which
+/// it then clears; where it is SolidsChanged::marked, only for the particles of `marks` set
+/// (which it clears).
 SOLVO_DECLARE_KERNEL(void, akinci_psi,
                      (Backend & b, GridView grid, akinci::BoundaryViews v, Real rest_density,
-                      Real h, akinci::KernelKind kernel, std::int32_t target, Index* changed))
+                      Real h, akinci::KernelKind kernel, std::int32_t target, Index* changed,
+                      Index* marks))
 /// The force each boundary particle receives from the fluid's pressure: the opposite of
 /// eq. 10's contribution to each fluid neighbour, F_b = sum_f m_f Psi_b (p_f / rho_f^2 +
 /// p_b / rho0^2) grad W_fb, p_b from the fluid's wall pressure model (sph::WallPressureModel).

@@ -73,8 +73,8 @@ inline void excite_from_sums(Backend& b, const NeighbourGrid& grid, const Views&
 /// after expose()).
 inline void detach(Backend& b, const Views& v, const Settings& s, double time,
                    Index* solids_changed, Index* exposure_stale) {
-  SOLVO_RUN_KERNEL(b, phase_change_detach, phase_change_views(v), phase_change_rule(s), time,
-                   solids_changed, exposure_stale);
+  SOLVO_RUN_KERNEL(b, phase_change_detach, GridView{}, phase_change_views(v), phase_change_rule(s),
+                   time, sph::ChangedSolids{solids_changed}, exposure_stale);
 }
 
 }  // namespace solvo::dissolution

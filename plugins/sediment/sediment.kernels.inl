@@ -112,7 +112,7 @@ void sediment_advance(Backend& b, sediment::Views v, sediment::Model m, sediment
           v.suspended_for[i] = 0;
           for (int c = 0; c < d.count; ++c)
             if (d.energy[c]) d.energy[c][i] = 0;
-          if (solids_changed) atomic_cas(solids_changed, 0, 1);
+          if (solids_changed) atomic_store(solids_changed, 1);  // SolidsChanged::all
           return;
         }
         Vec3 x = v.x[i] + dt * v.v[i] + v.push[i], u = v.v[i];

@@ -87,7 +87,7 @@ class Tank final : public Plugin {
     bed.spacing = dx;
     sim.share(geometry::SolidSet{{bed}});
     flag_.upload(sim.backend(), std::vector<Index>{0});
-    sim.share(sph::SolidsChanged{flag_.data()});
+    sim.share(sph::SolidsChanged{flag_.data(), "", 0});
     if (detachments_) {
       ps.add_field<Real>("test_changed_at", "s");
       ps.add_field<Real>("test_energy", "J");

@@ -39,6 +39,13 @@ void PhaseChange::setup(Simulation& sim, Options options) {
   ps.add_field(columns::exposure_volume, "m^3", false, "V_e of the exposure rule");
   ps.upload(options_.changed_at, std::vector<Real>(ps.size(), Real(-1)));
   solid_start_ = solid_particles(ps);
+  // The boundary's marks (SolidsChanged): a detachment marks the solids whose Psi it changes.
+  if (const auto* changed = sim.shared<SolidsChanged>();
+      changed && !changed->marks.empty() && !ps.has_field(changed->marks)) {
+    ps.add_field<Index>(changed->marks, "1", false,
+                        "1: a detachment nearby changed this solid particle's Psi");
+    ps.upload(changed->marks, std::vector<Index>(ps.size(), 0));
+  }
   Detachments detachments = sim.shared<Detachments>() ? *sim.shared<Detachments>() : Detachments{};
   if (std::find(detachments.changed_at.begin(), detachments.changed_at.end(),
                 options_.changed_at) == detachments.changed_at.end()) {
@@ -104,9 +111,16 @@ void PhaseChange::detach(Simulation& sim) {
   SOLVO_RUN_KERNEL(sim.backend(), phase_change_exposure_volumes, sim.grid().view(), v, rule_,
                    stale());
   SOLVO_RUN_KERNEL(sim.backend(), phase_change_exposure, sim.grid().view(), v, rule_, false);
-  const auto* changed = sim.shared<SolidsChanged>();
-  SOLVO_RUN_KERNEL(sim.backend(), phase_change_detach, v, rule_, sim.time(),
-                   changed ? changed->flag : nullptr, stale());
+  ChangedSolids changed;
+  if (const auto* s = sim.shared<SolidsChanged>()) {
+    changed.flag = s->flag;
+    if (!s->marks.empty() && sim.particles().has_field(s->marks)) {
+      changed.marks = sim.particles().field<Index>(s->marks).data;
+      changed.radius2 = s->radius * s->radius;
+    }
+  }
+  SOLVO_RUN_KERNEL(sim.backend(), phase_change_detach, sim.grid().view(), v, rule_, sim.time(),
+                   changed, stale());
 }
 
 void PhaseChange::update_solid_fraction(Simulation& sim) {

@@ -48,8 +48,8 @@ void phase_change_exposure(Backend& b, GridView grid, sph::PhaseChangeViews v,
       });
 }
 
-void phase_change_detach(Backend& b, sph::PhaseChangeViews v, sph::PhaseChangeRule r, double time,
-                         Index* solids_changed, Index* exposure_stale) {
+void phase_change_detach(Backend& b, GridView grid, sph::PhaseChangeViews v, sph::PhaseChangeRule r,
+                         double time, sph::ChangedSolids changed, Index* exposure_stale) {
   parallel_for(
       b, v.n, SOLVO_LAMBDA(Index i) {
         if (v.phase[i] != phase::solid || !(v.energy[i] > v.threshold[i]) ||
@@ -59,7 +59,18 @@ void phase_change_detach(Backend& b, sph::PhaseChangeViews v, sph::PhaseChangeRu
         v.body[i] = -1;
         v.mass[i] = v.solid_mass[i];  // mass is conserved; rho_s / rho0 sets the volume change
         v.changed_at[i] = Real(time);
-        if (solids_changed) atomic_cas(solids_changed, 0, 1);
+        if (changed.marks) {
+          // Psi of the solids within its support lose this particle's term: only theirs is
+          // due. Every particle there is marked (phases change in this pass; the boundary
+          // looks at the phase when it recomputes).
+          const sph::ChangedSolids c = changed;
+          for_each_neighbour(grid, v.x, v.x[i], [&](Index k, Vec3, Real r2) {
+            if (r2 < c.radius2) atomic_store(c.marks + k, 1);
+          });
+          atomic_cas(changed.flag, 0, 2);  // SolidsChanged::marked, unless something is due
+        } else if (changed.flag) {
+          atomic_store(changed.flag, 1);  // SolidsChanged::all
+        }
         if (exposure_stale) atomic_cas(exposure_stale, 0, 1);
       });
 }

@@ -29,12 +29,22 @@ namespace solvo::sph {
 
 /// A flag in device memory, published by the boundary plugin: a plugin that changes which
 /// particles are solid or which body they belong to (a phase change, region growing) sets
-/// *flag = 1, on the device or from the host; the boundary plugin then recomputes the solids'
-/// volumes Psi in its next neighbours stage and clears it, and the rigid-body plugin regrows
-/// its bodies. Bodies are rigid, so nothing else changes a solid particle's Psi, and unchanged
-/// solids cost no neighbour pass.
+/// *flag = all, on the device or from the host; the boundary plugin then recomputes the
+/// solids' volumes Psi in its next neighbours stage and clears it. Bodies are rigid, so
+/// nothing else changes a solid particle's Psi, and unchanged solids cost no neighbour pass.
+///
+/// Where the boundary names a `marks` column (Psi from the solid's own particles, which a
+/// detachment changes only within `radius` of it), PhaseChange::setup() adds that column and
+/// a detachment marks the particles within `radius` of the detached one (marks[k] = 1) and
+/// sets *flag = marked unless it is already set: then only the marked solids' Psi is
+/// recomputed, a neighbour pass over a few particles instead of every solid's. Writers that
+/// do not mark (region growing, a deposition) set *flag = all, which wins over `marked`.
 struct SolidsChanged {
+  static constexpr Index all = 1;     ///< every solid's Psi is due
+  static constexpr Index marked = 2;  ///< only the marked solids' Psi is due
   Index* flag = nullptr;
+  std::string marks;  ///< the column of marks (Index), or empty: no marks
+  Real radius = 0;    ///< Psi's support: a detachment changes the Psi of solids within it
 };
 
 /// Published by the solids plugin: each solid's sampling spacing (V / N)^(1/3), by the

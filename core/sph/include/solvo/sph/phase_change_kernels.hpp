@@ -38,6 +38,16 @@ struct PhaseChangeRule {
   bool solid_support = false;
 };
 
+/// What a detachment tells the boundary (sph::SolidsChanged): with `marks`, it marks the
+/// particles within sqrt(radius2) of the detached one (marks[k] = 1) and sets *flag to 2
+/// (SolidsChanged::marked) unless it is set; without, *flag = 1 (all). Nothing when flag is
+/// null.
+struct ChangedSolids {
+  Index* flag = nullptr;
+  Index* marks = nullptr;
+  Real radius2 = 0;
+};
+
 }  // namespace solvo::sph
 
 /// With PhaseChangeRule::solid_support, the exposure volumes V_e = 1 / sum_k W(x_s - x_k, h_e)
@@ -55,7 +65,8 @@ SOLVO_DECLARE_KERNEL(void, phase_change_exposure,
                       bool all))
 /// Exposed solid particles past E0 become fluid: phase fluid, body -1, mass m_s (mass is
 /// conserved, so the density ratio rho_s / rho0 sets the volume change), changed_at = time;
-/// each sets *solids_changed = 1 (sph::SolidsChanged) and *exposure_stale = 1 when given.
+/// each tells the boundary (sph::SolidsChanged, through `changed`) and sets
+/// *exposure_stale = 1 when given.
 SOLVO_DECLARE_KERNEL(void, phase_change_detach,
-                     (Backend & b, sph::PhaseChangeViews v, sph::PhaseChangeRule r, double time,
-                      Index* solids_changed, Index* exposure_stale))
+                     (Backend & b, GridView grid, sph::PhaseChangeViews v, sph::PhaseChangeRule r,
+                      double time, sph::ChangedSolids changed, Index* exposure_stale))
