@@ -27,13 +27,10 @@ steps = list(run)
 first, last = steps[0], steps[-1]
 SOLID = run.phase_value("solid")
 solid0 = first["phase"] == SOLID
-e0 = first["activation_energy"]
-# The boulder: the solid of the largest E0 (check_river.py's rule: beyond 1000 times the least).
-boulder = first["position"][solid0 & (e0 >= 1000 * float(e0[solid0].min()))]
-b0, b1 = float(boulder[:, 0].min()), float(boulder[:, 0].max())
-z0, z1 = float(boulder[:, 2].min()), float(boulder[:, 2].max())
-xs, zs = first["position"][solid0][:, 0], first["position"][solid0][:, 2]
-cx0, cx1, cz0, cz1 = float(xs.min()), float(xs.max()), float(zs.min()), float(zs.max())
+# The boulder: the solid that does not erode (solvo_analysis.strata_by_e0, as check_river.py).
+boulder = first["position"][sa.strata_by_e0(first["activation_energy"], solid0)[2]]
+b0, b1, z0, z1 = sa.footprint(boulder)
+cx0, cx1, cz0, cz1 = sa.footprint(first["position"][solid0])
 dep = last["position"][(last["phase"] == SOLID) & (last["deposited"] > 0)]
 
 fig, ax = plt.subplots(figsize=(8, 8 * (cz1 - cz0) / (cx1 - cx0) + 1.2))

@@ -13,7 +13,7 @@ Errors are SolvoError subclasses whose message names the file and what is missin
 """
 from .errors import LayoutError, NoSolidError, NotARunError, SolvoError, UnknownPhaseError
 from .measures import RemainingSolid, SurgeFront, excitation_ratio, remaining_solid, surge_front, toe
-from .deposits import DepositRegions, deposits_around
+from .deposits import DepositRegions, deposits_around, footprint, strata_by_e0
 from .log import read_dissolution_log
 from .run import Run, Step, open_run, parse_phase_values, solid_names_from_scene
 
@@ -21,6 +21,6 @@ __version__ = "0.1.0"
 __all__ = [
     "Run", "Step", "open_run", "parse_phase_values", "solid_names_from_scene",
     "RemainingSolid", "SurgeFront", "remaining_solid", "surge_front", "excitation_ratio", "toe",
-    "read_dissolution_log", "DepositRegions", "deposits_around",
+    "read_dissolution_log", "DepositRegions", "deposits_around", "footprint", "strata_by_e0",
     "SolvoError", "NotARunError", "LayoutError", "NoSolidError", "UnknownPhaseError",
 ]

@@ -75,3 +75,26 @@ def deposits_around(deposits, obstacle, channel):
     out.counts["channel"] = int((_inside(xz, whole) & ~footprint).sum())
     out.areas["channel"] = max(whole[2] * whole[3] - w * wz, 0.0)
     return out
+
+
+def strata_by_e0(activation_energy, solid):
+    """The river scenes' solids by their activation energy E0 (`activation_energy`, per
+    particle; `solid`: a mask of the solid particles). E0 varies a little with each particle's
+    volume mass: the soft bed lies within a factor 3 of the smallest E0, the rock within 1000,
+    and a solid beyond that is an obstacle that does not erode (a boulder). Returns the masks
+    (soft, rock, obstacle)."""
+    e0 = np.asarray(activation_energy, dtype=np.float64)
+    solid = np.asarray(solid, dtype=bool)
+    e_min = float(e0[solid].min()) if solid.any() else 0.0
+    soft = solid & (e0 < 3 * e_min)
+    rock = solid & (e0 >= 3 * e_min) & (e0 < 1000 * e_min)
+    return soft, rock, solid & ~soft & ~rock
+
+
+def footprint(points):
+    """(x0, x1, z0, z1) of POINTS (n x 3) seen from above: what deposits_around takes for the
+    obstacle and the channel."""
+    p = np.asarray(points, dtype=np.float64)
+    return (float(p[:, 0].min()), float(p[:, 0].max()), float(p[:, 2].min()),
+            float(p[:, 2].max()))
+

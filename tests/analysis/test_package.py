@@ -10,6 +10,8 @@ import sys
 import tempfile
 import unittest
 
+import numpy as np
+
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "..", "python"))
 sys.path.insert(0, here)
@@ -153,6 +155,17 @@ class Deposits(unittest.TestCase):
         # x, z pairs are taken as well as positions.
         self.assertEqual(sa.deposits_around([(p[0], p[2]) for p in pts], r.obstacle,
                                             r.channel).counts, r.counts)
+
+    def test_strata_by_e0(self):
+        # E0 varying with each particle's volume mass: a soft bed near 1, a rock near 100, a
+        # boulder at 1e5; the fluid's E0 (here 0) is not looked at.
+        e0 = np.array([1.0, 1.3, 2.9, 100.0, 140.0, 999.0, 1e5, 0.0])
+        solid = np.array([True] * 7 + [False])
+        soft, rock, obstacle = sa.strata_by_e0(e0, solid)
+        self.assertEqual(soft.tolist(), [True] * 3 + [False] * 5)
+        self.assertEqual(rock.tolist(), [False] * 3 + [True] * 3 + [False] * 2)
+        self.assertEqual(obstacle.tolist(), [False] * 6 + [True, False])
+        self.assertEqual(sa.footprint([(0.1, 5, 0.2), (0.3, -1, 0.15)]), (0.1, 0.3, 0.15, 0.2))
 
 
 class BadInput(unittest.TestCase):

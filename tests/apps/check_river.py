@@ -33,17 +33,12 @@ SEDIMENT = 4
 length = float(np.ptp(first["position"][first["phase"] == SOLID][:, 0])) + 1e-9
 failures = []
 
-e0 = first["activation_energy"][first["phase"] == SOLID]
-# The terrain's two E0, the soft bed's and the rock's: the two smallest; solids of larger E0
-# (a boulder that does not erode) are left out of the strata.
-# Per-particle E0 varies a little with each particle's volume mass: the soft bed is within
-# a factor 3 of the smallest, the rock within 1000, anything beyond is left out.
-e_min = float(e0.min())
 ids0 = first["id"]
 is_solid, a0 = first["phase"] == SOLID, first["activation_energy"]
-soft = is_solid & (a0 < 3 * e_min)
-rock = is_solid & (a0 >= 3 * e_min) & (a0 < 1000 * e_min)
-n_other_solid = int((is_solid & ~soft & ~rock).sum())
+# The terrain's soft bed and rock, and a boulder that does not erode (solvo_analysis's rule).
+soft, rock, obstacle = sa.strata_by_e0(a0, is_solid)
+e_min = float(a0[is_solid].min())
+n_other_solid = int(obstacle.sum())
 rock_e0 = float(a0[rock].max()) if rock.any() else e_min
 soft_ids = set(ids0[soft].tolist())
 rock_ids = set(ids0[rock].tolist())
@@ -106,25 +101,16 @@ if sediment:
     print(f"mass balance: {len(rows)} rows, total == initial in {len(rows) - len(bad)}")
     if bad:
         failures.append(f"mass balance off at t = {', '.join(bad[:5])}")
-    # Where the deposits are, along the flow: in the boulder's lee (the span of its own
-    # length behind it) and in front of it, for the report.
-    boulder = first["position"][is_solid & ~soft & ~rock]
+    boulder = first["position"][obstacle]
     if len(boulder):
-        b0, b1 = float(boulder[:, 0].min()), float(boulder[:, 0].max())
-        z0, z1 = float(boulder[:, 2].min()), float(boulder[:, 2].max())
+        b0, b1, z0, z1 = sa.footprint(boulder)
         dep = last["position"][(ph == SOLID) & (last["deposited"] > 0)]
-        w = b1 - b0
-        across = (dep[:, 2] > z0 - w) & (dep[:, 2] < z1 + w)
-        lee = int((across & (dep[:, 0] > b1) & (dep[:, 0] < b1 + 2 * w)).sum())
-        front = int((across & (dep[:, 0] < b0) & (dep[:, 0] > b0 - 2 * w)).sum())
-        print(f"deposits behind the boulder (two lengths): {lee}; in front of it: {front}")
         # Deposits per m^2 of bed, seen from above (solvo_analysis.deposits_around): in the
         # wake, in front, beside the wake, in the boulder's band away from it and over the
         # channel. A lee deposit is a wake that collects more per area than the bed beside
         # it and than its own band away from the boulder.
-        xs, zs = first["position"][is_solid][:, 0], first["position"][is_solid][:, 2]
-        regions = sa.deposits_around(dep, (b0, b1, z0, z1),
-                                     (xs.min(), xs.max(), zs.min(), zs.max()))
+        channel = sa.footprint(first["position"][is_solid])
+        regions = sa.deposits_around(dep, (b0, b1, z0, z1), channel)
         print("deposits per m^2 of bed: " +
               "; ".join(f"{k} {regions.per_area(k):.0f}" for k in sa.deposits.REGIONS))
         others = [k for k in sa.deposits.REGIONS if k != "wake"]
