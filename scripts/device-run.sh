@@ -87,13 +87,16 @@ if [ "$mode" = cuda ]; then
   exit 0
 fi
 # `device-run.sh erosion`: the [cuda] tests of the neighbour grid (periodic), the fluid,
-# dissolution, strata, sediment, melting and bubbles; the reduced erosion scenes and
-# Poiseuille on CUDA (their output comes back in runs.tgz, checked here by tests/apps/*.py);
-# the periodic channel's and erosion's costs (bench/periodic.sh, bench/erosion_cost.sh).
+# dissolution, the solids' Psi, rigid bodies, strata, sediment, melting and bubbles; the
+# reduced erosion scenes and Poiseuille on CUDA (their output comes back in runs.tgz, checked
+# here by tests/apps/*.py); the periodic channel's and erosion's costs (bench/periodic.sh,
+# bench/erosion_cost.sh on the river bed and the reduced coastal arch).
 if [ "$mode" = erosion ]; then
   export SOLVO_CACHE_DIR="$PWD/device-cache" SOLVO_TEST_SCENES_DIR="$PWD/tests/plugins/scenes"
-  for t in test_core_backend test_wcsph test_dfsph test_dissolution test_strata test_sediment \
-      test_plugin_scenes test_melting test_bubbles; do
+  export SOLVO_BUNNY="$PWD/.device/meshes/bunny00.off"
+  mkdir -p build/cpu/data/meshes && cp .device/meshes/bunny00.off build/cpu/data/meshes/
+  for t in test_core_backend test_wcsph test_dfsph test_dissolution test_solid_boundaries \
+      test_rigid_bodies test_strata test_sediment test_plugin_scenes test_melting test_bubbles; do
     echo "== $t [cuda]" | tee -a "$out/tests.txt"
     SOLVO_TEST_BACKEND=cuda timeout 150 "$bin/$t" 2>&1 | tail -4 | tee -a "$out/tests.txt"
   done
@@ -107,6 +110,8 @@ if [ "$mode" = erosion ]; then
   timeout 200 bash bench/periodic.sh "$bin/solvo" cuda 2000 "$out/periodic_cuda.json" | tee "$out/bench.txt"
   SCENE=river BACKEND=cuda STEPS=2000 REPS=2 timeout 240 bash bench/erosion_cost.sh "$bin/solvo" \
     "$out/erosion_cost_river_cuda.json" | tee -a "$out/bench.txt"
+  BACKEND=cuda STEPS=2000 REPS=3 timeout 120 bash bench/erosion_cost.sh "$bin/solvo" \
+    "$out/erosion_cost_arch_cuda.json" | tee -a "$out/bench.txt"
   exit 0
 fi
 # `device-run.sh deposit`: the full river_bed_sediment scene on CUDA as shipped and with one
