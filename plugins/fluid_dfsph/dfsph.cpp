@@ -73,6 +73,12 @@ class Dfsph final : public Plugin {
            "Courant number: dt <= cfl d / |v|max, d the spacing (no speed of sound: the time "
            "step follows the flow)")
         .range(0.01, 1);
+    s.real("dt_start", 0.0, "s",
+           "a start that ramps the step up: the first step at most this long and each next "
+           "one at most 5 % longer than the last, until the CFL or dt_max binds (a tall column "
+           "from rest, whose hydrostatic pressure the solve cannot build in one long step); "
+           "0: no ramp")
+        .at_least(0);
     s.real("max_density_error", 0.001, "1",
            "constant-density solve: iterate until the average predicted compression "
            "(rho*_i - rho0)^+ / rho0 over the fluid is at most this")
@@ -103,6 +109,7 @@ class Dfsph final : public Plugin {
         block_min_(p.vec3("block_min")),
         block_max_(p.vec3("block_max")),
         cfl_(p.real("cfl")),
+        dt_start_(p.real("dt_start")),
         max_density_error_(p.real("max_density_error")),
         max_divergence_error_(p.real("max_divergence_error")),
         max_iterations_(int(p.integer("max_iterations"))),
@@ -228,6 +235,7 @@ class Dfsph final : public Plugin {
     state.put("counts",
               std::vector<std::int64_t>{steps_, density_iterations_, divergence_iterations_});
     state.put("worst_density_error", worst_density_error_);
+    state.put("ramp_dt", ramp_dt_);
   }
   void restore_state(Simulation&, const State& state) override {
     warned_density_ = state.get_one<std::int32_t>("warned_density") != 0;
@@ -238,6 +246,7 @@ class Dfsph final : public Plugin {
     if (counts.size() == 3)
       steps_ = counts[0], density_iterations_ = counts[1], divergence_iterations_ = counts[2];
     worst_density_error_ = state.get_one<double>("worst_density_error");
+    if (state.has("ramp_dt")) ramp_dt_ = state.get_one<double>("ramp_dt");
   }
 
   /// The solver's figures: iterations and errors of the last step, and over the run.
@@ -392,7 +401,14 @@ class Dfsph final : public Plugin {
     const double v = std::sqrt(double(e.v2));
     const double courant = v > 0 ? cfl_ * d / v : 1e30;
     const bool physical = params_.viscosity != ViscosityKind::artificial;
-    return sph::force_and_viscous_step(courant, d, double(e.a2), physical ? double(params_.nu) : 0);
+    double dt =
+        sph::force_and_viscous_step(courant, d, double(e.a2), physical ? double(params_.nu) : 0);
+    if (dt_start_ > 0) {
+      // The ramp (dt_start): from dt_start up by at most 5 % a step.
+      dt = std::min(dt, ramp_dt_ > 0 ? ramp_growth * ramp_dt_ : dt_start_);
+      ramp_dt_ = dt;
+    }
+    return dt;
   }
 
   std::pair<Vec3, Vec3> domain(const Simulation& s) const { return sph::guard_domain(s); }
@@ -409,10 +425,13 @@ class Dfsph final : public Plugin {
   }
 
   static constexpr int growing_limit = 10;
+  static constexpr double ramp_growth = 1.05;  ///< dt_start's ramp: the most a step grows
 
   double spacing_;
   Vec3 block_min_, block_max_;
   double cfl_;
+  double dt_start_;
+  double ramp_dt_ = 0;  ///< the ramp's last step (dt_start), 0 before the first
   double max_density_error_, max_divergence_error_;
   int max_iterations_, max_divergence_iterations_, min_iterations_;
   int cells_per_radius_;

@@ -204,6 +204,30 @@ TEST_CASE("dfsph: time steps several times wcsph's at the same spacing", "[dfsph
   REQUIRE(ratio > 3);
 }
 
+TEST_CASE("dfsph: dt_start ramps the step up by at most 5 % a step", "[dfsph]") {
+  // From rest the CFL does not bind: without the ramp the first step is dt_max's. With
+  // dt_start 0.1 ms the first is 0.1 ms and each next at most 5 % longer, until dt_max
+  // (20 ms: 77 steps of growth) or the CFL binds; the run to 0.2 s takes more steps.
+  const double end = 0.2, dt_max = 0.02, start = 1e-4;
+  auto plain = dam_break(test::backend(), "dfsph", end, dt_max);
+  plain->advance();
+  CHECK(plain->dt() == Approx(dt_max));
+  plain->run();
+  auto ramped = dam_break(test::backend(), "dfsph", end, dt_max, {{"dt_start", "1e-4"}});
+  std::vector<double> dts;
+  ramped->run([&](const Simulation& s) { dts.push_back(s.dt()); });
+  REQUIRE(dts.size() > 20);
+  CHECK(dts[0] == Approx(start));
+  double worst = 0;
+  for (std::size_t i = 1; i + 1 < dts.size(); ++i)  // the last lands on the end time
+    worst = std::max(worst, dts[i] / dts[i - 1]);
+  INFO("largest growth " << worst << "; " << dts.size() << " steps ramped, " << plain->step()
+                         << " without");
+  CHECK(worst <= 1.05 * (1 + 1e-9));
+  CHECK(worst > 1.04);  // it does grow, at the ramp's rate while nothing else binds
+  CHECK(ramped->step() > plain->step());
+}
+
 TEST_CASE("dfsph: the divergence guard names the step, particle and field", "[dfsph]") {
   auto sim = dam_break(test::backend(), "dfsph", 0.01, 1e-3);
   ParticleSet& ps = sim->particles();
