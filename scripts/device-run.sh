@@ -151,15 +151,19 @@ if [ "$mode" = memory ]; then
   done
   exit 0
 fi
-# `device-run.sh dfsph`: test_dfsph [cuda] with its whole output, and `solvo bench fluid` at
-# 100k (wcsph and dfsph side by side: the ratio of simulated seconds per wall second).
+# `device-run.sh dfsph`: test_dfsph [cuda] with its whole output, `solvo bench fluid` at
+# 100k (wcsph and dfsph side by side: the ratio of simulated seconds per wall second), and
+# the 1M dam break with wcsph and with dfsph at dt_max 5 ms ramped from dt_start 5e-5 s.
 if [ "$mode" = dfsph ]; then
   export SOLVO_CACHE_DIR="$PWD/device-cache" SOLVO_TEST_SCENES_DIR="$PWD/tests/plugins/scenes"
   SOLVO_TEST_BACKEND=cuda timeout 200 "$bin/test_dfsph" >"$out/test_dfsph_cuda.txt" 2>&1
   echo "== test_dfsph [cuda]: $(tail -3 "$out/test_dfsph_cuda.txt" | tr '\n' ' ')"
   grep -A3 "warning:" "$out/test_dfsph_cuda.txt" | grep -v '^--'
-  timeout 240 "$bin/solvo" bench fluid --backend cuda --sizes 100000 --end 0.3 \
-    --out "$out/bench_fluid_cuda.json" 2>&1 | grep -v '\] info:' | tee -a "$out/fluid.txt"
+  b() { timeout "$1" "$bin/solvo" bench fluid --backend cuda "${@:2}" 2>&1 | grep -v '\] info:' | tee -a "$out/fluid.txt"; }
+  b 240 --sizes 100000 --end 0.3 --out "$out/bench_fluid_cuda.json"
+  b 120 --sizes 1000000 --end 0.3 --solvers wcsph --out "$out/bench_fluid_1m_wcsph_cuda.json"
+  b 120 --sizes 1000000 --end 0.3 --solvers dfsph --set fluid.dt_start=5e-5 \
+    --out "$out/bench_fluid_1m_dfsph_ramp_cuda.json"
   exit 0
 fi
 # `device-run.sh fluid`: `solvo bench fluid` on CUDA (#29): wcsph and dfsph at 100k and 1M
