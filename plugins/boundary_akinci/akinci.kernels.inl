@@ -1,6 +1,7 @@
 #include "akinci_kernels.hpp"
 #include "solvo/phase.hpp"
 #include "solvo/sph/kernels.hpp"
+#include "solvo/sph/phase_change_kernels.hpp"
 
 SOLVO_KERNELS_BEGIN
 
@@ -13,16 +14,16 @@ struct Psi {
   Kernel W;
   std::int32_t target;
   const Index* changed;  ///< skip unless *changed (null: always)
-  Index* marks;          ///< where *changed is 2 (SolidsChanged::marked), only where marks[b]
+  Index* marks;          ///< where *changed is ChangedSolids::marked, only where marks[b]
   SOLVO_HD void operator()(Index b) const {
-    const Index due = changed ? *changed : 1;
+    const Index due = changed ? *changed : sph::ChangedSolids::all;
     if (due == 0) return;
     bool marked = false;
     if (marks && marks[b]) {
       marked = true;
       marks[b] = 0;
     }
-    if (v.phase[b] != target || (due == 2 && !marked)) return;
+    if (v.phase[b] != target || (due == sph::ChangedSolids::marked && !marked)) return;
     Real sum = 0;
     const akinci::BoundaryViews bv = v;
     const Kernel w = W;

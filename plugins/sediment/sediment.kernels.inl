@@ -2,6 +2,7 @@
 #include "sediment_kernels.hpp"
 #include "solvo/atomic.hpp"
 #include "solvo/phase.hpp"
+#include "solvo/sph/phase_change_kernels.hpp"
 
 SOLVO_KERNELS_BEGIN
 
@@ -112,7 +113,7 @@ void sediment_advance(Backend& b, sediment::Views v, sediment::Model m, sediment
           v.suspended_for[i] = 0;
           for (int c = 0; c < d.count; ++c)
             if (d.energy[c]) d.energy[c][i] = 0;
-          if (solids_changed) atomic_store(solids_changed, 1);  // SolidsChanged::all
+          if (solids_changed) atomic_store(solids_changed, sph::ChangedSolids::all);
           return;
         }
         Vec3 x = v.x[i] + dt * v.v[i] + v.push[i], u = v.v[i];

@@ -97,4 +97,3 @@ def footprint(points):
     p = np.asarray(points, dtype=np.float64)
     return (float(p[:, 0].min()), float(p[:, 0].max()), float(p[:, 2].min()),
             float(p[:, 2].max()))
-

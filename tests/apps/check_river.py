@@ -37,9 +37,7 @@ ids0 = first["id"]
 is_solid, a0 = first["phase"] == SOLID, first["activation_energy"]
 # The terrain's soft bed and rock, and a boulder that does not erode (solvo_analysis's rule).
 soft, rock, obstacle = sa.strata_by_e0(a0, is_solid)
-e_min = float(a0[is_solid].min())
 n_other_solid = int(obstacle.sum())
-rock_e0 = float(a0[rock].max()) if rock.any() else e_min
 soft_ids = set(ids0[soft].tolist())
 rock_ids = set(ids0[rock].tolist())
 water_ids = ids0[first["phase"] == FLUID]

@@ -67,9 +67,9 @@ void phase_change_detach(Backend& b, GridView grid, sph::PhaseChangeViews v, sph
           for_each_neighbour(grid, v.x, v.x[i], [&](Index k, Vec3, Real r2) {
             if (r2 < c.radius2) atomic_store(c.marks + k, 1);
           });
-          atomic_cas(changed.flag, 0, 2);  // SolidsChanged::marked, unless something is due
+          atomic_cas(changed.flag, 0, sph::ChangedSolids::marked);  // unless something is due
         } else if (changed.flag) {
-          atomic_store(changed.flag, 1);  // SolidsChanged::all
+          atomic_store(changed.flag, sph::ChangedSolids::all);
         }
         if (exposure_stale) atomic_cas(exposure_stale, 0, 1);
       });

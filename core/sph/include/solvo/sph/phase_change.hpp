@@ -40,8 +40,8 @@ namespace solvo::sph {
 /// recomputed, a neighbour pass over a few particles instead of every solid's. Writers that
 /// do not mark (region growing, a deposition) set *flag = all, which wins over `marked`.
 struct SolidsChanged {
-  static constexpr Index all = 1;     ///< every solid's Psi is due
-  static constexpr Index marked = 2;  ///< only the marked solids' Psi is due
+  static constexpr Index all = ChangedSolids::all;        ///< every solid's Psi is due
+  static constexpr Index marked = ChangedSolids::marked;  ///< only the marked solids' Psi
   Index* flag = nullptr;
   std::string marks;  ///< the column of marks (Index), or empty: no marks
   Real radius = 0;    ///< Psi's support: a detachment changes the Psi of solids within it

@@ -39,10 +39,12 @@ struct PhaseChangeRule {
 };
 
 /// What a detachment tells the boundary (sph::SolidsChanged): with `marks`, it marks the
-/// particles within sqrt(radius2) of the detached one (marks[k] = 1) and sets *flag to 2
-/// (SolidsChanged::marked) unless it is set; without, *flag = 1 (all). Nothing when flag is
-/// null.
+/// particles within sqrt(radius2) of the detached one (marks[k] = 1) and sets *flag to
+/// `marked` unless it is set; without, *flag = `all`. Nothing when flag is null. The flag's
+/// values, for the kernels that set and read it:
 struct ChangedSolids {
+  static constexpr Index all = 1;     ///< every solid's Psi is due
+  static constexpr Index marked = 2;  ///< only the marked solids' Psi is due
   Index* flag = nullptr;
   Index* marks = nullptr;
   Real radius2 = 0;
