@@ -320,7 +320,8 @@ class RigidBodies final : public Plugin {
         if (auto it = new_id.find(label[i]); it != new_id.end()) body[i] = it->second;
     ps.upload(columns::body, body);
     if (const auto* changed = sim.shared<sph::SolidsChanged>())  // new bodies: new Psi
-      sim.backend().copy_from_host(changed->flag, std::vector<Index>{1}.data(), sizeof(Index));
+      sim.backend().copy_from_host(
+          changed->flag, std::vector<Index>{sph::SolidsChanged::all}.data(), sizeof(Index));
     std::vector<Vector3d> old_centre;
     for (const auto& b : bodies_) old_centre.push_back(b.centre);
     update_mass_properties(ps, c, true);
