@@ -12,6 +12,15 @@
 # (testing/backend_fixture.hpp).
 set(_solvo_testing_dir ${CMAKE_CURRENT_LIST_DIR})
 
+# solvo_uses_every_core(<test>...): the tests run OpenMP on every core, so ctest -j gives each
+# all of the machine's processors instead of running another test beside it. Two such runs
+# side by side on 2 cores spin in each other's barriers: the hydrostatic tank took 276 s in
+# ctest -j 2 against 56 s alone.
+cmake_host_system_information(RESULT _solvo_cores QUERY NUMBER_OF_LOGICAL_CORES)
+function(solvo_uses_every_core)
+  set_tests_properties(${ARGN} PROPERTIES PROCESSORS ${_solvo_cores})
+endfunction()
+
 # The harness's main() as an object library: in this tree tests/CMakeLists.txt defines it
 # from tests/support; out of tree it comes from the copy installed beside this file
 # (<prefix>/lib/cmake/solvo/testing: main.cpp and backend_fixture.hpp).
@@ -54,5 +63,8 @@ function(solvo_add_backend_test name)
     add_test(NAME "${name}[${backend}]" COMMAND ${name} ${SOLVO_TEST_SPEC})
     set_tests_properties("${name}[${backend}]" PROPERTIES
       ENVIRONMENT "${env}" SKIP_RETURN_CODE 77 LABELS "backend;${backend};${arg_LABELS}")
+    if(NOT backend STREQUAL "openmp1")
+      solvo_uses_every_core("${name}[${backend}]")
+    endif()
   endforeach()
 endfunction()

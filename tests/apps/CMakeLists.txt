@@ -131,6 +131,7 @@ foreach(scene sphere_pour sphere_pour_fine sphere_samplers bunny_resolutions
     $<TARGET_FILE:solvo> ${scenes}/${scene}.yaml ${CMAKE_CURRENT_BINARY_DIR}/scenes/${scene})
   set_tests_properties(app.scene_opens.${scene} PROPERTIES
     ENVIRONMENT SOLVO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache)
+  solvo_uses_every_core(app.scene_opens.${scene})
 endforeach()
 
 # Bubbles (Fig. 14, reduced): the CI variant of the antacid pills to its end (0.3 s: 9 s on
@@ -300,3 +301,15 @@ add_test(NAME app.bench_fluid COMMAND sh -c
   sh $<TARGET_FILE:solvo> ${CMAKE_CURRENT_BINARY_DIR}/bench_fluid)
 add_test(NAME app.bench_fluid_unknown_solver COMMAND ${expect} 2 "bench fluid: unknown solver 'sph' \\(solvers: wcsph, dfsph\\)"
   $<TARGET_FILE:solvo> bench fluid --solvers wcsph,sph --out ${CMAKE_CURRENT_BINARY_DIR}/bench_fluid_bad.json)
+
+# The simulations above that run on every core (cmake/SolvoTesting.cmake): ctest runs none of
+# them beside another test. app.coastal_arch runs on one thread.
+solvo_uses_every_core(app.run_default_scene app.run_sampled_solids app.sphere_pour_dissolves
+  app.sphere_pour_dissolves_dfsph app.melting_dfsph validation.sphere_pour_resolution
+  app.poiseuille app.river_bed app.river_bed_sediment validation.river_bed_sediment_lee
+  app.hydrostatic_tank validation.spinning_bunny_spin_term validation.archimedes
+  app.antacid_bubbles app.antacid_bubbles_two_way app.demo_dam_break
+  validation.demo_dam_break_full app.forcing_momentum
+  app.forcing_momentum_dfsph app.calibrate_eq5 app.sweep_local app.sweep_eq5_small
+  app.melting_fig17_fig18 app.melting_conduction_ice_block app.melting_flux_ice_block
+  app.bench_fluid)
