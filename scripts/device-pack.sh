@@ -25,6 +25,8 @@ if [ -n "${DEVICE_BINS:-}" ]; then
   bins=("${keep[@]}")
 fi
 for b in "${bins[@]}"; do cp "$b" .device/bin/; done
+# DEVICE_BASE_SOLVO=path packs another build's solvo as bin/solvo_base, for A/B runs on one card.
+if [ -n "${DEVICE_BASE_SOLVO:-}" ]; then cp "$DEVICE_BASE_SOLVO" .device/bin/solvo_base; fi
 for b in "${bins[@]}"; do
   ldd "$b" | awk '/=> \// {print $3}' | grep -v -E '/(libc|libm|libdl|libpthread|librt|ld-linux)[.-]' || true
 done | sort -u | while read -r lib; do cp -L "$lib" .device/lib/; done

@@ -141,14 +141,34 @@ if [ "$mode" = deposit ]; then
   v faster --set phenomena.0.target_velocity=[0.6,0,0]
   exit 0
 fi
-# `device-run.sh memory`: wcsph's bytes per particle and steps/s on CUDA with the lean
-# settings (no neighbour list, grid cells of h) at 100k, 1M and 10M.
+# `device-run.sh memory`: wcsph's bytes per particle and steps/s on CUDA at 100k, 1M and 10M,
+# with the neighbour list (the default) and without it, 2 000 steps each; with the packed
+# build and, where it was packed (DEVICE_BASE_SOLVO), the build it is compared with
+# (bin/solvo_base), run after each other on the same card; then the largest dam break an
+# 80 GB card holds (no list, grid cells of h) for 100 steps.
 if [ "$mode" = memory ]; then
-  for n in 100000 1000000 10000000; do
-    timeout 150 "$bin/solvo" bench fluid --backend cuda --sizes $n --solvers wcsph --steps 2000 \
-      --set fluid.neighbour_list=0 --set fluid.grid_cells_per_radius=1 \
-      --out "$out/bench_fluid_lean_$n.json" 2>&1 | grep -v '\] info:' | tee -a "$out/memory.txt"
+  for s in solvo_base solvo; do
+    [ -x "$bin/$s" ] || continue
+    for n in 100000 1000000 10000000; do
+      for list in 96 0; do
+        timeout 150 "$bin/$s" bench fluid --backend cuda --sizes $n --solvers wcsph --steps 2000 \
+          --set fluid.neighbour_list=$list --out "$out/bench_fluid_${s}_${n}_list$list.json" 2>&1 |
+          grep -v '\] info:' | tee -a "$out/memory.txt"
+      done
+    done
   done
+  timeout 150 "$bin/solvo" bench fluid --backend cuda --sizes 1000000 --solvers wcsph --steps 2000 \
+    --set fluid.neighbour_list=0 --set fluid.grid_cells_per_radius=1 \
+    --out "$out/bench_fluid_lean_1m.json" 2>&1 | grep -v '\] info:' | tee -a "$out/memory.txt"
+  bpp=$(python3 -c "import json; print(json.load(open('$out/bench_fluid_lean_1m.json'))['runs'][0]['bytes_per_particle'])" 2>/dev/null)
+  if [ -n "$bpp" ]; then
+    # 79 GiB over the bytes per particle, less the walls (about 1/8 of the particles there).
+    n=$(python3 -c "print(int(0.92 * 79 * 2**30 / $bpp / 1.125))")
+    echo "== the largest for an 80 GB card: $n fluid particles ($bpp bytes per particle at 1M)" | tee -a "$out/memory.txt"
+    timeout 300 "$bin/solvo" bench fluid --backend cuda --sizes "$n" --solvers wcsph --steps 100 \
+      --set fluid.neighbour_list=0 --set fluid.grid_cells_per_radius=1 \
+      --out "$out/bench_fluid_largest_cuda.json" 2>&1 | grep -v '\] info:' | tee -a "$out/memory.txt"
+  fi
   exit 0
 fi
 # `device-run.sh dfsph`: test_dfsph [cuda] with its whole output, `solvo bench fluid` at

@@ -12,11 +12,16 @@ namespace solvo {
 struct ParticleSet::Column {
   FieldInfo info;
   RawBuffer storage;
-  RawBuffer spare;  ///< where reorder gathers to, then swapped in
 };
 
 struct ParticleSet::Spare {
   RawBuffer storage;
+};
+
+/// Storage of one element size that a reorder gathers into; swapped into a column, the
+/// column's old storage comes back in its place.
+struct ParticleSet::SparePool {
+  std::vector<RawBuffer> free;
 };
 
 const char* to_string(FieldType type) {
@@ -135,9 +140,11 @@ Index ParticleSet::append(std::int64_t count) {
   const Index first = size_;
   const Index n = Index(count);
   if (first + n > capacity_) {
-    const std::int64_t doubled = std::max<std::int64_t>(1024, 2 * std::int64_t(capacity_));
-    reserve(
-        Index(std::min<std::int64_t>(max_particles, std::max<std::int64_t>(doubled, first + n))));
+    // An eighth more, or what is asked where that is more: a scene's few large appends
+    // (fluid, then walls) leave no slack (doubling left 45 % of the 1M dam break's columns
+    // unused), while a few particles a step (bubbles) still reallocate only now and then.
+    const std::int64_t grown = std::max<std::int64_t>(1024, capacity_ + capacity_ / 8);
+    reserve(Index(std::min<std::int64_t>(max_particles, std::max<std::int64_t>(grown, first + n))));
   }
   size_ = first + n;
   for (auto& c : columns_) {
@@ -155,43 +162,63 @@ Index ParticleSet::append(std::int64_t count) {
 
 void ParticleSet::gather_all(View<const Index> order, Index count) {
   const View<const Index> o{order.data, count};
-  if (backend_->kind() != BackendKind::cuda) {
-    // A column at a time into a spare of its element size, swapped in: the next column
-    // of that size gathers into the storage just read, still in cache.
-    for (auto& c : columns_) {
-      const std::size_t elem = element_size(c->info.type);
-      auto& spare = spares_[elem];
-      if (!spare) spare = std::make_unique<Spare>();
-      spare->storage.ensure(*backend_, std::size_t(capacity_) * elem);
-      SOLVO_RUN_KERNEL(*backend_, gather_words,
-                       static_cast<const std::uint32_t*>(c->storage.data()),
-                       static_cast<std::uint32_t*>(spare->storage.data()), o, int(elem / 4));
-      c->storage.swap(spare->storage);
-    }
-    return;
-  }
-  // On a GPU a launch costs about as much as gathering a column of 100k particles, and a
-  // grid build reorders every column every step: all columns in as few launches as
-  // ColumnGather holds (fewer where columns x particles would overflow an Index), each into
-  // a spare of its own, then swapped in.
-  const int per_launch = int(std::min<std::int64_t>(
-      ColumnGather::capacity,
-      std::max<std::int64_t>(1, std::int64_t(0x7fffffff) / std::max<Index>(count, 1))));
+  // Columns go in groups, one launch each, every column into a spare of its element size
+  // from the pool; after the launch the column's old storage goes back to the pool, so the
+  // spares hold no more than one group. OpenMP: a column at a time, the next column of that
+  // size gathering into the storage just read, still in cache. CUDA, where a launch costs
+  // about as much as gathering a column of 100k particles and a grid build reorders every
+  // column every step: up to ColumnGather::capacity columns and kGpuGroupBytes a launch
+  // (fewer where columns x particles would overflow an Index): at 100k particles every
+  // column in one launch, at 10M one column a launch, with spares of about one column.
+  constexpr std::size_t kGpuGroupBytes = std::size_t(32) << 20;
+  const bool gpu = backend_->kind() == BackendKind::cuda;
+  const std::size_t group_bytes = gpu ? kGpuGroupBytes : 0;
+  const int per_launch =
+      gpu ? int(std::min<std::int64_t>(
+                ColumnGather::capacity,
+                std::max<std::int64_t>(1, std::int64_t(0x7fffffff) / std::max<Index>(count, 1))))
+          : 1;
   ColumnGather g;
+  std::size_t bytes = 0;
+  struct Member {
+    Column* column;
+    std::size_t elem;
+    RawBuffer spare;
+  };
+  std::vector<Member> members;
   const auto flush = [&] {
-    if (g.count > 0) SOLVO_RUN_KERNEL(*backend_, gather_columns, g, o);
+    if (g.count == 1)
+      SOLVO_RUN_KERNEL(*backend_, gather_words, g.src[0], g.dst[0], o, g.words[0]);
+    else if (g.count > 1)
+      SOLVO_RUN_KERNEL(*backend_, gather_columns, g, o);
+    for (auto& m : members) {
+      m.column->storage.swap(m.spare);
+      spares_[m.elem]->free.push_back(std::move(m.spare));
+    }
+    members.clear();
     g.count = 0;
+    bytes = 0;
   };
   for (auto& c : columns_) {
     const std::size_t elem = element_size(c->info.type);
-    c->spare.ensure(*backend_, std::size_t(capacity_) * elem);
+    const std::size_t column_bytes = std::size_t(count) * elem;
+    if (g.count == per_launch || (g.count > 0 && bytes + column_bytes > group_bytes)) flush();
+    auto& pool = spares_[elem];
+    if (!pool) pool = std::make_unique<SparePool>();
+    RawBuffer spare;
+    if (!pool->free.empty()) {
+      spare = std::move(pool->free.back());
+      pool->free.pop_back();
+    }
+    spare.ensure(*backend_, std::size_t(capacity_) * elem);
     g.src[g.count] = static_cast<const std::uint32_t*>(c->storage.data());
-    g.dst[g.count] = static_cast<std::uint32_t*>(c->spare.data());
+    g.dst[g.count] = static_cast<std::uint32_t*>(spare.data());
     g.words[g.count] = int(elem / 4);
-    if (++g.count == per_launch) flush();
+    ++g.count;
+    bytes += column_bytes;
+    members.push_back({c.get(), elem, std::move(spare)});
   }
   flush();
-  for (auto& c : columns_) c->storage.swap(c->spare);
 }
 
 void ParticleSet::reorder(View<const Index> order) {

@@ -169,3 +169,43 @@ TEST_CASE("reorder moves every column of every type with its particle", "[partic
     }
   }
 }
+
+TEST_CASE("appends leave no slack, and a reorder's spares hold a fraction of the columns",
+          "[particles]") {
+  // A scene appends its fluid, then its walls: the columns hold exactly their particles.
+  // A reorder of 2M particles then allocates spares for only a group of columns at a time
+  // (on CUDA, where every column once had a spare of its own, 32 MiB a launch; on OpenMP
+  // one column of each element size), each value still with its particle.
+  Backend& b = test::backend();
+  const std::size_t before = b.memory_use().current;
+  ParticleSet ps(b);
+  for (int c = 0; c < 6; ++c) ps.add_field<Vec3>("v" + std::to_string(c), "1", false);
+  const Index fluid = 1500000, walls = 500000, n = fluid + walls;
+  ps.append(fluid);
+  ps.append(walls);
+  std::size_t per_particle = 0;
+  for (const FieldInfo& f : ps.fields()) per_particle += element_size(f.type);
+  const std::size_t columns = b.memory_use().current - before;
+  REQUIRE(columns == per_particle * std::size_t(n));
+  std::vector<Index> order(static_cast<std::size_t>(n));
+  std::vector<Vec3> v(static_cast<std::size_t>(n));
+  for (Index i = 0; i < n; ++i) {
+    order[std::size_t(i)] = n - 1 - i;
+    v[std::size_t(i)] = {Real(i), Real(0), Real(1)};
+  }
+  ps.upload("v5", v);
+  Buffer<Index> o(b, order);
+  const std::size_t with_order = b.memory_use().current;
+  ps.reorder(o.view());
+  const std::size_t spares = b.memory_use().current - with_order;
+  INFO("columns " << columns << " bytes, spares " << spares << " bytes");
+  REQUIRE(spares > 0);
+  REQUIRE(spares * 3 < columns);
+  const auto id = ps.download<std::int32_t>("id");
+  const auto v5 = ps.download<Vec3>("v5");
+  for (Index i = 0; i < n; i += 9973) {
+    REQUIRE(id[std::size_t(i)] == n - 1 - i);
+    REQUIRE(v5[std::size_t(i)].x == Real(n - 1 - i));
+    REQUIRE(v5[std::size_t(i)].z == Real(1));
+  }
+}

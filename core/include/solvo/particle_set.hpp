@@ -134,7 +134,8 @@ class ParticleSet {
   std::vector<std::unique_ptr<Column>> columns_;
   std::map<std::string, Column*> by_name_;
   struct Spare;
-  std::map<std::size_t, std::unique_ptr<Spare>> spares_;  // by element size, for reorder
+  struct SparePool;
+  std::map<std::size_t, std::unique_ptr<SparePool>> spares_;  // by element size, for reorder
   std::unique_ptr<Spare> index_scratch_;
 };
 
