@@ -165,7 +165,7 @@ if [ "$mode" = memory ]; then
     # 79 GiB over the bytes per particle, less the walls (about 1/8 of the particles there).
     n=$(python3 -c "print(int(0.92 * 79 * 2**30 / $bpp / 1.125))")
     echo "== the largest for an 80 GB card: $n fluid particles ($bpp bytes per particle at 1M)" | tee -a "$out/memory.txt"
-    timeout 300 "$bin/solvo" bench fluid --backend cuda --sizes "$n" --solvers wcsph --steps 100 \
+    timeout 240 "$bin/solvo" bench fluid --backend cuda --sizes "$n" --solvers wcsph --steps 100 \
       --set fluid.neighbour_list=0 --set fluid.grid_cells_per_radius=1 \
       --out "$out/bench_fluid_largest_cuda.json" 2>&1 | grep -v '\] info:' | tee -a "$out/memory.txt"
   fi
