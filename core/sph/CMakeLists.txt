@@ -2,7 +2,8 @@
 # and the contracts plugins share (pair terms added to a fluid pass, the rigid bodies'
 # motion) with the one phase-change path that every phenomenon detaching solid particles
 # calls (solvo/sph/phase_change.hpp).
-add_library(solvo_sph SHARED src/phase_change.cpp src/divergence_guard.cpp)
+add_library(solvo_sph SHARED src/phase_change.cpp src/divergence_guard.cpp
+  src/fluid_material.cpp)
 set_target_properties(solvo_sph PROPERTIES EXPORT_NAME sph)
 target_include_directories(solvo_sph PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

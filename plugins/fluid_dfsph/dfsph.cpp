@@ -29,6 +29,7 @@
 #include "solvo/simulation.hpp"
 #include "solvo/sph/columns.hpp"
 #include "solvo/sph/divergence_guard.hpp"
+#include "solvo/sph/fluid_material.hpp"
 #include "solvo/sph/lattice.hpp"
 #include "solvo/sph/settings.hpp"
 #include "solvo/sph/time_step.hpp"
@@ -105,9 +106,7 @@ class Dfsph final : public Plugin {
   }
 
   explicit Dfsph(const Parameters& p)
-      : spacing_(p.real("spacing")),
-        block_min_(p.vec3("block_min")),
-        block_max_(p.vec3("block_max")),
+      : material_(sph::read_fluid_material(p, "dfsph")),
         cfl_(p.real("cfl")),
         dt_start_(p.real("dt_start")),
         max_density_error_(p.real("max_density_error")),
@@ -117,41 +116,20 @@ class Dfsph final : public Plugin {
         min_iterations_(int(p.integer("min_iterations"))),
         cells_per_radius_(int(p.integer("grid_cells_per_radius"))),
         list_capacity_(int(p.integer("neighbour_list"))) {
-    for (int a = 0; a < 3; ++a)
-      if (!(at(block_min_, a) < at(block_max_, a)))
-        throw Error("dfsph: block_min must lie below block_max on every axis (" +
-                    p.location("block_min") + ")");
     if (min_iterations_ > max_iterations_)
       throw Error("dfsph: min_iterations (" + std::to_string(min_iterations_) +
                   ") exceeds max_iterations (" + std::to_string(max_iterations_) + ") (" +
                   p.location("min_iterations") + ")");
-    const double h = spacing_ * p.real("support_factor");
-    params_.h = Real(h);
-    params_.rest_density = Real(p.real("rest_density"));
-    params_.alpha = Real(p.real("alpha"));
-    params_.nu = Real(p.real("viscosity"));
-    params_.gravity = p.vec3("gravity");
-    params_.kernel = p.string("kernel") == "muller" ? KernelKind::muller : KernelKind::cubic_spline;
-    const std::string viscosity = p.string("viscosity_model");
-    params_.viscosity = viscosity == "laminar"  ? ViscosityKind::laminar
-                        : viscosity == "morris" ? ViscosityKind::morris
-                                                : ViscosityKind::artificial;
+    const sph::FluidMaterial& m = material_;
+    params_.h = Real(m.h);
+    params_.rest_density = m.rest_density;
+    params_.alpha = m.alpha;
+    params_.nu = m.nu;
+    params_.gravity = m.gravity;
+    params_.kernel = m.kernel;
+    params_.viscosity = m.viscosity;
     params_.min_neighbours = 20;
-    double c = p.real("speed_of_sound");
-    if (c == 0) {
-      const double g = norm(params_.gravity);
-      const double height = double(block_max_.y) - double(block_min_.y);
-      c = 10.0 * std::sqrt(2.0 * std::max(g, 1e-12) * height);
-      if (g == 0)
-        throw Error("dfsph: without gravity, give speed_of_sound explicitly (" +
-                    p.location("speed_of_sound") + ")");
-    }
-    params_.sound_speed = Real(c);
-    mass_ = double(params_.rest_density) / sph::lattice_sum(params_.kernel, spacing_, h);
-    const double count = sph::block_lattice_count(block_min_, block_max_, spacing_);
-    if (count > double(max_particles))
-      throw Error("dfsph: the fluid block holds " + std::to_string(count) +
-                  " particles at this spacing (" + p.location("spacing") + ")");
+    params_.sound_speed = Real(m.sound_speed);
   }
 
   void setup(Simulation& sim) override {
@@ -177,11 +155,12 @@ class Dfsph final : public Plugin {
     if (params_.viscosity == ViscosityKind::morris)
       ps.add_field<Vec3>("wall_velocity", "m/s", false,
                          "fluid velocity extrapolated to boundary particles (Adami 2012)");
-    const std::vector<Vec3> x = sph::block_lattice(block_min_, block_max_, spacing_);
+    const std::vector<Vec3> x =
+        sph::block_lattice(material_.block_min, material_.block_max, material_.spacing);
     const Index first = ps.append(Index(x.size()));
     ps.upload(columns::position, x, first);
     ps.upload(columns::phase, std::vector<std::int32_t>(x.size(), phase::fluid), first);
-    ps.upload(sph::columns::mass, std::vector<Real>(x.size(), Real(mass_)), first);
+    ps.upload(sph::columns::mass, std::vector<Real>(x.size(), Real(material_.mass)), first);
     ps.upload(sph::columns::density, std::vector<Real>(x.size(), params_.rest_density), first);
     // Incompressible: rest density at every depth (the hydrostatic state of an infinitely
     // stiff fluid), so walls start at rest density too.
@@ -193,7 +172,7 @@ class Dfsph final : public Plugin {
                                 1e300,
                                 7.0};
     sim.share(hydro);
-    sim.set_particle_spacing(spacing_);
+    sim.set_particle_spacing(material_.spacing);
     sph::WallPressureModel wall;
     // Akinci 2012 eq. 10 as printed: the walls push with the fluid particle's p_i alone (the
     // reaction uses the same).
@@ -397,7 +376,7 @@ class Dfsph final : public Plugin {
   /// non-pressure acceleration and the viscous one; checks for divergence on the way.
   double time_step(const Simulation& s) {
     const StepCheck e = check(s);
-    const double d = spacing_;
+    const double d = material_.spacing;
     const double v = std::sqrt(double(e.v2));
     const double courant = v > 0 ? cfl_ * d / v : 1e30;
     const bool physical = params_.viscosity != ViscosityKind::artificial;
@@ -427,8 +406,7 @@ class Dfsph final : public Plugin {
   static constexpr int growing_limit = 10;
   static constexpr double ramp_growth = 1.05;  ///< dt_start's ramp: the most a step grows
 
-  double spacing_;
-  Vec3 block_min_, block_max_;
+  sph::FluidMaterial material_;
   double cfl_;
   double dt_start_;
   double ramp_dt_ = 0;  ///< the ramp's last step (dt_start), 0 before the first
@@ -438,7 +416,6 @@ class Dfsph final : public Plugin {
   int list_capacity_;
   NeighbourList list_;
   NeighbourListView list_view_{};
-  double mass_ = 0;
   FluidParameters params_{};
   Index fluids_ = 0;
   Figures last_{};

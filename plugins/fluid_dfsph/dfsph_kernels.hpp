@@ -7,6 +7,7 @@
 #include "solvo/neighbour_grid.hpp"
 #include "solvo/neighbour_list.hpp"
 #include "solvo/sph/settings.hpp"
+#include "solvo/sph/viscosity.hpp"
 
 namespace solvo::dfsph {
 
@@ -35,7 +36,7 @@ struct FluidViews {
 };
 
 using KernelKind = sph::Kernel;
-enum class ViscosityKind : int { artificial, laminar, morris };
+using ViscosityKind = sph::Viscosity;
 /// Which solve a pass serves: the constant-density one (errors rho*_i - rho0) or the
 /// divergence-free one (errors D rho_i / Dt).
 enum class Solve : int { density, divergence };

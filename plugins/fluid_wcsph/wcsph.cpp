@@ -4,10 +4,7 @@
 // symplectic Euler steps bounded by CFL and force conditions, and a divergence guard.
 // Boundary particles (phase 1, from a boundary plugin) enter every sum through their
 // Akinci 2012 Psi_b, stored in their `mass` column.
-//
-// Particle mass: m = rho0 / sum_j W(x_i - x_j) over a perfect lattice of the initial
-// spacing, so that the initial block is at rest density (not rho0 d^3, which is off by the
-// kernel's lattice sum, several per cent for poly6 at h = 2d).
+// Particle mass: sph::FluidMaterial's, which puts the initial block at rest density.
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -20,6 +17,7 @@
 #include "solvo/simulation.hpp"
 #include "solvo/sph/columns.hpp"
 #include "solvo/sph/divergence_guard.hpp"
+#include "solvo/sph/fluid_material.hpp"
 #include "solvo/sph/kernels.hpp"
 #include "solvo/sph/lattice.hpp"
 #include "solvo/sph/settings.hpp"
@@ -79,51 +77,28 @@ class Wcsph final : public Plugin {
   }
 
   explicit Wcsph(const Parameters& p)
-      : spacing_(p.real("spacing")),
-        block_min_(p.vec3("block_min")),
-        block_max_(p.vec3("block_max")),
+      : material_(sph::read_fluid_material(p, "wcsph")),
         cfl_(p.real("cfl")),
         cells_per_radius_(int(p.integer("grid_cells_per_radius"))),
         hydrostatic_start_(p.boolean("hydrostatic_start")),
         list_capacity_(int(p.integer("neighbour_list"))) {
-    for (int a = 0; a < 3; ++a)
-      if (!(at(block_min_, a) < at(block_max_, a)))
-        throw Error("wcsph: block_min must lie below block_max on every axis (" +
-                    p.location("block_min") + ")");
-    const double h = spacing_ * p.real("support_factor");
-    params_.h = Real(h);
-    params_.rest_density = Real(p.real("rest_density"));
+    const sph::FluidMaterial& m = material_;
+    params_.h = Real(m.h);
+    params_.rest_density = m.rest_density;
     params_.gamma = Real(p.real("gamma"));
-    params_.alpha = Real(p.real("alpha"));
-    params_.nu = Real(p.real("viscosity"));
-    params_.gravity = p.vec3("gravity");
+    params_.alpha = m.alpha;
+    params_.nu = m.nu;
+    params_.gravity = m.gravity;
     const std::string wall = p.string("wall_pressure");
     params_.wall_pressure.mode = wall == "mirrored"      ? sph::WallPressure::mirrored
                                  : wall == "hydrostatic" ? sph::WallPressure::hydrostatic
                                                          : sph::WallPressure::akinci2012;
     params_.wall_pressure.rest_density = params_.rest_density;
     params_.wall_pressure.gravity = params_.gravity;
-    params_.kernel = p.string("kernel") == "muller" ? KernelKind::muller : KernelKind::cubic_spline;
-    const std::string viscosity = p.string("viscosity_model");
-    params_.viscosity = viscosity == "laminar"  ? ViscosityKind::laminar
-                        : viscosity == "morris" ? ViscosityKind::morris
-                                                : ViscosityKind::artificial;
-    double c = p.real("speed_of_sound");
-    if (c == 0) {
-      const double g = norm(params_.gravity);
-      const double height = double(block_max_.y) - double(block_min_.y);
-      c = 10.0 * std::sqrt(2.0 * std::max(g, 1e-12) * height);
-      if (g == 0)
-        throw Error("wcsph: without gravity, give speed_of_sound explicitly (" +
-                    p.location("speed_of_sound") + ")");
-    }
-    params_.sound_speed = Real(c);
-    params_.stiffness = Real(params_.rest_density * c * c / params_.gamma);
-    mass_ = double(params_.rest_density) / sph::lattice_sum(params_.kernel, spacing_, h);
-    const double count = sph::block_lattice_count(block_min_, block_max_, spacing_);
-    if (count > double(max_particles))
-      throw Error("wcsph: the fluid block holds " + std::to_string(count) +
-                  " particles at this spacing (" + p.location("spacing") + ")");
+    params_.kernel = m.kernel;
+    params_.viscosity = m.viscosity;
+    params_.sound_speed = Real(m.sound_speed);
+    params_.stiffness = Real(params_.rest_density * m.sound_speed * m.sound_speed / params_.gamma);
   }
 
   void setup(Simulation& sim) override {
@@ -137,7 +112,8 @@ class Wcsph final : public Plugin {
       ps.add_field<Vec3>("wall_velocity", "m/s", false,
                          "fluid velocity extrapolated to boundary particles (Adami 2012), for "
                          "the morris viscosity's no slip");
-    const std::vector<Vec3> x = sph::block_lattice(block_min_, block_max_, spacing_);
+    const std::vector<Vec3> x =
+        sph::block_lattice(material_.block_min, material_.block_max, material_.spacing);
     const Index first = ps.append(Index(x.size()));
     ps.upload(columns::position, x, first);
     ps.upload(columns::phase, std::vector<std::int32_t>(x.size(), phase::fluid), first);
@@ -152,21 +128,21 @@ class Wcsph final : public Plugin {
                                 double(params_.gamma)};
     hydro.surface = -1e300;
     for (int corner = 0; corner < 8; ++corner) {
-      const Vec3 c{corner & 1 ? block_max_.x : block_min_.x,
-                   corner & 2 ? block_max_.y : block_min_.y,
-                   corner & 4 ? block_max_.z : block_min_.z};
+      const Vec3 c{corner & 1 ? material_.block_max.x : material_.block_min.x,
+                   corner & 2 ? material_.block_max.y : material_.block_min.y,
+                   corner & 4 ? material_.block_max.z : material_.block_min.z};
       hydro.surface = std::max(hydro.surface, double(dot(c, hydro.up)));
     }
     if (!hydrostatic_start_ || g == 0) hydro.gravity = 0;
     std::vector<Real> mass(x.size()), rho(x.size());
     for (std::size_t i = 0; i < x.size(); ++i) {
       rho[i] = Real(hydro.density(x[i]));
-      mass[i] = Real(mass_ * double(rho[i]) / double(params_.rest_density));
+      mass[i] = Real(material_.mass * double(rho[i]) / double(params_.rest_density));
     }
     ps.upload(sph::columns::mass, mass, first);
     ps.upload(sph::columns::density, rho, first);
     sim.share(hydro);
-    sim.set_particle_spacing(spacing_);
+    sim.set_particle_spacing(material_.spacing);
     sim.share(sph::Settings{params_.h, params_.rest_density, params_.sound_speed, params_.kernel,
                             params_.wall_pressure});
     // The force pass can sum Akinci 2013's normals, add its forces and sum Eq. 2 for the
@@ -279,7 +255,7 @@ class Wcsph final : public Plugin {
     ++checks_queued_;
     StepCheck e = *static_cast<const StepCheck*>(read_backs_[last]->wait());
     if (e.first_invalid < f.n) e = check(s);  // throws when it still holds
-    const double d = spacing_;
+    const double d = material_.spacing;
     const double courant = cfl_ * d / (double(params_.sound_speed) + std::sqrt(double(e.v2)));
     const bool physical = params_.viscosity != ViscosityKind::artificial;
     return sph::force_and_viscous_step(courant, d, double(e.a2), physical ? double(params_.nu) : 0);
@@ -298,15 +274,13 @@ class Wcsph final : public Plugin {
                           "a smaller cfl or dt_max, or a larger speed_of_sound, may help");
   }
 
-  double spacing_;
-  Vec3 block_min_, block_max_;
+  sph::FluidMaterial material_;
   double cfl_;
   int cells_per_radius_;
   bool hydrostatic_start_;
   int list_capacity_;
   NeighbourList list_;
   NeighbourListView list_view_{};  ///< this step's, from the density stage on
-  double mass_ = 0;
   FluidParameters params_{};
   Buffer<StepCheck> checks_;                 ///< two slots, alternating by step
   std::unique_ptr<ReadBack> read_backs_[2];  ///< their copies to the host

@@ -7,6 +7,7 @@
 #include "solvo/neighbour_list.hpp"
 #include "solvo/sph/excitation.hpp"
 #include "solvo/sph/settings.hpp"
+#include "solvo/sph/viscosity.hpp"
 
 namespace solvo::wcsph {
 
@@ -38,7 +39,7 @@ struct FluidViews {
 };
 
 using KernelKind = sph::Kernel;
-enum class ViscosityKind : int { artificial, laminar, morris };
+using ViscosityKind = sph::Viscosity;
 
 struct FluidParameters {
   Real h;             ///< support radius

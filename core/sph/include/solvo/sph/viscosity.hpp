@@ -9,6 +9,10 @@
 
 namespace solvo::sph {
 
+/// The fluid solvers' viscosity models (key `viscosity_model`): Monaghan 1992's artificial
+/// viscosity, Müller 2003's laminar term, Morris, Fox & Zhu 1997.
+enum class Viscosity : int { artificial, laminar, morris };
+
 /// Morris, Fox & Zhu 1997 eq. 8 with mu = rho nu, for a fluid neighbour j: the form of the
 /// viscous term that converges for shear flows (channels, Poiseuille).
 SOLVO_HD SOLVO_INLINE Vec3 morris_fluid(Real nu, Real mj, Real rhoi, Real rhoj, Vec3 xij, Vec3 grad,
