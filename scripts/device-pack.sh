@@ -25,8 +25,21 @@ if [ -n "${DEVICE_BINS:-}" ]; then
   bins=("${keep[@]}")
 fi
 for b in "${bins[@]}"; do cp "$b" .device/bin/; done
-# DEVICE_BASE_SOLVO=path packs another build's solvo as bin/solvo_base, for A/B runs on one card.
-if [ -n "${DEVICE_BASE_SOLVO:-}" ]; then cp "$DEVICE_BASE_SOLVO" .device/bin/solvo_base; fi
+# DEVICE_BASE_BUILD=folder packs another cuda build's solvo as bin/solvo_base with its own
+# solvo libraries in lib_base/, and bin/solvo_base.sh, which runs it with those first: A/B runs
+# on one card (device-run.sh memory, pour-ab).
+mkdir -p .device/lib_base
+if [ -n "${DEVICE_BASE_BUILD:-}" ]; then
+  cp "$DEVICE_BASE_BUILD/apps/solvo/solvo" .device/bin/solvo_base
+  ldd "$DEVICE_BASE_BUILD/apps/solvo/solvo" | awk '/=> \// {print $3}' | grep "libsolvo" |
+    while read -r lib; do cp -L "$lib" .device/lib_base/; done
+  cat >.device/bin/solvo_base.sh <<'EOS'
+#!/bin/sh
+d=$(cd "$(dirname "$0")" && pwd)
+LD_LIBRARY_PATH="$d/../lib_base:$d/../lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" exec "$d/solvo_base" "$@"
+EOS
+  chmod +x .device/bin/solvo_base.sh
+fi
 for b in "${bins[@]}"; do
   ldd "$b" | awk '/=> \// {print $3}' | grep -v -E '/(libc|libm|libdl|libpthread|librt|ld-linux)[.-]' || true
 done | sort -u | while read -r lib; do cp -L "$lib" .device/lib/; done
@@ -34,10 +47,10 @@ mkdir -p .device/meshes
 cp "$build/data/meshes/bunny00.off" .device/meshes/
 cp /usr/include/catch2/catch.hpp .device/include/catch2/
 cp -r /usr/include/nlohmann/. .device/include/nlohmann/
-strip --strip-unneeded .device/bin/* .device/lib/* 2>/dev/null || true
+strip --strip-unneeded .device/bin/* .device/lib/* .device/lib_base/* 2>/dev/null || true
 # The carry limit is 64 MiB: travel as one xz archive, which device-run.sh unpacks.
 # The build's commit, for the stamp of the benchmark JSONs device-run.sh writes.
 git -C "$(dirname "$0")/.." rev-parse --short HEAD >.device/commit 2>/dev/null || echo unknown >.device/commit
-tar -C .device -cJf .device.tar.xz bin lib include meshes commit
+tar -C .device -cJf .device.tar.xz bin lib lib_base include meshes commit
 rm -rf .device/* && mv .device.tar.xz .device/pack.tar.xz
 du -sh .device

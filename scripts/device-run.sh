@@ -143,11 +143,11 @@ if [ "$mode" = deposit ]; then
 fi
 # `device-run.sh memory`: wcsph's bytes per particle and steps/s on CUDA at 100k, 1M and 10M,
 # with the neighbour list (the default) and without it, 2 000 steps each; with the packed
-# build and, where it was packed (DEVICE_BASE_SOLVO), the build it is compared with
-# (bin/solvo_base), run after each other on the same card; then the largest dam break an
+# build and, where it was packed (DEVICE_BASE_BUILD), the build it is compared with
+# (bin/solvo_base.sh), run after each other on the same card; then the largest dam break an
 # 80 GB card holds (no list, grid cells of h) for 100 steps.
 if [ "$mode" = memory ]; then
-  for s in solvo_base solvo; do
+  for s in solvo_base.sh solvo; do
     [ -x "$bin/$s" ] || continue
     for n in 100000 1000000 10000000; do
       for list in 96 0; do
@@ -169,6 +169,24 @@ if [ "$mode" = memory ]; then
       --set fluid.neighbour_list=0 --set fluid.grid_cells_per_radius=1 \
       --out "$out/bench_fluid_largest_cuda.json" 2>&1 | grep -v '\] info:' | tee -a "$out/memory.txt"
   fi
+  exit 0
+fi
+# `device-run.sh pour-ab`: the sphere pour's steps/s with the packed build and the one it is
+# compared with (DEVICE_BASE_BUILD: bin/solvo_base.sh), interleaved on the same card, three
+# times each, then once each with --profile (bench/sphere_pour.sh; JSONs in pour_ab.tgz).
+if [ "$mode" = pour-ab ]; then
+  export SOLVO_CACHE_DIR="$PWD/device-cache"
+  mkdir -p "$out/pour_ab"
+  for r in 1 2 3 profile; do
+    for s in solvo_base.sh solvo; do
+      [ -x "$bin/$s" ] || continue
+      extra=""
+      [ "$r" = profile ] && extra=--profile
+      EXTRA=$extra timeout 120 bash bench/sphere_pour.sh "$bin/$s" cuda 2000 \
+        "$out/pour_ab/${s%.sh}_$r.json" | tail -1 | sed "s/^/$s $r: /" | tee -a "$out/pour_ab.txt"
+    done
+  done
+  tar -C "$out" -czf "$out/pour_ab.tgz" pour_ab && rm -rf "$out/pour_ab"
   exit 0
 fi
 # `device-run.sh dfsph`: test_dfsph [cuda] with its whole output, `solvo bench fluid` at
