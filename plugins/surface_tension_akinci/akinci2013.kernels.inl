@@ -67,9 +67,9 @@ void akinci2013_forces(Backend& b, GridView grid, NeighbourListView list, akinci
                        akinci2013::Coefficients c) {
   const sph::SurfaceTension s(c.h, c.rest_density, c.gamma, c.beta);
   if (list.count)
-    parallel_for(b, v.n, Forces<ListedNeighbours>{{grid, list}, v, s});
+    parallel_for(b, v.n, Forces<ListedNeighbours<>>{{grid, list}, v, s});
   else
-    parallel_for(b, v.n, Forces<GridNeighbours>{{grid}, v, s});
+    parallel_for(b, v.n, Forces<GridNeighbours<>>{{grid}, v, s});
 }
 
 SOLVO_KERNELS_END

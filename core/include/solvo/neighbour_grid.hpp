@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <type_traits>
 
 #include "solvo/buffer.hpp"
 #include "solvo/particle_set.hpp"
@@ -139,6 +140,22 @@ struct GridView {
     return p;
   }
 };
+
+/// The grids a neighbour loop is compiled for: any (closed or periodic, decided per
+/// particle), closed only or periodic only. A kernel compiled for one of each, and launched
+/// by the grid's (with_topology), carries only that loop: inlined with the closed and the
+/// periodic scans together, wcsph's force pass took 90 registers a thread on CUDA instead of
+/// 72, and the sphere pour ran 11 % slower on an H100.
+enum class Topology { any, closed, periodic };
+
+/// run(std::integral_constant<Topology, T>{}) with T the grid's: closed or periodic.
+template <class Run>
+void with_topology(const GridView& g, Run&& run) {
+  if (g.periodic)
+    run(std::integral_constant<Topology, Topology::periodic>{});
+  else
+    run(std::integral_constant<Topology, Topology::closed>{});
+}
 
 namespace detail {
 /// The rows of cells [x0, x1] x [y0, y1] x [z0, z1] (indices within the grid) around xi, as
@@ -270,12 +287,17 @@ SOLVO_HD SOLVO_INLINE void scan_periodic_stencil(const GridView& g, const Vec3* 
 /// The stencil's rows of cells around xi, (2 reach + 1)^2 of them, each 2 reach + 1 cells
 /// along x: cut(row, a, b) may narrow a row's cells [a, b] (and returns false to skip it),
 /// then f(j, xi - x[j], |xi - x[j]|^2) runs for the particles j of what is left within h.
-template <class Cut, class F>
+template <Topology T, class Cut, class F>
 SOLVO_HD SOLVO_INLINE void scan_stencil(const GridView& g, const Vec3* x, Vec3 xi, Cut&& cut,
                                         F&& f) {
-  if (g.periodic) {
+  if constexpr (T == Topology::periodic) {
     scan_periodic_stencil(g, x, xi, cut, f);
     return;
+  } else if constexpr (T == Topology::any) {
+    if (g.periodic) {
+      scan_periodic_stencil(g, x, xi, cut, f);
+      return;
+    }
   }
   const int cx = GridView::axis_cell(xi.x, g.origin.x, g.inv_cell.x, g.nx);
   const int cy = GridView::axis_cell(xi.y, g.origin.y, g.inv_cell.y, g.ny);
@@ -297,9 +319,10 @@ SOLVO_HD SOLVO_INLINE void scan_stencil(const GridView& g, const Vec3* x, Vec3 x
 /// cells of h / 2 (reach 2) the 125 cells of a (2.5 h)^3 block, 42 % less volume for more, shorter
 /// ranges. (Cutting each row to the sphere of radius h, a third fewer candidates for a square root
 /// per row, was measured slower: 5 % on an H100, 50 % on a 2-core CPU; docs/validation.md.)
-template <class F>
+/// T: the grids it is compiled for (Topology; any by default).
+template <Topology T = Topology::any, class F>
 SOLVO_HD SOLVO_INLINE void for_each_neighbour(const GridView& g, const Vec3* x, Vec3 xi, F&& f) {
-  detail::scan_stencil(
+  detail::scan_stencil<T>(
       g, x, xi, [](std::uint32_t, int&, int&) { return true; }, f);
 }
 
@@ -311,7 +334,7 @@ SOLVO_HD SOLVO_INLINE void for_each_neighbour(const GridView& g, const Vec3* x, 
 template <class F>
 SOLVO_HD SOLVO_INLINE void for_each_neighbour_in(const GridView& g, const std::uint8_t* mask,
                                                  const Vec3* x, Vec3 xi, F&& f) {
-  detail::scan_stencil(
+  detail::scan_stencil<Topology::any>(
       g, x, xi,
       [mask](std::uint32_t row, int& a, int& b) {
         while (a <= b && !mask[row + std::uint32_t(a)]) ++a;

@@ -28,16 +28,20 @@ struct NeighbourListView {
 /// How a pass meets particle i's neighbours, as a type, so that one pass compiles for each:
 /// nb(x, i, xi, f) calls f(j, xi - x[j], |xi - x[j]|^2) as for_each_neighbour does.
 
+/// T: the grids each is compiled for (Topology; any by default).
+
 /// From the grid.
+template <Topology T = Topology::any>
 struct GridNeighbours {
   GridView grid;
   template <class F>
   SOLVO_HD void operator()(const Vec3* x, Index, Vec3 xi, F&& f) const {
-    for_each_neighbour(grid, x, xi, f);
+    for_each_neighbour<T>(grid, x, xi, f);
   }
 };
 
 /// From the grid, recording them into the list as it goes.
+template <Topology T = Topology::any>
 struct RecordedNeighbours {
   GridView grid;
   NeighbourListView list;
@@ -46,7 +50,7 @@ struct RecordedNeighbours {
     Index count = 0;
     const Index cap = Index(list.capacity);
     Index* slot = list.index + i * list.particle_stride;
-    for_each_neighbour(grid, x, xi, [&](Index j, Vec3 r, Real r2) {
+    for_each_neighbour<T>(grid, x, xi, [&](Index j, Vec3 r, Real r2) {
       if (count < cap) *slot = j, slot += list.slot_stride;
       ++count;
       f(j, r, r2);
@@ -57,6 +61,7 @@ struct RecordedNeighbours {
 
 /// From the list recorded this step (positions as they were then), or from the grid where
 /// the list overflowed.
+template <Topology T = Topology::any>
 struct ListedNeighbours {
   GridView grid;
   NeighbourListView list;
@@ -64,14 +69,15 @@ struct ListedNeighbours {
   SOLVO_HD void operator()(const Vec3* x, Index i, Vec3 xi, F&& f) const {
     const Index count = list.count[i];
     if (count > Index(list.capacity)) {
-      for_each_neighbour(grid, x, xi, f);
+      for_each_neighbour<T>(grid, x, xi, f);
       return;
     }
     const Index* slot = list.index + i * list.particle_stride;
     // The list is read in the step it was recorded in, with the build's wrapped positions:
     // only a particle within h of a seam has neighbours across it, one period away
     // (kSeamFastPaths: on the GPU every particle of a periodic grid takes the nearest image).
-    const bool images = grid.periodic && (!kSeamFastPaths || grid.near_seam(xi));
+    const bool images =
+        T != Topology::closed && grid.periodic && (!kSeamFastPaths || grid.near_seam(xi));
     for (Index k = 0; k < count; ++k, slot += list.slot_stride) {
       const Index j = *slot;
       const Vec3 d = xi - x[j];
