@@ -100,6 +100,14 @@ struct GridView {
   }
   /// Whether p lies within h of a seam along some periodic axis (or outside the domain
   /// along one): a particle that does not meets every neighbour within h without an image.
+  /// Whether some periodic axis holds no more than the stencil's 2 reach + 1 cells: the
+  /// neighbour loops scan such an axis whole, with nearest images.
+  SOLVO_HD bool narrow_period() const {
+    const int n[3] = {nx, ny, nz};
+    for (int a = 0; a < 3; ++a)
+      if ((periodic & (1 << a)) && 2 * reach + 1 >= n[a]) return true;
+    return false;
+  }
   SOLVO_HD bool near_seam(Vec3 p) const {
     return seam_axis(p.x, origin.x, period.x, radius2) ||
            seam_axis(p.y, origin.y, period.y, radius2) ||
@@ -146,15 +154,19 @@ struct GridView {
 /// by the grid's (with_topology), carries only that loop: inlined with the closed and the
 /// periodic scans together, wcsph's force pass took 90 registers a thread on CUDA instead of
 /// 72, and the sphere pour ran 11 % slower on an H100.
-enum class Topology { any, closed, periodic };
+/// periodic: every periodic axis longer than the stencil; narrow_period: some periodic axis
+/// scanned whole (GridView::narrow_period).
+enum class Topology { any, closed, periodic, narrow_period };
 
-/// run(std::integral_constant<Topology, T>{}) with T the grid's: closed or periodic.
+/// run(std::integral_constant<Topology, T>{}) with T the grid's.
 template <class Run>
 void with_topology(const GridView& g, Run&& run) {
-  if (g.periodic)
-    run(std::integral_constant<Topology, Topology::periodic>{});
-  else
+  if (!g.periodic)
     run(std::integral_constant<Topology, Topology::closed>{});
+  else if (g.narrow_period())
+    run(std::integral_constant<Topology, Topology::narrow_period>{});
+  else
+    run(std::integral_constant<Topology, Topology::periodic>{});
 }
 
 namespace detail {
@@ -245,7 +257,8 @@ SOLVO_HD SOLVO_INLINE void scan_periodic_rows(const GridView& g, const Vec3* x, 
 /// period away: each span of cells carries that shift, so a candidate costs what it costs in
 /// a closed box. An axis with no more than 2 reach + 1 cells is scanned whole, once, and takes
 /// the nearest image per candidate instead. As scan_stencil below.
-template <class Cut, class F>
+/// T: periodic (no axis scanned whole), narrow_period (some) or any (either, as the grid is).
+template <Topology T, class Cut, class F>
 SOLVO_HD SOLVO_INLINE void scan_periodic_stencil(const GridView& g, const Vec3* x, Vec3 xi,
                                                  Cut&& cut, F&& f) {
   const int R = g.reach;
@@ -266,15 +279,17 @@ SOLVO_HD SOLVO_INLINE void scan_periodic_stencil(const GridView& g, const Vec3* 
       lo[a] = c - R, hi[a] = c + R;
     }
   }
-  if (!whole) {
-    // A stencil that stays inside the grid (xi at least reach cells from the seams, most
-    // particles) meets no image: the closed box's scan, without the wrapping's work per row.
-    if (kSeamFastPaths && lo[0] >= 0 && lo[1] >= 0 && lo[2] >= 0 && hi[0] < n[0] && hi[1] < n[1] &&
-        hi[2] < n[2])
-      scan_rows(g, x, xw, lo[0], hi[0], lo[1], hi[1], lo[2], hi[2], cut, f);
-    else
-      scan_periodic_rows<false>(g, x, xw, lo, hi, Vec3{0, 0, 0}, Vec3{0, 0, 0}, cut, f);
-    return;
+  if constexpr (T != Topology::narrow_period) {
+    if (T == Topology::periodic || !whole) {
+      // A stencil that stays inside the grid (xi at least reach cells from the seams, most
+      // particles) meets no image: the closed box's scan, without the wrapping's work per row.
+      if (kSeamFastPaths && lo[0] >= 0 && lo[1] >= 0 && lo[2] >= 0 && hi[0] < n[0] &&
+          hi[1] < n[1] && hi[2] < n[2])
+        scan_rows(g, x, xw, lo[0], hi[0], lo[1], hi[1], lo[2], hi[2], cut, f);
+      else
+        scan_periodic_rows<false>(g, x, xw, lo, hi, Vec3{0, 0, 0}, Vec3{0, 0, 0}, cut, f);
+      return;
+    }
   }
   // Axes scanned whole: the nearest image per candidate, along them only.
   const Vec3 period{whole & 1 ? g.period.x : Real(0), whole & 2 ? g.period.y : Real(0),
@@ -290,12 +305,12 @@ SOLVO_HD SOLVO_INLINE void scan_periodic_stencil(const GridView& g, const Vec3* 
 template <Topology T, class Cut, class F>
 SOLVO_HD SOLVO_INLINE void scan_stencil(const GridView& g, const Vec3* x, Vec3 xi, Cut&& cut,
                                         F&& f) {
-  if constexpr (T == Topology::periodic) {
-    scan_periodic_stencil(g, x, xi, cut, f);
+  if constexpr (T == Topology::periodic || T == Topology::narrow_period) {
+    scan_periodic_stencil<T>(g, x, xi, cut, f);
     return;
   } else if constexpr (T == Topology::any) {
     if (g.periodic) {
-      scan_periodic_stencil(g, x, xi, cut, f);
+      scan_periodic_stencil<T>(g, x, xi, cut, f);
       return;
     }
   }
