@@ -183,7 +183,7 @@ if [ "$mode" = pour-ab ]; then
       extra=""
       [ "$r" = profile ] && extra=--profile
       EXTRA=$extra timeout 120 bash bench/sphere_pour.sh "$bin/$s" cuda 2000 \
-        "$out/pour_ab/${s%.sh}_$r.json" | tail -1 | sed "s/^/$s $r: /" | tee -a "$out/pour_ab.txt"
+        "$out/pour_ab/${s%.sh}_$r.json" | grep "steps/s" | sed "s/^/$s $r: /" | tee -a "$out/pour_ab.txt"
     done
   done
   tar -C "$out" -czf "$out/pour_ab.tgz" pour_ab && rm -rf "$out/pour_ab"
