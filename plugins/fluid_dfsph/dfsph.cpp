@@ -357,17 +357,25 @@ class Dfsph final : public Plugin {
                          (double(params_.rest_density) * double(fluids_));
     // Warm start: half the stiffness of the last step where the error is positive (the
     // divergence-free solve's first errors come from the density pass).
+    // The error is summed (and read back: a GPU's queue drains for it) only where it decides
+    // whether to go on: not before min_iterations, unless the limit ends the solve there.
+    const auto predict = [&](int done) {
+      if (done < min_iterations && done < max_iterations) {
+        SOLVO_RUN_KERNEL(s.backend(), dfsph_predict_only, grid, f, params_, dt, which);
+        return tolerance + 1;  // not read: the loop goes on regardless
+      }
+      return SOLVO_RUN_KERNEL(s.backend(), dfsph_predict, grid, f, params_, dt, which) * scale;
+    };
     if (which == Solve::density)
-      SOLVO_RUN_KERNEL(s.backend(), dfsph_predict, grid, f, params_, dt, which);
+      SOLVO_RUN_KERNEL(s.backend(), dfsph_predict_only, grid, f, params_, dt, which);
     SOLVO_RUN_KERNEL(s.backend(), dfsph_warm_start, f, dt, which);
     SOLVO_RUN_KERNEL(s.backend(), dfsph_correct, grid, f, params_, dt, which);
-    double error =
-        SOLVO_RUN_KERNEL(s.backend(), dfsph_predict, grid, f, params_, dt, which) * scale;
+    double error = predict(0);
     int iterations = 0;
     while ((error > tolerance || iterations < min_iterations) && iterations < max_iterations) {
       SOLVO_RUN_KERNEL(s.backend(), dfsph_correct, grid, f, params_, dt, which);
-      error = SOLVO_RUN_KERNEL(s.backend(), dfsph_predict, grid, f, params_, dt, which) * scale;
       ++iterations;
+      error = predict(iterations);
     }
     return {iterations, error};
   }

@@ -363,6 +363,11 @@ double dfsph_predict(Backend& b, GridView grid, dfsph::FluidViews f, dfsph::Flui
   return transform_reduce(b, f.n, 0.0, FluidError{f}, Sum{});
 }
 
+void dfsph_predict_only(Backend& b, GridView grid, dfsph::FluidViews f, dfsph::FluidParameters p,
+                        Real dt, dfsph::Solve solve) {
+  run<Predict, false>(b, grid, f, p, dt, solve);
+}
+
 void dfsph_warm_start(Backend& b, dfsph::FluidViews f, Real dt, dfsph::Solve solve) {
   parallel_for(b, f.n, WarmStart{f, dt, solve});
 }

@@ -78,6 +78,11 @@ SOLVO_DECLARE_KERNEL(void, dfsph_wall_velocity,
 SOLVO_DECLARE_KERNEL(double, dfsph_predict,
                      (Backend & b, GridView grid, dfsph::FluidViews f, dfsph::FluidParameters p,
                       Real dt, dfsph::Solve solve))
+/// The same pass without the sum: on a GPU nothing waits for it (an iteration whose error
+/// decides nothing).
+SOLVO_DECLARE_KERNEL(void, dfsph_predict_only,
+                     (Backend & b, GridView grid, dfsph::FluidViews f, dfsph::FluidParameters p,
+                      Real dt, dfsph::Solve solve))
 /// Warm start: this iteration's stiffness is half the last step's sum where the error is
 /// positive, and the sum restarts.
 SOLVO_DECLARE_KERNEL(void, dfsph_warm_start,
