@@ -98,8 +98,6 @@ struct GridView {
     if (r.z < -hz) r.z += period.z;
     return r;
   }
-  /// Whether p lies within h of a seam along some periodic axis (or outside the domain
-  /// along one): a particle that does not meets every neighbour within h without an image.
   /// Whether some periodic axis holds no more than the stencil's 2 reach + 1 cells: the
   /// neighbour loops scan such an axis whole, with nearest images.
   SOLVO_HD bool narrow_period() const {
@@ -108,6 +106,8 @@ struct GridView {
       if ((periodic & (1 << a)) && 2 * reach + 1 >= n[a]) return true;
     return false;
   }
+  /// Whether p lies within h of a seam along some periodic axis (or outside the domain
+  /// along one): a particle that does not meets every neighbour within h without an image.
   SOLVO_HD bool near_seam(Vec3 p) const {
     return seam_axis(p.x, origin.x, period.x, radius2) ||
            seam_axis(p.y, origin.y, period.y, radius2) ||
@@ -150,12 +150,11 @@ struct GridView {
 };
 
 /// The grids a neighbour loop is compiled for: any (closed or periodic, decided per
-/// particle), closed only or periodic only. A kernel compiled for one of each, and launched
-/// by the grid's (with_topology), carries only that loop: inlined with the closed and the
-/// periodic scans together, wcsph's force pass took 90 registers a thread on CUDA instead of
-/// 72, and the sphere pour ran 11 % slower on an H100.
-/// periodic: every periodic axis longer than the stencil; narrow_period: some periodic axis
-/// scanned whole (GridView::narrow_period).
+/// particle), closed, periodic (every periodic axis longer than the stencil) or
+/// narrow_period (some periodic axis scanned whole: GridView::narrow_period). A kernel
+/// compiled for one and launched by the grid's (with_topology) carries only that loop.
+/// Inlined with the closed and the periodic scans together, wcsph's force pass took 90
+/// registers a thread on CUDA instead of 72, and the sphere pour ran 11 % slower on an H100.
 enum class Topology { any, closed, periodic, narrow_period };
 
 /// run(std::integral_constant<Topology, T>{}) with T the grid's.
