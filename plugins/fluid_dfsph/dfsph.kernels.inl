@@ -240,19 +240,13 @@ SplineKernels spline(Real h) {
 
 /// Runs Pass<Kernels, Neighbours>{neighbours, args...} over the particles, with the kernels of
 /// p.kernel and the neighbours of the list where there is one (Recorded: recording it),
-/// compiled for the grid's topology (with_topology).
+/// compiled for the grid's topology (with_neighbours).
 template <template <class, class> class Pass, bool Record, class... Args>
 void run(Backend& b, GridView grid, const FluidViews& f, const FluidParameters& p, Args... args) {
   const auto with = [&](auto k) {
     using K = decltype(k);
-    with_topology(grid, [&](auto topology) {
-      constexpr Topology T = decltype(topology)::value;
-      if (f.neighbours.count) {
-        using N = std::conditional_t<Record, RecordedNeighbours<T>, ListedNeighbours<T>>;
-        parallel_for(b, f.n, Pass<K, N>{N{grid, f.neighbours}, f, p, k, args...});
-      } else {
-        parallel_for(b, f.n, Pass<K, GridNeighbours<T>>{GridNeighbours<T>{grid}, f, p, k, args...});
-      }
+    with_neighbours<Record>(grid, f.neighbours, [&](auto nb) {
+      parallel_for(b, f.n, Pass<K, decltype(nb)>{nb, f, p, k, args...});
     });
   };
   if (p.kernel == dfsph::KernelKind::muller)

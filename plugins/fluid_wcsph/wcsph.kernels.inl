@@ -142,15 +142,11 @@ struct Forces {
 
 void wcsph_density(Backend& b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p) {
   // Recording the neighbours for the force passes when there is a list.
-  // Compiled per grid topology (with_topology): a closed box's kernel has no periodic loop.
+  // Compiled per grid topology (with_neighbours): a closed box's kernel has no periodic loop.
   const auto run = [&](auto W) {
     using Kernel = decltype(W);
-    with_topology(grid, [&](auto topology) {
-      constexpr Topology T = decltype(topology)::value;
-      if (f.neighbours.count)
-        parallel_for(b, f.n, Density<Kernel, RecordedNeighbours<T>>{{grid, f.neighbours}, f, p, W});
-      else
-        parallel_for(b, f.n, Density<Kernel, GridNeighbours<T>>{{grid}, f, p, W});
+    with_neighbours<true>(grid, f.neighbours, [&](auto nb) {
+      parallel_for(b, f.n, Density<Kernel, decltype(nb)>{nb, f, p, W});
     });
   };
   if (p.kernel == wcsph::KernelKind::muller)
@@ -166,16 +162,10 @@ void run_forces_with(Backend& b, GridView grid, wcsph::FluidViews f, wcsph::Flui
   const sph::ViscosityLaplacian lap(p.h);
   const sph::SurfaceTension st(p.h, p.rest_density, p.surface_tension, p.adhesion);
   const sph::Excitation ex{sph::Poly6(p.h), p.excitation};
-  with_topology(grid, [&](auto topology) {
-    constexpr Topology T = decltype(topology)::value;
-    if (f.neighbours.count)
-      parallel_for(b, f.n,
-                   Forces<Gradient, SurfaceNormals, SurfaceTension, ListedNeighbours<T>>{
-                       {grid, f.neighbours}, f, p, g, lap, st, ex});
-    else
-      parallel_for(b, f.n,
-                   Forces<Gradient, SurfaceNormals, SurfaceTension, GridNeighbours<T>>{
-                       {grid}, f, p, g, lap, st, ex});
+  with_neighbours<false>(grid, f.neighbours, [&](auto nb) {
+    parallel_for(
+        b, f.n,
+        Forces<Gradient, SurfaceNormals, SurfaceTension, decltype(nb)>{nb, f, p, g, lap, st, ex});
   });
 }
 

@@ -12,6 +12,7 @@
 // more neighbours than the capacity keeps its count (above the capacity) and the passes scan
 // the grid for it.
 #include <cstdint>
+#include <type_traits>
 
 #include "solvo/buffer.hpp"
 #include "solvo/neighbour_grid.hpp"
@@ -86,6 +87,21 @@ struct ListedNeighbours {
     }
   }
 };
+
+/// run(nb) with nb where a pass meets its neighbours: the list where there is one (list.count
+/// set; Recorded, recording it, when Record), else the grid; compiled for the grid's topology
+/// (with_topology).
+template <bool Record, class Run>
+void with_neighbours(const GridView& grid, const NeighbourListView& list, Run&& run) {
+  with_topology(grid, [&](auto topology) {
+    constexpr Topology T = decltype(topology)::value;
+    using Listed = std::conditional_t<Record, RecordedNeighbours<T>, ListedNeighbours<T>>;
+    if (list.count)
+      run(Listed{grid, list});
+    else
+      run(GridNeighbours<T>{grid});
+  });
+}
 
 /// The storage behind a NeighbourListView.
 class NeighbourList {
