@@ -120,16 +120,8 @@ class Dfsph final : public Plugin {
       throw Error("dfsph: min_iterations (" + std::to_string(min_iterations_) +
                   ") exceeds max_iterations (" + std::to_string(max_iterations_) + ") (" +
                   p.location("min_iterations") + ")");
-    const sph::FluidMaterial& m = material_;
-    params_.h = Real(m.h);
-    params_.rest_density = m.rest_density;
-    params_.alpha = m.alpha;
-    params_.nu = m.nu;
-    params_.gravity = m.gravity;
-    params_.kernel = m.kernel;
-    params_.viscosity = m.viscosity;
+    sph::set_fluid_parameters(material_, params_);
     params_.min_neighbours = 20;
-    params_.sound_speed = Real(m.sound_speed);
   }
 
   void setup(Simulation& sim) override {

@@ -82,23 +82,16 @@ class Wcsph final : public Plugin {
         cells_per_radius_(int(p.integer("grid_cells_per_radius"))),
         hydrostatic_start_(p.boolean("hydrostatic_start")),
         list_capacity_(int(p.integer("neighbour_list"))) {
-    const sph::FluidMaterial& m = material_;
-    params_.h = Real(m.h);
-    params_.rest_density = m.rest_density;
+    sph::set_fluid_parameters(material_, params_);
     params_.gamma = Real(p.real("gamma"));
-    params_.alpha = m.alpha;
-    params_.nu = m.nu;
-    params_.gravity = m.gravity;
     const std::string wall = p.string("wall_pressure");
     params_.wall_pressure.mode = wall == "mirrored"      ? sph::WallPressure::mirrored
                                  : wall == "hydrostatic" ? sph::WallPressure::hydrostatic
                                                          : sph::WallPressure::akinci2012;
     params_.wall_pressure.rest_density = params_.rest_density;
     params_.wall_pressure.gravity = params_.gravity;
-    params_.kernel = m.kernel;
-    params_.viscosity = m.viscosity;
-    params_.sound_speed = Real(m.sound_speed);
-    params_.stiffness = Real(params_.rest_density * m.sound_speed * m.sound_speed / params_.gamma);
+    const double c = material_.sound_speed;
+    params_.stiffness = Real(params_.rest_density * c * c / params_.gamma);
   }
 
   void setup(Simulation& sim) override {

@@ -34,4 +34,18 @@ struct FluidMaterial {
 /// without a speed_of_sound, a block of more particles than a set holds.
 FluidMaterial read_fluid_material(const Parameters& p, const std::string& plugin);
 
+/// Sets the fields a fluid solver's parameters share with the material (h, rest_density,
+/// alpha, nu, gravity, kernel, viscosity, sound_speed).
+template <class FluidParameters>
+void set_fluid_parameters(const FluidMaterial& m, FluidParameters& p) {
+  p.h = Real(m.h);
+  p.rest_density = m.rest_density;
+  p.alpha = m.alpha;
+  p.nu = m.nu;
+  p.gravity = m.gravity;
+  p.kernel = m.kernel;
+  p.viscosity = m.viscosity;
+  p.sound_speed = Real(m.sound_speed);
+}
+
 }  // namespace solvo::sph
