@@ -189,6 +189,48 @@ if [ "$mode" = pour-ab ]; then
   tar -C "$out" -czf "$out/pour_ab.tgz" pour_ab && rm -rf "$out/pour_ab"
   exit 0
 fi
+# `device-run.sh skin`: the [cuda] tests of the neighbour grid and both fluids; the dam break
+# (both solvers to 0.3 s at 100k) with the base build and this one, twice, interleaved, when
+# DEVICE_BASE_BUILD packed one (the cost of the skin's code where it is off); wcsph's steps/s
+# with the grid rebuilt every step and reused with a skin (SKINS, default 0.05 0.1: 100k and
+# 1M for 2 000 steps, 10M for 1 000, 100k to 0.3 s); the sphere pour with the base build and
+# this one (pour-ab) and with a skin of 0.1.
+if [ "$mode" = skin ]; then
+  export SOLVO_CACHE_DIR="$PWD/device-cache" SOLVO_TEST_SCENES_DIR="$PWD/tests/plugins/scenes"
+  o="$out/skin"
+  mkdir -p "$o"
+  for t in "test_core_backend [neighbours]" "test_wcsph" "test_dfsph ~[long]"; do
+    set -- $t
+    SOLVO_TEST_BACKEND=cuda timeout 200 "$bin/$1" ${2:-} >"$o/$1_cuda.txt" 2>&1
+    echo "== $t [cuda]: $(tail -2 "$o/$1_cuda.txt" | tr '\n' ' ')" | tee -a "$o/tests.txt"
+  done
+  b() {
+    local s=$1 t=$2
+    shift 2
+    timeout "$t" "$bin/$s" bench fluid --backend cuda "$@" 2>&1 | grep -v '\] info:' |
+      sed "s/^/$s: /" | tee -a "$o/skin.txt"
+  }
+  for r in 1 2; do
+    for s in solvo_base.sh solvo; do
+      [ -x "$bin/$s" ] && b $s 90 --sizes 100000 --end 0.3 --out "$o/ab_${s%.sh}_$r.json"
+    done
+  done
+  for skin in ${SKINS:-0.05 0.1}; do
+    b solvo 120 --solvers wcsph --sizes 100000 1000000 --steps 2000 \
+      --set fluid.neighbour_skin=$skin --out "$o/skin_$skin.json"
+    b solvo 60 --solvers wcsph --sizes 100000 --end 0.3 --set fluid.neighbour_skin=$skin \
+      --out "$o/skin_full_$skin.json"
+  done
+  for skin in 0 0.1; do
+    b solvo 150 --solvers wcsph --sizes 10000000 --steps 1000 --set fluid.neighbour_skin=$skin \
+      --out "$o/skin_10m_$skin.json"
+  done
+  EXTRA="--set fluid.neighbour_skin=0.1" timeout 120 bash bench/sphere_pour.sh "$bin/solvo" cuda \
+    2000 "$o/sphere_pour_skin_0.1.json" | grep "steps/s" | sed "s/^/skin 0.1: /" | tee -a "$o/skin.txt"
+  tar -C "$out" -czf "$out/skin.tgz" skin && rm -rf "$o"
+  [ -x "$bin/solvo_base.sh" ] && bash "$0" pour-ab
+  exit 0
+fi
 # `device-run.sh dfsph`: test_dfsph [cuda] with its whole output, `solvo bench fluid` at
 # 100k (wcsph and dfsph side by side: the ratio of simulated seconds per wall second), and
 # the 1M dam break with wcsph and with dfsph at dt_max 5 ms ramped from dt_start 5e-5 s.

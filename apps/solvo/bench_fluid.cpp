@@ -123,6 +123,7 @@ int run_fluid_bench(const FluidBenchOptions& o) {
           {"simulated_s_per_wall_s", s.time / wall},
           {"mean_dt_s", s.time / double(std::max<long long>(s.steps, 1))},
           {"peak_memory_bytes", s.peak_memory},
+          {"grid_builds", s.grid_builds},
           {"bytes_per_particle",
            double(s.peak_memory) / double(std::max<std::size_t>(s.particles, 1))},
           {"bytes_per_fluid_particle",

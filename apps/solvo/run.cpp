@@ -255,7 +255,8 @@ int run_scene(const RunOptions& options) {
                     sim.measures(),
                     std::size_t(sim.particles().size()),
                     std::size_t(count_phases(sim.particles())[phase::fluid]),
-                    sim.backend().memory_use().peak};
+                    sim.backend().memory_use().peak,
+                    sim.grid_builds()};
   };
   try {
     sim.run(
@@ -302,6 +303,10 @@ int run_scene(const RunOptions& options) {
         fmt::format("{}{} {:.3f} s ({:.1f} %)", st ? ", " : "", to_string(Stage(st)),
                     sim.stage_seconds()[st], 100 * sim.stage_seconds()[st] / std::max(wall, 1e-12));
   spdlog::info("time by stage: {}", split);
+  // With a neighbour skin the grid is reused over steps (the initial build counts too).
+  if (const NeighbourGrid* grid = sim.neighbour_grid(); grid && grid->skin() > 0)
+    spdlog::info("neighbour grid: built {} times in {} steps (skin {:.4g} m)", sim.grid_builds(),
+                 sim.step(), double(grid->skin()));
   // Everything held through the backend (columns, grid, neighbour lists, scratch); host-side
   // copies of the writers and the scene are not in it.
   const Backend::MemoryUse memory = sim.backend().memory_use();

@@ -3,7 +3,7 @@
 # motion) with the one phase-change path that every phenomenon detaching solid particles
 # calls (solvo/sph/phase_change.hpp).
 add_library(solvo_sph SHARED src/phase_change.cpp src/divergence_guard.cpp
-  src/fluid_material.cpp)
+  src/fluid_material.cpp src/neighbour_search.cpp)
 set_target_properties(solvo_sph PROPERTIES EXPORT_NAME sph)
 target_include_directories(solvo_sph PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -12,13 +12,14 @@ namespace solvo {
 
 NeighbourGrid::NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max,
                              Real support_radius, int cells_per_radius,
-                             std::array<bool, 3> periodic)
+                             std::array<bool, 3> periodic, Real skin)
     : backend_(&backend),
       lo_(domain_min),
       hi_(domain_max),
       radius_(support_radius),
       reach_(cells_per_radius),
-      periodic_(periodic) {
+      periodic_(periodic),
+      skin_(skin) {
   if (cells_per_radius != 1 && cells_per_radius != 2)
     throw Error("neighbour grid: cells per support radius must be 1 or 2, got " +
                 std::to_string(cells_per_radius));
@@ -27,6 +28,13 @@ NeighbourGrid::NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max,
     s << "neighbour grid: support radius must be positive and finite, got " << support_radius;
     throw Error(s.str());
   }
+  if (!(skin >= 0) || !std::isfinite(skin)) {
+    std::ostringstream s;
+    s << "neighbour grid: the skin must be at least 0 and finite, got " << skin;
+    throw Error(s.str());
+  }
+  // Cells reach h + skin: the search radius stays h.
+  const double reach_radius = double(support_radius) + double(skin);
   if (!isfinite(domain_min) || !isfinite(domain_max))
     throw Error("neighbour grid: domain bounds must be finite, got " + to_string(domain_min) +
                 " to " + to_string(domain_max));
@@ -36,19 +44,18 @@ NeighbourGrid::NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max,
     if (!(extent >= 0))
       throw Error("neighbour grid: domain minimum " + to_string(domain_min) +
                   " exceeds its maximum " + to_string(domain_max));
-    if (periodic_[axis] && !(extent >= 2 * double(support_radius))) {
+    if (periodic_[axis] && !(extent >= 2 * reach_radius)) {
       std::ostringstream s;
       s << "neighbour grid: the periodic axis "
         << "xyz"[axis] << " is " << extent
-        << " m long, shorter than two support radii (2 h = " << 2 * double(support_radius) << " m)";
+        << " m long, shorter than two support radii (2 (h + skin) = " << 2 * reach_radius << " m)";
       throw Error(s.str());
     }
     // Closed axes: cells of h / reach, the last one reaching past the domain. Periodic axes:
     // as many whole cells of at least h / reach as the period holds, so that they tile it.
-    const double n =
-        periodic_[axis]
-            ? std::max(1.0, std::floor(extent * reach_ / double(support_radius) * (1 + 1e-12)))
-            : std::max(1.0, std::ceil(extent * reach_ / double(support_radius)));
+    const double n = periodic_[axis]
+                         ? std::max(1.0, std::floor(extent * reach_ / reach_radius * (1 + 1e-12)))
+                         : std::max(1.0, std::ceil(extent * reach_ / reach_radius));
     if (n > double(max_cells) || double(cells) * n > double(max_cells)) {
       std::ostringstream s;
       s << "neighbour grid: domain " << to_string(domain_min) << " to " << to_string(domain_max)
@@ -65,9 +72,10 @@ NeighbourGrid::NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max,
 }
 
 GridView NeighbourGrid::view() const {
-  const Real inv = Real(reach_) / radius_;
+  const Real inv = Real(reach_) / (radius_ + skin_);
   GridView g{lo_,      {inv, inv, inv}, radius_ * radius_, dims_[0], dims_[1],
              dims_[2], reach_,          cell_start_.data()};
+  g.list_radius2 = (radius_ + skin_) * (radius_ + skin_);
   for (int a = 0; a < 3; ++a) {
     if (!periodic_[a]) continue;
     const double length = double(at(hi_, a)) - double(at(lo_, a));
@@ -98,7 +106,45 @@ void NeighbourGrid::build(ParticleSet& particles, bool check_now) {
   finite_count_->start(cell_start_.data() + cells);
   unchecked_ = true;
   built_size_ = n;
+  built_layout_ = particles.layout();
+  ++generation_;
+  displacement_queued_ = false;
+  if (skin_ > 0) {
+    built_x_.resize(*backend_, n);
+    backend_->copy(built_x_.data(), particles.field(columns::position).data,
+                   std::size_t(n) * sizeof(Vec3));
+  }
   if (check_now) check(particles);
+}
+
+void NeighbourGrid::queue_displacement_check(const ParticleSet& particles) {
+  if (!(skin_ > 0) || built_size_ == 0 || particles.size() != built_size_ ||
+      particles.layout() != built_layout_)
+    return;
+  if (!displacement_read_) {
+    displacement_.resize(*backend_, 1);
+    displacement_read_ = backend_->read_back(sizeof(Real));
+  }
+  SOLVO_RUN_KERNEL(*backend_, largest_displacement_to,
+                   View<const Vec3>(particles.field(columns::position)),
+                   View<const Vec3>{built_x_.data(), built_size_}, displacement_.data());
+  displacement_read_->start(displacement_.data());
+  displacement_queued_ = true;
+}
+
+bool NeighbourGrid::update(ParticleSet& particles) {
+  const bool same = skin_ > 0 && built_size_ > 0 && particles.size() == built_size_ &&
+                    particles.layout() == built_layout_;
+  if (same) {
+    if (!displacement_queued_) queue_displacement_check(particles);
+    const Real moved2 = *static_cast<const Real*>(displacement_read_->wait());
+    displacement_queued_ = false;
+    // Half the skin each: two particles that approach each other close it together. A
+    // non-finite position reads as infinitely far (build() then names it).
+    if (moved2 <= Real(0.25) * skin_ * skin_) return false;
+  }
+  build(particles, false);
+  return true;
 }
 
 void NeighbourGrid::save_state(State& state) const {
@@ -112,6 +158,9 @@ void NeighbourGrid::save_state(State& state) const {
 void NeighbourGrid::restore_state(const State& state) {
   built_size_ = Index(state.get_one<std::int64_t>("built_size"));
   unchecked_ = false;
+  // With a skin the positions of the build are not kept: the next update() builds again.
+  built_layout_ = ~std::uint64_t(0);
+  displacement_queued_ = false;
   if (built_size_ == 0) return;
   const auto start = state.get<Index>("cell_start");
   const auto stored = state.get<std::int32_t>("cells");

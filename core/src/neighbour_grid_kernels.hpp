@@ -16,3 +16,6 @@ SOLVO_DECLARE_KERNEL(void, compute_cells,
 SOLVO_DECLARE_KERNEL(void, sort_by_cell,
                      (Backend & b, View<const std::uint32_t> cells, std::uint32_t cell_count,
                       Index* cell_start, Index* order))
+/// *out = max_i |x[i] - built[i]|^2 (infinity where x[i] is not finite), queued: nothing waits.
+SOLVO_DECLARE_KERNEL(void, largest_displacement_to,
+                     (Backend & b, View<const Vec3> x, View<const Vec3> built, Real* out))

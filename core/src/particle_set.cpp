@@ -139,6 +139,7 @@ Index ParticleSet::append(std::int64_t count) {
     throw Error("particle set: particle ids exhausted");
   const Index first = size_;
   const Index n = Index(count);
+  if (n > 0) ++layout_;
   if (first + n > capacity_) {
     // An eighth more, or what is asked where that is more: a scene's few large appends
     // (fluid, then walls) leave no slack (doubling left 45 % of the 1M dam break's columns
@@ -227,6 +228,7 @@ void ParticleSet::reorder(View<const Index> order) {
                 std::to_string(order.size));
   if (size_ == 0) return;
   gather_all(order, size_);
+  ++layout_;
 }
 
 Index ParticleSet::remove(View<const std::int32_t> remove_flags) {
@@ -243,6 +245,7 @@ Index ParticleSet::remove(View<const std::int32_t> remove_flags) {
   if (removed > 0) {
     gather_all(View<const Index>{order, kept}, kept);
     size_ = kept;
+    ++layout_;
   }
   return removed;
 }
@@ -253,6 +256,7 @@ void ParticleSet::restore_layout(Index count, std::int32_t next_id) {
   if (count > capacity_) reserve(count);
   size_ = count;
   next_id_ = next_id;
+  ++layout_;
 }
 
 Index ParticleSet::first_non_finite(const std::string& name) const {

@@ -83,11 +83,13 @@ void Simulation::limit_time_step(const std::string& who,
   limits_.push_back({who, std::move(limit)});
 }
 
-void Simulation::request_neighbours(Real support_radius, int cells_per_radius) {
+void Simulation::request_neighbours(Real support_radius, int cells_per_radius, Real skin) {
   if (!(support_radius > 0))
     throw Error("simulation: a neighbour search needs a positive support radius");
+  if (!(skin >= 0)) throw Error("simulation: a neighbour search needs a skin of at least 0");
   requested_radius_ = std::max(requested_radius_, support_radius);
   requested_cells_per_radius_ = std::max(requested_cells_per_radius_, cells_per_radius);
+  requested_skin_ = std::max(requested_skin_, skin);
 }
 
 void Simulation::set_domain(Vec3 lo, Vec3 hi, const std::string& who,
@@ -184,13 +186,19 @@ void Simulation::create_grid() {
         "simulation: plugins need a neighbour search, but none set the domain "
         "(a boundary plugin sets it from its container)");
   grid_ = std::make_unique<NeighbourGrid>(*backend_, domain_min_, domain_max_, requested_radius_,
-                                          requested_cells_per_radius_, periodic_);
+                                          requested_cells_per_radius_, periodic_, requested_skin_);
   // After the work that adds or removes particles (schedule_resize), before the rest.
   auto& works = stages_[int(Stage::neighbours)];
+  resizes_before_grid_ =
+      std::any_of(works.begin(), works.end(), [](const Scheduled& w) { return w.resize; });
   works.insert(
       std::find_if(works.begin(), works.end(), [](const Scheduled& w) { return !w.resize; }),
       Scheduled{"neighbour grid",
-                [](Simulation& s) { s.guard_grid([&] { s.grid_->build(s.particles_, false); }); },
+                [](Simulation& s) {
+                  s.guard_grid([&] {
+                    if (s.grid_->update(s.particles_)) ++s.grid_builds_;
+                  });
+                },
                 {{"position"}, {"every column (sorted by cell)"}}});
 }
 
@@ -389,6 +397,10 @@ bool Simulation::advance() {
   for (Stage s :
        {Stage::neighbours, Stage::density, Stage::forces, Stage::integrate, Stage::phenomena})
     run_stage(s);
+  // With a skin, the check of how far the particles moved since the grid's build, queued
+  // behind this step's work for the next step's grid to read (where no resize work moves
+  // particles before it; there the grid queues its own).
+  if (grid_ && !resizes_before_grid_) grid_->queue_displacement_check(particles_);
   time_ = target >= 0 ? target : time_ + dt;  // exact, so outputs carry their nominal times
   ++step_;
   if (time_ >= next_output_ - settings_.dt_min) write_output();

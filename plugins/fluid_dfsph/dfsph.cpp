@@ -31,6 +31,7 @@
 #include "solvo/sph/divergence_guard.hpp"
 #include "solvo/sph/fluid_material.hpp"
 #include "solvo/sph/lattice.hpp"
+#include "solvo/sph/neighbour_search.hpp"
 #include "solvo/sph/settings.hpp"
 #include "solvo/sph/time_step.hpp"
 #include "solvo/state.hpp"
@@ -93,14 +94,7 @@ class Dfsph final : public Plugin {
         .at_least(1);
     s.integer("min_iterations", 2, "iterations the constant-density solve makes at least")
         .at_least(0);
-    s.integer("grid_cells_per_radius", 2,
-              "neighbour grid cells per support radius: 2 (cells of h/2) or 1 (cells of h)")
-        .range(1, 2);
-    s.integer("neighbour_list", 96,
-              "capacity of the per-step neighbour list that the density pass records and every "
-              "solver iteration reads (beyond it the grid is scanned again); 0: every pass "
-              "scans the grid")
-        .range(0, 1024);
+    sph::declare_neighbour_search(s);
     s.vec3("block_min", std::nullopt, "m", "lower corner of the initial block of fluid");
     s.vec3("block_max", std::nullopt, "m", "upper corner of the initial block of fluid");
   }
@@ -114,8 +108,7 @@ class Dfsph final : public Plugin {
         max_iterations_(int(p.integer("max_iterations"))),
         max_divergence_iterations_(int(p.integer("max_divergence_iterations"))),
         min_iterations_(int(p.integer("min_iterations"))),
-        cells_per_radius_(int(p.integer("grid_cells_per_radius"))),
-        list_capacity_(int(p.integer("neighbour_list"))) {
+        search_(sph::read_neighbour_search(p)) {
     if (min_iterations_ > max_iterations_)
       throw Error("dfsph: min_iterations (" + std::to_string(min_iterations_) +
                   ") exceeds max_iterations (" + std::to_string(max_iterations_) + ") (" +
@@ -173,7 +166,7 @@ class Dfsph final : public Plugin {
     wall.gravity = params_.gravity;
     sim.share(
         sph::Settings{params_.h, params_.rest_density, params_.sound_speed, params_.kernel, wall});
-    sim.request_neighbours(params_.h, cells_per_radius_);
+    sph::request_neighbour_search(sim, search_, params_.h);
 
     sim.schedule(Stage::density, "dfsph", [this](Simulation& s) { density_stage(s); },
                  {{"position", "velocity", "phase", "mass"},
@@ -265,11 +258,13 @@ class Dfsph final : public Plugin {
   }
 
   void density_stage(Simulation& s) {
-    list_view_ = list_capacity_ > 0
-                     ? list_.prepare(s.backend(), s.particles().size(), list_capacity_)
+    bool record = true;
+    list_view_ = search_.list_capacity > 0
+                     ? list_.prepare(s.backend(), s.grid(), s.particles().size(),
+                                     search_.list_capacity, record)
                      : NeighbourListView{};
     const FluidViews f = views(s);
-    SOLVO_RUN_KERNEL(s.backend(), dfsph_density, s.grid().view(), f, params_);
+    SOLVO_RUN_KERNEL(s.backend(), dfsph_density, s.grid().view(), f, params_, record);
     fluids_ = fluid_count(s);
     // Bender & Koschier 2017 Algorithm 2 (the divergence-free solve), on the velocities the
     // last step left, with this step's dt (k_v and the update scale with 1 / dt and dt: the
@@ -412,8 +407,7 @@ class Dfsph final : public Plugin {
   double ramp_dt_ = 0;  ///< the ramp's last step (dt_start), 0 before the first
   double max_density_error_, max_divergence_error_;
   int max_iterations_, max_divergence_iterations_, min_iterations_;
-  int cells_per_radius_;
-  int list_capacity_;
+  sph::NeighbourSearch search_;
   NeighbourList list_;
   NeighbourListView list_view_{};
   FluidParameters params_{};

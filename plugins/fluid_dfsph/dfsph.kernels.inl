@@ -239,15 +239,19 @@ SplineKernels spline(Real h) {
 }
 
 /// Runs Pass<Kernels, Neighbours>{neighbours, args...} over the particles, with the kernels of
-/// p.kernel and the neighbours of the list where there is one (Recorded: recording it),
-/// compiled for the grid's topology (with_neighbours).
-template <template <class, class> class Pass, bool Record, class... Args>
-void run(Backend& b, GridView grid, const FluidViews& f, const FluidParameters& p, Args... args) {
+/// p.kernel and the neighbours of the list where there is one (recording it when MayRecord
+/// and `record`), compiled for the grid's topology (with_neighbours).
+template <template <class, class> class Pass, bool MayRecord, class... Args>
+void run(Backend& b, GridView grid, const FluidViews& f, const FluidParameters& p, bool record,
+         Args... args) {
   const auto with = [&](auto k) {
     using K = decltype(k);
-    with_neighbours<Record>(grid, f.neighbours, [&](auto nb) {
-      parallel_for(b, f.n, Pass<K, decltype(nb)>{nb, f, p, k, args...});
-    });
+    with_neighbours<MayRecord>(
+        grid, f.neighbours,
+        [&](auto nb) {
+          parallel_for(b, f.n, Pass<K, decltype(nb)>{nb, f, p, k, args...});
+        },
+        record);
   };
   if (p.kernel == dfsph::KernelKind::muller)
     with(muller(p.h));
@@ -336,12 +340,13 @@ using ForcesPass = Forces<K, N>;
 
 }  // namespace
 
-void dfsph_density(Backend& b, GridView grid, dfsph::FluidViews f, dfsph::FluidParameters p) {
-  run<Density, true>(b, grid, f, p);
+void dfsph_density(Backend& b, GridView grid, dfsph::FluidViews f, dfsph::FluidParameters p,
+                   bool record) {
+  run<Density, true>(b, grid, f, p, record);
 }
 
 void dfsph_forces(Backend& b, GridView grid, dfsph::FluidViews f, dfsph::FluidParameters p) {
-  run<ForcesPass, false>(b, grid, f, p, sph::ViscosityLaplacian(p.h));
+  run<ForcesPass, false>(b, grid, f, p, false, sph::ViscosityLaplacian(p.h));
 }
 
 void dfsph_wall_velocity(Backend& b, GridView grid, dfsph::FluidViews f, dfsph::FluidParameters p) {
@@ -353,13 +358,13 @@ void dfsph_wall_velocity(Backend& b, GridView grid, dfsph::FluidViews f, dfsph::
 
 double dfsph_predict(Backend& b, GridView grid, dfsph::FluidViews f, dfsph::FluidParameters p,
                      Real dt, dfsph::Solve solve) {
-  run<Predict, false>(b, grid, f, p, dt, solve);
+  run<Predict, false>(b, grid, f, p, false, dt, solve);
   return transform_reduce(b, f.n, 0.0, FluidError{f}, Sum{});
 }
 
 void dfsph_predict_only(Backend& b, GridView grid, dfsph::FluidViews f, dfsph::FluidParameters p,
                         Real dt, dfsph::Solve solve) {
-  run<Predict, false>(b, grid, f, p, dt, solve);
+  run<Predict, false>(b, grid, f, p, false, dt, solve);
 }
 
 void dfsph_warm_start(Backend& b, dfsph::FluidViews f, Real dt, dfsph::Solve solve) {
@@ -368,7 +373,7 @@ void dfsph_warm_start(Backend& b, dfsph::FluidViews f, Real dt, dfsph::Solve sol
 
 void dfsph_correct(Backend& b, GridView grid, dfsph::FluidViews f, dfsph::FluidParameters p,
                    Real dt, dfsph::Solve solve) {
-  run<Correct, false>(b, grid, f, p, dt, solve);
+  run<Correct, false>(b, grid, f, p, false, dt, solve);
 }
 
 void dfsph_predict_velocity(Backend& b, dfsph::FluidViews f, Real dt) {

@@ -65,7 +65,8 @@ struct StepCheck {
 /// Density by summation (Akinci 2012 eq. 6 with boundary neighbours' Psi_b) and Bender's
 /// factor alpha_i / rho_i (Bender & Koschier 2017 eq. 11), recording the neighbour list.
 SOLVO_DECLARE_KERNEL(void, dfsph_density,
-                     (Backend & b, GridView grid, dfsph::FluidViews f, dfsph::FluidParameters p))
+                     (Backend & b, GridView grid, dfsph::FluidViews f, dfsph::FluidParameters p,
+                      bool record))
 /// Non-pressure accelerations: gravity, viscosity, wall friction (written, not added: the
 /// first writer of `acceleration` in the forces stage).
 SOLVO_DECLARE_KERNEL(void, dfsph_forces,

@@ -20,6 +20,7 @@
 #include "solvo/sph/fluid_material.hpp"
 #include "solvo/sph/kernels.hpp"
 #include "solvo/sph/lattice.hpp"
+#include "solvo/sph/neighbour_search.hpp"
 #include "solvo/sph/settings.hpp"
 #include "solvo/sph/surface_normal.hpp"
 #include "solvo/sph/surface_tension.hpp"
@@ -63,15 +64,7 @@ class Wcsph final : public Plugin {
     s.boolean("hydrostatic_start", false,
               "start at hydrostatic density (masses from the Tait law at each depth) instead of "
               "rest density, so that a column at rest does not drop and ring");
-    s.integer("grid_cells_per_radius", 2,
-              "neighbour grid cells per support radius: 2 (cells of h/2, about 30 % faster "
-              "SPH sums on the CPU) or 1 (cells of h, a cheaper grid build)")
-        .range(1, 2);
-    s.integer("neighbour_list", 96,
-              "capacity of the per-step neighbour list: the density pass records each fluid "
-              "particle's neighbours (up to this many; beyond, the grid is scanned again) for "
-              "the force pass and surface tension; 0: every pass scans the grid")
-        .range(0, 1024);
+    sph::declare_neighbour_search(s);
     s.vec3("block_min", std::nullopt, "m", "lower corner of the initial block of fluid");
     s.vec3("block_max", std::nullopt, "m", "upper corner of the initial block of fluid");
   }
@@ -79,9 +72,8 @@ class Wcsph final : public Plugin {
   explicit Wcsph(const Parameters& p)
       : material_(sph::read_fluid_material(p, "wcsph")),
         cfl_(p.real("cfl")),
-        cells_per_radius_(int(p.integer("grid_cells_per_radius"))),
-        hydrostatic_start_(p.boolean("hydrostatic_start")),
-        list_capacity_(int(p.integer("neighbour_list"))) {
+        search_(sph::read_neighbour_search(p)),
+        hydrostatic_start_(p.boolean("hydrostatic_start")) {
     sph::set_fluid_parameters(material_, params_);
     params_.gamma = Real(p.real("gamma"));
     const std::string wall = p.string("wall_pressure");
@@ -143,20 +135,22 @@ class Wcsph final : public Plugin {
     sim.offer_extension<sph::SurfaceNormalRequest>("wcsph");
     sim.offer_extension<sph::SurfaceTensionRequest>("wcsph");
     sim.offer_extension<sph::ExcitationRequest>("wcsph");
-    sim.request_neighbours(params_.h, cells_per_radius_);
+    sph::request_neighbour_search(sim, search_, params_.h);
 
     // The neighbour list of this step: recorded by the density pass, read by the force pass
     // and by surface tension (sph::FluidNeighbours).
     sim.share(sph::FluidNeighbours{&list_view_});
     sim.schedule(Stage::density, "wcsph",
                  [this](Simulation& s) {
-                   list_view_ =
-                       list_capacity_ > 0
-                           ? list_.prepare(s.backend(), s.particles().size(), list_capacity_)
-                           : NeighbourListView{};
+                   bool record = true;
+                   list_view_ = search_.list_capacity > 0
+                                    ? list_.prepare(s.backend(), s.grid(), s.particles().size(),
+                                                    search_.list_capacity, record)
+                                    : NeighbourListView{};
                    FluidViews f = views(s);
                    f.neighbours = list_view_;
-                   SOLVO_RUN_KERNEL(s.backend(), wcsph_density, s.grid().view(), f, params_);
+                   SOLVO_RUN_KERNEL(s.backend(), wcsph_density, s.grid().view(), f, params_,
+                                    record);
                  },
                  {{"position", "phase", "mass"}, {"density", "pressure"}});
     sim.schedule(Stage::forces, "wcsph",
@@ -269,9 +263,8 @@ class Wcsph final : public Plugin {
 
   sph::FluidMaterial material_;
   double cfl_;
-  int cells_per_radius_;
+  sph::NeighbourSearch search_;
   bool hydrostatic_start_;
-  int list_capacity_;
   NeighbourList list_;
   NeighbourListView list_view_{};  ///< this step's, from the density stage on
   FluidParameters params_{};

@@ -140,14 +140,19 @@ struct Forces {
 
 }  // namespace
 
-void wcsph_density(Backend& b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p) {
-  // Recording the neighbours for the force passes when there is a list.
+void wcsph_density(Backend& b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p,
+                   bool record) {
+  // Recording the neighbours for the force passes when there is a list and the grid was
+  // built since it was recorded; reading it on the steps the grid is reused (a skin).
   // Compiled per grid topology (with_neighbours): a closed box's kernel has no periodic loop.
   const auto run = [&](auto W) {
     using Kernel = decltype(W);
-    with_neighbours<true>(grid, f.neighbours, [&](auto nb) {
-      parallel_for(b, f.n, Density<Kernel, decltype(nb)>{nb, f, p, W});
-    });
+    with_neighbours<true>(
+        grid, f.neighbours,
+        [&](auto nb) {
+          parallel_for(b, f.n, Density<Kernel, decltype(nb)>{nb, f, p, W});
+        },
+        record);
   };
   if (p.kernel == wcsph::KernelKind::muller)
     run(sph::Poly6(p.h));

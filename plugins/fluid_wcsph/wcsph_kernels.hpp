@@ -68,8 +68,10 @@ struct StepCheck {
 
 /// Density by summation over all neighbours (Müller 2003 eq. 3 with Akinci 2012 eq. 6 for
 /// boundary neighbours), then pressure from the Tait equation (Becker & Teschner 2007 eq. 7).
+/// With a neighbour list (f.neighbours) it records the list when `record`, else reads it.
 SOLVO_DECLARE_KERNEL(void, wcsph_density,
-                     (Backend & b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p))
+                     (Backend & b, GridView grid, wcsph::FluidViews f, wcsph::FluidParameters p,
+                      bool record))
 /// Accelerations: gravity, symmetric pressure forces (Müller 2003 eq. 10, in the
 /// symmetric form of Monaghan 1992), viscosity, and Akinci 2012 boundary pressure (eq. 10)
 /// and friction (eq. 11); with f.surface_normal, Akinci 2013's surface normals (eq. 5) too;

@@ -69,4 +69,35 @@ void test_neighbour_separations(Backend& b, GridView grid, View<const Vec3> x, V
       });
 }
 
+namespace {
+template <class Neighbours>
+struct Listed {
+  Neighbours nb;
+  const Vec3* x;
+  int slots;
+  Index* found;
+  Index* count;
+  SOLVO_HD void operator()(Index i) const {
+    Index c = 0;
+    Index* out = found + i * Index(slots);
+    const int cap = slots;
+    nb(x, i, x[i], [&](Index j, Vec3, Real) {
+      if (c < cap) out[c] = j;
+      ++c;
+    });
+    count[i] = c;
+  }
+};
+}  // namespace
+
+void test_listed_neighbours(Backend& b, GridView grid, View<const Vec3> x, NeighbourListView list,
+                            bool record, int slots, Index* found, Index* count) {
+  with_neighbours<true>(
+      grid, list,
+      [&](auto nb) {
+        parallel_for(b, x.size, Listed<decltype(nb)>{nb, x.data, slots, found, count});
+      },
+      record);
+}
+
 SOLVO_KERNELS_END

@@ -4,6 +4,7 @@
 
 #include "solvo/kernel.hpp"
 #include "solvo/neighbour_grid.hpp"
+#include "solvo/neighbour_list.hpp"
 
 SOLVO_DECLARE_KERNEL(void, test_square, (Backend & b, View<Real> values))
 SOLVO_DECLARE_KERNEL(double, test_sum, (Backend & b, View<const double> values))
@@ -27,3 +28,8 @@ SOLVO_DECLARE_KERNEL(void, test_neighbour_lists,
 /// image along periodic axes).
 SOLVO_DECLARE_KERNEL(void, test_neighbour_separations,
                      (Backend & b, GridView grid, View<const Vec3> x, Vec3* sums))
+/// found[i * slots + k] = the k-th neighbour of i (within h) as a fluid pass meets them with
+/// the list `list` (recorded when `record`, else read; with_neighbours), count[i] how many.
+SOLVO_DECLARE_KERNEL(void, test_listed_neighbours,
+                     (Backend & b, GridView grid, View<const Vec3> x, NeighbourListView list,
+                      bool record, int slots, Index* found, Index* count))

@@ -10,6 +10,7 @@
 #include "backend_fixture.hpp"
 #include "solvo/buffer.hpp"
 #include "solvo/neighbour_grid.hpp"
+#include "solvo/neighbour_list.hpp"
 #include "test_kernels.hpp"
 
 using namespace solvo;
@@ -26,9 +27,9 @@ Pairs brute_force(const std::vector<Vec3>& x, const std::vector<std::int32_t>& i
   return out;
 }
 
-Pairs grid_search(ParticleSet& ps, NeighbourGrid& grid) {
+/// The neighbour sets the grid as it stands hands out (no build), by id.
+Pairs search(ParticleSet& ps, const NeighbourGrid& grid) {
   Backend& b = ps.backend();
-  grid.build(ps);
   const Index n = ps.size();
   Buffer<Index> offsets(b, n + 1);
   b.fill_zero(offsets.data(), sizeof(Index) * std::size_t(n + 1));
@@ -45,6 +46,32 @@ Pairs grid_search(ParticleSet& ps, NeighbourGrid& grid) {
   Pairs out(n);
   for (Index i = 0; i < n; ++i)
     for (Index k = start[i]; k < start[i + 1]; ++k) out[id[i]].insert(id[l[k]]);
+  return out;
+}
+
+Pairs grid_search(ParticleSet& ps, NeighbourGrid& grid) {
+  grid.build(ps);
+  return search(ps, grid);
+}
+
+/// The neighbour sets a fluid pass meets through `list` (with_neighbours: recorded when
+/// `record`, else read), by id.
+Pairs listed_search(ParticleSet& ps, const NeighbourGrid& grid, const NeighbourListView& list,
+                    bool record) {
+  Backend& b = ps.backend();
+  const Index n = ps.size();
+  constexpr int slots = 256;
+  Buffer<Index> found(b, n * slots), count(b, n);
+  SOLVO_RUN_KERNEL(b, test_listed_neighbours, grid.view(), ps.field<Vec3>("position"), list, record,
+                   slots, found.data(), count.data());
+  const auto f = found.to_host();
+  const auto c = count.to_host();
+  const auto id = ps.download<std::int32_t>("id");
+  Pairs out(n);
+  for (Index i = 0; i < n; ++i) {
+    REQUIRE(c[i] <= slots);
+    for (Index k = 0; k < c[i]; ++k) out[id[i]].insert(id[f[std::size_t(i) * slots + k]]);
+  }
   return out;
 }
 
@@ -235,4 +262,84 @@ TEST_CASE("a periodic axis shorter than two support radii is an error", "[neighb
       Catch::Contains("periodic axis x") && Catch::Contains("shorter than two support radii"));
   REQUIRE_NOTHROW(
       NeighbourGrid(test::backend(), {0, 0, 0}, {0.2f, 1, 1}, 0.1f, 2, {true, false, false}));
+}
+
+TEST_CASE("a grid with a skin is reused, exactly, until a particle has moved half the skin",
+          "[neighbours]") {
+  // Closed and periodic, at both cell sizes: after the build the particles move in steps
+  // (less than skin / 2 from where the build saw them in all), and the grid that is not built
+  // again, and a neighbour list recorded at the build and read since, hand out exactly the
+  // pairs within h of the positions as they are. Then a particle moves farther, one is
+  // appended, one becomes non-finite: each time update() builds.
+  const int cells_per_radius = GENERATE(1, 2);
+  const int mask = GENERATE(0, 1, 5);
+  const Real h = 0.1f, skin = 0.03f;
+  const std::array<bool, 3> periodic{(mask & 1) != 0, (mask & 2) != 0, (mask & 4) != 0};
+  const Vec3 lo{0, 0, 0}, hi{0.6f, 0.5f, 0.45f};
+  Vec3 period{0, 0, 0};
+  for (int a = 0; a < 3; ++a)
+    if (periodic[a]) at(period, a) = at(hi, a) - at(lo, a);
+  std::mt19937 rng(11 + mask + 7 * cells_per_radius);
+  Backend& b = test::backend();
+  ParticleSet ps(b);
+  fill(ps, uniform(rng, 2500, lo - Vec3{0.02f, 0.02f, 0.02f}, hi + Vec3{0.02f, 0.02f, 0.02f}));
+  NeighbourGrid grid(b, lo, hi, h, cells_per_radius, periodic, skin);
+  REQUIRE(grid.skin() == skin);
+  NeighbourList list;
+  const auto expected = [&] {
+    return brute_force_periodic(ps.download<Vec3>("position"), ps.download<std::int32_t>("id"), h,
+                                period);
+  };
+  REQUIRE(grid.update(ps));
+  const std::uint64_t built = grid.generation();
+  bool record = false;
+  NeighbourListView view = list.prepare(b, grid, ps.size(), 96, record);
+  REQUIRE(record);
+  REQUIRE(listed_search(ps, grid, view, true) == expected());
+
+  std::uniform_real_distribution<Real> unit(-1, 1);
+  for (int round = 0; round < 3; ++round) {
+    auto x = ps.download<Vec3>("position");
+    for (Vec3& p : x) {
+      Vec3 d{unit(rng), unit(rng), unit(rng)};
+      const Real length = norm(d);
+      if (length > 0) p += (Real(0.16) * skin * unit(rng) / length) * d;  // 3 x 0.16 < 0.5
+    }
+    ps.upload("position", x);
+    if (round == 1) grid.queue_displacement_check(ps);  // as the simulation queues it
+    REQUIRE_FALSE(grid.update(ps));
+    REQUIRE(grid.generation() == built);
+    view = list.prepare(b, grid, ps.size(), 96, record);
+    REQUIRE_FALSE(record);
+    const Pairs now = expected();
+    REQUIRE(search(ps, grid) == now);
+    REQUIRE(listed_search(ps, grid, view, false) == now);
+  }
+
+  auto x = ps.download<Vec3>("position");
+  x[7].y += Real(1.2) * skin;  // at least 0.72 skin from where the build saw it
+  ps.upload("position", x);
+  REQUIRE(grid.update(ps));
+  REQUIRE(grid.generation() == built + 1);
+  view = list.prepare(b, grid, ps.size(), 96, record);
+  REQUIRE(record);
+  REQUIRE(listed_search(ps, grid, view, true) == expected());
+
+  REQUIRE_FALSE(grid.update(ps));
+  const Index added = ps.append(1);
+  ps.upload("position", std::vector<Vec3>{Vec3{0.3f, 0.25f, 0.2f}}, added);
+  REQUIRE(grid.update(ps));
+  REQUIRE(search(ps, grid) == expected());
+
+  x = ps.download<Vec3>("position");
+  x[3].x = std::numeric_limits<Real>::quiet_NaN();
+  ps.upload("position", x);
+  REQUIRE(grid.update(ps));
+  REQUIRE_THROWS_WITH(grid.check(ps), Catch::Contains("non-finite position"));
+}
+
+TEST_CASE("a negative skin is an error", "[neighbours]") {
+  REQUIRE_THROWS_WITH(NeighbourGrid(test::backend(), Vec3{0, 0, 0}, Vec3{1, 1, 1}, 0.1f, 2,
+                                    {false, false, false}, -0.01f),
+                      Catch::Contains("skin must be at least 0"));
 }

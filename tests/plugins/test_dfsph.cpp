@@ -284,6 +284,30 @@ TEST_CASE("dfsph: a short dam break agrees with the one-thread reference", "[dfs
   }
 }
 
+TEST_CASE("dfsph: a neighbour skin reuses the grid and the list with the same pairs", "[dfsph]") {
+  // The short dam break with the grid rebuilt every step and with a skin of 0.5 h (dfsph's
+  // steps move particles up to cfl d = 0.2 h): the same pairs within h every step in another
+  // order, so the runs agree as two cell orders do on CUDA (the test above).
+  auto every = dam_break(test::backend(), "dfsph", 0.1, 5e-3);
+  every->run();
+  auto reused = dam_break(test::backend(), "dfsph", 0.1, 5e-3, {{"neighbour_skin", "0.5"}});
+  reused->run();
+  INFO("skin 0.5 h: " << reused->grid_builds() << " builds in " << reused->step() << " steps");
+  REQUIRE(every->grid_builds() == every->step() + 1);
+  REQUIRE(reused->step() == every->step());
+  REQUIRE(reused->grid_builds() < every->step());
+  const auto x = test::by_id<Vec3>(every->particles(), "position");
+  const auto xr = test::by_id<Vec3>(reused->particles(), "position");
+  double worst = 0, mean = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    worst = std::max(worst, double(norm(x[i] - xr[i])));
+    mean += double(norm(x[i] - xr[i])) / double(x.size());
+  }
+  INFO("position difference: largest " << worst << " m, mean " << mean << " m");
+  CHECK(mean < 1e-4);
+  REQUIRE(worst < 1e-3);
+}
+
 TEST_CASE("dfsph: akinci2013 surface tension pulls a cube towards a ball", "[dfsph]") {
   // test_wcsph's cube in zero gravity: max / rms radius 1.567 for the lattice cube, 1.291
   // for a ball; akinci2013 adds its forces in a pass of its own after dfsph's.

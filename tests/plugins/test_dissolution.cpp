@@ -405,8 +405,9 @@ TEST_CASE("Eq. 2 summed in the fluid's force pass equals the dissolution's own p
     f.body = ps.field<std::int32_t>("body").data;
     NeighbourList list;
     if (listed) {  // the density pass records the list; the own pass saw rho_f = 1000
-      f.neighbours = list.prepare(b, ps.size(), 96);
-      SOLVO_RUN_KERNEL(b, wcsph_density, grid.view(), f, p);
+      bool record = false;
+      f.neighbours = list.prepare(b, grid, ps.size(), 96, record);
+      SOLVO_RUN_KERNEL(b, wcsph_density, grid.view(), f, p, record);
       ps.upload("density", density);
     }
     SOLVO_RUN_KERNEL(b, wcsph_forces, grid.view(), f, p);

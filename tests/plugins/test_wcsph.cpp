@@ -397,6 +397,43 @@ TEST_CASE("the per-step neighbour list gives the grid's sums", "[wcsph][akinci20
   }
 }
 
+TEST_CASE("a neighbour skin reuses the grid and the list with the same pairs",
+          "[wcsph][akinci2013]") {
+  // The dam break with surface tension (which reads the fluid's list) with the grid rebuilt
+  // every step and with a skin of 0.2 h: the same pairs within h every step, met in another
+  // order (cells of 1.2 h / 2), so the runs agree to rounding, as two cell orders do on CUDA.
+  const auto run = [](const std::string& skin, std::int64_t* builds, std::int64_t* steps) {
+    auto sim = std::make_unique<Simulation>(test::backend(), TimeSettings{0.05, 1e-3});
+    sim->add_plugin("wcsph", test::create_plugin(PluginKind::fluid, "wcsph",
+                                                 {{"spacing", "0.01"},
+                                                  {"neighbour_skin", skin},
+                                                  {"block_min", "[0, 0, 0]"},
+                                                  {"block_max", "[0.08, 0.16, 0.04]"}}));
+    sim->add_plugin("akinci2012", test::create_plugin(
+                                      PluginKind::boundary, "akinci2012",
+                                      {{"box_min", "[0, 0, 0]"}, {"box_max", "[0.3, 0.2, 0.04]"}}));
+    sim->add_plugin("akinci2013", test::create_plugin(PluginKind::phenomenon, "akinci2013", {}));
+    sim->run();
+    *builds = sim->grid_builds();
+    *steps = sim->step();
+    return by_id<Vec3>(sim->particles(), "position");
+  };
+  std::int64_t builds = 0, steps = 0, reused_builds = 0, reused_steps = 0;
+  const auto every = run("0", &builds, &steps);
+  const auto reused = run("0.2", &reused_builds, &reused_steps);
+  INFO("skin 0.2 h: " << reused_builds << " builds in " << reused_steps << " steps");
+  REQUIRE(builds == steps + 1);  // the initial build and one a step
+  REQUIRE(reused_steps == steps);
+  REQUIRE(reused_builds > 1);
+  REQUIRE(reused_builds < steps / 3);
+  REQUIRE(reused.size() == every.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < every.size(); ++i)
+    worst = std::max(worst, double(norm(reused[i] - every[i])));
+  INFO("largest position difference " << worst << " m after " << steps << " steps");
+  REQUIRE(worst < 1e-4);
+}
+
 TEST_CASE("the walls' reaction is opposite to their force on the fluid", "[wcsph]") {
   // Sum over fluid of m a = M g + (force of the walls on the fluid): the fluid-fluid terms
   // cancel in pairs. The walls' boundary_force column must sum to minus that force, with

@@ -1,11 +1,13 @@
 #pragma once
 // Uniform-grid neighbour search (Hoetzlein 2014, "Fast fixed-radius nearest neighbors").
 //
-// The cell size equals the support radius h. build() computes every particle's cell,
+// Cells of the support radius h (or h / 2). build() computes every particle's cell,
 // counting-sorts the particles by linear cell index (x fastest) and reorders every column
 // of the particle set to that order, so that neighbours lie close in memory and the
-// three cells of a row along x form one contiguous index range. Kernels iterate the 27
-// cells around a particle with for_each_neighbour(); there is no neighbour cap.
+// cells of a row along x form one contiguous index range. Kernels iterate the cells
+// around a particle with for_each_neighbour(); there is no neighbour cap. With a skin
+// (Verlet's list radius, as molecular dynamics codes reuse their lists) the cells are
+// h + skin wide and the grid is rebuilt only when some particle has moved skin / 2.
 //
 // Domain policy: the grid covers [domain_min, domain_max]; along periodic axes (a channel
 // that repeats) it wraps instead. Along a closed axis a particle outside it is
@@ -51,6 +53,10 @@ struct GridView {
   int periodic = 0;
   Vec3 period{0, 0, 0};      ///< the domain's length along periodic axes, 0 along the others
   Vec3 inv_period{0, 0, 0};  ///< 1 / period, 0 along closed axes
+  /// Squared radius a neighbour list records to: (h + skin)^2 (NeighbourGrid's skin), so that
+  /// the list holds every pair within h until some particle has moved skin / 2 since the
+  /// build; radius2 where it is not set.
+  Real list_radius2 = 0;
 
   SOLVO_HD static int axis_cell(Real coord, Real origin_axis, Real inv, int n) {
     // Clamping before the cast keeps huge values from overflowing it; a NaN fails the
@@ -365,14 +371,19 @@ class NeighbourGrid {
   /// Largest number of cells a grid may have.
   static constexpr std::int64_t max_cells = (std::int64_t(1) << 30) - 2;
 
-  /// Cells of size h / cells_per_radius (1 or 2). Throws when the radius is not positive
-  /// and finite, the domain is empty or inverted, or the domain would need more than
-  /// max_cells cells.
+  /// Cells of size (h + skin) / cells_per_radius (1 or 2). Throws when the radius is not
+  /// positive and finite, the skin negative, the domain is empty or inverted, or the domain
+  /// would need more than max_cells cells.
   /// Along the axes with `periodic` set the domain repeats: the cells tile it exactly (at
-  /// least h / cells_per_radius wide), build() wraps positions into it, and neighbours meet
-  /// across it; such an axis must be at least 2 h long (one image of each neighbour).
+  /// least (h + skin) / cells_per_radius wide), build() wraps positions into it, and neighbours
+  /// meet across it; such an axis must be at least 2 (h + skin) long (one image of each).
+  /// With a skin the grid stays valid after a build until some particle has moved skin / 2
+  /// (update()): a particle j within h of x_i then lies in a cell of x_i's stencil, which
+  /// reaches h + skin, and a neighbour list recorded to h + skin (GridView::list_radius2)
+  /// still holds every pair within h.
   NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max, Real support_radius,
-                int cells_per_radius = 1, std::array<bool, 3> periodic = {false, false, false});
+                int cells_per_radius = 1, std::array<bool, 3> periodic = {false, false, false},
+                Real skin = 0);
 
   /// Wraps positions into the domain along periodic axes, sorts the particle set by cell
   /// (reordering every column) and builds the cell table.
@@ -382,6 +393,18 @@ class NeighbourGrid {
   /// build() or check(), waiting for this build alone, not for the work queued after it
   /// (the simulation loop defers it so: the GPU's queue never drains for it).
   void build(ParticleSet& particles, bool check_now = true);
+  /// What the simulation runs each step: build() without a skin; with one, build() only when
+  /// the particles were appended, removed or reordered since the last build, or some particle
+  /// has moved more than skin / 2 since (the displacement check queued last, or one queued and
+  /// waited for now). Returns whether it built.
+  bool update(ParticleSet& particles);
+  /// Queues the largest displacement since the last build (a reduction and its copy to the
+  /// host), for the next update() to read: queued at the end of a step, it is done before the
+  /// next step's work is, and update() waits for it alone. Nothing without a skin.
+  void queue_displacement_check(const ParticleSet& particles);
+  /// Counts builds: a neighbour list recorded at one generation holds until the next.
+  std::uint64_t generation() const { return generation_; }
+  Real skin() const { return skin_; }
   /// Throws for a non-finite position the last build found, if not checked yet.
   void check(const ParticleSet& particles);
   /// For checkpoints: the cell table of the last build (work that runs before this step's
@@ -412,6 +435,13 @@ class NeighbourGrid {
   Buffer<Index> order_;
   bool unchecked_ = false;  ///< the last build's finiteness not read back yet
   Index built_size_ = 0;
+  Real skin_ = 0;
+  std::uint64_t generation_ = 0;
+  std::uint64_t built_layout_ = 0;  ///< the particle set's layout() after the last build
+  Buffer<Vec3> built_x_;            ///< with a skin: the positions of the last build
+  Buffer<Real> displacement_;       ///< the queued check's largest squared displacement
+  std::unique_ptr<ReadBack> displacement_read_;
+  bool displacement_queued_ = false;
   /// The last build's count of finite positions, read back without waiting for later work.
   std::unique_ptr<ReadBack> finite_count_;
 };

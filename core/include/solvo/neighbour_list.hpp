@@ -1,10 +1,12 @@
 #pragma once
-// A per-step neighbour list: the neighbours that one pass over the grid found for each
-// particle, kept for the passes after it while positions stay put (the fluid's density pass
-// records them, its force pass and surface tension read them: one scan of the grid's
-// stencil instead of three). With cells of h / 2 the stencil holds about 3.7 candidates per
-// neighbour; the list holds the neighbours alone, in the order the scan met them, so a pass
-// over the list makes the same sums as one over the grid.
+// A neighbour list: the neighbours that one pass over the grid found for each particle, kept
+// for the passes after it (the fluid's density pass records them, its force pass and surface
+// tension read them: one scan of the grid's stencil instead of three). With cells of h / 2
+// the stencil holds about 3.7 candidates per neighbour; the list holds the neighbours alone,
+// in the order the scan met them, so a pass over the list makes the same sums as one over
+// the grid. It is recorded after each grid build to the grid's list radius, h + skin
+// (GridView::list_radius2), and read, each pair tested against h, until the next build: with
+// no skin within the step, with one (NeighbourGrid's) for the steps the grid is reused.
 //
 // On a GPU slot-major: particle i's k-th neighbour is index[k * n + i], so that the threads of
 // neighbouring particles read adjacent words. On a CPU particle-major, index[i * capacity + k],
@@ -41,8 +43,10 @@ struct GridNeighbours {
   }
 };
 
-/// From the grid, recording them into the list as it goes.
-template <Topology T = Topology::any>
+/// From the grid, recording them into the list as it goes: those within the list radius
+/// (h + skin) recorded, those within h passed on. Skin false: a grid without a skin (the list
+/// radius is h), scanned as it is.
+template <Topology T = Topology::any, bool Skin = true>
 struct RecordedNeighbours {
   GridView grid;
   NeighbourListView list;
@@ -51,18 +55,30 @@ struct RecordedNeighbours {
     Index count = 0;
     const Index cap = Index(list.capacity);
     Index* slot = list.index + i * list.particle_stride;
-    for_each_neighbour<T>(grid, x, xi, [&](Index j, Vec3 r, Real r2) {
-      if (count < cap) *slot = j, slot += list.slot_stride;
-      ++count;
-      f(j, r, r2);
-    });
+    if constexpr (Skin) {
+      const Real h2 = grid.radius2;
+      GridView wide = grid;
+      if (wide.list_radius2 > wide.radius2) wide.radius2 = wide.list_radius2;
+      for_each_neighbour<T>(wide, x, xi, [&](Index j, Vec3 r, Real r2) {
+        if (count < cap) *slot = j, slot += list.slot_stride;
+        ++count;
+        if (r2 < h2) f(j, r, r2);
+      });
+    } else {
+      for_each_neighbour<T>(grid, x, xi, [&](Index j, Vec3 r, Real r2) {
+        if (count < cap) *slot = j, slot += list.slot_stride;
+        ++count;
+        f(j, r, r2);
+      });
+    }
     list.count[i] = count;
   }
 };
 
-/// From the list recorded this step (positions as they were then), or from the grid where
-/// the list overflowed.
-template <Topology T = Topology::any>
+/// From the list recorded since the grid's last build, each pair tested against h, or from
+/// the grid where the list overflowed. Skin false: a list recorded to h (a grid without a
+/// skin, read in the step of its build), whose pairs need no test.
+template <Topology T = Topology::any, bool Skin = true>
 struct ListedNeighbours {
   GridView grid;
   NeighbourListView list;
@@ -74,42 +90,66 @@ struct ListedNeighbours {
       return;
     }
     const Index* slot = list.index + i * list.particle_stride;
-    // The list is read in the step it was recorded in, with the build's wrapped positions:
-    // only a particle within h of a seam has neighbours across it, one period away
-    // (kSeamFastPaths: on the GPU every particle of a periodic grid takes the nearest image).
+    const Real h2 = grid.radius2;
+    // Positions as the build wrapped them, moved less than skin / 2 since: only a particle
+    // within h of a seam has neighbours across it, one period away (kSeamFastPaths: on the
+    // GPU every particle of a periodic grid takes the nearest image).
     const bool images =
         T != Topology::closed && grid.periodic && (!kSeamFastPaths || grid.near_seam(xi));
     for (Index k = 0; k < count; ++k, slot += list.slot_stride) {
       const Index j = *slot;
       const Vec3 d = xi - x[j];
       const Vec3 r = images ? grid.nearest_of_wrapped(d) : d;
-      f(j, r, dot(r, r));
+      const Real r2 = dot(r, r);
+      if (!Skin || r2 < h2) f(j, r, r2);
     }
   }
 };
 
 /// run(nb) with nb where a pass meets its neighbours: the list where there is one (list.count
-/// set; Recorded, recording it, when Record), else the grid; compiled for the grid's topology
-/// (with_topology).
-template <bool Record, class Run>
-void with_neighbours(const GridView& grid, const NeighbourListView& list, Run&& run) {
+/// set; when MayRecord and `record`, Recorded, recording it), else the grid; compiled for the
+/// grid's topology (with_topology) and for grids with and without a skin (without one a
+/// listed pair needs no test against h, which costs dfsph several per cent on a GPU).
+template <bool MayRecord, class Run>
+void with_neighbours(const GridView& grid, const NeighbourListView& list, Run&& run,
+                     bool record = MayRecord) {
   with_topology(grid, [&](auto topology) {
     constexpr Topology T = decltype(topology)::value;
-    using Listed = std::conditional_t<Record, RecordedNeighbours<T>, ListedNeighbours<T>>;
-    if (list.count)
-      run(Listed{grid, list});
-    else
+    if (!list.count) {
       run(GridNeighbours<T>{grid});
+      return;
+    }
+    const auto listed = [&](auto skin) {
+      constexpr bool S = decltype(skin)::value;
+      if constexpr (MayRecord) {
+        if (record) {
+          run(RecordedNeighbours<T, S>{grid, list});
+          return;
+        }
+      }
+      run(ListedNeighbours<T, S>{grid, list});
+    };
+    if (grid.list_radius2 > grid.radius2)
+      listed(std::true_type{});
+    else
+      listed(std::false_type{});
   });
 }
 
 /// The storage behind a NeighbourListView.
 class NeighbourList {
  public:
-  /// Room for `capacity` neighbours of each of n particles (contents undefined). Where
-  /// n x capacity slots would not fit an Index, a capacity of 0: every pass scans the grid.
-  NeighbourListView prepare(Backend& backend, Index n, int capacity) {
+  /// This step's list, room for `capacity` neighbours of each of n particles, and whether the
+  /// first pass must record it (record: the grid was built since it was last recorded, or
+  /// n or the capacity changed; its contents are then undefined). Where n x capacity slots
+  /// would not fit an Index, a capacity of 0: every pass scans the grid.
+  NeighbourListView prepare(Backend& backend, const NeighbourGrid& grid, Index n, int capacity,
+                            bool& record) {
     if (std::int64_t(n) * capacity > std::int64_t(max_slots)) capacity = 0;
+    record = grid.generation() != generation_ || n != n_ || capacity != capacity_;
+    generation_ = grid.generation();
+    n_ = n;
+    capacity_ = capacity;
     count_.resize(backend, n);
     index_.resize(backend, n * Index(capacity));
     const bool gpu = backend.kind() == BackendKind::cuda;
@@ -119,6 +159,9 @@ class NeighbourList {
 
  private:
   Buffer<Index> count_, index_;
+  std::uint64_t generation_ = ~std::uint64_t(0);
+  Index n_ = -1;
+  int capacity_ = -1;
 };
 
 }  // namespace solvo

@@ -117,6 +117,10 @@ class ParticleSet {
   /// The id the next appended particle gets.
   std::int32_t next_id() const { return next_id_; }
 
+  /// Changes whenever particles are appended, removed, reordered or restored: particle
+  /// indices taken before (a neighbour grid's cells, a neighbour list) no longer hold.
+  std::uint64_t layout() const { return layout_; }
+
  private:
   struct Column;
   void* add_column(const FieldInfo& info);
@@ -131,6 +135,7 @@ class ParticleSet {
   Index size_ = 0;
   Index capacity_ = 0;
   std::int32_t next_id_ = 0;
+  std::uint64_t layout_ = 0;
   std::vector<std::unique_ptr<Column>> columns_;
   std::map<std::string, Column*> by_name_;
   struct Spare;

@@ -89,8 +89,11 @@ class Simulation {
   /// is created at the end of initialise(), over the domain a plugin set, and rebuilt in the
   /// neighbours stage every step (which sorts the particle set).
   /// `cells_per_radius` 2 halves the cells (faster neighbour loops for SPH sums, a costlier
-  /// build); the largest request wins.
-  void request_neighbours(Real support_radius, int cells_per_radius = 1);
+  /// build); the largest request wins. With a `skin` (metres; the largest request wins) the
+  /// grid is rebuilt only when some particle has moved skin / 2 since its last build
+  /// (NeighbourGrid::update): particle indices then hold across steps until the grid's
+  /// generation() changes.
+  void request_neighbours(Real support_radius, int cells_per_radius = 1, Real skin = 0);
   /// Sets the simulation domain (the container). A second, different domain is an error.
   /// Along `periodic` axes the domain repeats (a channel): the neighbour grid wraps there.
   void set_domain(Vec3 domain_min, Vec3 domain_max, const std::string& who,
@@ -161,6 +164,7 @@ class Simulation {
 
   /// The grid after initialise(), or nullptr when no plugin asked for one.
   NeighbourGrid* neighbour_grid() { return grid_.get(); }
+  const NeighbourGrid* neighbour_grid() const { return grid_.get(); }
   /// The grid; an error when no plugin asked for neighbours.
   NeighbourGrid& grid();
 
@@ -187,6 +191,9 @@ class Simulation {
   /// Wall seconds spent in each stage so far (index: Stage). On CUDA, asynchronous work
   /// is counted in the stage that waits for it.
   const double* stage_seconds() const { return stage_seconds_; }
+  /// How many times the neighbour grid was built (every step, unless a skin lets it be
+  /// reused: request_neighbours).
+  std::int64_t grid_builds() const { return grid_builds_; }
 
   /// Profiling: when on, the backend is synchronised after every scheduled work and every
   /// time-step limit, so that each is charged its own device time (slower: for finding
@@ -259,6 +266,8 @@ class Simulation {
   bool prepared_ = false;
   Real requested_radius_ = 0;
   int requested_cells_per_radius_ = 1;
+  Real requested_skin_ = 0;
+  bool resizes_before_grid_ = false;  ///< resize works run (and may move particles) before it
   double particle_spacing_ = 0;
   bool has_domain_ = false;
   Vec3 domain_min_{}, domain_max_{};
@@ -269,6 +278,7 @@ class Simulation {
   double time_ = 0.0;
   double dt_ = 0.0;
   std::int64_t step_ = 0;
+  std::int64_t grid_builds_ = 0;
   double next_output_ = 0.0;
   double last_output_time_ = -1.0;
   std::int64_t outputs_written_ = 0;
