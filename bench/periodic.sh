@@ -9,6 +9,7 @@
 # find the same neighbours and differ only by the periodic grid's own work. The inset pair has
 # a lid (open_top false): the four collapsing faces splash up and, past about 1 800 steps,
 # would throw a particle out of the open box's domain.
+# EXTRA="--set fluid.neighbour_skin=0.05" adds options to every run.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 solvo=${1:-$here/../build/cpu/apps/solvo/solvo}
@@ -23,10 +24,10 @@ for p in closed xz closed_inset xz_inset; do
   extra=()
   [ "$p" != "${p%_inset}" ] && extra=("${inset[@]}")
   "$solvo" run "$here/scenes/channel_100k.yaml" --backend "$backend" --quiet --out "$work/out_$p" \
-    --set "time.max_steps=$steps" --set 'writers=[]' --set "boundary.periodic=$axes" "${extra[@]}" \
+    --set "time.max_steps=$steps" --set 'writers=[]' --set "boundary.periodic=$axes" "${extra[@]}" ${EXTRA:-} \
     >"$work/channel_$p.log" 2>&1 || { cat "$work/channel_$p.log"; exit 1; }
 done
 python3 "$here/scene_rate.py" "$backend" "$work/channel_closed.log" "$work/channel_xz.log" \
   "$work/channel_closed_inset.log" "$work/channel_xz_inset.log" --out "$json" \
-  --benchmark periodic-channel --command "bash bench/periodic.sh $*"
+  --benchmark periodic-channel --command "EXTRA=\"${EXTRA:-}\" bash bench/periodic.sh $*"
 rm -rf "$work"

@@ -231,6 +231,40 @@ if [ "$mode" = skin ]; then
   [ -x "$bin/solvo_base.sh" ] && bash "$0" pour-ab
   exit 0
 fi
+# `device-run.sh skin-check`: the [cuda] tests of every plugin on the neighbour grid, then
+# wcsph with a skin of 0.05 h: the 10M dam break for 1 000 steps, the 1M one to 0.3 s, the 1M
+# one profiled (--profile) with and without the skin, and the periodic channel
+# (bench/periodic.sh) with it.
+if [ "$mode" = skin-check ]; then
+  export SOLVO_CACHE_DIR="$PWD/device-cache" SOLVO_TEST_SCENES_DIR="$PWD/tests/plugins/scenes"
+  export SOLVO_BUNNY="$PWD/.device/meshes/bunny00.off"
+  mkdir -p build/cpu/data/meshes && cp .device/meshes/bunny00.off build/cpu/data/meshes/
+  o="$out/check"
+  mkdir -p "$o"
+  for t in test_core_backend test_wcsph "test_dfsph ~[long]" test_dissolution test_solid_boundaries \
+      test_rigid_bodies test_strata test_sediment test_plugin_scenes test_melting test_bubbles; do
+    set -- $t
+    SOLVO_TEST_BACKEND=cuda timeout 150 "$bin/$1" ${2:-} >"$o/$1_cuda.txt" 2>&1
+    echo "== $t [cuda]: $(tail -2 "$o/$1_cuda.txt" | tr '\n' ' ')" | tee -a "$o/tests.txt"
+  done
+  b() { timeout "$1" "$bin/solvo" bench fluid --backend cuda --solvers wcsph "${@:2}" 2>&1 |
+    grep -v '\] info:' | tee -a "$o/skin.txt"; }
+  b 120 --sizes 10000000 --steps 1000 --set fluid.neighbour_skin=0.05 --out "$o/skin_10m_0.05.json"
+  b 120 --sizes 1000000 --end 0.3 --set fluid.neighbour_skin=0.05 --out "$o/skin_1m_full_0.05.json"
+  b 120 --sizes 1000000 --end 0.3 --out "$o/skin_1m_full_0.json"
+  for skin in 0 0.05; do
+    timeout 60 "$bin/solvo" run data/scenes/dam_break.yaml --backend cuda --quiet --out /tmp/p \
+      --set fluid.spacing=0.00504 --set time.max_steps=2000 --set 'writers=[]' \
+      --set boundary.open_top=true --set fluid.neighbour_skin=$skin --profile 2>&1 |
+      grep -E "summary|neighbour grid|ms/step" | sed "s/^/profile 1M skin $skin: /" | tee -a "$o/skin.txt"
+  done
+  for skin in 0 0.05; do
+    EXTRA="--set fluid.neighbour_skin=$skin" timeout 120 bash bench/periodic.sh "$bin/solvo" cuda \
+      2000 "$o/periodic_skin_$skin.json" | tail -5 | sed "s/^/periodic skin $skin: /" | tee -a "$o/skin.txt"
+  done
+  tar -C "$out" -czf "$out/check.tgz" check && rm -rf "$o"
+  exit 0
+fi
 # `device-run.sh dfsph`: test_dfsph [cuda] with its whole output, `solvo bench fluid` at
 # 100k (wcsph and dfsph side by side: the ratio of simulated seconds per wall second), and
 # the 1M dam break with wcsph and with dfsph at dt_max 5 ms ramped from dt_start 5e-5 s.
