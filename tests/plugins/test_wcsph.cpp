@@ -22,8 +22,10 @@ namespace {
 
 using Keys = std::map<std::string, std::string>;
 
-/// A small dam break: 8 x 16 x 4 fluid particles at 1 cm in a 0.3 x 0.2 x 0.04 m tank.
-std::unique_ptr<Simulation> dam_break(Backend& b, double end, Keys fluid = {}) {
+/// A small dam break: 8 x 16 x 4 fluid particles at 1 cm in a 0.3 x 0.2 x 0.04 m tank; with
+/// `surface_tension`, akinci2013 too (which reads the fluid's neighbour list).
+std::unique_ptr<Simulation> dam_break(Backend& b, double end, Keys fluid = {},
+                                      bool surface_tension = false) {
   TimeSettings t;
   t.end_time = end;
   t.dt_max = 1e-3;
@@ -34,7 +36,16 @@ std::unique_ptr<Simulation> dam_break(Backend& b, double end, Keys fluid = {}) {
   sim->add_plugin("akinci2012",
                   test::create_plugin(PluginKind::boundary, "akinci2012",
                                       {{"box_min", "[0, 0, 0]"}, {"box_max", "[0.3, 0.2, 0.04]"}}));
+  if (surface_tension)
+    sim->add_plugin("akinci2013", test::create_plugin(PluginKind::phenomenon, "akinci2013", {}));
   sim->initialise();
+  return sim;
+}
+
+/// The dam break with surface tension, run for 0.05 s.
+std::unique_ptr<Simulation> tension_dam_break(Keys fluid) {
+  auto sim = dam_break(test::backend(), 0.05, std::move(fluid), true);
+  sim->run();
   return sim;
 }
 
@@ -369,17 +380,7 @@ TEST_CASE("the per-step neighbour list gives the grid's sums", "[wcsph][akinci20
   // pass recorded (capacity 96, the default), scanning the grid (0), and both (20: the
   // particles with more neighbours, most of them, scan the grid again).
   const auto run = [](const std::string& capacity) {
-    auto sim = std::make_unique<Simulation>(test::backend(), TimeSettings{0.05, 1e-3});
-    sim->add_plugin("wcsph", test::create_plugin(PluginKind::fluid, "wcsph",
-                                                 {{"spacing", "0.01"},
-                                                  {"neighbour_list", capacity},
-                                                  {"block_min", "[0, 0, 0]"},
-                                                  {"block_max", "[0.08, 0.16, 0.04]"}}));
-    sim->add_plugin("akinci2012", test::create_plugin(
-                                      PluginKind::boundary, "akinci2012",
-                                      {{"box_min", "[0, 0, 0]"}, {"box_max", "[0.3, 0.2, 0.04]"}}));
-    sim->add_plugin("akinci2013", test::create_plugin(PluginKind::phenomenon, "akinci2013", {}));
-    sim->run();
+    const auto sim = tension_dam_break({{"neighbour_list", capacity}});
     return by_id<Vec3>(sim->particles(), "position");
   };
   const auto grid = run("0");
@@ -403,17 +404,7 @@ TEST_CASE("a neighbour skin reuses the grid and the list with the same pairs",
   // every step and with a skin of 0.2 h: the same pairs within h every step, met in another
   // order (cells of 1.2 h / 2), so the runs agree to rounding, as two cell orders do on CUDA.
   const auto run = [](const std::string& skin, std::int64_t* builds, std::int64_t* steps) {
-    auto sim = std::make_unique<Simulation>(test::backend(), TimeSettings{0.05, 1e-3});
-    sim->add_plugin("wcsph", test::create_plugin(PluginKind::fluid, "wcsph",
-                                                 {{"spacing", "0.01"},
-                                                  {"neighbour_skin", skin},
-                                                  {"block_min", "[0, 0, 0]"},
-                                                  {"block_max", "[0.08, 0.16, 0.04]"}}));
-    sim->add_plugin("akinci2012", test::create_plugin(
-                                      PluginKind::boundary, "akinci2012",
-                                      {{"box_min", "[0, 0, 0]"}, {"box_max", "[0.3, 0.2, 0.04]"}}));
-    sim->add_plugin("akinci2013", test::create_plugin(PluginKind::phenomenon, "akinci2013", {}));
-    sim->run();
+    const auto sim = tension_dam_break({{"neighbour_skin", skin}});
     *builds = sim->grid_builds();
     *steps = sim->step();
     return by_id<Vec3>(sim->particles(), "position");
