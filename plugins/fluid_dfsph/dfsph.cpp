@@ -18,6 +18,7 @@
 // term with p / rho^2 = k, so the walls' reaction (akinci2012) and anything reading pressure
 // get the force the solver applied.
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -346,10 +347,11 @@ class Dfsph final : public Plugin {
     // divergence-free solve's first errors come from the density pass).
     // The error is summed (and read back: a GPU's queue drains for it) only where it decides
     // whether to go on: not before min_iterations, unless the limit ends the solve there.
-    const auto predict = [&](int done) {
+    // The error, or none where it was not summed.
+    const auto predict = [&](int done) -> std::optional<double> {
       if (done < min_iterations && done < max_iterations) {
         SOLVO_RUN_KERNEL(s.backend(), dfsph_predict_only, grid, f, params_, dt, which);
-        return tolerance + 1;  // not read: the loop goes on regardless
+        return std::nullopt;
       }
       return SOLVO_RUN_KERNEL(s.backend(), dfsph_predict, grid, f, params_, dt, which) * scale;
     };
@@ -357,14 +359,17 @@ class Dfsph final : public Plugin {
       SOLVO_RUN_KERNEL(s.backend(), dfsph_predict_only, grid, f, params_, dt, which);
     SOLVO_RUN_KERNEL(s.backend(), dfsph_warm_start, f, dt, which);
     SOLVO_RUN_KERNEL(s.backend(), dfsph_correct, grid, f, params_, dt, which);
-    double error = predict(0);
+    std::optional<double> error = predict(0);
     int iterations = 0;
-    while ((error > tolerance || iterations < min_iterations) && iterations < max_iterations) {
+    // Not summed only before min_iterations, where the loop goes on anyway; the last error,
+    // at min_iterations or more or at the limit, always is.
+    while ((!error || *error > tolerance || iterations < min_iterations) &&
+           iterations < max_iterations) {
       SOLVO_RUN_KERNEL(s.backend(), dfsph_correct, grid, f, params_, dt, which);
       ++iterations;
       error = predict(iterations);
     }
-    return {iterations, error};
+    return {iterations, error.value_or(0.0)};
   }
 
   /// CFL (Bender & Koschier 2017 sec. 4.3, on the spacing d), the force condition on the
