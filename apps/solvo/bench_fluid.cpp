@@ -128,11 +128,14 @@ int run_fluid_bench(const FluidBenchOptions& o) {
            double(s.peak_memory) / double(std::max<std::size_t>(s.particles, 1))},
           {"bytes_per_fluid_particle",
            double(s.peak_memory) / double(std::max<std::size_t>(s.fluid_particles, 1))}};
+      // With a neighbour skin the grid is built less often than every step.
+      const std::string builds =
+          s.grid_builds <= s.steps ? fmt::format(", grid built {} times", s.grid_builds) : "";
       fmt::print(
           "{:6} {:>9} fluid: {:9.1f} steps/s {:9.3f} ms/step, {:.4g} simulated s per wall s, "
-          "{:.0f} bytes per particle\n",
+          "{:.0f} bytes per particle{}\n",
           solver, s.fluid_particles, r["steps_per_s"].get<double>(), r["ms_per_step"].get<double>(),
-          r["simulated_s_per_wall_s"].get<double>(), r["bytes_per_particle"].get<double>());
+          r["simulated_s_per_wall_s"].get<double>(), r["bytes_per_particle"].get<double>(), builds);
       summary += fmt::format(
           "{}{} {} fluid: {:.1f} steps/s, {:.4g} sim s per wall s, {:.0f} B/particle",
           summary.empty() ? "" : "; ", solver, s.fluid_particles, r["steps_per_s"].get<double>(),
