@@ -112,6 +112,7 @@ int run_fluid_bench(const FluidBenchOptions& o) {
       nlohmann::json r = {
           {"solver", solver},
           {"backend", o.backend},
+          {"device", s.device},
           {"spacing_m", spacing},
           {"fluid_particles", s.fluid_particles},
           {"particles", s.particles},

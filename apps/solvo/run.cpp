@@ -256,7 +256,8 @@ int run_scene(const RunOptions& options) {
                     std::size_t(sim.particles().size()),
                     std::size_t(count_phases(sim.particles())[phase::fluid]),
                     sim.backend().memory_use().peak,
-                    sim.grid_builds()};
+                    sim.grid_builds(),
+                    sim.backend().description()};
   };
   try {
     sim.run(

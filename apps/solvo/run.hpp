@@ -26,6 +26,7 @@ struct RunSummary {
   std::size_t fluid_particles = 0;         ///< of them, fluid
   std::size_t peak_memory = 0;             ///< the backend's peak (Backend::memory_use), bytes
   long long grid_builds = 0;               ///< neighbour grid builds (Simulation::grid_builds)
+  std::string device;                      ///< the backend's description (its card on CUDA)
 };
 
 struct RunOptions {

@@ -297,7 +297,7 @@ set_tests_properties(app.coastal_arch_check_can_fail PROPERTIES FIXTURES_REQUIRE
 # run's figures and the ratio of the solvers; the run reaches the asked simulated time. The
 # figures themselves are not asserted (benchmarks are not tests).
 add_test(NAME app.bench_fluid COMMAND sh -c
-  "set -e; mkdir -p \"$2\"; \"$1\" bench fluid --sizes 3000 --end 0.01 --threads 2 --out \"$2/bench_fluid.json\"; /usr/bin/python3 -c \"import json,sys; d=json.load(open('$2/bench_fluid.json')); r=d['runs']; print(d['summary']); assert [x['solver'] for x in r] == ['wcsph','dfsph'], r; assert all(abs(x['simulated_s'] - 0.01) < 1e-6 and 2000 < x['fluid_particles'] < 4000 and x['bytes_per_particle'] > 0 and x['steps'] > 0 and x['grid_builds'] == x['steps'] + 1 for x in r), r; assert len(d['ratios']) == 1 and d['commit'] and d['machine']\""
+  "set -e; mkdir -p \"$2\"; \"$1\" bench fluid --sizes 3000 --end 0.01 --threads 2 --out \"$2/bench_fluid.json\"; /usr/bin/python3 -c \"import json,sys; d=json.load(open('$2/bench_fluid.json')); r=d['runs']; print(d['summary']); assert [x['solver'] for x in r] == ['wcsph','dfsph'], r; assert all(abs(x['simulated_s'] - 0.01) < 1e-6 and 2000 < x['fluid_particles'] < 4000 and x['bytes_per_particle'] > 0 and x['steps'] > 0 and x['grid_builds'] == x['steps'] + 1 and x['device'].startswith('openmp') for x in r), r; assert len(d['ratios']) == 1 and d['commit'] and d['machine']\""
   sh $<TARGET_FILE:solvo> ${CMAKE_CURRENT_BINARY_DIR}/bench_fluid)
 # With a neighbour skin the grid is built less often than every step (the JSON says how often).
 add_test(NAME app.bench_fluid_skin COMMAND sh -c
