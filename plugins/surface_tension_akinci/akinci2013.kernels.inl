@@ -66,10 +66,9 @@ void akinci2013_normals(Backend& b, GridView grid, akinci2013::Views v,
 void akinci2013_forces(Backend& b, GridView grid, NeighbourListView list, akinci2013::Views v,
                        akinci2013::Coefficients c) {
   const sph::SurfaceTension s(c.h, c.rest_density, c.gamma, c.beta);
-  if (list.count)
-    parallel_for(b, v.n, Forces<ListedNeighbours<>>{{grid, list}, v, s});
-  else
-    parallel_for(b, v.n, Forces<GridNeighbours<>>{{grid}, v, s});
+  with_neighbours<false>(grid, list, [&](auto nb) {
+    parallel_for(b, v.n, Forces<decltype(nb)>{nb, v, s});
+  });
 }
 
 SOLVO_KERNELS_END
