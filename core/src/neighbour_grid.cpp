@@ -51,8 +51,9 @@ NeighbourGrid::NeighbourGrid(Backend& backend, Vec3 domain_min, Vec3 domain_max,
         << " m long, shorter than two support radii (2 (h + skin) = " << 2 * reach_radius << " m)";
       throw Error(s.str());
     }
-    // Closed axes: cells of h / reach, the last one reaching past the domain. Periodic axes:
-    // as many whole cells of at least h / reach as the period holds, so that they tile it.
+    // Closed axes: cells of (h + skin) / reach, the last one reaching past the domain.
+    // Periodic axes: as many whole cells of at least that as the period holds, so that they
+    // tile it.
     const double n = periodic_[axis]
                          ? std::max(1.0, std::floor(extent * reach_ / reach_radius * (1 + 1e-12)))
                          : std::max(1.0, std::ceil(extent * reach_ / reach_radius));

@@ -194,11 +194,7 @@ void Simulation::create_grid() {
   works.insert(
       std::find_if(works.begin(), works.end(), [](const Scheduled& w) { return !w.resize; }),
       Scheduled{"neighbour grid",
-                [](Simulation& s) {
-                  s.guard_grid([&] {
-                    if (s.grid_->update(s.particles_)) ++s.grid_builds_;
-                  });
-                },
+                [](Simulation& s) { s.guard_grid([&] { s.grid_->update(s.particles_); }); },
                 {{"position"}, {"every column (sorted by cell)"}}});
 }
 

@@ -259,11 +259,9 @@ class Dfsph final : public Plugin {
   }
 
   void density_stage(Simulation& s) {
-    bool record = true;
-    list_view_ = search_.list_capacity > 0
-                     ? list_.prepare(s.backend(), s.grid(), s.particles().size(),
-                                     search_.list_capacity, record)
-                     : NeighbourListView{};
+    bool record;  // set by prepare
+    list_view_ =
+        list_.prepare(s.backend(), s.grid(), s.particles().size(), search_.list_capacity, record);
     const FluidViews f = views(s);
     SOLVO_RUN_KERNEL(s.backend(), dfsph_density, s.grid().view(), f, params_, record);
     fluids_ = fluid_count(s);
@@ -346,8 +344,8 @@ class Dfsph final : public Plugin {
     // Warm start: half the stiffness of the last step where the error is positive (the
     // divergence-free solve's first errors come from the density pass).
     // The error is summed (and read back: a GPU's queue drains for it) only where it decides
-    // whether to go on: not before min_iterations, unless the limit ends the solve there.
-    // The error, or none where it was not summed.
+    // whether to go on: not before min_iterations, unless the limit ends the solve there;
+    // elsewhere predict() returns none.
     const auto predict = [&](int done) -> std::optional<double> {
       if (done < min_iterations && done < max_iterations) {
         SOLVO_RUN_KERNEL(s.backend(), dfsph_predict_only, grid, f, params_, dt, which);

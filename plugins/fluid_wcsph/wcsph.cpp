@@ -142,11 +142,9 @@ class Wcsph final : public Plugin {
     sim.share(sph::FluidNeighbours{&list_view_});
     sim.schedule(Stage::density, "wcsph",
                  [this](Simulation& s) {
-                   bool record = true;
-                   list_view_ = search_.list_capacity > 0
-                                    ? list_.prepare(s.backend(), s.grid(), s.particles().size(),
-                                                    search_.list_capacity, record)
-                                    : NeighbourListView{};
+                   bool record;  // set by prepare
+                   list_view_ = list_.prepare(s.backend(), s.grid(), s.particles().size(),
+                                              search_.list_capacity, record);
                    FluidViews f = views(s);
                    f.neighbours = list_view_;
                    SOLVO_RUN_KERNEL(s.backend(), wcsph_density, s.grid().view(), f, params_,

@@ -55,22 +55,14 @@ struct RecordedNeighbours {
     Index count = 0;
     const Index cap = Index(list.capacity);
     Index* slot = list.index + i * list.particle_stride;
-    if constexpr (Skin) {
-      const Real h2 = grid.radius2;
-      GridView wide = grid;
-      if (wide.list_radius2 > wide.radius2) wide.radius2 = wide.list_radius2;
-      for_each_neighbour<T>(wide, x, xi, [&](Index j, Vec3 r, Real r2) {
-        if (count < cap) *slot = j, slot += list.slot_stride;
-        ++count;
-        if (r2 < h2) f(j, r, r2);
-      });
-    } else {
-      for_each_neighbour<T>(grid, x, xi, [&](Index j, Vec3 r, Real r2) {
-        if (count < cap) *slot = j, slot += list.slot_stride;
-        ++count;
-        f(j, r, r2);
-      });
-    }
+    const Real h2 = grid.radius2;
+    GridView scanned = grid;  // to the list radius
+    if (Skin && scanned.list_radius2 > scanned.radius2) scanned.radius2 = scanned.list_radius2;
+    for_each_neighbour<T>(scanned, x, xi, [&](Index j, Vec3 r, Real r2) {
+      if (count < cap) *slot = j, slot += list.slot_stride;
+      ++count;
+      if (!Skin || r2 < h2) f(j, r, r2);
+    });
     list.count[i] = count;
   }
 };
@@ -109,7 +101,7 @@ struct ListedNeighbours {
 /// run(nb) with nb where a pass meets its neighbours: the list where there is one (list.count
 /// set; when MayRecord and `record`, Recorded, recording it), else the grid; compiled for the
 /// grid's topology (with_topology) and for grids with and without a skin (without one a
-/// listed pair needs no test against h, which costs dfsph several per cent on a GPU).
+/// listed pair needs no test against h: the test cost the sphere pour 2.5 % on an H100).
 template <bool MayRecord, class Run>
 void with_neighbours(const GridView& grid, const NeighbourListView& list, Run&& run,
                      bool record = MayRecord) {
@@ -141,12 +133,14 @@ class NeighbourList {
  public:
   /// This step's list, room for `capacity` neighbours of each of n particles, and whether the
   /// first pass must record it (record: the grid was built since it was last recorded, or
-  /// n or the capacity changed; its contents are then undefined). Where n x capacity slots
-  /// would not fit an Index, a capacity of 0: every pass scans the grid.
+  /// n or the capacity changed; its contents are then undefined). A capacity of 0, or one
+  /// whose n x capacity slots would not fit an Index: no list (an empty view, every pass
+  /// scans the grid).
   NeighbourListView prepare(Backend& backend, const NeighbourGrid& grid, Index n, int capacity,
                             bool& record) {
     if (std::int64_t(n) * capacity > std::int64_t(max_slots)) capacity = 0;
     record = grid.generation() != generation_ || n != n_ || capacity != capacity_;
+    if (capacity == 0) return NeighbourListView{};
     generation_ = grid.generation();
     n_ = n;
     capacity_ = capacity;

@@ -193,7 +193,7 @@ class Simulation {
   const double* stage_seconds() const { return stage_seconds_; }
   /// How many times the neighbour grid was built (every step, unless a skin lets it be
   /// reused: request_neighbours).
-  std::int64_t grid_builds() const { return grid_builds_; }
+  std::int64_t grid_builds() const { return grid_ ? std::int64_t(grid_->generation()) : 0; }
 
   /// Profiling: when on, the backend is synchronised after every scheduled work and every
   /// time-step limit, so that each is charged its own device time (slower: for finding
@@ -278,7 +278,6 @@ class Simulation {
   double time_ = 0.0;
   double dt_ = 0.0;
   std::int64_t step_ = 0;
-  std::int64_t grid_builds_ = 0;
   double next_output_ = 0.0;
   double last_output_time_ = -1.0;
   std::int64_t outputs_written_ = 0;
