@@ -189,6 +189,17 @@ if [ "$mode" = pour-ab ]; then
   tar -C "$out" -czf "$out/pour_ab.tgz" pour_ab && rm -rf "$out/pour_ab"
   exit 0
 fi
+# cuda_tests DIR SECONDS "BINARY [CATCH FILTER]"...: each carried test binary on CUDA, its
+# output in DIR/BINARY_cuda.txt and its last lines in DIR/tests.txt.
+cuda_tests() {
+  local dir=$1 limit=$2 t
+  shift 2
+  for t in "$@"; do
+    set -- $t
+    SOLVO_TEST_BACKEND=cuda timeout "$limit" "$bin/$1" ${2:-} >"$dir/$1_cuda.txt" 2>&1
+    echo "== $t [cuda]: $(tail -2 "$dir/$1_cuda.txt" | tr '\n' ' ')" | tee -a "$dir/tests.txt"
+  done
+}
 # `device-run.sh skin`: the [cuda] tests of the neighbour grid and both fluids; the dam break
 # (both solvers to 0.3 s at 100k) with the base build and this one, twice, interleaved, when
 # DEVICE_BASE_BUILD packed one (the cost of the skin's code where it is off); wcsph's steps/s
@@ -199,11 +210,7 @@ if [ "$mode" = skin ]; then
   export SOLVO_CACHE_DIR="$PWD/device-cache" SOLVO_TEST_SCENES_DIR="$PWD/tests/plugins/scenes"
   o="$out/skin"
   mkdir -p "$o"
-  for t in "test_core_backend [neighbours]" "test_wcsph" "test_dfsph ~[long]"; do
-    set -- $t
-    SOLVO_TEST_BACKEND=cuda timeout 200 "$bin/$1" ${2:-} >"$o/$1_cuda.txt" 2>&1
-    echo "== $t [cuda]: $(tail -2 "$o/$1_cuda.txt" | tr '\n' ' ')" | tee -a "$o/tests.txt"
-  done
+  cuda_tests "$o" 200 "test_core_backend [neighbours]" "test_wcsph" "test_dfsph ~[long]"
   b() {
     local s=$1 t=$2
     shift 2
@@ -241,12 +248,9 @@ if [ "$mode" = skin-check ]; then
   mkdir -p build/cpu/data/meshes && cp .device/meshes/bunny00.off build/cpu/data/meshes/
   o="$out/check"
   mkdir -p "$o"
-  for t in test_core_backend test_wcsph "test_dfsph ~[long]" test_dissolution test_solid_boundaries \
-      test_rigid_bodies test_strata test_sediment test_plugin_scenes test_melting test_bubbles; do
-    set -- $t
-    SOLVO_TEST_BACKEND=cuda timeout 150 "$bin/$1" ${2:-} >"$o/$1_cuda.txt" 2>&1
-    echo "== $t [cuda]: $(tail -2 "$o/$1_cuda.txt" | tr '\n' ' ')" | tee -a "$o/tests.txt"
-  done
+  cuda_tests "$o" 150 test_core_backend test_wcsph "test_dfsph ~[long]" test_dissolution \
+    test_solid_boundaries test_rigid_bodies test_strata test_sediment test_plugin_scenes \
+    test_melting test_bubbles
   b() { timeout "$1" "$bin/solvo" bench fluid --backend cuda --solvers wcsph "${@:2}" 2>&1 |
     grep -v '\] info:' | tee -a "$o/skin.txt"; }
   b 120 --sizes 10000000 --steps 1000 --set fluid.neighbour_skin=0.05 --out "$o/skin_10m_0.05.json"
