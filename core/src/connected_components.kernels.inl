@@ -294,14 +294,16 @@ void links_fill(Backend& b, GridView grid, View<const Vec3> x, View<const std::i
         rows[s] = off[i];
         of_id[ids[i]] = s;
         Index k = off[i];
-        // The links down the build's order first (union-find samples the first of a row).
-        for_each_lower_link(grid, pos, i, link2, [&](Index j) {
-          if (g[j] == gi) l[k++] = sl[j];
-          return true;
-        });
-        for_each_neighbour(grid, pos, pos[i], [&](Index j, Vec3, Real r2) {
-          if (r2 < link2 && j > i && g[j] == gi) l[k++] = sl[j];
-        });
+        // The links down the build's order first (union-find samples the first of a row),
+        // both from the whole stencil as links_count counted them: with a grid reused over
+        // steps (a skin) x_i may lie outside the cell it was sorted into, and the cells of
+        // for_each_lower_link would then miss links to indices below i.
+        for (int pass = 0; pass < 2; ++pass) {
+          const bool lower = pass == 0;
+          for_each_neighbour(grid, pos, pos[i], [&](Index j, Vec3, Real r2) {
+            if (r2 < link2 && j != i && (j < i) == lower && g[j] == gi) l[k++] = sl[j];
+          });
+        }
       });
 }
 

@@ -224,6 +224,38 @@ TEST_CASE("a link graph labels like the grid while members leave and split", "[c
   }
 }
 
+TEST_CASE("a link graph built on a grid reused with a skin holds every link", "[components]") {
+  // Rigid bodies build their graph in a step whose grid may be some steps old: with a skin
+  // the particles have moved up to skin / 2 since they were sorted, across cell faces.
+  Backend& b = test::backend();
+  const Case c = make_case(3);
+  ParticleSet ps(b);
+  ps.append(Index(c.x.size()));
+  ps.upload("position", c.x);
+  ps.upload("body", c.group);
+  const Real link = Real(0.015), skin = Real(0.01);
+  NeighbourGrid grid(b, {-0.1f, -0.1f, -0.1f}, {0.6f, 0.6f, 0.4f}, link, 2, {false, false, false},
+                     skin);
+  grid.build(ps);
+  std::vector<Vec3> x = ps.download<Vec3>("position");
+  const std::vector<std::int32_t> g = ps.download<std::int32_t>("body");
+  const Vec3 shift{Real(0.0028), Real(-0.0028), Real(-0.0028)};  // below skin / 2
+  for (auto& p : x) p += shift;
+  ps.upload("position", x);
+  REQUIRE_FALSE(grid.update(ps));  // still valid: reused
+  const LinkGraph graph(b, grid.view(), ps.field<Vec3>("position"), ps.field<std::int32_t>("body"),
+                        ps.field<std::int32_t>("id"), link);
+  std::int64_t pairs = 0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (std::size_t j = i + 1; j < x.size(); ++j)
+      pairs += g[i] >= 0 && g[i] == g[j] && norm2(x[i] - x[j]) < link * link;
+  CHECK(graph.links() == 2 * pairs);  // each link in both members' rows
+  Buffer<Index> labels(b, ps.size());
+  connected_components(b, graph, ps.field<std::int32_t>("body"), ps.field<std::int32_t>("id"),
+                       labels.view());
+  CHECK(labels.to_host() == brute_force(x, g, link));
+}
+
 TEST_CASE("a link radius beyond the grid's reach is refused", "[components]") {
   Backend& b = test::backend();
   ParticleSet ps(b);
