@@ -77,7 +77,12 @@ struct Listed {
   int slots;
   Index* found;
   Index* count;
+  const std::int32_t* only;  ///< non-null: only where only[i] != 0 (as the fluids record theirs)
   SOLVO_HD void operator()(Index i) const {
+    if (only && !only[i]) {
+      count[i] = 0;
+      return;
+    }
     Index c = 0;
     Index* out = found + i * Index(slots);
     const int cap = slots;
@@ -91,11 +96,12 @@ struct Listed {
 }  // namespace
 
 void test_listed_neighbours(Backend& b, GridView grid, View<const Vec3> x, NeighbourListView list,
-                            bool record, int slots, Index* found, Index* count) {
+                            bool record, int slots, Index* found, Index* count,
+                            const std::int32_t* only) {
   with_neighbours<true>(
       grid, list,
       [&](auto nb) {
-        parallel_for(b, x.size, Listed<decltype(nb)>{nb, x.data, slots, found, count});
+        parallel_for(b, x.size, Listed<decltype(nb)>{nb, x.data, slots, found, count, only});
       },
       record);
 }

@@ -29,7 +29,8 @@ SOLVO_DECLARE_KERNEL(void, test_neighbour_lists,
 SOLVO_DECLARE_KERNEL(void, test_neighbour_separations,
                      (Backend & b, GridView grid, View<const Vec3> x, Vec3* sums))
 /// found[i * slots + k] = the k-th neighbour of i (within h) as a fluid pass meets them with
-/// the list `list` (recorded when `record`, else read; with_neighbours), count[i] how many.
+/// the list `list` (recorded when `record`, else read; with_neighbours), count[i] how many;
+/// with `only`, for the particles with only[i] != 0 alone (count 0 for the rest).
 SOLVO_DECLARE_KERNEL(void, test_listed_neighbours,
                      (Backend & b, GridView grid, View<const Vec3> x, NeighbourListView list,
-                      bool record, int slots, Index* found, Index* count))
+                      bool record, int slots, Index* found, Index* count, const std::int32_t* only))

@@ -57,13 +57,13 @@ Pairs grid_search(ParticleSet& ps, NeighbourGrid& grid) {
 /// The neighbour sets a fluid pass meets through `list` (with_neighbours: recorded when
 /// `record`, else read), by id.
 Pairs listed_search(ParticleSet& ps, const NeighbourGrid& grid, const NeighbourListView& list,
-                    bool record) {
+                    bool record, const std::int32_t* only = nullptr) {
   Backend& b = ps.backend();
   const Index n = ps.size();
   constexpr int slots = 256;
   Buffer<Index> found(b, n * slots), count(b, n);
   SOLVO_RUN_KERNEL(b, test_listed_neighbours, grid.view(), ps.field<Vec3>("position"), list, record,
-                   slots, found.data(), count.data());
+                   slots, found.data(), count.data(), only);
   const auto f = found.to_host();
   const auto c = count.to_host();
   const auto id = ps.download<std::int32_t>("id");
@@ -336,6 +336,40 @@ TEST_CASE("a grid with a skin is reused, exactly, until a particle has moved hal
   ps.upload("position", x);
   REQUIRE(grid.update(ps));
   REQUIRE_THROWS_WITH(grid.check(ps), Catch::Contains("non-finite position"));
+}
+
+TEST_CASE("a particle the list was not recorded for is met through the grid", "[neighbours]") {
+  // The fluids record their fluid particles alone; with a skin the list lives on, and a solid
+  // particle that detaches is read from it as fluid. Recorded for every particle first, then
+  // (after a build that reorders them) for half of them: the other half must not read what
+  // the first recording left, but scan the grid, and every particle meets exactly its pairs.
+  const Real h = 0.1f, skin = 0.03f;
+  const Vec3 lo{0, 0, 0}, hi{0.6f, 0.5f, 0.45f};
+  std::mt19937 rng(5);
+  Backend& b = test::backend();
+  ParticleSet ps(b);
+  fill(ps, uniform(rng, 2500, lo, hi));
+  NeighbourGrid grid(b, lo, hi, h, 2, {false, false, false}, skin);
+  NeighbourList list;
+  bool record = false;
+  REQUIRE(grid.update(ps));
+  NeighbourListView view = list.prepare(b, grid, ps.size(), 96, record);
+  REQUIRE(record);
+  const auto expected = [&] {
+    return brute_force(ps.download<Vec3>("position"), ps.download<std::int32_t>("id"), h);
+  };
+  REQUIRE(listed_search(ps, grid, view, true) == expected());
+  auto x = ps.download<Vec3>("position");
+  std::shuffle(x.begin(), x.end(), rng);  // a build after this reorders every particle
+  ps.upload("position", x);
+  REQUIRE(grid.update(ps));
+  view = list.prepare(b, grid, ps.size(), 96, record);
+  REQUIRE(record);
+  std::vector<std::int32_t> half = ps.download<std::int32_t>("id");
+  for (auto& k : half) k = k % 2;
+  const Buffer<std::int32_t> recorded(b, half);
+  listed_search(ps, grid, view, true, recorded.data());
+  REQUIRE(listed_search(ps, grid, view, false) == expected());
 }
 
 TEST_CASE("a negative skin is an error", "[neighbours]") {

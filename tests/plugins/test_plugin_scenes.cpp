@@ -46,17 +46,19 @@ State state_of(const ParticleSet& ps) {
 /// A scene run to its end on `b`: the state after initialise() and at the end.
 struct Run {
   State start, end;
-  std::int64_t steps = 0;
+  std::int64_t steps = 0, grid_builds = 0;
   std::vector<Real> solid_mass, dissolved_at;  ///< by id; dissolution and melting scenes
   std::vector<Real> temperature;               ///< by id; melting scenes only
 };
 
-Run run(Backend& b, const std::string& scene_file) {
+/// `overrides`: `solvo run --set` options.
+Run run(Backend& b, const std::string& scene_file, const std::vector<std::string>& overrides = {}) {
   register_builtin_plugins();
   // SOLVO_TEST_SCENES_DIR: where the scenes are when the binary runs in another tree (the
   // GPU machine's copy, scripts/device-run.sh).
   const char* dir = std::getenv("SOLVO_TEST_SCENES_DIR");
-  app::Scene scene = app::load_scene(std::string(dir ? dir : SOLVO_TEST_SCENES) + "/" + scene_file);
+  app::Scene scene =
+      app::load_scene(std::string(dir ? dir : SOLVO_TEST_SCENES) + "/" + scene_file, overrides);
   Simulation sim(b, scene.time);
   for (auto& p : scene.plugins) sim.add_plugin(p.name, std::move(p.plugin));
   sim.initialise();
@@ -65,6 +67,7 @@ Run run(Backend& b, const std::string& scene_file) {
   sim.run();
   r.end = state_of(sim.particles());
   r.steps = sim.step();
+  r.grid_builds = std::int64_t(sim.grid_builds());
   if (sim.particles().has_field("dissolved_at")) {
     r.solid_mass = by_id<Real>(sim.particles(), "solid_mass");
     r.dissolved_at = by_id<Real>(sim.particles(), "dissolved_at");
@@ -214,6 +217,33 @@ TEST_CASE("dissolution's scene: water dissolves the top of an sph-sampled ball",
   // dissolved count; positions are compared by the scenes above and the melting scenes below.
   compare_with_reference(r, "dissolution.yaml", std::numeric_limits<double>::infinity(),
                          std::max(2, dissolved / 10));
+}
+
+TEST_CASE("a neighbour skin: the particles that detach join the fluid's reused list", "[scenes]") {
+  // With a skin the grid and the fluid's neighbour list outlive a step, and the list holds
+  // entries for the particles that were fluid when it was recorded: a particle that detaches
+  // must make the next step build (NeighbourGrid::rebuild_request), or its density is summed
+  // over no neighbours (the dissolution scene then diverged). The runs with a skin of 0.5 h
+  // reuse the grid and detach as many particles as those without, within the tenth that two
+  // summation orders may move across E0 (as between backends, compare_with_reference).
+  for (const char* scene : {"dissolution.yaml", "melting.yaml"}) {
+    INFO(scene);
+    const Run every = run(test::backend(), scene);
+    const Run reused = run(test::backend(), scene, {"fluid.neighbour_skin=0.5"});
+    const auto detached = [](const Run& r) {
+      int n = 0;
+      for (std::size_t i = 0; i < r.end.phase.size(); ++i)
+        n += r.start.phase[i] == phase::solid && r.end.phase[i] == phase::fluid;
+      return n;
+    };
+    const int n = detached(every), m = detached(reused);
+    INFO("detached " << n << " without a skin, " << m << " with 0.5 h (" << reused.grid_builds
+                     << " grid builds in " << reused.steps << " steps)");
+    REQUIRE(n > 0);
+    REQUIRE(reused.grid_builds < reused.steps / 2);
+    REQUIRE(std::abs(m - n) <= std::max(2, n / 10));
+    for (const Vec3& x : reused.end.x) REQUIRE(std::isfinite(double(norm(x))));
+  }
 }
 
 TEST_CASE("rigid_bodies' scene: two cubes dropped into water stay rigid", "[scenes]") {

@@ -12,7 +12,9 @@
 // neighbouring particles read adjacent words. On a CPU particle-major, index[i * capacity + k],
 // so that each thread writes and reads its particles' neighbours in sequence. A particle with
 // more neighbours than the capacity keeps its count (above the capacity) and the passes scan
-// the grid for it.
+// the grid for it. So does a particle the recording pass did not record (a count of 0: each
+// recorded particle counts itself): the fluids record their fluid particles, and with a skin
+// a solid particle that detaches later in the list's life is fluid from then on.
 #include <cstdint>
 #include <type_traits>
 
@@ -22,7 +24,8 @@
 namespace solvo {
 
 struct NeighbourListView {
-  Index* count;  ///< neighbours of each particle (itself included); above capacity: overflow
+  /// Neighbours of each particle (itself included); above capacity: overflow; 0: not recorded
+  Index* count;
   Index* index;  ///< capacity slots per particle: particle i's k-th is index[i ps + k ss]
   Index particle_stride, slot_stride;  ///< ps, ss: 1 and n (GPU) or capacity and 1 (CPU)
   int capacity;
@@ -77,7 +80,7 @@ struct ListedNeighbours {
   template <class F>
   SOLVO_HD void operator()(const Vec3* x, Index i, Vec3 xi, F&& f) const {
     const Index count = list.count[i];
-    if (count > Index(list.capacity)) {
+    if (count > Index(list.capacity) || count == 0) {  // overflowed, or not recorded
       for_each_neighbour<T>(grid, x, xi, f);
       return;
     }
@@ -133,7 +136,7 @@ class NeighbourList {
  public:
   /// This step's list, room for `capacity` neighbours of each of n particles, and whether the
   /// first pass must record it (record: the grid was built since it was last recorded, or
-  /// n or the capacity changed; its contents are then undefined). A capacity of 0, or one
+  /// n or the capacity changed; every count is then 0, not recorded). A capacity of 0, or one
   /// whose n x capacity slots would not fit an Index: no list (an empty view, every pass
   /// scans the grid).
   NeighbourListView prepare(Backend& backend, const NeighbourGrid& grid, Index n, int capacity,
@@ -146,6 +149,8 @@ class NeighbourList {
     capacity_ = capacity;
     count_.resize(backend, n);
     index_.resize(backend, n * Index(capacity));
+    // The particles the recording pass skips read as not recorded (ListedNeighbours).
+    if (record) backend.fill_zero(count_.data(), std::size_t(n) * sizeof(Index));
     const bool gpu = backend.kind() == BackendKind::cuda;
     return {count_.data(), index_.data(), gpu ? 1 : Index(capacity), gpu ? n : 1, capacity};
   }
