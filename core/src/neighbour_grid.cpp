@@ -148,18 +148,22 @@ bool NeighbourGrid::update(ParticleSet& particles) {
   return true;
 }
 
-void NeighbourGrid::save_state(State& state) const {
+void NeighbourGrid::save_state(State& state, const ParticleSet& particles) const {
   state.put("built_size", std::int64_t(built_size_));
   if (built_size_ == 0) return;
   state.put("cell_start", cell_start_.to_host());
   const auto cells = cells_.to_host();  // below 2^30 + 1: int32 holds them
   state.put("cells", std::vector<std::int32_t>(cells.begin(), cells.end()));
+  // With a skin, the build holds on while the particles keep its layout.
+  if (skin_ > 0 && particles.size() == built_size_ && particles.layout() == built_layout_)
+    state.put("built_position", built_x_.to_host());
 }
 
-void NeighbourGrid::restore_state(const State& state) {
+void NeighbourGrid::restore_state(const State& state, const ParticleSet& particles) {
   built_size_ = Index(state.get_one<std::int64_t>("built_size"));
   unchecked_ = false;
-  // With a skin the positions of the build are not kept: the next update() builds again.
+  // Without the build's positions (no skin, or the layout changed since the build) the next
+  // update() builds again.
   built_layout_ = ~std::uint64_t(0);
   displacement_queued_ = false;
   if (built_size_ == 0) return;
@@ -171,6 +175,13 @@ void NeighbourGrid::restore_state(const State& state) {
   cell_start_.upload(*backend_, start);
   cells_.upload(*backend_, cells);
   order_.resize(*backend_, built_size_);
+  if (skin_ > 0 && state.has("built_position")) {
+    const auto x = state.get_vec3("built_position");
+    if (x.size() != std::size_t(built_size_) || particles.size() != built_size_)
+      throw Error("checkpoint: the neighbour grid's build positions do not match its particles");
+    built_x_.upload(*backend_, x);
+    built_layout_ = particles.layout();
+  }
 }
 
 void NeighbourGrid::check(const ParticleSet& particles) {

@@ -243,7 +243,7 @@ State Simulation::save_state() const {
   }
   if (grid_) {
     State grid;
-    grid_->save_state(grid);
+    grid_->save_state(grid, particles_);
     s.graft("grid", grid);
   }
   for (const auto& [name, plugin] : plugins_) {
@@ -283,7 +283,7 @@ void Simulation::resume(const State& s) {
                   to_string(state_type(f.type)));
     particles_.upload_raw(f.name, e.bytes.data());
   }
-  if (grid_ && s.has("grid/built_size")) grid_->restore_state(s.subtree("grid"));
+  if (grid_ && s.has("grid/built_size")) grid_->restore_state(s.subtree("grid"), particles_);
   for (auto& [name, plugin] : plugins_) plugin->restore_state(*this, s.subtree("plugins/" + name));
   initialised_ = true;
 }

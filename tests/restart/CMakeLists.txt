@@ -19,6 +19,10 @@ add_test(NAME restart.bit_exact_sediment
 add_test(NAME restart.bit_exact_dfsph
   COMMAND /usr/bin/python3 ${check} $<TARGET_FILE:solvo> ${work}/bit_exact_dfsph bit_exact 0
           ${CMAKE_CURRENT_SOURCE_DIR}/restart_dfsph.yaml)
+# A skin: the grid reused across the checkpoint for as long as the uninterrupted run reuses it.
+add_test(NAME restart.bit_exact_skin
+  COMMAND /usr/bin/python3 ${check} $<TARGET_FILE:solvo> ${work}/bit_exact_skin bit_exact 0
+          ${CMAKE_CURRENT_SOURCE_DIR}/restart.yaml fluid.neighbour_skin=0.5)
 add_test(NAME restart.scene_changed_refused
   COMMAND /usr/bin/python3 ${check} $<TARGET_FILE:solvo> ${work}/scene_changed scene_changed)
 add_test(NAME restart.no_checkpoint
@@ -30,6 +34,7 @@ add_test(NAME restart.disk_full
 set_tests_properties(restart.disk_full PROPERTIES SKIP_RETURN_CODE 77)
 set_tests_properties(restart.bit_exact_threads_1 restart.bit_exact_threads_0
   restart.bit_exact_bubbles restart.bit_exact_sediment restart.bit_exact_dfsph
+  restart.bit_exact_skin
   restart.scene_changed_refused restart.no_checkpoint restart.sigkill_then_resume
   restart.disk_full PROPERTIES LABELS "restart")
 # Each kills or fills a run of its own folder; the kill test's timing wants a quiet machine.

@@ -1,10 +1,11 @@
 """Checkpoint and restart tests of `solvo run` (docs/checkpoints.md).
 
 usage: python3 restart_check.py SOLVO WORKDIR CASE
-  bit_exact THREADS [SCENE]
+  bit_exact THREADS [SCENE [KEY=VALUE...]]
                      a run from 0 to 2T and a run from 0 to T resumed to 2T end with every
                      checkpointed array (every particle column, exported or not, and every
-                     plugin's state) equal bit for bit, and with the same output series
+                     plugin's state) equal bit for bit, and with the same output series;
+                     KEY=VALUE: --set options of both runs
   scene_changed      --resume refuses a scene changed since the checkpoint, naming the key,
                      and continues with --force
   no_checkpoint      --resume of a folder without checkpoints is an error (exit 2)
@@ -100,11 +101,13 @@ def same_series(a, b):
     return bad
 
 
-def bit_exact(solvo, work, threads, scene=SCENE):
+def bit_exact(solvo, work, threads, scene=SCENE, *sets):
     full, half = os.path.join(work, "full"), os.path.join(work, "half")
     for d in (full, half):
         shutil.rmtree(d, ignore_errors=True)
     t = ["--threads", threads, "--checkpoint-every", "0.05"]
+    for s in sets:
+        t += ["--set", s]
     run(solvo, scene, "--out", full, *t, "--set", "time.end=0.2")
     run(solvo, scene, "--out", half, *t, "--set", "time.end=0.1")
     run(solvo, "--resume", half, "--threads", threads, "--set", "time.end=0.2")
@@ -228,7 +231,7 @@ def kill(solvo, work):
 if __name__ == "__main__":
     solvo, work, case = sys.argv[1], sys.argv[2], sys.argv[3]
     os.makedirs(work, exist_ok=True)
-    ok = {"bit_exact": lambda: bit_exact(solvo, work, *sys.argv[4:6]),
+    ok = {"bit_exact": lambda: bit_exact(solvo, work, *sys.argv[4:]),
           "scene_changed": lambda: scene_changed(solvo, work),
           "no_checkpoint": lambda: no_checkpoint(solvo, work),
           "cuda_compare": lambda: cuda_compare(*sys.argv[4:7]),

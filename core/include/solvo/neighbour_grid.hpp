@@ -408,9 +408,12 @@ class NeighbourGrid {
   /// Throws for a non-finite position the last build found, if not checked yet.
   void check(const ParticleSet& particles);
   /// For checkpoints: the cell table of the last build (work that runs before this step's
-  /// build, such as adding particles, still reads it), and its restoration on a restart.
-  void save_state(State& state) const;
-  void restore_state(const State& state);
+  /// build, such as adding particles, still reads it), and its restoration on a restart of
+  /// `particles` (restored first). With a skin also the build's positions, while the build
+  /// holds for the particle set: the resumed run reuses the grid for as long as the
+  /// uninterrupted one would have, bit for bit.
+  void save_state(State& state, const ParticleSet& particles) const;
+  void restore_state(const State& state, const ParticleSet& particles);
 
   /// Valid after build() until the particle set changes.
   GridView view() const;
