@@ -136,7 +136,8 @@ class NeighbourList {
  public:
   /// This step's list, room for `capacity` neighbours of each of n particles, and whether the
   /// first pass must record it (record: the grid was built since it was last recorded, or
-  /// n or the capacity changed; every count is then 0, not recorded). A capacity of 0, or one
+  /// n or the capacity changed; with a skin every count is then 0, not recorded, else the
+  /// contents are undefined). A capacity of 0, or one
   /// whose n x capacity slots would not fit an Index: no list (an empty view, every pass
   /// scans the grid).
   NeighbourListView prepare(Backend& backend, const NeighbourGrid& grid, Index n, int capacity,
@@ -149,8 +150,10 @@ class NeighbourList {
     capacity_ = capacity;
     count_.resize(backend, n);
     index_.resize(backend, n * Index(capacity));
-    // The particles the recording pass skips read as not recorded (ListedNeighbours).
-    if (record) backend.fill_zero(count_.data(), std::size_t(n) * sizeof(Index));
+    // The particles the recording pass skips read as not recorded (ListedNeighbours). Only
+    // a list that outlives its step (a skin) can be read for them: phases change after the
+    // force passes.
+    if (record && grid.skin() > 0) backend.fill_zero(count_.data(), std::size_t(n) * sizeof(Index));
     const bool gpu = backend.kind() == BackendKind::cuda;
     return {count_.data(), index_.data(), gpu ? 1 : Index(capacity), gpu ? n : 1, capacity};
   }
