@@ -383,12 +383,16 @@ TEST_CASE("dfsph: a solve that does not converge warns once with the step and th
 }
 
 TEST_CASE("dfsph: an error that keeps growing stops the run with the divergence guard", "[dfsph]") {
-  // A runaway, made by hand: after every step every fluid particle's mass grows by 1 %, so
-  // its density does, and one iteration per step cannot undo it. The error grows from step
-  // to step by far more than any backend's rounding, and the guard stops the run after 10
-  // such steps. (Squeezing the column instead saturated: its error wavered on CUDA.)
+  // A runaway, made by hand: after step k every fluid particle's mass grows by 0.5 % + 0.1 k %,
+  // so its density does, by more each step, and one iteration per step cannot undo it. The
+  // column first sloshes (the error rises, then falls as it spreads), then the error grows by
+  // 10 to 25 % a step, far more than any backend's rounding, and the guard stops the run
+  // after 10 such steps (step 27 on OpenMP). The step stays at dt_max, 1 ms, where CFL does
+  // not bind. (A growth of 1 % a step at 5 ms levelled off where one iteration undid as much
+  // as it added: on an H200 its error wavered until the time step collapsed at step 120.
+  // Squeezing the column saturated likewise.)
   CaptureErrors errors;
-  auto sim = dam_break(test::backend(), "dfsph", 1.0, 5e-3,
+  auto sim = dam_break(test::backend(), "dfsph", 1.0, 1e-3,
                        {{"max_iterations", "1"}, {"min_iterations", "0"}});
   std::string message;
   try {
@@ -397,7 +401,7 @@ TEST_CASE("dfsph: an error that keeps growing stops the run with the divergence 
       auto m = ps.download<Real>("mass");
       const auto phase = ps.download<std::int32_t>("phase");
       for (std::size_t i = 0; i < m.size(); ++i)
-        if (phase[i] == phase::fluid) m[i] *= Real(1.01);
+        if (phase[i] == phase::fluid) m[i] *= Real(1.005 + 0.001 * double(sim->step()));
       ps.upload("mass", m);
     }
   } catch (const DivergenceError& e) {
