@@ -46,14 +46,18 @@ kernel_table() {
     "$out/$name.nsys-rep" >>"$out/nsys_$name.log" 2>&1
   rm -f "$out/$name.nsys-rep" "$out/$name.sqlite"
 }
+# What the carried tests read: the scenes, the bunny (scenes name it at build/cpu/data/meshes:
+# tests and the melting benchmark) and a sampling cache.
+test_env() {
+  export SOLVO_CACHE_DIR="$PWD/device-cache" SOLVO_TEST_SCENES_DIR="$PWD/tests/plugins/scenes"
+  export SOLVO_BUNNY="$PWD/.device/meshes/bunny00.off"
+  mkdir -p build/cpu/data/meshes && cp .device/meshes/bunny00.off build/cpu/data/meshes/
+}
 # `device-run.sh cuda`: the carried build's [cuda] test cases only, a restart on CUDA (its
 # checkpoints come back), the rigid-body benchmark and the sphere pour's steps/s: the short
 # check after a change, on a tight device budget.
 if [ "$mode" = cuda ]; then
-  export SOLVO_BUNNY="$PWD/.device/meshes/bunny00.off" SOLVO_CACHE_DIR="$PWD/device-cache"
-  export SOLVO_TEST_SCENES_DIR="$PWD/tests/plugins/scenes"
-  # Scenes name the bunny at build/cpu/data/meshes (tests and the melting benchmark).
-  mkdir -p build/cpu/data/meshes && cp .device/meshes/bunny00.off build/cpu/data/meshes/
+  test_env
   for t in test_core_backend test_gravity_box test_wcsph test_sph_sampler test_samplers \
       test_dissolution test_rigid_bodies test_solid_boundaries test_plugin_scenes test_bubbles \
       test_melting; do
@@ -92,9 +96,7 @@ fi
 # here by tests/apps/*.py); the periodic channel's and erosion's costs (bench/periodic.sh,
 # bench/erosion_cost.sh on the river bed and the reduced coastal arch).
 if [ "$mode" = erosion ]; then
-  export SOLVO_CACHE_DIR="$PWD/device-cache" SOLVO_TEST_SCENES_DIR="$PWD/tests/plugins/scenes"
-  export SOLVO_BUNNY="$PWD/.device/meshes/bunny00.off"
-  mkdir -p build/cpu/data/meshes && cp .device/meshes/bunny00.off build/cpu/data/meshes/
+  test_env
   for t in test_core_backend test_wcsph test_dfsph test_dissolution test_solid_boundaries \
       test_rigid_bodies test_strata test_sediment test_plugin_scenes test_melting test_bubbles; do
     echo "== $t [cuda]" | tee -a "$out/tests.txt"
@@ -242,10 +244,47 @@ fi
 # wcsph with a skin of 0.05 h: the 10M dam break for 1 000 steps, the 1M one to 0.3 s, the 1M
 # one profiled (--profile) with and without the skin, and the periodic channel
 # (bench/periodic.sh) with it.
+# `device-run.sh fluid-ab`: the carried build against bin/solvo_base.sh (DEVICE_BASE_BUILD),
+# interleaved on one card: the wcsph dam break at 100k and 1M without and with a skin of
+# 0.05 h, 10M with it, each profiled at 1M, then pour-ab; first the CUDA tests of the fluid,
+# the grid and the phenomena on it.
+if [ "$mode" = fluid-ab ]; then
+  test_env
+  o="$out/fluid_ab"
+  mkdir -p "$o"
+  cuda_tests "$o" 150 test_wcsph "test_dfsph ~[long]" test_dissolution test_solid_boundaries \
+    test_core_backend test_plugin_scenes test_rigid_bodies
+  b() {
+    local s=$1 t=$2
+    shift 2
+    timeout "$t" "$bin/$s" bench fluid --backend cuda --solvers wcsph "$@" 2>&1 |
+      grep -v '\] info:' | sed "s/^/$s: /" | tee -a "$o/ab.txt"
+  }
+  for r in 1 2; do
+    for s in solvo_base.sh solvo; do
+      for skin in 0 0.05; do
+        b $s 120 --sizes 100000 1000000 --steps 2000 --set fluid.neighbour_skin=$skin \
+          --out "$o/${s%.sh}_${skin}_$r.json"
+      done
+    done
+  done
+  for s in solvo_base.sh solvo; do
+    b $s 150 --sizes 10000000 --steps 1000 --set fluid.neighbour_skin=0.05 \
+      --out "$o/${s%.sh}_10m.json"
+    for skin in 0 0.05; do
+      timeout 60 "$bin/$s" run \
+        data/scenes/dam_break.yaml --backend cuda --quiet --out /tmp/p --set fluid.spacing=0.00504 \
+        --set time.max_steps=2000 --set 'writers=[]' --set boundary.open_top=true \
+        --set fluid.neighbour_skin=$skin --profile 2>&1 | grep -E "summary|wcsph|neighbour grid|ms/step" |
+        sed "s/^/profile $s 1M skin $skin: /" | tee -a "$o/ab.txt"
+    done
+  done
+  tar -C "$out" -czf "$out/fluid_ab.tgz" fluid_ab && rm -rf "$o"
+  bash "$0" pour-ab
+  exit 0
+fi
 if [ "$mode" = skin-check ]; then
-  export SOLVO_CACHE_DIR="$PWD/device-cache" SOLVO_TEST_SCENES_DIR="$PWD/tests/plugins/scenes"
-  export SOLVO_BUNNY="$PWD/.device/meshes/bunny00.off"
-  mkdir -p build/cpu/data/meshes && cp .device/meshes/bunny00.off build/cpu/data/meshes/
+  test_env
   o="$out/check"
   mkdir -p "$o"
   cuda_tests "$o" 150 test_core_backend test_wcsph "test_dfsph ~[long]" test_dissolution \

@@ -86,6 +86,13 @@ Case make_case(unsigned seed) {
   return s;
 }
 
+/// The case's particles in `ps` (empty before): positions, and groups in the body column.
+void load(ParticleSet& ps, const Case& c) {
+  ps.append(Index(c.x.size()));
+  ps.upload("position", c.x);
+  ps.upload("body", c.group);
+}
+
 }  // namespace
 
 TEST_CASE("both component algorithms equal breadth-first search", "[components]") {
@@ -93,9 +100,7 @@ TEST_CASE("both component algorithms equal breadth-first search", "[components]"
   for (unsigned seed : {1u, 2u, 3u}) {
     const Case c = make_case(seed);
     ParticleSet ps(b);
-    ps.append(Index(c.x.size()));
-    ps.upload("position", c.x);
-    ps.upload("body", c.group);
+    load(ps, c);
     const Real link = Real(0.015);
     NeighbourGrid grid(b, {-0.1f, -0.1f, -0.1f}, {0.6f, 0.6f, 0.4f}, link, 2);
     grid.build(ps);  // reorders: read back the sorted state for the oracle
@@ -124,9 +129,7 @@ TEST_CASE("components join across a periodic axis", "[components]") {
   Backend& b = test::backend();
   const Case c = make_case(4);
   ParticleSet ps(b);
-  ps.append(Index(c.x.size()));
-  ps.upload("position", c.x);
-  ps.upload("body", c.group);
+  load(ps, c);
   const Real link = Real(0.015), lo = 0.05f, hi = 0.37f;
   NeighbourGrid grid(b, {lo, -0.1f, -0.1f}, {hi, 0.6f, 0.4f}, link, 2, {true, false, false});
   grid.build(ps);  // wraps and reorders: the oracle reads the state after it
@@ -156,9 +159,7 @@ TEST_CASE("a link graph labels like the grid while members leave and split", "[c
     INFO("seed " << seed);
     const Case c = make_case(seed);
     ParticleSet ps(b);
-    ps.append(Index(c.x.size()));
-    ps.upload("position", c.x);
-    ps.upload("body", c.group);
+    load(ps, c);
     std::map<std::int32_t, std::int32_t> first_group;  // by id
     {
       const auto id = ps.download<std::int32_t>("id");
@@ -230,9 +231,7 @@ TEST_CASE("a link graph built on a grid reused with a skin holds every link", "[
   Backend& b = test::backend();
   const Case c = make_case(3);
   ParticleSet ps(b);
-  ps.append(Index(c.x.size()));
-  ps.upload("position", c.x);
-  ps.upload("body", c.group);
+  load(ps, c);
   const Real link = Real(0.015), skin = Real(0.01);
   NeighbourGrid grid(b, {-0.1f, -0.1f, -0.1f}, {0.6f, 0.6f, 0.4f}, link, 2, {false, false, false},
                      skin);
