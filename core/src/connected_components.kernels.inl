@@ -57,7 +57,10 @@ SOLVO_HD SOLVO_INLINE Real cell_gap(Real c, Real lo, Real w, int k, int n) {
 /// with the link radius 1.5 spacings in a grid of 2 spacings, that visits about half the cells of
 /// the full stencil. The slab of cells just below i's comes first, then those further down, then
 /// i's own: union-find's sampling takes the first links, and links down a body join its layers into
-/// one component.
+/// one component. Exact only on a grid built for the positions as they are: on one reused with a
+/// skin a particle may lie outside the cell it was sorted into, and the cells below miss some
+/// indices below (enough for sampling, whose links are all real; the link graph scans the
+/// whole stencil).
 template <class F>
 SOLVO_HD SOLVO_INLINE void for_each_lower_link(const GridView& g, const Vec3* x, Index i,
                                                Real link2, F&& f) {

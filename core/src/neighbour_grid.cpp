@@ -118,10 +118,13 @@ void NeighbourGrid::build(ParticleSet& particles, bool check_now) {
   if (check_now) check(particles);
 }
 
+bool NeighbourGrid::kept_layout(const ParticleSet& particles) const {
+  return skin_ > 0 && built_size_ > 0 && particles.size() == built_size_ &&
+         particles.layout() == built_layout_;
+}
+
 void NeighbourGrid::queue_displacement_check(const ParticleSet& particles) {
-  if (!(skin_ > 0) || built_size_ == 0 || particles.size() != built_size_ ||
-      particles.layout() != built_layout_)
-    return;
+  if (!kept_layout(particles)) return;
   if (!displacement_read_) {
     displacement_.resize(*backend_, 1);
     displacement_read_ = backend_->read_back(sizeof(Real));
@@ -134,9 +137,7 @@ void NeighbourGrid::queue_displacement_check(const ParticleSet& particles) {
 }
 
 bool NeighbourGrid::update(ParticleSet& particles) {
-  const bool same = skin_ > 0 && built_size_ > 0 && particles.size() == built_size_ &&
-                    particles.layout() == built_layout_;
-  if (same) {
+  if (kept_layout(particles)) {
     if (!displacement_queued_) queue_displacement_check(particles);
     const Real moved2 = *static_cast<const Real*>(displacement_read_->wait());
     displacement_queued_ = false;
@@ -155,8 +156,7 @@ void NeighbourGrid::save_state(State& state, const ParticleSet& particles) const
   const auto cells = cells_.to_host();  // below 2^30 + 1: int32 holds them
   state.put("cells", std::vector<std::int32_t>(cells.begin(), cells.end()));
   // With a skin, the build holds on while the particles keep its layout.
-  if (skin_ > 0 && particles.size() == built_size_ && particles.layout() == built_layout_)
-    state.put("built_position", built_x_.to_host());
+  if (kept_layout(particles)) state.put("built_position", built_x_.to_host());
 }
 
 void NeighbourGrid::restore_state(const State& state, const ParticleSet& particles) {

@@ -427,6 +427,10 @@ class NeighbourGrid {
   std::int64_t cell_count() const { return std::int64_t(dims_[0]) * dims_[1] * dims_[2]; }
 
  private:
+  /// With a skin: the particles keep the layout of the last build (no append, removal,
+  /// reorder or restore since), so only their displacement can call for a build.
+  bool kept_layout(const ParticleSet& particles) const;
+
   Backend* backend_;
   Vec3 lo_, hi_;
   Real radius_;
